@@ -1,0 +1,4 @@
+# Benchmarks: tools that print medians over repeated runs (machines here are noisy).
+add_executable(bench_model_import bench_model_import.cpp)
+target_link_libraries(bench_model_import PRIVATE kbuild kb sceneseer_warnings)
+set_target_properties(bench_model_import PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

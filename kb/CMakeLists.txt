@@ -1,0 +1,30 @@
+# kb: the runtime library that reads a KB (models, taxonomy, priors) and the `kb` tool.
+# Public headers name no third-party types; SQLite stays inside sqlite_db.cpp.
+
+# The schema is compiled into the library so that tools never depend on the source tree.
+file(READ "${SCENESEER_SCHEMA_DIR}/kb.sql" KB_SCHEMA_SQL)
+configure_file(schema_sql.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cpp" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${SCENESEER_SCHEMA_DIR}/kb.sql")
+
+add_library(kb
+  model_record.cpp
+  json_lists.cpp
+  sqlite_db.cpp
+  knowledge_base.cpp
+  model_search.cpp
+  taxonomy.cpp
+  default_paths.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cpp"
+)
+add_library(sceneseer::kb ALIAS kb)
+target_include_directories(kb PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(kb PRIVATE
+  SCENESEER_DEFAULT_KB="${SCENESEER_DEFAULT_KB}"
+  SCENESEER_DATA_DIR="${SCENESEER_DATA_DIR}"
+  SCENESEER_VERSION="${PROJECT_VERSION}")
+target_link_libraries(kb PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json sceneseer_warnings)
+
+add_executable(kb_tool tool/kb_main.cpp)
+set_target_properties(kb_tool PROPERTIES OUTPUT_NAME kb RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+target_link_libraries(kb_tool PRIVATE kb CLI11::CLI11 nlohmann_json::nlohmann_json sceneseer_warnings)

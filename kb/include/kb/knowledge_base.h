@@ -1,0 +1,86 @@
+// Read-only access to a KB file: the taxonomy, the model library and its search, provenance.
+//
+// Opening checks the schema version and loads the taxonomy into memory (it is small and every
+// query needs it); model records are read from SQLite on demand. One KnowledgeBase may be
+// used from one thread at a time.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kb/model_record.h"
+#include "kb/result.h"
+#include "kb/taxonomy.h"
+
+namespace kb {
+
+class Database;
+
+/// A model found by a keyword search, with the score it was ranked by (higher is better).
+struct ModelHit {
+  ModelRecord model;
+  double score = 0;
+};
+
+/// Number of models whose category is this one (direct) or lies below it (total).
+struct CategoryCount {
+  std::string name;
+  std::string parent;
+  int depth = 0;
+  int direct_models = 0;
+  int total_models = 0;
+};
+
+/// A problem or note recorded by the import (see import_issues in schema/kb.sql).
+struct RecordedIssue {
+  std::string file, entry, message;
+  int line = 0;
+  bool skipped = false;
+};
+
+class KnowledgeBase {
+ public:
+  /// Opens a KB read-only. Errors: missing file, not a KB, or a schema version other than
+  /// kSchemaVersion (the message says which versions and to rebuild with kbuild).
+  static Result<std::unique_ptr<KnowledgeBase>> open(const std::string& path);
+  ~KnowledgeBase();
+
+  const std::string& path() const { return path_; }
+  /// The folder holding the KB file; model mesh paths are relative to it.
+  std::string folder() const;
+  const Taxonomy& taxonomy() const { return taxonomy_; }
+
+  /// A value from the meta table, or "" when absent.
+  std::string meta(const std::string& key) const;
+
+  /// One model by id; nullopt when there is none.
+  Result<std::optional<ModelRecord>> model(const std::string& id) const;
+  /// Every model, ordered by id.
+  Result<std::vector<ModelRecord>> models() const;
+  /// Models whose category is `category` or lies below it, ordered by id.
+  Result<std::vector<ModelRecord>> modelsOfCategory(const std::string& category) const;
+
+  /// Keyword search over names, tags, categories, colours and materials (FTS5). Words that
+  /// name a category rank models of that category (and below) first; other words (colours,
+  /// materials, tags) refine. Returns at most `limit` hits, best first; empty when nothing
+  /// matches. Errors only for database failures.
+  Result<std::vector<ModelHit>> searchModels(const std::string& query, int limit = 10) const;
+
+  /// Every category in taxonomy order with its model counts.
+  Result<std::vector<CategoryCount>> categoryCounts() const;
+  /// Everything the import recorded.
+  Result<std::vector<RecordedIssue>> importIssues() const;
+
+ private:
+  KnowledgeBase(std::string path, std::unique_ptr<Database> db);
+  Status loadTaxonomy();
+  Result<ModelRecord> readModel(const std::string& id) const;
+
+  std::string path_;
+  std::unique_ptr<Database> db_;
+  Taxonomy taxonomy_;
+};
+
+}  // namespace kb

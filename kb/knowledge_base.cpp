@@ -1,0 +1,226 @@
+// KnowledgeBase: opening, the schema check, the taxonomy, and model records read from SQLite.
+#include "kb/knowledge_base.h"
+
+#include <filesystem>
+#include <limits>
+
+#include "kb/json_lists.h"
+#include "kb/schema.h"
+#include "kb/sqlite_db.h"
+
+namespace kb {
+
+namespace {
+constexpr const char* kModelColumns =
+    "id, name, category, category_how, catalog_category, tags, creator, license, source, source_path, "
+    "content_hash, width_m, depth_m, height_m, elevation_m, door_or_window, wall_piece, "
+    "attachment, colours, materials, mesh_path, bbox_min_x, bbox_min_y, bbox_min_z, "
+    "bbox_max_x, bbox_max_y, bbox_max_z, triangle_count";
+
+ModelSource sourceFromName(const std::string& name) {
+  if (name == "folder") return ModelSource::Folder;
+  if (name == "procedural") return ModelSource::Procedural;
+  return ModelSource::Sh3fCatalog;
+}
+
+ModelRecord modelFromRow(const Statement& s) {
+  ModelRecord m;
+  int c = 0;
+  m.id = s.text(c++);
+  m.name = s.text(c++);
+  m.category = s.text(c++);
+  m.category_how = s.text(c++);
+  m.catalog_category = s.text(c++);
+  m.tags = wordsFromJson(s.text(c++));
+  m.creator = s.text(c++);
+  m.license = s.text(c++);
+  m.source = sourceFromName(s.text(c++));
+  m.source_path = s.text(c++);
+  m.content_hash = s.text(c++);
+  m.size_m.x = s.real(c++);
+  m.size_m.y = s.real(c++);
+  m.size_m.z = s.real(c++);
+  m.elevation_m = s.real(c++);
+  m.door_or_window = s.integer(c++) != 0;
+  m.wall_piece = s.integer(c++) != 0;
+  m.attachment = sideFromName(s.text(c++)).value_or(Side::Bottom);
+  m.colours = wordsFromJson(s.text(c++));
+  m.materials = wordsFromJson(s.text(c++));
+  m.mesh_path = s.text(c++);
+  m.bbox.min.x = s.real(c++);
+  m.bbox.min.y = s.real(c++);
+  m.bbox.min.z = s.real(c++);
+  m.bbox.max.x = s.real(c++);
+  m.bbox.max.y = s.real(c++);
+  m.bbox.max.z = s.real(c++);
+  m.triangle_count = static_cast<int>(s.integer(c++));
+  return m;
+}
+}  // namespace
+
+KnowledgeBase::KnowledgeBase(std::string path, std::unique_ptr<Database> db)
+    : path_(std::move(path)), db_(std::move(db)) {}
+
+KnowledgeBase::~KnowledgeBase() = default;
+
+Result<std::unique_ptr<KnowledgeBase>> KnowledgeBase::open(const std::string& path) {
+  auto db = Database::open(path, Database::Mode::ReadOnly);
+  if (!db) return db.error();
+  auto version = (*db)->userVersion();
+  if (!version) return fail(path + ": not a readable KB: " + version.error().message);
+  if (version.value() != kSchemaVersion) {
+    return fail(path + ": KB schema version " + std::to_string(version.value()) +
+                " but this program reads version " + std::to_string(kSchemaVersion) +
+                "; rebuild the KB with `kbuild models --kb " + path + "`");
+  }
+  std::unique_ptr<KnowledgeBase> kb(new KnowledgeBase(path, std::move(db).value()));
+  if (Status s = kb->loadTaxonomy(); !s) return s.error();
+  return kb;
+}
+
+std::string KnowledgeBase::folder() const {
+  return std::filesystem::absolute(path_).parent_path().string();
+}
+
+Status KnowledgeBase::loadTaxonomy() {
+  // Rows come ordered by depth so that every parent is added before its children.
+  auto stmt = db_->prepare("SELECT name, parent, wordnet, origin FROM categories ORDER BY depth, name");
+  if (!stmt) return stmt.error();
+  std::unordered_map<std::string, std::vector<std::string>> synonyms;
+  {
+    auto syn = db_->prepare("SELECT synonym, category FROM category_synonyms ORDER BY synonym");
+    if (!syn) return syn.error();
+    for (auto row = syn->step(); ; row = syn->step()) {
+      if (!row) return row.error();
+      if (!row.value()) break;
+      synonyms[syn->text(1)].push_back(syn->text(0));
+    }
+  }
+  for (auto row = stmt->step(); ; row = stmt->step()) {
+    if (!row) return row.error();
+    if (!row.value()) break;
+    CategoryInfo info{stmt->text(0), stmt->text(1), synonyms[stmt->text(0)], stmt->text(2),
+                      stmt->text(3)};
+    if (Status s = taxonomy_.add(std::move(info)); !s) {
+      return fail(path_ + ": broken taxonomy: " + s.error().message);
+    }
+  }
+  return ok();
+}
+
+std::string KnowledgeBase::meta(const std::string& key) const {
+  auto stmt = db_->prepare("SELECT value FROM meta WHERE key = ?");
+  if (!stmt) return {};
+  stmt->bind(1, key);
+  auto row = stmt->step();
+  return (row && row.value()) ? stmt->text(0) : std::string();
+}
+
+Result<ModelRecord> KnowledgeBase::readModel(const std::string& id) const {
+  auto stmt = db_->prepare(std::string("SELECT ") + kModelColumns + " FROM models WHERE id = ?");
+  if (!stmt) return stmt.error();
+  stmt->bind(1, id);
+  auto row = stmt->step();
+  if (!row) return row.error();
+  if (!row.value()) return fail("no model with id '" + id + "'");
+  ModelRecord m = modelFromRow(*stmt);
+
+  auto surf = db_->prepare(
+      "SELECT surface_order, height_m, area_m2, clearance_m, interior, polygon "
+      "FROM model_surfaces WHERE model_id = ? ORDER BY surface_order");
+  if (!surf) return surf.error();
+  surf->bind(1, id);
+  for (auto srow = surf->step(); ; srow = surf->step()) {
+    if (!srow) return srow.error();
+    if (!srow.value()) break;
+    SupportSurface s;
+    s.order = static_cast<int>(surf->integer(0));
+    s.height_m = surf->real(1);
+    s.area_m2 = surf->real(2);
+    s.clearance_m = surf->isNull(3) ? std::numeric_limits<double>::infinity() : surf->real(3);
+    s.interior = surf->integer(4) != 0;
+    s.polygon = polygonFromJson(surf->text(5));
+    m.surfaces.push_back(std::move(s));
+  }
+  return m;
+}
+
+Result<std::optional<ModelRecord>> KnowledgeBase::model(const std::string& id) const {
+  auto m = readModel(id);
+  if (!m) {
+    auto probe = db_->prepare("SELECT 1 FROM models WHERE id = ?");
+    if (!probe) return probe.error();
+    probe->bind(1, id);
+    auto row = probe->step();
+    if (!row) return row.error();
+    if (!row.value()) return std::optional<ModelRecord>();
+    return m.error();
+  }
+  return std::optional<ModelRecord>(std::move(m).value());
+}
+
+Result<std::vector<ModelRecord>> KnowledgeBase::models() const {
+  auto stmt = db_->prepare("SELECT id FROM models ORDER BY id");
+  if (!stmt) return stmt.error();
+  std::vector<ModelRecord> out;
+  for (auto row = stmt->step(); ; row = stmt->step()) {
+    if (!row) return row.error();
+    if (!row.value()) break;
+    auto m = readModel(stmt->text(0));
+    if (!m) return m.error();
+    out.push_back(std::move(m).value());
+  }
+  return out;
+}
+
+Result<std::vector<ModelRecord>> KnowledgeBase::modelsOfCategory(const std::string& category) const {
+  auto all = models();
+  if (!all) return all.error();
+  std::vector<ModelRecord> out;
+  for (auto& m : all.value()) {
+    if (taxonomy_.isA(m.category, category)) out.push_back(std::move(m));
+  }
+  return out;
+}
+
+Result<std::vector<CategoryCount>> KnowledgeBase::categoryCounts() const {
+  auto stmt = db_->prepare("SELECT category, COUNT(*) FROM models GROUP BY category");
+  if (!stmt) return stmt.error();
+  std::unordered_map<std::string, int> direct;
+  for (auto row = stmt->step(); ; row = stmt->step()) {
+    if (!row) return row.error();
+    if (!row.value()) break;
+    direct[stmt->text(0)] = static_cast<int>(stmt->integer(1));
+  }
+  std::unordered_map<std::string, int> total;
+  for (const auto& [category, n] : direct) {
+    for (const std::string& up : taxonomy_.lineage(category)) total[up] += n;
+  }
+  std::vector<CategoryCount> out;
+  for (const CategoryInfo* info : taxonomy_.topologicalOrder()) {
+    CategoryCount c;
+    c.name = info->name;
+    c.parent = info->parent;
+    c.depth = static_cast<int>(taxonomy_.lineage(info->name).size()) - 1;
+    c.direct_models = direct.count(info->name) ? direct[info->name] : 0;
+    c.total_models = total.count(info->name) ? total[info->name] : 0;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+Result<std::vector<RecordedIssue>> KnowledgeBase::importIssues() const {
+  auto stmt = db_->prepare(
+      "SELECT file, entry, line, message, skipped FROM import_issues ORDER BY rowid");
+  if (!stmt) return stmt.error();
+  std::vector<RecordedIssue> out;
+  for (auto row = stmt->step(); ; row = stmt->step()) {
+    if (!row) return row.error();
+    if (!row.value()) break;
+    out.push_back({stmt->text(0), stmt->text(1), stmt->text(3),
+                   static_cast<int>(stmt->integer(2)), stmt->integer(4) != 0});
+  }
+  return out;
+}
+
+}  // namespace kb

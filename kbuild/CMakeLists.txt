@@ -1,0 +1,69 @@
+# kbuild: the offline library that imports model catalogs and corpora into a KB, and the
+# `kbuild` tool. Each dependency lives behind one wrapper .cpp (Embree, CGAL, libzip,
+# tinyobjloader, tinygltf, stb, WordNet); public headers name none of their types.
+
+find_package(PkgConfig REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(tinyobjloader REQUIRED)
+# libzip-dev's CMake config needs zipcmp/zipmerge/ziptool binaries (Debian bug); use pkg-config.
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+find_package(pugixml REQUIRED)
+find_package(TBB REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
+find_library(WORDNET_LIBRARY wordnet REQUIRED)
+
+# Catalog and mesh input/output.
+set(KBUILD_IO_SOURCES
+  properties.cpp
+  zip_archive.cpp
+  folder_source.cpp
+  obj_loader.cpp
+  gltf_loader.cpp
+  texture_colour.cpp
+  canonical_frame.cpp
+  glb_writer.cpp
+  folder_manifest.cpp
+)
+# Geometry analysis.
+set(KBUILD_ANALYSIS_SOURCES
+  raycast_embree.cpp
+  polygon_hull_cgal.cpp
+  support_surfaces.cpp
+  attachment.cpp
+  colour_naming.cpp
+)
+# Categories, words and the project's procedural models.
+set(KBUILD_LEXICON_SOURCES
+  wordnet.cpp
+  taxonomy_file.cpp
+  category_mapper.cpp
+  material_words.cpp
+  procedural_models.cpp
+)
+# The import pipeline and the KB writer.
+set(KBUILD_CORE_SOURCES
+  import_issue.cpp
+  content_hash.cpp
+  progress.cpp
+  kb_writer.cpp
+  model_import.cpp
+)
+
+add_library(kbuild
+  ${KBUILD_IO_SOURCES} ${KBUILD_ANALYSIS_SOURCES} ${KBUILD_LEXICON_SOURCES} ${KBUILD_CORE_SOURCES})
+add_library(sceneseer::kbuild ALIAS kbuild)
+target_include_directories(kbuild PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${WORDNET_INCLUDE_DIR})
+target_compile_definitions(kbuild PRIVATE SCENESEER_VERSION="${PROJECT_VERSION}")
+target_link_libraries(kbuild
+  PUBLIC kb
+  PRIVATE CGAL::CGAL embree TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::LIBZIP
+          pugixml::pugixml TBB::tbb PkgConfig::STB ${WORDNET_LIBRARY} SQLite::SQLite3
+          nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
+
+add_executable(kbuild_tool tool/kbuild_main.cpp)
+set_target_properties(kbuild_tool PROPERTIES OUTPUT_NAME kbuild RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+target_link_libraries(kbuild_tool PRIVATE kbuild kb CLI11::CLI11 sceneseer_warnings)

@@ -1,0 +1,15 @@
+// Formatting of import issues for the summary the tool prints.
+#include "kbuild/import_issue.h"
+
+namespace kbuild {
+
+std::string formatIssue(const ImportIssue& issue) {
+  std::string text = issue.file;
+  if (issue.line > 0) text += ":" + std::to_string(issue.line);
+  if (!issue.entry.empty()) text += (text.empty() ? "" : ": ") + issue.entry;
+  text += (text.empty() ? "" : ": ") + issue.message;
+  if (issue.skipped) text += " (model skipped)";
+  return text;
+}
+
+}  // namespace kbuild

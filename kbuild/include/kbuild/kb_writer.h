@@ -1,0 +1,40 @@
+// Writes a complete KB file atomically: schema/kb.sql into a temporary file beside the
+// target, every table in one transaction, then a rename over the target. A failure at any
+// point (bad contents, full disk, a killed process) leaves the previous KB untouched; the
+// temporary is removed on failure and stale ones from killed runs are removed next time.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "kb/model_record.h"
+#include "kb/result.h"
+#include "kb/taxonomy.h"
+#include "kbuild/import_issue.h"
+
+namespace kbuild {
+
+/// Provenance of one input (a catalog, a folder, the procedural set).
+struct InputRecord {
+  std::string path;
+  std::string kind;  ///< sh3f, folder, procedural
+  std::string content_hash;
+  int models = 0;
+  int skipped = 0;
+};
+
+struct KbContents {
+  const kb::Taxonomy* taxonomy = nullptr;  ///< Required.
+  std::vector<kb::ModelRecord> models;
+  std::vector<InputRecord> inputs;
+  ImportIssues issues;  ///< Problems and notes, stored in import_issues.
+  std::vector<std::pair<std::string, std::string>> meta;  ///< Extra meta rows.
+};
+
+/// Writes `contents` to `kb_path`. Errors: a model whose category is not in the taxonomy or
+/// whose id repeats, an unwritable folder, any SQLite failure. On error the file at kb_path
+/// is exactly as it was before the call.
+kb::Status writeKb(const std::string& kb_path, const KbContents& contents);
+
+}  // namespace kbuild

@@ -1,0 +1,56 @@
+// `kbuild models`: the model-library import. Reads Sweet Home 3D catalogs and user folders,
+// gives every model a category, analyses its geometry, converts its mesh to GLB in the model
+// store, adds the project's procedural models, and writes the KB atomically.
+//
+// Work is spread over threads, one model at a time. A model whose inputs (catalog entry, mesh,
+// material and texture bytes, analysis vocabularies and version) hash as before reuses the
+// previous KB's analysis and GLB instead of being loaded again. Problems with one model are
+// recorded and the import goes on; only failures that leave nothing to write are errors.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "kb/result.h"
+#include "kbuild/import_issue.h"
+#include "kbuild/progress.h"
+
+namespace kbuild {
+
+struct ModelImportOptions {
+  /// .sh3f files, folders of .sh3f files, or folders with a models.json manifest. Empty means
+  /// every catalog in kb::defaultCatalogDir().
+  std::vector<std::string> inputs;
+  std::string kb_path;       ///< Required: the KB to write (replaced atomically).
+  std::string store_dir;     ///< GLB folder; empty means "models" beside the KB.
+  std::string data_dir;      ///< Curated tables; empty means kb::dataDir().
+  bool keep_excluded = false;///< Keep people, vehicles and exterior pieces.
+  bool procedural = true;    ///< Add the project's procedural models.
+  bool reuse = true;         ///< Reuse the previous KB's analysis when inputs are unchanged.
+  int threads = 0;           ///< 0: one per core.
+  ProgressFn on_progress;    ///< Optional.
+};
+
+struct InputSummary {
+  std::string path;
+  int entries = 0, imported = 0, reused = 0, excluded = 0, skipped = 0;
+};
+
+struct ModelImportSummary {
+  int imported = 0;    ///< Models in the KB (including reused and procedural).
+  int analysed = 0;    ///< Loaded and analysed this run.
+  int reused = 0;      ///< Taken from the previous KB unchanged.
+  int excluded = 0;    ///< People, vehicles and exterior pieces left out by default.
+  int skipped = 0;     ///< Left out because of a problem (see issues).
+  int procedural = 0;
+  std::vector<InputSummary> inputs;
+  ImportIssues issues;  ///< Problems (skipped = true when a model was left out).
+  ImportIssues notes;   ///< Category reports: names the curated table does not know.
+  double seconds = 0;
+};
+
+/// Runs the import. Errors: no usable input at all, unreadable curated data, or a KB that
+/// cannot be written; in every error case the previous KB is left as it was.
+kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options);
+
+}  // namespace kbuild

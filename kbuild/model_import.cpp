@@ -1,0 +1,498 @@
+// The model-library import pipeline: resolve inputs, read entries, map categories, reuse or
+// analyse each model in parallel, write the KB.
+#include "kbuild/model_import.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <thread>
+#include <unordered_map>
+
+#include "kb/default_paths.h"
+#include "kb/knowledge_base.h"
+#include "kbuild/attachment.h"
+#include "kbuild/canonical_frame.h"
+#include "kbuild/catalog_entry.h"
+#include "kbuild/category_mapper.h"
+#include "kbuild/colour_naming.h"
+#include "kbuild/content_hash.h"
+#include "kbuild/file_source.h"
+#include "kbuild/folder_manifest.h"
+#include "kbuild/folder_source.h"
+#include "kbuild/glb_writer.h"
+#include "kbuild/gltf_loader.h"
+#include "kbuild/kb_writer.h"
+#include "kbuild/material_words.h"
+#include "kbuild/obj_loader.h"
+#include "kbuild/procedural_models.h"
+#include "kbuild/properties.h"
+#include "kbuild/support_surfaces.h"
+#include "kbuild/taxonomy_file.h"
+#include "kbuild/wordnet.h"
+#include "kbuild/zip_archive.h"
+
+namespace kbuild {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Bump when the analysis changes so that cached results are recomputed.
+constexpr const char* kAnalysisVersion = "analysis-1";
+
+// The curated tables the import reads from the data folder.
+struct Vocabularies {
+  kb::Taxonomy taxonomy;
+  std::unordered_map<std::string, std::string> name_overrides;
+  ColourVocabulary colours = ColourVocabulary::builtin();
+  std::optional<MaterialVocabulary> materials;
+  std::string analysis_key;  // hash of what the analysis depends on besides the model
+};
+
+std::optional<std::string> readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+kb::Result<Vocabularies> loadVocabularies(const std::string& data_dir) {
+  Vocabularies v;
+  const fs::path dir(data_dir);
+  auto taxonomy = loadTaxonomyFile((dir / "taxonomy.tsv").string());
+  if (!taxonomy) return taxonomy.error();
+  v.taxonomy = std::move(taxonomy).value();
+  auto overrides = loadNameOverrides((dir / "model_names.tsv").string());
+  if (!overrides) return overrides.error();
+  v.name_overrides = std::move(overrides).value();
+  auto colours = ColourVocabulary::load((dir / "colours.tsv").string());
+  if (!colours) return colours.error();
+  v.colours = std::move(colours).value();
+  auto materials = MaterialVocabulary::load((dir / "materials.tsv").string());
+  if (!materials) return materials.error();
+  v.materials = std::move(materials).value();
+
+  ContentHash key;
+  key.add(std::string_view(kAnalysisVersion));
+  for (const char* file : {"colours.tsv", "materials.tsv"}) {
+    key.add(std::string_view(readText(dir / file).value_or("")));
+  }
+  v.analysis_key = key.hex();
+  return v;
+}
+
+// One model to import, with everything needed to analyse it on a worker thread.
+struct WorkItem {
+  CatalogEntry entry;
+  std::string category;
+  std::string category_how;
+  std::shared_ptr<FileSource> files;  // null for procedural models
+  std::optional<Mesh> procedural_mesh;
+  std::string content_hash;
+  size_t input_index = 0;
+};
+
+struct WorkResult {
+  std::optional<kb::ModelRecord> record;
+  ImportIssues issues;
+  bool reused = false;
+};
+
+std::string safeFileName(const std::string& id) {
+  std::string name;
+  for (char c : id) {
+    bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+    name += keep ? c : '_';
+  }
+  return name;
+}
+
+std::string modelId(const CatalogEntry& e) {
+  switch (e.source) {
+    case kb::ModelSource::Sh3fCatalog: return "sh3f:" + e.id;
+    case kb::ModelSource::Folder: return "folder:" + e.id;
+    case kb::ModelSource::Procedural: return e.id;
+  }
+  return e.id;
+}
+
+// Wall pieces hang on or sit in a wall: openings, flat things high up, and categories that
+// people hang (pictures, mirrors, wall lamps, switches).
+bool isWallPiece(const CatalogEntry& e, const std::string& category, const kb::Taxonomy& taxonomy) {
+  if (e.door_or_window) return true;
+  for (const char* group : {"picture", "painting", "picture frame", "poster", "mirror", "wall lamp",
+                            "switch", "socket", "whiteboard", "radiator", "wall clock"}) {
+    if (taxonomy.contains(group) && taxonomy.isA(category, group)) return true;
+  }
+  std::string lower;
+  for (char c : e.name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower.rfind("wall ", 0) == 0) return true;
+  double largest = std::max({e.width_m, e.height_m});
+  return e.elevation_m >= 0.5 && e.depth_m > 0 && e.depth_m <= 0.25 * largest;
+}
+
+std::string entryHash(const CatalogEntry& e, const std::string& analysis_key, const FileSource* files,
+                      const ZipArchive* zip) {
+  ContentHash h;
+  h.add(std::string_view(analysis_key)).add(std::string_view(e.id)).add(std::string_view(e.name));
+  for (const std::string& t : e.tags) h.add(std::string_view(t));
+  h.add(e.width_m).add(e.depth_m).add(e.height_m).add(e.elevation_m).add(e.drop_on_top_m);
+  if (e.model_rotation) for (double r : *e.model_rotation) h.add(r);
+  h.add(std::string_view(e.up_axis)).add(std::string_view(e.front_axis));
+  h.add(std::string_view(e.model_entry));
+  // The model's folder holds its mesh, materials and textures: hash every file in it.
+  std::string folder = e.model_entry.substr(0, e.model_entry.find_last_of('/') + 1);
+  if (zip) {
+    for (const std::string& name : zip->entries()) {
+      std::string normal = name.front() == '/' ? name.substr(1) : name;
+      std::string prefix = folder.front() == '/' ? folder.substr(1) : folder;
+      if (normal.rfind(prefix, 0) == 0) h.add(std::string_view(normal)).add(uint64_t{zip->crc(name)});
+    }
+  } else if (files) {
+    auto bytes = files->read(e.model_entry);
+    if (bytes) h.add(std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()));
+  }
+  return h.hex();
+}
+
+kb::ModelRecord recordFromEntry(const WorkItem& item) {
+  const CatalogEntry& e = item.entry;
+  kb::ModelRecord r;
+  r.id = modelId(e);
+  r.name = e.name;
+  r.category = item.category;
+  r.category_how = item.category_how;
+  r.catalog_category = e.category;
+  r.tags = e.tags;
+  r.creator = e.creator;
+  r.license = e.license;
+  r.source = e.source;
+  r.source_path = e.source_path;
+  r.content_hash = item.content_hash;
+  r.elevation_m = e.elevation_m;
+  r.door_or_window = e.door_or_window;
+  return r;
+}
+
+// Loads, canonicalises and analyses one model and writes its GLB. Runs on a worker thread.
+WorkResult analyse(const WorkItem& item, const Vocabularies& vocab, const kb::Taxonomy& taxonomy,
+                   const fs::path& store_dir, const fs::path& kb_folder) {
+  WorkResult result;
+  const CatalogEntry& e = item.entry;
+  auto issue = [&](const std::string& message) {
+    result.issues.push_back({e.source_path, e.id + " (" + e.name + ")", e.line, message, true});
+    return result;
+  };
+
+  Mesh mesh;
+  if (item.procedural_mesh) {
+    mesh = *item.procedural_mesh;
+  } else {
+    std::vector<std::string> warnings;
+    std::string lower = e.model_entry;
+    std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+    bool gltf = lower.ends_with(".gltf") || lower.ends_with(".glb");
+    kb::Result<Mesh> loaded = gltf ? loadGltf((fs::path(e.source_path) / e.model_entry).string())
+                                   : loadObj(*item.files, e.model_entry, &warnings);
+    if (!loaded) return issue(loaded.error().message);
+    mesh = std::move(loaded).value();
+    for (const std::string& w : warnings) {
+      result.issues.push_back({e.source_path, e.id + " (" + e.name + ")", e.line, w, false});
+    }
+    if (kb::Status s = canonicalise(mesh, e); !s) return issue(s.error().message);
+  }
+
+  kb::ModelRecord r = recordFromEntry(item);
+  r.bbox = mesh.bounds();
+  r.size_m = r.bbox.size();
+  r.triangle_count = static_cast<int>(mesh.triangleCount());
+  auto surfaces = findSupportSurfaces(mesh);
+  if (!surfaces) return issue("geometry analysis failed: " + surfaces.error().message);
+  r.surfaces = std::move(surfaces).value();
+  r.wall_piece = isWallPiece(e, item.category, taxonomy);
+  r.attachment = guessAttachment(r.size_m, r.wall_piece);
+  r.colours = nameColours(mesh, vocab.colours);
+  std::vector<std::string> material_names;
+  for (const Material& m : mesh.materials) material_names.push_back(m.name);
+  r.materials = materialWords(*vocab.materials, e.name, e.tags, material_names);
+
+  const fs::path glb = store_dir / (safeFileName(r.id) + ".glb");
+  if (kb::Status s = writeGlb(mesh, glb.string()); !s) return issue(s.error().message);
+  std::error_code ec;
+  fs::path relative = fs::relative(glb, kb_folder, ec);
+  r.mesh_path = (!ec && !relative.empty() && relative.native().rfind("..", 0) != 0)
+                    ? relative.string() : glb.string();
+  result.record = std::move(r);
+  return result;
+}
+
+// An input as given on the command line, resolved to catalogs and folders.
+struct ResolvedInput {
+  std::string path;
+  bool is_folder = false;  // a models.json folder
+};
+
+std::vector<ResolvedInput> resolveInputs(const std::vector<std::string>& given, ImportIssues& issues) {
+  std::vector<ResolvedInput> out;
+  for (const std::string& path : given) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) {
+      if (fs::exists(fs::path(path) / "models.json")) {
+        out.push_back({path, true});
+        continue;
+      }
+      std::vector<std::string> catalogs;
+      for (const auto& f : fs::directory_iterator(path, ec)) {
+        if (f.path().extension() == ".sh3f") catalogs.push_back(f.path().string());
+      }
+      std::sort(catalogs.begin(), catalogs.end());
+      if (catalogs.empty()) {
+        issues.push_back({path, "", 0, "no .sh3f catalogs and no models.json in this folder", false});
+      }
+      for (const std::string& c : catalogs) out.push_back({c, false});
+    } else if (fs::exists(path, ec)) {
+      out.push_back({path, false});
+    } else {
+      issues.push_back({path, "", 0, "no such file or folder", false});
+    }
+  }
+  return out;
+}
+
+// Previous analyses by content hash, from the KB being replaced.
+std::unordered_map<std::string, kb::ModelRecord> previousAnalyses(const std::string& kb_path,
+                                                                  const fs::path& kb_folder) {
+  std::unordered_map<std::string, kb::ModelRecord> by_hash;
+  std::error_code ec;
+  if (!fs::exists(kb_path, ec)) return by_hash;
+  auto old = kb::KnowledgeBase::open(kb_path);
+  if (!old) return by_hash;  // another schema version or a broken file: analyse afresh
+  auto models = (*old)->models();
+  if (!models) return by_hash;
+  for (kb::ModelRecord& m : models.value()) {
+    fs::path mesh = fs::path(m.mesh_path).is_absolute() ? fs::path(m.mesh_path) : kb_folder / m.mesh_path;
+    if (fs::exists(mesh, ec)) by_hash.emplace(m.content_hash, std::move(m));
+  }
+  return by_hash;
+}
+
+}  // namespace
+
+kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  if (options.kb_path.empty()) return kb::fail("no KB path given (--kb)");
+  ModelImportSummary summary;
+
+  // Phase: curated data and WordNet.
+  const std::string data_dir = options.data_dir.empty() ? kb::dataDir() : options.data_dir;
+  auto loaded_vocab = loadVocabularies(data_dir);
+  if (!loaded_vocab) return kb::fail(loaded_vocab.error().message + " (is --data the project's data/ folder?)");
+  Vocabularies vocab = std::move(loaded_vocab).value();
+  const WordNet* wordnet = nullptr;
+  if (auto wn = WordNet::instance()) {
+    wordnet = wn.value();
+  } else {
+    summary.notes.push_back({"WordNet", "", 0, wn.error().message + "; categories come from the curated table only", false});
+  }
+  CategoryMapper mapper(vocab.taxonomy, vocab.name_overrides, wordnet);
+
+  const fs::path kb_folder = fs::absolute(options.kb_path).parent_path();
+  const fs::path store_dir = options.store_dir.empty() ? kb_folder / "models" : fs::absolute(options.store_dir);
+  std::error_code ec;
+  fs::create_directories(store_dir, ec);
+  if (ec) return kb::fail(store_dir.string() + ": cannot create the model store: " + ec.message());
+
+  // Phase: read every input's entries and decide what to import.
+  std::vector<std::string> given = options.inputs;
+  if (given.empty()) given.push_back(kb::defaultCatalogDir());
+  std::vector<ResolvedInput> inputs = resolveInputs(given, summary.issues);
+  std::vector<WorkItem> work;
+  std::vector<InputRecord> provenance;
+  for (const ResolvedInput& input : inputs) {
+    InputSummary in{input.path};
+    InputRecord record{input.path, input.is_folder ? "folder" : "sh3f", "", 0, 0};
+    std::shared_ptr<FileSource> files;
+    std::vector<CatalogEntry> entries;
+    ContentHash input_hash;
+    const ZipArchive* zip = nullptr;
+    if (input.is_folder) {
+      auto parsed = readFolderManifest(input.path, summary.issues);
+      if (!parsed) {
+        summary.issues.push_back({input.path, "models.json", 0, parsed.error().message, false});
+        summary.inputs.push_back(in);
+        continue;
+      }
+      entries = std::move(parsed).value();
+      files = std::make_shared<FolderSource>(input.path);
+      input_hash.add(std::string_view(readText(fs::path(input.path) / "models.json").value_or("")));
+    } else {
+      auto archive = ZipArchive::open(input.path);
+      if (!archive) {
+        summary.issues.push_back({input.path, "", 0, archive.error().message + "; catalog skipped", false});
+        summary.inputs.push_back(in);
+        continue;
+      }
+      std::shared_ptr<ZipArchive> shared = std::move(archive).value();
+      zip = shared.get();
+      auto properties = shared->read("PluginFurnitureCatalog.properties");
+      if (!properties) {
+        summary.issues.push_back({input.path, "PluginFurnitureCatalog.properties", 0,
+                                  properties.error().message + "; catalog skipped", false});
+        summary.inputs.push_back(in);
+        continue;
+      }
+      std::string_view text(reinterpret_cast<const char*>(properties->data()), properties->size());
+      input_hash.add(text);
+      for (const std::string& name : shared->entries()) input_hash.add(uint64_t{shared->crc(name)});
+      auto parsed = parseCatalogProperties(text, input.path, summary.issues);
+      if (!parsed) {
+        summary.issues.push_back({input.path, "PluginFurnitureCatalog.properties", 0,
+                                  parsed.error().message + "; catalog skipped", false});
+        summary.inputs.push_back(in);
+        continue;
+      }
+      entries = std::move(parsed).value();
+      files = shared;
+    }
+    record.content_hash = input_hash.hex();
+    in.entries = static_cast<int>(entries.size());
+    for (CatalogEntry& e : entries) {
+      e.source_path = input.path;
+      CategoryMatch match = mapper.map(e.name, e.tags, e.category);
+      if (!options.keep_excluded && isExcludedByDefault(match, e.category, vocab.taxonomy)) {
+        ++in.excluded;
+        continue;
+      }
+      if (match.how != CategoryMatch::How::Override && match.how != CategoryMatch::How::Curated) {
+        summary.notes.push_back({input.path, e.id + " (" + e.name + ")", e.line,
+                                 "category '" + match.category + "': " + match.note, false});
+      }
+      WorkItem item;
+      item.category = match.category;
+      switch (match.how) {
+        case CategoryMatch::How::Override: item.category_how = "override"; break;
+        case CategoryMatch::How::Curated: item.category_how = "curated"; break;
+        case CategoryMatch::How::WordNet: item.category_how = "wordnet"; break;
+        case CategoryMatch::How::CatalogFallback: item.category_how = "catalog"; break;
+        case CategoryMatch::How::Unknown: item.category_how = "unknown"; break;
+      }
+      item.content_hash = entryHash(e, vocab.analysis_key, files.get(), zip);
+      item.entry = std::move(e);
+      item.files = files;
+      item.input_index = summary.inputs.size();
+      work.push_back(std::move(item));
+    }
+    summary.inputs.push_back(in);
+    provenance.push_back(record);
+  }
+  if (options.procedural) {
+    InputSummary in{"procedural"};
+    for (ProceduralModel& p : proceduralModels()) {
+      WorkItem item;
+      item.category = vocab.taxonomy.resolve(p.category).value_or(p.category);
+      if (!vocab.taxonomy.contains(item.category)) {
+        summary.issues.push_back({"procedural", p.entry.id, 0,
+                                  "category '" + p.category + "' is not in data/taxonomy.tsv", true});
+        ++in.skipped;
+        continue;
+      }
+      item.category_how = "curated";
+      ContentHash h;
+      h.add(std::string_view(vocab.analysis_key)).add(std::string_view(p.entry.id));
+      for (float f : p.mesh.positions) h.add(static_cast<double>(f));
+      for (const Material& m : p.mesh.materials) for (float c : m.base_colour) h.add(static_cast<double>(c));
+      item.content_hash = h.hex();
+      p.entry.source_path = "procedural";
+      item.entry = p.entry;
+      item.procedural_mesh = std::move(p.mesh);
+      item.input_index = summary.inputs.size();
+      work.push_back(std::move(item));
+      ++in.entries;
+    }
+    summary.inputs.push_back(in);
+    provenance.push_back({"procedural", "procedural", kAnalysisVersion, 0, 0});
+  }
+  if (work.empty()) {
+    return kb::fail("nothing to import: no model could be read from the inputs (see the issues above)");
+  }
+
+  // Phase: reuse or analyse, in parallel.
+  std::unordered_map<std::string, kb::ModelRecord> previous;
+  if (options.reuse) previous = previousAnalyses(options.kb_path, kb_folder);
+  std::vector<WorkResult> results(work.size());
+  std::atomic<size_t> next{0}, done{0};
+  auto worker = [&] {
+    for (size_t i = next++; i < work.size(); i = next++) {
+      const WorkItem& item = work[i];
+      auto cached = previous.find(item.content_hash);
+      if (cached != previous.end()) {
+        kb::ModelRecord r = cached->second;
+        kb::ModelRecord fresh = recordFromEntry(item);
+        r.category = fresh.category;
+        r.category_how = fresh.category_how;
+        r.source_path = fresh.source_path;
+        r.wall_piece = isWallPiece(item.entry, item.category, vocab.taxonomy);
+        r.attachment = guessAttachment(r.size_m, r.wall_piece);
+        results[i].record = std::move(r);
+        results[i].reused = true;
+      } else {
+        results[i] = analyse(item, vocab, vocab.taxonomy, store_dir, kb_folder);
+      }
+      size_t n = ++done;
+      if (options.on_progress) options.on_progress(n, work.size());
+    }
+  };
+  unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads)
+                                         : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+
+  // Phase: gather in input order and write the KB.
+  KbContents contents;
+  contents.taxonomy = &vocab.taxonomy;
+  for (size_t i = 0; i < work.size(); ++i) {
+    WorkResult& r = results[i];
+    InputSummary& in = summary.inputs[work[i].input_index];
+    for (ImportIssue& issue : r.issues) summary.issues.push_back(std::move(issue));
+    if (!r.record) {
+      ++summary.skipped;
+      ++in.skipped;
+      continue;
+    }
+    if (r.reused) { ++summary.reused; ++in.reused; } else { ++summary.analysed; }
+    if (r.record->source == kb::ModelSource::Procedural) ++summary.procedural;
+    ++in.imported;
+    contents.models.push_back(std::move(*r.record));
+  }
+  for (const InputSummary& in : summary.inputs) summary.excluded += in.excluded;
+  std::sort(contents.models.begin(), contents.models.end(),
+            [](const kb::ModelRecord& a, const kb::ModelRecord& b) { return a.id < b.id; });
+  for (InputRecord& p : provenance) {
+    for (const InputSummary& in : summary.inputs) {
+      if (in.path == p.path) { p.models = in.imported; p.skipped = in.skipped; }
+    }
+  }
+  summary.imported = static_cast<int>(contents.models.size());
+  contents.inputs = provenance;
+  contents.issues = summary.issues;
+  contents.issues.insert(contents.issues.end(), summary.notes.begin(), summary.notes.end());
+  contents.meta.push_back({"model_store", store_dir.string()});
+  contents.meta.push_back({"data_dir", fs::absolute(data_dir).string()});
+  contents.meta.push_back({"options", std::string("{\"keep_excluded\": ") +
+                                          (options.keep_excluded ? "true" : "false") +
+                                          ", \"procedural\": " + (options.procedural ? "true" : "false") +
+                                          ", \"analysis\": \"" + kAnalysisVersion + "\"}"});
+  if (kb::Status s = writeKb(options.kb_path, contents); !s) return s.error();
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return summary;
+}
+
+}  // namespace kbuild

@@ -1,0 +1,88 @@
+// kbuild: the offline KB builder. This file only parses flags into an options struct, calls
+// the library, and prints the summary. Exit codes: 0 success; 1 the KB could not be built;
+// 2 bad flags; 3 built, but --strict and some model was skipped.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+#include "kb/default_paths.h"
+#include "kbuild/model_import.h"
+
+namespace {
+
+void printSummary(const kbuild::ModelImportSummary& s, const std::string& kb_path, bool verbose) {
+  std::printf("kbuild models: %d models in %s (%d analysed, %d reused, %d procedural), "
+              "%d skipped, %d excluded (people, vehicles, exterior), %.1f s\n",
+              s.imported, kb_path.c_str(), s.analysed, s.reused, s.procedural, s.skipped,
+              s.excluded, s.seconds);
+  for (const kbuild::InputSummary& in : s.inputs) {
+    std::printf("  %-60s %4d entries, %4d imported, %4d reused, %3d excluded, %3d skipped\n",
+                in.path.c_str(), in.entries, in.imported, in.reused, in.excluded, in.skipped);
+  }
+  if (!s.issues.empty()) {
+    std::printf("problems (%zu):\n", s.issues.size());
+    for (const kbuild::ImportIssue& issue : s.issues) {
+      std::printf("  %s\n", kbuild::formatIssue(issue).c_str());
+    }
+  }
+  if (!s.notes.empty()) {
+    std::printf("category notes (%zu names not in the curated table%s):\n", s.notes.size(),
+                verbose ? "" : "; --verbose lists them all");
+    size_t shown = 0;
+    for (const kbuild::ImportIssue& note : s.notes) {
+      if (!verbose && ++shown > 15) break;
+      std::printf("  %s\n", kbuild::formatIssue(note).c_str());
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"kbuild: builds a SceneSeer knowledge base (KB) from model catalogs and scene corpora"};
+  app.require_subcommand(1);
+  app.footer("Default KB: " + kb::defaultKbPath() + " (override with --kb or $SCENESEER_KB)");
+
+  kbuild::ModelImportOptions options;
+  options.kb_path = kb::defaultKbPath();
+  bool quiet = false, strict = false, verbose = false, no_reuse = false, no_procedural = false;
+  CLI::App* models = app.add_subcommand(
+      "models", "Import furniture catalogs (.sh3f) and model folders (models.json) into the KB");
+  models->add_option("inputs", options.inputs,
+                     "Catalogs, folders of catalogs, or model folders (default: " +
+                         kb::defaultCatalogDir() + ")");
+  models->add_option("--kb", options.kb_path, "KB file to write")->capture_default_str();
+  models->add_option("--store", options.store_dir, "Model store folder for GLB files (default: models/ beside the KB)");
+  models->add_option("--data", options.data_dir, "Curated data folder (default: " + kb::dataDir() + ")");
+  models->add_option("--threads", options.threads, "Worker threads (default: one per core)");
+  models->add_flag("--keep-excluded", options.keep_excluded, "Keep people, vehicles and exterior pieces");
+  models->add_flag("--no-procedural", no_procedural, "Leave out the project's procedural models");
+  models->add_flag("--no-reuse", no_reuse, "Analyse every model again even when unchanged");
+  models->add_flag("--strict", strict, "Exit with status 3 when any model was skipped");
+  models->add_flag("--quiet,-q", quiet, "No progress meter");
+  models->add_flag("--verbose,-v", verbose, "List every category note");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  options.reuse = !no_reuse;
+  options.procedural = !no_procedural;
+  kbuild::ProgressMeter meter("importing models", quiet);
+  options.on_progress = meter.callback();
+  auto summary = kbuild::importModels(options);
+  meter.finish();
+  if (!summary) {
+    std::fprintf(stderr, "kbuild: %s\n", summary.error().message.c_str());
+    return 1;
+  }
+  printSummary(summary.value(), options.kb_path, verbose);
+  if (strict && summary->skipped > 0) {
+    std::fprintf(stderr, "kbuild: --strict: %d models were skipped\n", summary->skipped);
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,50 @@
+# One GoogleTest binary per library. Tests that need ../shared or the Debian catalogs print
+# SKIPPED with the reason when those are absent.
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+include(GoogleTest)
+
+set(SCENESEER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Shared corpora (optional)")
+
+add_executable(kb_tests
+  kb/knowledge_base_test.cpp
+  kb/model_search_test.cpp
+  kb/taxonomy_test.cpp
+)
+target_link_libraries(kb_tests PRIVATE kb GTest::gtest_main sceneseer_warnings)
+target_compile_definitions(kb_tests PRIVATE SCENESEER_SCHEMA_DIR="${SCENESEER_SCHEMA_DIR}")
+gtest_discover_tests(kb_tests DISCOVERY_TIMEOUT 60)
+
+set(KBUILD_IO_TESTS
+  kbuild/properties_test.cpp
+  kbuild/obj_loader_test.cpp
+  kbuild/canonical_frame_test.cpp
+  kbuild/glb_writer_test.cpp
+  kbuild/folder_manifest_test.cpp
+)
+set(KBUILD_ANALYSIS_TESTS
+  kbuild/support_surfaces_test.cpp
+  kbuild/attachment_test.cpp
+  kbuild/colour_naming_test.cpp
+)
+set(KBUILD_LEXICON_TESTS
+  kbuild/category_mapper_test.cpp
+  kbuild/material_words_test.cpp
+  kbuild/procedural_models_test.cpp
+)
+set(KBUILD_CORE_TESTS
+  kbuild/kb_writer_test.cpp
+  kbuild/model_import_test.cpp
+  kbuild/tools_test.cpp
+)
+add_executable(kbuild_tests
+  ${KBUILD_IO_TESTS} ${KBUILD_ANALYSIS_TESTS} ${KBUILD_LEXICON_TESTS} ${KBUILD_CORE_TESTS}
+  kbuild/test_meshes.cpp)
+target_include_directories(kbuild_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kbuild_tests PRIVATE kbuild kb GTest::gtest_main PkgConfig::LIBZIP sceneseer_warnings)
+target_compile_definitions(kbuild_tests PRIVATE
+  SCENESEER_DATA_DIR="${SCENESEER_DATA_DIR}"
+  SCENESEER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+  SCENESEER_SHARED_DIR="${SCENESEER_SHARED_DIR}")
+gtest_discover_tests(kbuild_tests DISCOVERY_TIMEOUT 60)
