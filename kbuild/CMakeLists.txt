@@ -17,6 +17,7 @@ find_library(WORDNET_LIBRARY wordnet REQUIRED)
 
 # Catalog and mesh input/output.
 set(KBUILD_IO_SOURCES
+  file_source.cpp
   properties.cpp
   zip_archive.cpp
   folder_source.cpp
@@ -31,6 +32,7 @@ set(KBUILD_IO_SOURCES
 set(KBUILD_ANALYSIS_SOURCES
   raycast_embree.cpp
   polygon_hull_cgal.cpp
+  mesh_parts.cpp
   support_surfaces.cpp
   attachment.cpp
   colour_naming.cpp

@@ -35,13 +35,12 @@ Matrix3 cofactor(const Matrix3& m) {
           m[1] * m[5] - m[2] * m[4], m[2] * m[3] - m[0] * m[5], m[0] * m[4] - m[1] * m[3]};
 }
 
-std::optional<kb::Vec3> axisVector(std::string name, bool signed_required) {
+/// "+x", "-z", "y" (meaning "+y") ... as a unit vector.
+std::optional<kb::Vec3> axisVector(std::string name) {
   double sign = 1;
   if (!name.empty() && (name[0] == '+' || name[0] == '-')) {
     sign = name[0] == '-' ? -1 : 1;
     name.erase(0, 1);
-  } else if (signed_required && name.size() != 1) {
-    return std::nullopt;
   }
   if (name == "x" || name == "X") return kb::Vec3{sign, 0, 0};
   if (name == "y" || name == "Y") return kb::Vec3{0, sign, 0};
@@ -53,13 +52,12 @@ std::optional<kb::Vec3> axisVector(std::string name, bool signed_required) {
 
 std::optional<std::array<double, 9>> axisChange(const std::string& up_axis,
                                                 const std::string& front_axis) {
-  std::optional<kb::Vec3> up = axisVector(up_axis, false);
-  std::optional<kb::Vec3> front = axisVector(front_axis, false);
+  std::optional<kb::Vec3> up = axisVector(up_axis);
+  std::optional<kb::Vec3> front = axisVector(front_axis);
   if (!up || !front || std::fabs(kb::dot(*up, *front)) > 0.5) return std::nullopt;
   // Canonical right = up x front; rows map a source vector to (right, -front, up) components.
   const kb::Vec3 right = kb::cross(*up, *front);
-  return Matrix3{right.x,   right.y,   right.z,   -front->x, -front->y,
-                 -front->z, up->x,     up->y,     up->z};
+  return Matrix3{right.x, right.y, right.z, -front->x, -front->y, -front->z, up->x, up->y, up->z};
 }
 
 kb::Status canonicalise(Mesh& mesh, const CatalogEntry& entry) {
@@ -85,7 +83,8 @@ kb::Status canonicalise(Mesh& mesh, const CatalogEntry& entry) {
   kb::Box3 box;
   const size_t n = mesh.vertexCount();
   for (size_t i = 0; i < n; ++i) {
-    const double x = mesh.positions[3 * i], y = mesh.positions[3 * i + 1], z = mesh.positions[3 * i + 2];
+    const double x = mesh.positions[3 * i], y = mesh.positions[3 * i + 1],
+                 z = mesh.positions[3 * i + 2];
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
       return kb::fail("cannot place " + what + ": vertex " + std::to_string(i) +
                       " has a non-finite coordinate");
@@ -145,7 +144,8 @@ kb::Status canonicalise(Mesh& mesh, const CatalogEntry& entry) {
 
   // A mirroring map turns faces inside out: swap two corners to keep them outward.
   if (det < 0) {
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+      std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
   }
   return kb::ok();
 }

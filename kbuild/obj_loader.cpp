@@ -49,7 +49,8 @@ std::string findReferenced(const FileSource& files, const std::string& folder,
   while (!trimmed.empty() && (trimmed.back() == ' ' || trimmed.back() == '\r')) trimmed.pop_back();
   if (trimmed.empty()) return {};
   if (!isForeignAbsolute(trimmed)) {
-    if (auto path = normaliseSourcePath(joinSourcePath(folder, trimmed)); path && files.exists(*path)) {
+    if (auto path = normaliseSourcePath(joinSourcePath(folder, trimmed));
+        path && files.exists(*path)) {
       return *path;
     }
   }
@@ -63,22 +64,22 @@ std::string findReferenced(const FileSource& files, const std::string& folder,
 /// tinyobjloader's hook for "mtllib": reads the library through the FileSource.
 class SourceMaterialReader : public tinyobj::MaterialReader {
  public:
-  SourceMaterialReader(const FileSource& files, std::string folder,
+  SourceMaterialReader(const FileSource& files, std::string folder, std::string where,
                        std::vector<std::string>& messages)
-      : files_(files), folder_(std::move(folder)), messages_(messages) {}
+      : files_(files), folder_(std::move(folder)), where_(std::move(where)), messages_(messages) {}
 
   bool operator()(const std::string& mat_id, std::vector<tinyobj::material_t>* materials,
                   std::map<std::string, int>* mat_map, std::string* warn,
                   std::string* err) override {
     const std::string path = findReferenced(files_, folder_, mat_id);
     if (path.empty()) {
-      messages_.push_back("material library '" + mat_id + "' not found in '" +
-                          files_.describe() + "'; default colours used");
+      messages_.push_back(where_ + ": material library '" + mat_id +
+                          "' not found; default colours used");
       return false;
     }
     kb::Result<std::vector<unsigned char>> bytes = files_.read(path);
     if (!bytes) {
-      messages_.push_back(bytes.error().message + "; default colours used");
+      messages_.push_back(where_ + ": " + bytes.error().message + "; default colours used");
       return false;
     }
     MemoryBuffer buffer(bytes->data(), bytes->size());
@@ -90,6 +91,7 @@ class SourceMaterialReader : public tinyobj::MaterialReader {
  private:
   const FileSource& files_;
   std::string folder_;
+  std::string where_;
   std::vector<std::string>& messages_;
 };
 
@@ -108,28 +110,29 @@ struct LoadedTexture {
 kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
                          std::vector<std::string>* warnings) {
   const std::string where = "OBJ '" + obj_path + "' in '" + files.describe() + "'";
-  kb::Result<std::vector<unsigned char>> obj_bytes = files.read(obj_path);
-  if (!obj_bytes) return kb::fail("cannot load " + where + ": " + obj_bytes.error().message);
   const std::string folder = parentFolder(normaliseSourcePath(obj_path).value_or(obj_path));
 
-  // Parse.
+  // Parse; the OBJ text is freed at the end of the block, before the mesh is built.
   std::vector<std::string> messages;
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> obj_materials;
   std::string warn, err;
   {
+    kb::Result<std::vector<unsigned char>> obj_bytes = files.read(obj_path);
+    if (!obj_bytes) return kb::fail("cannot load " + where + ": " + obj_bytes.error().message);
     MemoryBuffer buffer(obj_bytes->data(), obj_bytes->size());
     std::istream stream(&buffer);
-    SourceMaterialReader reader(files, folder, messages);
+    SourceMaterialReader reader(files, folder, where, messages);
     if (!tinyobj::LoadObj(&attrib, &shapes, &obj_materials, &warn, &err, &stream, &reader,
                           /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
       std::string detail = err.empty() ? std::string("parse error") : err;
-      while (!detail.empty() && (detail.back() == '\n' || detail.back() == '\r')) detail.pop_back();
+      while (!detail.empty() && (detail.back() == '\n' || detail.back() == '\r')) {
+        detail.pop_back();
+      }
       return kb::fail("cannot parse " + where + ": " + detail);
     }
   }
-  obj_bytes = kb::fail("");  // Free the text early; the mesh can be large.
   {
     std::set<std::string> seen;
     size_t start = 0;
@@ -138,13 +141,15 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
       if (end == std::string::npos) end = warn.size();
       std::string line = warn.substr(start, end - start);
       start = end + 1;
-      if (line.empty() || line == "." || line.rfind("Failed to load material file", 0) == 0 ||
+      while (!line.empty() && (line.front() == '.' || line.front() == ' ')) line.erase(0, 1);
+      if (line == "Degenerated face found") line = "faces with fewer than 3 corners are skipped";
+      if (line.empty() || line.rfind("Failed to load material file", 0) == 0 ||
           line.rfind("Vertex normal indices out of bounds", 0) == 0 ||
           line.rfind("Vertex texcoord indices out of bounds", 0) == 0 ||
           line.rfind("Vertex indices out of bounds", 0) == 0) {
         continue;  // Reported by us, with more context.
       }
-      if (seen.insert(line).second) messages.push_back(line);
+      if (seen.insert(line).second) messages.push_back(where + ": " + line);
     }
   }
 
@@ -167,10 +172,14 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
                             "' refers to vertex " + std::to_string(index.vertex_index + 1) +
                             " but the file has " + std::to_string(position_count));
           }
-          if (index.normal_index >= normal_count) bad_normal = true;
-          else if (index.normal_index >= 0) any_normal = true;
-          if (index.texcoord_index >= uv_count) bad_uv = true;
-          else if (index.texcoord_index >= 0) any_uv = true;
+          if (index.normal_index >= normal_count)
+            bad_normal = true;
+          else if (index.normal_index >= 0)
+            any_normal = true;
+          if (index.texcoord_index >= uv_count)
+            bad_uv = true;
+          else if (index.texcoord_index >= 0)
+            any_uv = true;
         }
       }
       offset += corners;
@@ -178,7 +187,8 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
   }
   if (triangle_count == 0) return kb::fail("cannot load " + where + ": it has no faces");
   if (bad_normal) messages.push_back(where + ": some normal indices are out of range; ignored");
-  if (bad_uv) messages.push_back(where + ": some texture coordinate indices are out of range; ignored");
+  if (bad_uv)
+    messages.push_back(where + ": some texture coordinate indices are out of range; ignored");
 
   // Second pass: de-index.
   Mesh mesh;
@@ -191,6 +201,26 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
   std::vector<int32_t> chain_next;
   std::vector<std::pair<int32_t, int32_t>> chain_key;  // (normal, uv) of each output vertex.
   std::unordered_map<int, uint32_t> material_of;       // OBJ material id -> mesh material.
+  int last_material_id = -2;  // Faces come in runs of one material: look up once per run.
+  uint32_t last_material = 0;
+  auto materialFor = [&](int material_id) {
+    auto [it, inserted] = material_of.try_emplace(material_id, 0);
+    if (inserted) {
+      it->second = static_cast<uint32_t>(mesh.materials.size());
+      Material material;
+      if (material_id >= 0) {
+        const tinyobj::material_t& source = obj_materials[static_cast<size_t>(material_id)];
+        material.name = source.name;
+        for (int c = 0; c < 3; ++c) material.base_colour[c] = clamp01(source.diffuse[c]);
+        material.opacity = clamp01(source.dissolve);
+        material.texture_name = source.diffuse_texname;  // Resolved below.
+      } else {
+        material.name = "default";
+      }
+      mesh.materials.push_back(std::move(material));
+    }
+    return it->second;
+  };
 
   for (const tinyobj::shape_t& shape : shapes) {
     size_t offset = 0;
@@ -201,23 +231,13 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
         continue;
       }
       int material_id = face < shape.mesh.material_ids.size() ? shape.mesh.material_ids[face] : -1;
-      if (material_id >= static_cast<int>(obj_materials.size())) material_id = -1;
-      auto [it, inserted] = material_of.try_emplace(material_id, 0);
-      if (inserted) {
-        it->second = static_cast<uint32_t>(mesh.materials.size());
-        Material material;
-        if (material_id >= 0) {
-          const tinyobj::material_t& source = obj_materials[static_cast<size_t>(material_id)];
-          material.name = source.name;
-          for (int c = 0; c < 3; ++c) material.base_colour[c] = clamp01(source.diffuse[c]);
-          material.opacity = clamp01(source.dissolve);
-          material.texture_name = source.diffuse_texname;  // Resolved below.
-        } else {
-          material.name = "default";
-        }
-        mesh.materials.push_back(std::move(material));
+      if (material_id < 0 || material_id >= static_cast<int>(obj_materials.size()))
+        material_id = -1;
+      if (material_id != last_material_id) {
+        last_material = materialFor(material_id);
+        last_material_id = material_id;
       }
-      mesh.triangle_material.push_back(it->second);
+      mesh.triangle_material.push_back(last_material);
 
       // Flat normal, for corners without one.
       std::array<float, 3> flat{0, 0, 0};
@@ -230,7 +250,8 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
         const bool shareable = !any_normal || vn >= 0;
         int32_t found = -1;
         if (shareable) {
-          for (int32_t c = chain_head[static_cast<size_t>(v)]; c >= 0; c = chain_next[static_cast<size_t>(c)]) {
+          for (int32_t c = chain_head[static_cast<size_t>(v)]; c >= 0;
+               c = chain_next[static_cast<size_t>(c)]) {
             if (chain_key[static_cast<size_t>(c)] == std::make_pair(vn, vt)) {
               found = c;
               break;
@@ -240,7 +261,8 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
         if (found < 0) {
           found = static_cast<int32_t>(mesh.vertexCount());
           for (int c = 0; c < 3; ++c) {
-            const float value = attrib.vertices[3 * static_cast<size_t>(v) + static_cast<size_t>(c)];
+            const float value =
+                attrib.vertices[3 * static_cast<size_t>(v) + static_cast<size_t>(c)];
             if (!std::isfinite(value)) {
               return kb::fail("cannot load " + where + ": vertex " + std::to_string(v + 1) +
                               " has a non-finite coordinate");
@@ -250,14 +272,16 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
           if (any_normal) {
             if (vn >= 0) {
               for (int c = 0; c < 3; ++c) {
-                mesh.normals.push_back(attrib.normals[3 * static_cast<size_t>(vn) + static_cast<size_t>(c)]);
+                mesh.normals.push_back(
+                    attrib.normals[3 * static_cast<size_t>(vn) + static_cast<size_t>(c)]);
               }
             } else {
               if (!flat_done) {
                 kb::Vec3 p[3];
                 for (size_t j = 0; j < 3; ++j) {
                   const size_t w = static_cast<size_t>(shape.mesh.indices[offset + j].vertex_index);
-                  p[j] = {attrib.vertices[3 * w], attrib.vertices[3 * w + 1], attrib.vertices[3 * w + 2]};
+                  p[j] = {attrib.vertices[3 * w], attrib.vertices[3 * w + 1],
+                          attrib.vertices[3 * w + 2]};
                 }
                 const kb::Vec3 n = kb::cross(p[1] - p[0], p[2] - p[0]);
                 const double len = kb::length(n);
@@ -305,8 +329,8 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
     material.texture_name.clear();
     const std::string path = findReferenced(files, folder, name);
     if (path.empty()) {
-      messages.push_back("texture '" + name + "' of material '" + material.name +
-                         "' not found in '" + files.describe() + "'; its colour is used instead");
+      messages.push_back(where + ": texture '" + name + "' of material '" + material.name +
+                         "' not found; the material's colour is used instead");
       continue;
     }
     auto [it, inserted] = textures.try_emplace(path);
@@ -314,16 +338,17 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
     if (inserted) {
       kb::Result<std::vector<unsigned char>> bytes = files.read(path);
       if (!bytes) {
-        messages.push_back(bytes.error().message);
+        messages.push_back(where + ": " + bytes.error().message);
         continue;
       }
       texture.mean = meanTextureColour(*bytes);
       texture.mime = textureMimeType(*bytes);
       if (!texture.mean) {
-        messages.push_back("texture '" + path + "' in '" + files.describe() +
-                           "' cannot be decoded; its material's colour is used instead");
+        messages.push_back(where + ": texture '" + path +
+                           "' cannot be decoded; the material's colour is used instead");
       } else if (texture.mime.empty()) {
-        messages.push_back("texture '" + path + "' is neither PNG nor JPEG; it is not embedded");
+        messages.push_back(where + ": texture '" + path +
+                           "' is neither PNG nor JPEG; only its mean colour is kept");
       }
       texture.bytes = std::move(*bytes);
     }

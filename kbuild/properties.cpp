@@ -43,10 +43,14 @@ std::optional<uint32_t> parseHex4(std::string_view text, size_t at) {
   for (size_t i = at; i < at + 4; ++i) {
     const char c = text[i];
     code <<= 4;
-    if (c >= '0' && c <= '9') code |= static_cast<uint32_t>(c - '0');
-    else if (c >= 'a' && c <= 'f') code |= static_cast<uint32_t>(c - 'a' + 10);
-    else if (c >= 'A' && c <= 'F') code |= static_cast<uint32_t>(c - 'A' + 10);
-    else return std::nullopt;
+    if (c >= '0' && c <= '9')
+      code |= static_cast<uint32_t>(c - '0');
+    else if (c >= 'a' && c <= 'f')
+      code |= static_cast<uint32_t>(c - 'a' + 10);
+    else if (c >= 'A' && c <= 'F')
+      code |= static_cast<uint32_t>(c - 'A' + 10);
+    else
+      return std::nullopt;
   }
   return code;
 }
@@ -64,17 +68,25 @@ std::optional<std::string> unescape(std::string_view text) {
     if (++i == text.size()) break;  // A lone trailing backslash is dropped, as in Java.
     const char e = text[i];
     switch (e) {
-      case 't': out += '\t'; break;
-      case 'n': out += '\n'; break;
-      case 'r': out += '\r'; break;
-      case 'f': out += '\f'; break;
+      case 't':
+        out += '\t';
+        break;
+      case 'n':
+        out += '\n';
+        break;
+      case 'r':
+        out += '\r';
+        break;
+      case 'f':
+        out += '\f';
+        break;
       case 'u': {
         std::optional<uint32_t> code = parseHex4(text, i + 1);
         if (!code) return std::nullopt;
         i += 4;
         // A surrogate pair spelt as two escapes becomes one code point.
-        if (*code >= 0xD800 && *code < 0xDC00 && i + 2 < text.size() &&
-            text[i + 1] == '\\' && text[i + 2] == 'u') {
+        if (*code >= 0xD800 && *code < 0xDC00 && i + 2 < text.size() && text[i + 1] == '\\' &&
+            text[i + 2] == 'u') {
           std::optional<uint32_t> low = parseHex4(text, i + 3);
           if (low && *low >= 0xDC00 && *low < 0xE000) {
             *code = 0x10000 + ((*code - 0xD800) << 10) + (*low - 0xDC00);
@@ -85,14 +97,18 @@ std::optional<std::string> unescape(std::string_view text) {
         appendUtf8(out, *code);
         break;
       }
-      default: appendUtf8(out, static_cast<unsigned char>(e)); break;
+      default:
+        appendUtf8(out, static_cast<unsigned char>(e));
+        break;
     }
   }
   return out;
 }
 
 std::string_view trim(std::string_view text) {
-  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\r' || c == '\n'; };
+  const auto blank = [](char c) {
+    return c == ' ' || c == '\t' || c == '\f' || c == '\r' || c == '\n';
+  };
   while (!text.empty() && blank(text.front())) text.remove_prefix(1);
   while (!text.empty() && blank(text.back())) text.remove_suffix(1);
   return text;
@@ -271,7 +287,8 @@ kb::Result<std::vector<CatalogEntry>> parseCatalogProperties(std::string_view by
     auto length = [&](bool positive) -> std::optional<double> {
       std::optional<double> cm = parseNumber(value);
       if (!cm) {
-        issue(label + ": '" + std::string(trim(value)) + "' is not a number (centimetres expected)");
+        issue(label + ": '" + std::string(trim(value)) +
+              "' is not a number (centimetres expected)");
         return std::nullopt;
       }
       if (positive && *cm <= 0) {
@@ -282,8 +299,10 @@ kb::Result<std::vector<CatalogEntry>> parseCatalogProperties(std::string_view by
     };
     auto flag = [&](bool& out) {
       std::optional<bool> parsed = parseBool(value);
-      if (parsed) out = *parsed;
-      else issue(label + ": '" + std::string(trim(value)) + "' is not true or false; default kept");
+      if (parsed)
+        out = *parsed;
+      else
+        issue(label + ": '" + std::string(trim(value)) + "' is not true or false; default kept");
     };
 
     if (base == "name") {
@@ -327,8 +346,10 @@ kb::Result<std::vector<CatalogEntry>> parseCatalogProperties(std::string_view by
         size_t end = 0;
         while (end < rest.size() && !isBlank(rest[end]) && rest[end] != ',') ++end;
         std::optional<double> number_value = parseNumber(rest.substr(0, end));
-        if (!number_value) numbers = false;
-        else if (count < 9) matrix[count] = *number_value;
+        if (!number_value)
+          numbers = false;
+        else if (count < 9)
+          matrix[count] = *number_value;
         ++count;
         rest = trim(rest.substr(end));
         if (!rest.empty() && rest.front() == ',') rest = trim(rest.substr(1));
@@ -360,7 +381,8 @@ kb::Result<std::vector<CatalogEntry>> parseCatalogProperties(std::string_view by
   }
 
   if (drafts.empty()) {
-    return kb::fail("'" + file + "' holds no furniture entries (keys such as name#1, model#1); "
+    return kb::fail("'" + file +
+                    "' holds no furniture entries (keys such as name#1, model#1); "
                     "is it a Sweet Home 3D furniture catalog?");
   }
 
@@ -383,8 +405,7 @@ kb::Result<std::vector<CatalogEntry>> parseCatalogProperties(std::string_view by
     need(draft.has_depth, "depth");
     need(draft.has_height, "height");
     if (!missing.empty()) {
-      issues.push_back({file, entry.id, entry.line,
-                        "entry left out: no valid " + missing, true});
+      issues.push_back({file, entry.id, entry.line, "entry left out: no valid " + missing, true});
       continue;
     }
     if (draft.bad_rotation) {

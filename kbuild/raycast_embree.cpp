@@ -213,16 +213,25 @@ void RayCaster::allHits(kb::Vec3 origin, kb::Vec3 dir, double max_dist_m,
   context.hits = &hits;
   rtcIntersect1(impl_->scene, &context.base, &ray_hit);
 
-  // Sort by distance; drop a triangle reported twice (possible with spatial splits).
+  // Sort by distance; keep one hit per crossing of a surface: a ray through an edge or vertex
+  // meets several triangles at one point with the same normal.
   std::sort(hits.begin(), hits.end(), [](const RayHit& a, const RayHit& b) {
     return a.distance_m != b.distance_m ? a.distance_m < b.distance_m : a.triangle < b.triangle;
   });
-  hits.erase(std::unique(hits.begin(), hits.end(),
-                         [](const RayHit& a, const RayHit& b) {
-                           return a.triangle == b.triangle &&
-                                  std::abs(a.distance_m - b.distance_m) < 1e-6;
-                         }),
-             hits.end());
+  size_t kept = 0;
+  for (size_t k = 0; k < hits.size(); ++k) {
+    bool repeated = false;
+    const double tolerance = 1e-6 * (1.0 + hits[k].distance_m);
+    for (size_t j = kept; j-- > 0;) {
+      if (hits[k].distance_m - hits[j].distance_m > tolerance) break;
+      if (kb::dot(hits[k].normal, hits[j].normal) > 0.999) {
+        repeated = true;
+        break;
+      }
+    }
+    if (!repeated) hits[kept++] = hits[k];
+  }
+  hits.resize(kept);
 }
 
 std::vector<RayHit> RayCaster::allHits(kb::Vec3 origin, kb::Vec3 dir, double max_dist_m) const {

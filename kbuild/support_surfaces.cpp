@@ -63,8 +63,9 @@ struct Sample {
 // One crossing of a ray, as the classification sees it.
 struct Crossing {
   double z;
-  double abs_normal_z;
+  double normal_z;
   uint32_t part;
+  bool two_sided = false;  // met twice with opposite normals (a doubled face)
   bool underside = false;
 };
 
@@ -84,13 +85,13 @@ class ColumnClassifier {
     // Crossings top to bottom, grazing hits dropped, repeated crossings of a part merged.
     crossings_.clear();
     for (const RayHit& hit : hits) {
-      double abs_nz = std::abs(hit.normal_z);
-      if (abs_nz < kGrazingNormalZ) continue;
-      Crossing c{origin_z - hit.distance_m, abs_nz, parts_.triangle_part[hit.triangle]};
+      if (std::abs(hit.normal_z) < kGrazingNormalZ) continue;
+      Crossing c{origin_z - hit.distance_m, hit.normal_z, parts_.triangle_part[hit.triangle]};
       bool repeated = false;
       for (size_t j = crossings_.size(); j-- > 0;) {
         if (crossings_[j].z - c.z >= kSameCrossing_m) break;
         if (crossings_[j].part == c.part) {
+          if ((crossings_[j].normal_z > 0) != (c.normal_z > 0)) crossings_[j].two_sided = true;
           repeated = true;
           break;
         }
@@ -122,14 +123,22 @@ class ColumnClassifier {
         top = air_above && !c.underside;
       }
       if (!top) continue;
-      if (c.abs_normal_z >= cos_max_slope_ && gap >= options_.min_clearance_m) {
+      if (std::abs(c.normal_z) >= cos_max_slope_ && gap >= options_.min_clearance_m) {
         samples.push_back(Sample{cell, c.z, gap});
       }
-      // A sheet just below the top of something is that slab's underside.
+      // A sheet just below the top of something is that slab's underside; so is a sheet
+      // somewhat further below a top sheet when the two face opposite ways (the two sides of
+      // one shell, whichever way it is wound; stacked shelves face the same way).
       if (k + 1 < crossings_.size()) {
         Crossing& below = crossings_[k + 1];
-        bool below_parity = parts_.part_closed[below.part] && count_[below.part] % 2 == 0;
-        if (!below_parity && c.z - below.z <= options_.slab_thickness_m) below.underside = true;
+        const bool below_parity = parts_.part_closed[below.part] && count_[below.part] % 2 == 0;
+        const double thickness = c.z - below.z;
+        const bool facing_apart = !parity && !c.two_sided && !below.two_sided &&
+                                  (c.normal_z > 0) != (below.normal_z > 0);
+        if (!below_parity && (thickness <= options_.slab_thickness_m ||
+                              (facing_apart && thickness <= options_.max_shell_thickness_m))) {
+          below.underside = true;
+        }
       }
     }
 

@@ -8,12 +8,9 @@
 
 #include <wn.h>
 
-#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
-#include <memory>
 #include <mutex>
 #include <set>
 #include <unordered_map>
@@ -63,7 +60,8 @@ std::string fromWordNetSpelling(const char* word) {
 struct SynsetData {
   long offset = 0;
   std::vector<std::string> words;
-  std::vector<long> hypernyms;  // hypernym and instance-hypernym offsets, in file order
+  std::vector<long> hypernyms;  // hypernym offsets, in file order
+  bool instance = false;        // a named individual ("Chevrolet" the person), not a kind
 };
 
 // A sense: the synset offset and its 1-based sense number for the looked-up word.
@@ -111,9 +109,9 @@ class Database {
     if (s != nullptr) {
       for (int i = 0; i < s->wcount; ++i) data.words.push_back(fromWordNetSpelling(s->words[i]));
       for (int i = 0; i < s->ptrcount; ++i) {
-        if ((s->ptrtyp[i] == HYPERPTR || s->ptrtyp[i] == INSTANCE) && s->ppos[i] == NOUN) {
-          data.hypernyms.push_back(s->ptroff[i]);
-        }
+        if (s->ppos[i] != NOUN) continue;
+        if (s->ptrtyp[i] == HYPERPTR) data.hypernyms.push_back(s->ptroff[i]);
+        if (s->ptrtyp[i] == INSTANCE) data.instance = true;
       }
       free_synset(s);
     }
@@ -138,9 +136,13 @@ class Database {
     return result;
   }
 
-  // The first sense under artifact, else the first sense.
+  // The first sense under artifact, else the first sense; senses naming individuals (proper
+  // nouns such as "Barnum" the showman) are never kinds of object and are skipped.
   std::optional<Sense> preferredSense(const std::string& spelling) {
-    std::vector<Sense> senses = sensesOf(spelling);
+    std::vector<Sense> senses;
+    for (const Sense& sense : sensesOf(spelling)) {
+      if (!synset(sense.offset).instance) senses.push_back(sense);
+    }
     if (senses.empty()) return std::nullopt;
     for (const Sense& sense : senses) {
       if (underArtifact(sense.offset)) return sense;

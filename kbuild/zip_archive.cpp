@@ -51,8 +51,8 @@ kb::Result<std::unique_ptr<ZipArchive>> ZipArchive::open(const std::string& path
     zip_stat_init(&stat);
     if (zip_stat_index(zip, static_cast<zip_uint64_t>(i), 0, &stat) != 0 ||
         !(stat.valid & ZIP_STAT_NAME)) {
-      return kb::fail("corrupt directory entry " + std::to_string(i) + " in zip archive '" +
-                      path + "'");
+      return kb::fail("corrupt directory entry " + std::to_string(i) + " in zip archive '" + path +
+                      "'");
     }
     std::string name = stat.name;
     archive->names_.push_back(name);
@@ -67,6 +67,8 @@ kb::Result<std::unique_ptr<ZipArchive>> ZipArchive::open(const std::string& path
   }
   return archive;
 }
+
+ZipArchive::ZipArchive(std::string path) : path_(std::move(path)) {}
 
 ZipArchive::~ZipArchive() = default;
 

@@ -11,7 +11,9 @@ add_executable(kb_tests
   kb/knowledge_base_test.cpp
   kb/model_search_test.cpp
   kb/taxonomy_test.cpp
+  kb/kb_fixture.cpp
 )
+target_include_directories(kb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kb_tests PRIVATE kb GTest::gtest_main sceneseer_warnings)
 target_compile_definitions(kb_tests PRIVATE SCENESEER_SCHEMA_DIR="${SCENESEER_SCHEMA_DIR}")
 gtest_discover_tests(kb_tests DISCOVERY_TIMEOUT 60)
@@ -24,6 +26,8 @@ set(KBUILD_IO_TESTS
   kbuild/folder_manifest_test.cpp
 )
 set(KBUILD_ANALYSIS_TESTS
+  kbuild/raycast_test.cpp
+  kbuild/polygon_hull_test.cpp
   kbuild/support_surfaces_test.cpp
   kbuild/attachment_test.cpp
   kbuild/colour_naming_test.cpp
@@ -40,9 +44,10 @@ set(KBUILD_CORE_TESTS
 )
 add_executable(kbuild_tests
   ${KBUILD_IO_TESTS} ${KBUILD_ANALYSIS_TESTS} ${KBUILD_LEXICON_TESTS} ${KBUILD_CORE_TESTS}
-  kbuild/test_meshes.cpp)
+  kbuild/test_meshes.cpp kbuild/sh3f_fixture.cpp kb/kb_fixture.cpp)
 target_include_directories(kbuild_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kbuild_tests PRIVATE kbuild kb GTest::gtest_main PkgConfig::LIBZIP sceneseer_warnings)
+target_link_libraries(kbuild_tests PRIVATE kbuild kb GTest::gtest_main PkgConfig::LIBZIP nlohmann_json::nlohmann_json sceneseer_warnings)
+add_dependencies(kbuild_tests kbuild_tool kb_tool)
 target_compile_definitions(kbuild_tests PRIVATE
   SCENESEER_DATA_DIR="${SCENESEER_DATA_DIR}"
   SCENESEER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"

@@ -1,1 +1,114 @@
-// placeholder until written
+// The import pipeline end to end on catalogs the tests build: good models are imported and
+// analysed, broken ones are named and skipped, and unchanged inputs are reused.
+#include "kbuild/model_import.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "kb/kb_fixture.h"
+#include "kb/knowledge_base.h"
+#include "kbuild/sh3f_fixture.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kMtl = "newmtl oak\nKd 0.55 0.35 0.17\n";
+
+std::string catalogWithProblems() {
+  std::string p = "# test catalog\nlicense=CC0\n";
+  p += kbtest::propertiesEntry(1, "Test#table", "Table", "Living room", "/table/model.obj", 120, 80, 75);
+  p += kbtest::propertiesEntry(2, "Test#ghost", "Chair", "Living room", "/ghost/model.obj", 50, 50, 90);
+  p += kbtest::propertiesEntry(3, "Test#flat", "Bookcase", "Living room", "/flat/model.obj", 80, 30, 180);
+  p += kbtest::propertiesEntry(4, "Test#badsize", "Desk", "Office", "/table/model.obj", 120, 60, 75);
+  // Break entry 4's width: a malformed number.
+  size_t at = p.find("width#4=120");
+  p.replace(at, std::string("width#4=120").size(), "width#4=12O");
+  return p;
+}
+
+class ModelImport : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    catalog_ = (dir_.path() / "test.sh3f").string();
+    std::string degenerate = "mtllib model.mtl\nusemtl oak\nv 0 0 0\nv 0 0 0\nv 0 0 0\nf 1 2 3\n";
+    kbtest::writeZip(catalog_, {{"PluginFurnitureCatalog.properties", catalogWithProblems()},
+                                {"table/model.obj", kbtest::tableObj()},
+                                {"table/model.mtl", kMtl},
+                                {"flat/model.obj", degenerate},
+                                {"flat/model.mtl", kMtl}});
+    corrupt_ = (dir_.path() / "corrupt.sh3f").string();
+    std::ofstream(corrupt_) << "PK\x03\x04 this is not really a zip archive";
+    options_.inputs = {catalog_, corrupt_};
+    options_.kb_path = (dir_.path() / "kb" / "test.kb").string();
+    options_.data_dir = SCENESEER_DATA_DIR;
+    options_.procedural = false;
+    options_.threads = 2;
+  }
+  static bool mentions(const kbuild::ImportIssues& issues, const std::string& a, const std::string& b) {
+    for (const auto& i : issues) {
+      std::string text = kbuild::formatIssue(i);
+      if (text.find(a) != std::string::npos && text.find(b) != std::string::npos) return true;
+    }
+    return false;
+  }
+  kbtest::TempDir dir_;
+  std::string catalog_, corrupt_;
+  kbuild::ModelImportOptions options_;
+};
+
+TEST_F(ModelImport, ImportsGoodModelsAndNamesEveryBrokenOne) {
+  auto summary = kbuild::importModels(options_);
+  ASSERT_TRUE(summary.ok()) << summary.error().message;
+  EXPECT_EQ(summary->imported, 1);
+  EXPECT_EQ(summary->skipped, 2);  // missing OBJ, degenerate mesh; the bad size never became an entry
+  EXPECT_TRUE(mentions(summary->issues, "corrupt.sh3f", "")) << "corrupt archive not reported";
+  EXPECT_TRUE(mentions(summary->issues, "Test#ghost", "model.obj")) << "missing OBJ not reported";
+  EXPECT_TRUE(mentions(summary->issues, "Test#flat", "")) << "degenerate mesh not reported";
+  EXPECT_TRUE(mentions(summary->issues, "test.sh3f:", "width")) << "malformed number not reported with its line";
+  for (const auto& issue : summary->issues) std::printf("  reported: %s\n", kbuild::formatIssue(issue).c_str());
+
+  auto kb = kb::KnowledgeBase::open(options_.kb_path);
+  ASSERT_TRUE(kb.ok()) << kb.error().message;
+  auto table = (*kb)->model("sh3f:Test#table");
+  ASSERT_TRUE(table.ok() && table->has_value());
+  const kb::ModelRecord& t = table->value();
+  EXPECT_EQ(t.category, "table");
+  EXPECT_NEAR(t.size_m.x, 1.20, 1e-3);
+  EXPECT_NEAR(t.size_m.y, 0.80, 1e-3);
+  EXPECT_NEAR(t.size_m.z, 0.75, 1e-3);
+  ASSERT_EQ(t.surfaces.size(), 1u);
+  EXPECT_NEAR(t.surfaces[0].height_m, 0.75, 0.02);
+  EXPECT_NEAR(t.surfaces[0].area_m2, 0.96, 0.1);
+  EXPECT_EQ(t.license, "CC0");
+  EXPECT_FALSE(t.colours.empty());
+  EXPECT_TRUE(fs::exists(fs::path(options_.kb_path).parent_path() / t.mesh_path)) << t.mesh_path;
+}
+
+TEST_F(ModelImport, SecondRunWithUnchangedInputsReusesTheAnalysis) {
+  ASSERT_TRUE(kbuild::importModels(options_).ok());
+  auto again = kbuild::importModels(options_);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->reused, 1);
+  EXPECT_EQ(again->analysed, 0);
+  EXPECT_EQ(again->imported, 1);
+}
+
+TEST_F(ModelImport, StrictCountsAreAvailableAndNothingUsableIsAnError) {
+  options_.inputs = {corrupt_};
+  auto summary = kbuild::importModels(options_);
+  ASSERT_FALSE(summary.ok());
+  EXPECT_NE(summary.error().message.find("nothing to import"), std::string::npos);
+  EXPECT_FALSE(fs::exists(options_.kb_path));
+}
+
+TEST_F(ModelImport, MissingDataFolderIsAClearError) {
+  options_.data_dir = (dir_.path() / "nowhere").string();
+  auto summary = kbuild::importModels(options_);
+  ASSERT_FALSE(summary.ok());
+  EXPECT_NE(summary.error().message.find("nowhere"), std::string::npos) << summary.error().message;
+}
+
+}  // namespace

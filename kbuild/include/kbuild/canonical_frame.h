@@ -17,9 +17,9 @@
 namespace kbuild {
 
 /// Row-major 3x3 matrix taking source coordinates to canonical axes (no scale), for an up
-/// axis "y" or "z" (also "+y", "+z") and a front axis "+x", "-x", "+y", "-y", "+z", "-z"
-/// perpendicular to it. Sweet Home 3D and glTF (up "y", front "+z") give ours = (x, -z, y).
-/// nullopt for unknown or parallel axes.
+/// axis "y" or "z" and a front axis "+x", "-x", "+y", "-y", "+z", "-z" perpendicular to it
+/// (any signed axis, "+z" or "-x", is accepted for up as well; no sign means +). Sweet Home 3D and
+/// glTF (up "y", front "+z") give ours = (x, -z, y). nullopt for unknown or parallel axes.
 std::optional<std::array<double, 9>> axisChange(const std::string& up_axis,
                                                 const std::string& front_axis);
 

@@ -47,9 +47,9 @@ class RayCaster {
   ~RayCaster();
 
   /// Every hit along the ray from origin in direction dir (any non-zero length; normalised
-  /// here) up to max_dist_m, sorted by distance. A triangle is reported at most once per ray;
-  /// coincident triangles (doubled faces) and shared edges may give several hits at the same
-  /// distance. [Units: m, mesh frame]
+  /// here) up to max_dist_m, sorted by distance. A ray through a shared edge or vertex gives
+  /// one hit (hits at the same distance with the same normal are merged); coincident
+  /// triangles of opposite winding (doubled faces) give one hit each. [Units: m, mesh frame]
   std::vector<RayHit> allHits(kb::Vec3 origin, kb::Vec3 dir, double max_dist_m) const;
   /// As above, writing into hits (cleared first) so a loop over many rays reuses one buffer.
   void allHits(kb::Vec3 origin, kb::Vec3 dir, double max_dist_m, std::vector<RayHit>& hits) const;

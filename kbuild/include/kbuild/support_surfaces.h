@@ -4,9 +4,11 @@
 // Method: vertical rays cast down through the model on an XY grid, every crossing kept. Along
 // each ray the crossings are classified: on a closed part of the mesh (mesh_parts.h) crossings
 // alternate between entering and leaving material, so a part's underside is known exactly;
-// single-sided planes and open parts count as two-sided sheets, and a sheet just below a
-// surface (within slab_thickness_m) is taken as that slab's underside. This needs neither
-// consistent winding nor reliable normals. A crossing on a near-horizontal triangle with free
+// single-sided planes and open parts count as sheets, and a sheet just below a surface
+// (within slab_thickness_m) is taken as that slab's underside, as is a sheet a little further
+// below that faces the opposite way. Only that relative orientation of two crossings is used,
+// which survives a globally flipped winding; doubled faces count as two-sided and fall back to
+// the distance rule. Nothing depends on normals pointing outwards. A crossing on a near-horizontal triangle with free
 // air above it, at least min_clearance_m high, is a support sample. Samples are grouped into
 // regions by grid connectivity and height; big enough regions become surfaces. The grid cell
 // follows the footprint (about 128 cells along the longer side), so a model costs a few
@@ -40,6 +42,9 @@ struct SurfaceOptions {
   double max_gap_m = 0.02;
   /// A sheet this close below a surface sample is that slab's underside. [Units: m]
   double slab_thickness_m = 0.10;
+  /// A single-sided sheet up to this far below a single-sided top sheet, wound the other way,
+  /// is the other side of the same shell (a thick table top, a mattress). [Units: m]
+  double max_shell_thickness_m = 0.30;
   /// Grid cell: longer footprint side / target_cells_along, clamped to [min, max]. [Units: m]
   int target_cells_along = 128;
   double min_cell_m = 0.005;

@@ -47,7 +47,7 @@ class ZipArchive : public FileSource {
   };
   struct Handle;
 
-  explicit ZipArchive(std::string path) : path_(std::move(path)) {}
+  explicit ZipArchive(std::string path);
   const Member* find(const std::string& path) const;
 
   std::string path_;
