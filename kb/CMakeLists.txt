@@ -9,9 +9,11 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${SCENESEER_SCHE
 add_library(kb
   model_record.cpp
   json_lists.cpp
+  oriented_box.cpp
   sqlite_db.cpp
   knowledge_base.cpp
   model_search.cpp
+  priors.cpp
   taxonomy.cpp
   default_paths.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cpp"

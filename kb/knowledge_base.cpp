@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "kb/json_lists.h"
+#include "kb/priors.h"
 #include "kb/schema.h"
 #include "kb/sqlite_db.h"
 
@@ -211,7 +212,7 @@ Result<std::vector<CategoryCount>> KnowledgeBase::categoryCounts() const {
 
 Result<std::vector<RecordedIssue>> KnowledgeBase::importIssues() const {
   auto stmt = db_->prepare(
-      "SELECT file, entry, line, message, skipped FROM import_issues ORDER BY rowid");
+      "SELECT file, entry, line, message, skipped, stage FROM import_issues ORDER BY rowid");
   if (!stmt) return stmt.error();
   std::vector<RecordedIssue> out;
   for (auto row = stmt->step(); ; row = stmt->step()) {
@@ -221,6 +222,15 @@ Result<std::vector<RecordedIssue>> KnowledgeBase::importIssues() const {
                    static_cast<int>(stmt->integer(2)), stmt->integer(4) != 0});
   }
   return out;
+}
+
+Result<const Priors*> KnowledgeBase::priors(int k) const {
+  if (!priors_) {
+    auto loaded = Priors::load(*db_, taxonomy_, k);
+    if (!loaded) return loaded.error();
+    priors_ = std::move(loaded).value();
+  }
+  return static_cast<const Priors*>(priors_.get());
 }
 
 }  // namespace kb

@@ -36,8 +36,7 @@ Status Taxonomy::add(CategoryInfo info) {
   // Parent and cycle checks.
   if (info.parent.empty()) {
     if (info.name != kRoot) {
-      return fail("category '" + info.name + "' needs a parent (only '" + kRoot +
-                  "' is the root)");
+      return fail("category '" + info.name + "' needs a parent (only '" + kRoot + "' is the root)");
     }
   } else {
     if (info.name == kRoot) return fail(std::string("the root '") + kRoot + "' has no parent");
@@ -53,7 +52,8 @@ Status Taxonomy::add(CategoryInfo info) {
   }
 
   // Name and synonym clashes.
-  if (auto owner = synonyms_.find(info.name); owner != synonyms_.end() && owner->second != info.name) {
+  if (auto owner = synonyms_.find(info.name);
+      owner != synonyms_.end() && owner->second != info.name) {
     return fail("category '" + info.name + "' is already a synonym of '" + owner->second + "'");
   }
   std::vector<std::string> synonyms;
@@ -64,7 +64,8 @@ Status Taxonomy::add(CategoryInfo info) {
     if (categories_.count(synonym)) {
       return fail("synonym '" + synonym + "' of '" + info.name + "' is itself a category");
     }
-    if (auto owner = synonyms_.find(synonym); owner != synonyms_.end() && owner->second != info.name) {
+    if (auto owner = synonyms_.find(synonym);
+        owner != synonyms_.end() && owner->second != info.name) {
       return fail("synonym '" + synonym + "' of '" + info.name + "' already names '" +
                   owner->second + "'");
     }

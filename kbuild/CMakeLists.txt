@@ -52,6 +52,8 @@ set(KBUILD_CORE_SOURCES
   progress.cpp
   kb_writer.cpp
   model_import.cpp
+  corpus_build.cpp
+  prior_miner.cpp
 )
 
 add_library(kbuild

@@ -17,8 +17,8 @@ bool smallAgainst(double extent, double other_a, double other_b) {
 kb::Side guessAttachment(kb::Vec3 size_m, bool wall_piece) {
   if (wall_piece) return kb::Side::Back;
   const double x = size_m.x, y = size_m.y, z = size_m.z;
-  const bool valid = std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && x >= 0 &&
-                     y >= 0 && z >= 0 && std::max({x, y, z}) > 0;
+  const bool valid = std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && x >= 0 && y >= 0 &&
+                     z >= 0 && std::max({x, y, z}) > 0;
   if (!valid) return kb::Side::Bottom;
   if (smallAgainst(y, x, z)) return kb::Side::Back;
   if (smallAgainst(z, x, y)) return kb::Side::Bottom;

@@ -3,8 +3,8 @@
 //
 // The mapper keeps its own index from normalised phrase (the same normalisation as names:
 // lower case, no punctuation or digits) to category, built from the taxonomy's names and
-// synonyms and rebuilt whenever the taxonomy has grown, so that "double-hung window" in the
-// table matches "Double-hung window" in a catalog. Categories the mapper adds from WordNet go
+// synonyms and rebuilt whenever the taxonomy's size changes, so that "double-hung window" in
+// the table matches "Double-hung window" in a catalog. Categories the mapper adds from WordNet go
 // into the same index, and a later name that hits one is reported as WordNet again, never as
 // curated, so the report does not depend on the order of the models.
 #include "kbuild/category_mapper.h"
@@ -77,7 +77,8 @@ std::vector<std::string> nameWords(const std::string& name) {
   size_t cut = text.size();
   for (const char* marker : {",", " with ", " and "}) {
     size_t at = text.find(marker);
-    if (at != std::string::npos && !phraseWords(text.substr(0, at)).empty()) cut = std::min(cut, at);
+    if (at != std::string::npos && !phraseWords(text.substr(0, at)).empty())
+      cut = std::min(cut, at);
   }
   return phraseWords(text.substr(0, cut));
 }
@@ -87,9 +88,8 @@ std::string quoted(const std::string& text) { return "'" + text + "'"; }
 // Sweet Home 3D catalog categories that imply a category of ours.
 const std::unordered_map<std::string, std::string>& catalogFallbacks() {
   static const std::unordered_map<std::string, std::string> table = {
-      {"lights", "lamp"},           {"doors and windows", "opening"},
-      {"staircases", "staircase"},  {"characters", "person"},
-      {"vehicles", "vehicle"},      {"exterior", "exterior"},
+      {"lights", "lamp"},       {"doors and windows", "opening"}, {"staircases", "staircase"},
+      {"characters", "person"}, {"vehicles", "vehicle"},          {"exterior", "exterior"},
   };
   return table;
 }
@@ -119,7 +119,8 @@ CategoryMapper::CategoryMapper(kb::Taxonomy& taxonomy,
 void CategoryMapper::refreshIndex() {
   if (indexed_size_ == taxonomy_.size() && !phrase_index_.empty()) return;
   phrase_index_.clear();
-  // Parents first, so that when two entries normalise alike the more general one wins.
+  // In topological order, so that when two entries normalise alike the winner does not
+  // depend on hash order.
   for (const kb::CategoryInfo* info : taxonomy_.topologicalOrder()) {
     phrase_index_.emplace(join(phraseWords(info->name)), info->name);
     for (const std::string& synonym : info->synonyms) {
@@ -256,11 +257,10 @@ CategoryMatch CategoryMapper::map(const std::string& model_name,
   // 1. The override table.
   if (auto found = overrides_.find(overrideKey(model_name)); found != overrides_.end()) {
     if (auto category = taxonomy_.resolve(found->second)) {
-      return {*category, CategoryMatch::How::Override,
-              "override for " + quoted(trim(model_name))};
+      return {*category, CategoryMatch::How::Override, "override for " + quoted(trim(model_name))};
     }
-    override_problem = "; the override category " + quoted(found->second) +
-                       " is not in the taxonomy";
+    override_problem =
+        "; the override category " + quoted(found->second) + " is not in the taxonomy";
   }
 
   // 2. A phrase of the name, refined by tags or the catalog category.
@@ -328,8 +328,9 @@ CategoryMatch CategoryMapper::map(const std::string& model_name,
               "WordNet: " + quoted(find.noun) + sense + " is a synonym of " + quoted(find.via) +
                   override_problem};
     }
-    std::string chain = find.via == find.ancestor ? quoted(find.via)
-                                                  : quoted(find.via) + " = " + quoted(find.ancestor);
+    std::string chain = find.via == find.ancestor
+                            ? quoted(find.via)
+                            : quoted(find.via) + " = " + quoted(find.ancestor);
     std::string category = join(phraseWords(find.noun));
     if (auto existing = taxonomy_.resolve(category)) category = *existing;
     if (!taxonomy_.contains(category)) {
@@ -366,7 +367,8 @@ CategoryMatch CategoryMapper::map(const std::string& model_name,
 
   // 7. Nothing.
   std::string note = "no category for " + quoted(trim(model_name));
-  note += words.empty() ? " (no words left after normalising)" : " (words " + quoted(join(words)) + ")";
+  note +=
+      words.empty() ? " (no words left after normalising)" : " (words " + quoted(join(words)) + ")";
   if (!tags.empty()) {
     std::string tag_list;
     for (const std::string& tag : tags) tag_list += (tag_list.empty() ? "" : ", ") + trim(tag);
@@ -433,11 +435,16 @@ bool isExcludedByDefault(const CategoryMatch& match, const std::string& catalog_
 
 const char* howName(CategoryMatch::How how) {
   switch (how) {
-    case CategoryMatch::How::Override: return "override";
-    case CategoryMatch::How::Curated: return "curated";
-    case CategoryMatch::How::WordNet: return "wordnet";
-    case CategoryMatch::How::CatalogFallback: return "catalog";
-    case CategoryMatch::How::Unknown: return "unknown";
+    case CategoryMatch::How::Override:
+      return "override";
+    case CategoryMatch::How::Curated:
+      return "curated";
+    case CategoryMatch::How::WordNet:
+      return "wordnet";
+    case CategoryMatch::How::CatalogFallback:
+      return "catalog";
+    case CategoryMatch::How::Unknown:
+      return "unknown";
   }
   return "unknown";
 }

@@ -26,18 +26,18 @@ struct BuiltinReference {
 
 // Keep in step with data/colours.tsv (a test compares them).
 constexpr BuiltinReference kBuiltin[] = {
-    {"red", 200, 30, 35},      {"red", 140, 20, 25},      {"red", 255, 0, 0},
-    {"orange", 240, 130, 30},  {"orange", 255, 165, 0},   {"yellow", 250, 220, 40},
-    {"yellow", 255, 255, 0},   {"yellow", 240, 230, 140}, {"green", 40, 150, 60},
-    {"green", 20, 90, 35},     {"green", 0, 255, 0},      {"green", 150, 210, 110},
-    {"green", 110, 140, 40},   {"blue", 40, 80, 200},     {"blue", 20, 25, 120},
-    {"blue", 0, 0, 255},       {"blue", 120, 170, 230},   {"blue", 30, 120, 150},
-    {"purple", 130, 50, 160},  {"purple", 75, 10, 125},   {"purple", 180, 120, 210},
-    {"pink", 245, 165, 190},   {"pink", 230, 60, 150},    {"brown", 120, 70, 30},
-    {"brown", 75, 45, 25},     {"brown", 165, 110, 60},   {"brown", 180, 80, 30},
-    {"brown", 105, 45, 30},    {"beige", 225, 205, 165},  {"beige", 205, 180, 135},
-    {"beige", 240, 228, 190},  {"black", 20, 20, 20},     {"white", 245, 245, 245},
-    {"gray", 128, 128, 128},   {"gray", 70, 70, 70},      {"gray", 190, 190, 190},
+    {"red", 200, 30, 35},     {"red", 140, 20, 25},      {"red", 255, 0, 0},
+    {"orange", 240, 130, 30}, {"orange", 255, 165, 0},   {"yellow", 250, 220, 40},
+    {"yellow", 255, 255, 0},  {"yellow", 240, 230, 140}, {"green", 40, 150, 60},
+    {"green", 20, 90, 35},    {"green", 0, 255, 0},      {"green", 150, 210, 110},
+    {"green", 110, 140, 40},  {"blue", 40, 80, 200},     {"blue", 20, 25, 120},
+    {"blue", 0, 0, 255},      {"blue", 120, 170, 230},   {"blue", 30, 120, 150},
+    {"purple", 130, 50, 160}, {"purple", 75, 10, 125},   {"purple", 180, 120, 210},
+    {"pink", 245, 165, 190},  {"pink", 230, 60, 150},    {"brown", 120, 70, 30},
+    {"brown", 75, 45, 25},    {"brown", 165, 110, 60},   {"brown", 180, 80, 30},
+    {"brown", 105, 45, 30},   {"beige", 225, 205, 165},  {"beige", 205, 180, 135},
+    {"beige", 240, 228, 190}, {"black", 20, 20, 20},     {"white", 245, 245, 245},
+    {"gray", 128, 128, 128},  {"gray", 70, 70, 70},      {"gray", 190, 190, 190},
 };
 
 double srgbToLinear(double c) {
@@ -95,12 +95,13 @@ double deltaE2000(const std::array<double, 3>& lab1, const std::array<double, 3>
     }
   }
   const double t = 1 - 0.17 * std::cos(radians(h_bar - 30)) + 0.24 * std::cos(radians(2 * h_bar)) +
-                   0.32 * std::cos(radians(3 * h_bar + 6)) - 0.20 * std::cos(radians(4 * h_bar - 63));
+                   0.32 * std::cos(radians(3 * h_bar + 6)) -
+                   0.20 * std::cos(radians(4 * h_bar - 63));
   const double d_theta = 30 * std::exp(-std::pow((h_bar - 275) / 25, 2));
   const double cp_bar7 = std::pow(cp_bar, 7);
   const double r_c = 2 * std::sqrt(cp_bar7 / (cp_bar7 + std::pow(25.0, 7)));
-  const double s_l = 1 + 0.015 * (l_bar - 50) * (l_bar - 50) /
-                             std::sqrt(20 + (l_bar - 50) * (l_bar - 50));
+  const double s_l =
+      1 + 0.015 * (l_bar - 50) * (l_bar - 50) / std::sqrt(20 + (l_bar - 50) * (l_bar - 50));
   const double s_c = 1 + 0.045 * cp_bar;
   const double s_h = 1 + 0.015 * cp_bar * t;
   const double r_t = -std::sin(radians(2 * d_theta)) * r_c;
@@ -152,19 +153,19 @@ kb::Result<ColourVocabulary> ColourVocabulary::parse(std::string_view text,
       rest = rest.substr(tab + 1);
     }
     int rgb[3] = {0, 0, 0};
-    bool ok = !too_many && field_count == 4 && !fields[0].empty() &&
-              parseByte(fields[1], rgb[0]) && parseByte(fields[2], rgb[1]) &&
-              parseByte(fields[3], rgb[2]);
+    bool ok = !too_many && field_count == 4 && !fields[0].empty() && parseByte(fields[1], rgb[0]) &&
+              parseByte(fields[2], rgb[1]) && parseByte(fields[3], rgb[2]);
     if (!ok) {
       return kb::fail(source_name + ":" + std::to_string(line_number) +
                       ": expected word<TAB>r<TAB>g<TAB>b with r, g, b integers in 0..255, got '" +
                       std::string(line) + "'");
     }
-    vocabulary.references_.push_back(
-        Reference{std::string(fields[0]), srgbToLab(rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0)});
+    vocabulary.references_.push_back(Reference{
+        std::string(fields[0]), srgbToLab(rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0)});
   }
   if (vocabulary.references_.empty()) {
-    return kb::fail(source_name + ": no colour reference points (expected word<TAB>r<TAB>g<TAB>b lines)");
+    return kb::fail(source_name +
+                    ": no colour reference points (expected word<TAB>r<TAB>g<TAB>b lines)");
   }
   return vocabulary;
 }
@@ -188,9 +189,9 @@ ColourVocabulary ColourVocabulary::builtin() {
 }
 
 std::string ColourVocabulary::nearest(std::array<float, 3> rgb) const {
-  const std::array<double, 3> lab = srgbToLab(std::isfinite(rgb[0]) ? rgb[0] : 0,
-                                              std::isfinite(rgb[1]) ? rgb[1] : 0,
-                                              std::isfinite(rgb[2]) ? rgb[2] : 0);
+  const std::array<double, 3> lab =
+      srgbToLab(std::isfinite(rgb[0]) ? rgb[0] : 0, std::isfinite(rgb[1]) ? rgb[1] : 0,
+                std::isfinite(rgb[2]) ? rgb[2] : 0);
   const Reference* best = nullptr;
   double best_distance = std::numeric_limits<double>::infinity();
   for (const Reference& ref : references_) {

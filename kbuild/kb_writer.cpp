@@ -7,6 +7,7 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <map>
 #include <unordered_set>
 
 #include "kb/default_paths.h"
@@ -42,6 +43,7 @@ void removeStaleTemporaries(const fs::path& target) {
 
 kb::Status validate(const KbContents& c) {
   if (!c.taxonomy) return kb::fail("internal: KB contents without a taxonomy");
+  if (c.carry_models && c.carry_from.empty()) return kb::fail("internal: carry_models without carry_from");
   std::unordered_set<std::string> ids;
   for (const kb::ModelRecord& m : c.models) {
     if (!ids.insert(m.id).second) return kb::fail("model id '" + m.id + "' appears twice");
@@ -97,22 +99,37 @@ kb::Status writeModels(kb::Database& db, const KbContents& c) {
   if (!search) return search.error();
 
   for (const kb::ModelRecord& m : c.models) {
-    int i = 1;
-    model->bind(i++, m.id).bind(i++, m.name).bind(i++, m.category);
-    model->bind(i++, m.category_how.empty() ? "curated" : m.category_how);
-    model->bind(i++, m.catalog_category).bind(i++, kb::wordsToJson(m.tags));
-    model->bind(i++, m.creator).bind(i++, m.license);
-    model->bind(i++, std::string(kb::modelSourceName(m.source))).bind(i++, m.source_path);
-    model->bind(i++, m.content_hash);
-    model->bind(i++, m.size_m.x).bind(i++, m.size_m.y).bind(i++, m.size_m.z);
-    model->bind(i++, m.elevation_m);
-    model->bind(i++, m.door_or_window ? 1 : 0).bind(i++, m.wall_piece ? 1 : 0);
-    model->bind(i++, std::string(kb::sideName(m.attachment)));
-    model->bind(i++, kb::wordsToJson(m.colours)).bind(i++, kb::wordsToJson(m.materials));
-    model->bind(i++, m.mesh_path);
-    model->bind(i++, m.bbox.min.x).bind(i++, m.bbox.min.y).bind(i++, m.bbox.min.z);
-    model->bind(i++, m.bbox.max.x).bind(i++, m.bbox.max.y).bind(i++, m.bbox.max.z);
-    model->bind(i++, m.triangle_count);
+    int i = 0;
+    auto text = [&](const std::string& v) { model->bind(++i, v); };
+    auto real = [&](double v) { model->bind(++i, v); };
+    text(m.id);
+    text(m.name);
+    text(m.category);
+    text(m.category_how.empty() ? "curated" : m.category_how);
+    text(m.catalog_category);
+    text(kb::wordsToJson(m.tags));
+    text(m.creator);
+    text(m.license);
+    text(kb::modelSourceName(m.source));
+    text(m.source_path);
+    text(m.content_hash);
+    real(m.size_m.x);
+    real(m.size_m.y);
+    real(m.size_m.z);
+    real(m.elevation_m);
+    model->bind(++i, m.door_or_window ? 1 : 0);
+    model->bind(++i, m.wall_piece ? 1 : 0);
+    text(kb::sideName(m.attachment));
+    text(kb::wordsToJson(m.colours));
+    text(kb::wordsToJson(m.materials));
+    text(m.mesh_path);
+    real(m.bbox.min.x);
+    real(m.bbox.min.y);
+    real(m.bbox.min.z);
+    real(m.bbox.max.x);
+    real(m.bbox.max.y);
+    real(m.bbox.max.z);
+    model->bind(++i, m.triangle_count);
     if (kb::Status s = model->run(); !s) return s;
 
     for (const kb::SupportSurface& sf : m.surfaces) {
@@ -151,13 +168,167 @@ kb::Status writeProvenance(kb::Database& db, const KbContents& c) {
     if (kb::Status s = input->run(); !s) return s;
   }
   auto issue = db.prepare(
-      "INSERT INTO import_issues(file, entry, line, message, skipped) VALUES (?, ?, ?, ?, ?)");
+      "INSERT INTO import_issues(stage, file, entry, line, message, skipped) VALUES (?, ?, ?, ?, ?, ?)");
   if (!issue) return issue.error();
   for (const ImportIssue& r : c.issues) {
-    issue->bind(1, r.file).bind(2, r.entry).bind(3, r.line).bind(4, r.message).bind(5, r.skipped ? 1 : 0);
+    issue->bind(1, c.issue_stage).bind(2, r.file).bind(3, r.entry).bind(4, r.line).bind(5, r.message);
+    issue->bind(6, r.skipped ? 1 : 0);
     if (kb::Status s = issue->run(); !s) return s;
   }
   return kb::ok();
+}
+
+kb::Status writeSizes(kb::Database& db, const std::string& source,
+                      const std::map<std::string, SizeStats>& sizes) {
+  auto st = db.prepare(
+      "INSERT INTO sizes(category, source, n, width_m, depth_m, height_m, largest_p10, largest_p40, "
+      "largest_p50, largest_p60, largest_p90) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  if (!st) return st.error();
+  for (const auto& [category, z] : sizes) {
+    st->bind(1, category).bind(2, source).bind(3, z.n);
+    st->bind(4, z.width_m).bind(5, z.depth_m).bind(6, z.height_m);
+    st->bind(7, z.p10).bind(8, z.p40).bind(9, z.p50).bind(10, z.p60).bind(11, z.p90);
+    if (kb::Status s = st->run(); !s) return s;
+  }
+  return kb::ok();
+}
+
+kb::Status writeModelSizes(kb::Database& db, const KbContents& c) {
+  std::map<std::string, std::vector<kb::Vec3>> extents;
+  for (const kb::ModelRecord& m : c.models) extents[m.category].push_back(m.size_m);
+  std::map<std::string, SizeStats> sizes;
+  for (const auto& [category, list] : extents) sizes[category] = sizeStats(list);
+  return writeSizes(db, "models", sizes);
+}
+
+kb::Status writePriors(kb::Database& db, const MinedPriors& p, const std::vector<CorpusInputRecord>& inputs) {
+  auto prepare = [&db](const char* sql) { return db.prepare(sql); };
+  {
+    auto st = prepare("INSERT INTO corpus_inputs(path, reader, content_hash, scenes, objects, support_relations, skipped) VALUES (?, ?, ?, ?, ?, ?, ?)");
+    if (!st) return st.error();
+    for (const CorpusInputRecord& r : inputs) {
+      st->bind(1, r.path).bind(2, r.reader).bind(3, r.content_hash).bind(4, r.scenes);
+      st->bind(5, r.objects).bind(6, r.support_relations).bind(7, r.skipped);
+      if (kb::Status s = st->run(); !s) return s;
+    }
+  }
+  {
+    auto st = prepare("INSERT INTO scene_types(name, scenes) VALUES (?, ?)");
+    if (!st) return st.error();
+    for (const auto& [name, n] : p.scene_types) {
+      st->bind(1, name).bind(2, n);
+      if (kb::Status s = st->run(); !s) return s;
+    }
+  }
+  {
+    auto st = prepare("INSERT INTO occurrence(scene_type, category, scenes, instances) VALUES (?, ?, ?, ?)");
+    if (!st) return st.error();
+    for (const auto& [key, value] : p.occurrence) {
+      st->bind(1, key.first).bind(2, key.second).bind(3, value.first).bind(4, value.second);
+      if (kb::Status s = st->run(); !s) return s;
+    }
+  }
+  {
+    auto st = prepare("INSERT INTO object_counts(scene_type, category, n, scenes) VALUES (?, ?, ?, ?)");
+    if (!st) return st.error();
+    for (const auto& [key, n] : p.object_counts) {
+      st->bind(1, std::get<0>(key)).bind(2, std::get<1>(key)).bind(3, std::get<2>(key)).bind(4, n);
+      if (kb::Status s = st->run(); !s) return s;
+    }
+  }
+  {
+    auto st = prepare("INSERT INTO support_observations(child, parent, surface, attachment, scene_type, count) VALUES (?, ?, ?, ?, ?, ?)");
+    if (!st) return st.error();
+    for (const auto& [key, n] : p.support) {
+      st->bind(1, std::get<0>(key)).bind(2, std::get<1>(key)).bind(3, std::get<2>(key));
+      st->bind(4, std::get<3>(key)).bind(5, std::get<4>(key)).bind(6, n);
+      if (kb::Status s = st->run(); !s) return s;
+    }
+  }
+  {
+    auto st = prepare("INSERT INTO child_counts(parent, child, n, parents) VALUES (?, ?, ?, ?)");
+    if (!st) return st.error();
+    for (const auto& [key, n] : p.child_counts) {
+      st->bind(1, std::get<0>(key)).bind(2, std::get<1>(key)).bind(3, std::get<2>(key)).bind(4, n);
+      if (kb::Status s = st->run(); !s) return s;
+    }
+  }
+  {
+    auto st = prepare("INSERT INTO relpos_samples(obj, ref, scene_type, relation, x_m, y_m, z_m, theta_rad) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+    if (!st) return st.error();
+    for (const RelPosSample& r : p.relpos) {
+      st->bind(1, r.obj).bind(2, r.ref).bind(3, r.scene_type).bind(4, r.relation);
+      st->bind(5, r.x_m).bind(6, r.y_m).bind(7, r.z_m).bind(8, r.theta_rad);
+      if (kb::Status s = st->run(); !s) return s;
+    }
+  }
+  {
+    auto st = prepare("INSERT INTO relpos_bandwidth(obj, ref, relation, n, bandwidth_m, bandwidth_rad) VALUES (?, ?, ?, ?, ?, ?)");
+    if (!st) return st.error();
+    for (const auto& [key, value] : p.bandwidths) {
+      st->bind(1, std::get<0>(key)).bind(2, std::get<1>(key)).bind(3, std::get<2>(key));
+      st->bind(4, std::get<0>(value)).bind(5, std::get<1>(value)).bind(6, std::get<2>(value));
+      if (kb::Status s = st->run(); !s) return s;
+    }
+  }
+  if (kb::Status s = writeSizes(db, "corpus", p.sizes); !s) return s;
+  {
+    auto st = prepare("INSERT INTO cooccurrence(a, b, scenes) VALUES (?, ?, ?)");
+    if (!st) return st.error();
+    for (const auto& [key, n] : p.cooccurrence) {
+      st->bind(1, key.first).bind(2, key.second).bind(3, n);
+      if (kb::Status s = st->run(); !s) return s;
+    }
+  }
+  {
+    auto st = prepare("INSERT INTO relation_stats(relation, pairs, gap_p10_m, gap_p50_m, gap_p90_m) VALUES (?, ?, ?, ?, ?)");
+    if (!st) return st.error();
+    for (const auto& [relation, g] : p.relation_gaps) {
+      st->bind(1, relation).bind(2, g.pairs).bind(3, g.p10).bind(4, g.p50).bind(5, g.p90);
+      if (kb::Status s = st->run(); !s) return s;
+    }
+  }
+  return kb::ok();
+}
+
+// Copies tables of another KB of the same schema version, through ATTACH.
+kb::Status carryTables(kb::Database& db, const std::string& from, bool models) {
+  auto version = kb::Database::open(from, kb::Database::Mode::ReadOnly);
+  if (!version) return version.error();
+  auto v = (*version)->userVersion();
+  if (!v) return v.error();
+  if (v.value() != kb::kSchemaVersion) {
+    return kb::fail(from + ": schema version " + std::to_string(v.value()) + ", cannot carry its tables over; rebuild it");
+  }
+  auto attach = db.prepare("ATTACH DATABASE ? AS old");
+  if (!attach) return attach.error();
+  attach->bind(1, from);
+  if (kb::Status s = attach->run(); !s) return s;
+  std::string sql;
+  if (models) {
+    sql = "INSERT INTO models SELECT * FROM old.models;"
+          "INSERT INTO model_surfaces SELECT * FROM old.model_surfaces;"
+          "INSERT INTO model_search(id, name, category, lineage, tags, colours, materials) "
+          "SELECT id, name, category, lineage, tags, colours, materials FROM old.model_search;"
+          "INSERT INTO inputs SELECT * FROM old.inputs;"
+          "INSERT INTO import_issues SELECT * FROM old.import_issues WHERE stage = 'models';"
+          "INSERT INTO sizes SELECT * FROM old.sizes WHERE source = 'models';";
+  } else {
+    sql = "INSERT INTO corpus_inputs SELECT * FROM old.corpus_inputs;"
+          "INSERT INTO scene_types SELECT * FROM old.scene_types;"
+          "INSERT INTO occurrence SELECT * FROM old.occurrence;"
+          "INSERT INTO object_counts SELECT * FROM old.object_counts;"
+          "INSERT INTO support_observations SELECT * FROM old.support_observations;"
+          "INSERT INTO child_counts SELECT * FROM old.child_counts;"
+          "INSERT INTO relpos_samples SELECT * FROM old.relpos_samples;"
+          "INSERT INTO relpos_bandwidth SELECT * FROM old.relpos_bandwidth;"
+          "INSERT INTO sizes SELECT * FROM old.sizes WHERE source = 'corpus';"
+          "INSERT INTO cooccurrence SELECT * FROM old.cooccurrence;"
+          "INSERT INTO relation_stats SELECT * FROM old.relation_stats;"
+          "INSERT INTO import_issues SELECT * FROM old.import_issues WHERE stage = 'corpus';"
+          "INSERT OR IGNORE INTO meta SELECT * FROM old.meta WHERE key LIKE 'corpus_%';";
+  }
+  return db.exec(sql);
 }
 
 kb::Status writeAll(const std::string& path, const KbContents& contents) {
@@ -168,9 +339,21 @@ kb::Status writeAll(const std::string& path, const KbContents& contents) {
   if (kb::Status s = d.exec(kb::schemaSql()); !s) return s;
   if (kb::Status s = d.exec("BEGIN"); !s) return s;
   if (kb::Status s = writeTaxonomy(d, *contents.taxonomy); !s) return s;
-  if (kb::Status s = writeModels(d, contents); !s) return s;
+  if (contents.carry_models) {
+    if (kb::Status s = carryTables(d, contents.carry_from, /*models=*/true); !s) return s;
+  } else {
+    if (kb::Status s = writeModels(d, contents); !s) return s;
+    if (kb::Status s = writeModelSizes(d, contents); !s) return s;
+  }
+  if (contents.priors) {
+    if (kb::Status s = writePriors(d, *contents.priors, contents.corpus_inputs); !s) return s;
+  } else if (!contents.carry_models && !contents.carry_from.empty()) {
+    if (kb::Status s = carryTables(d, contents.carry_from, /*models=*/false); !s) return s;
+  }
   if (kb::Status s = writeProvenance(d, contents); !s) return s;
-  return d.exec("COMMIT");
+  if (kb::Status s = d.exec("COMMIT"); !s) return s;
+  if (!contents.carry_from.empty()) return d.exec("DETACH DATABASE old");
+  return kb::ok();
 }
 
 }  // namespace

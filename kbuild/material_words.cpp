@@ -113,8 +113,7 @@ std::vector<std::string> splitMaterialName(const std::string& text) {
       flush();
       continue;
     }
-    if (std::isupper(c) && !word.empty() &&
-        std::islower(static_cast<unsigned char>(word.back()))) {
+    if (std::isupper(c) && !word.empty() && std::islower(static_cast<unsigned char>(word.back()))) {
       flush();  // camel case: "darkWood"
     }
     word += static_cast<char>(c);

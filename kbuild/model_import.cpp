@@ -137,8 +137,21 @@ bool isWallPiece(const CatalogEntry& e, const std::string& category, const kb::T
   return e.elevation_m >= 0.5 && e.depth_m > 0 && e.depth_m <= 0.25 * largest;
 }
 
+// Archive members by normalised path (no leading '/'), sorted, with their CRCs: the cheap
+// content hash of a catalog's files.
+using MemberCrcs = std::vector<std::pair<std::string, uint32_t>>;
+
+MemberCrcs memberCrcs(const ZipArchive& zip) {
+  MemberCrcs members;
+  for (const std::string& name : zip.entries()) {
+    members.push_back({name.front() == '/' ? name.substr(1) : name, zip.crc(name)});
+  }
+  std::sort(members.begin(), members.end());
+  return members;
+}
+
 std::string entryHash(const CatalogEntry& e, const std::string& analysis_key, const FileSource* files,
-                      const ZipArchive* zip) {
+                      const MemberCrcs* members) {
   ContentHash h;
   h.add(std::string_view(analysis_key)).add(std::string_view(e.id)).add(std::string_view(e.name));
   for (const std::string& t : e.tags) h.add(std::string_view(t));
@@ -146,13 +159,13 @@ std::string entryHash(const CatalogEntry& e, const std::string& analysis_key, co
   if (e.model_rotation) for (double r : *e.model_rotation) h.add(r);
   h.add(std::string_view(e.up_axis)).add(std::string_view(e.front_axis));
   h.add(std::string_view(e.model_entry));
-  // The model's folder holds its mesh, materials and textures: hash every file in it.
+  // The model's folder holds its mesh, materials and textures: hash every member in it.
   std::string folder = e.model_entry.substr(0, e.model_entry.find_last_of('/') + 1);
-  if (zip) {
-    for (const std::string& name : zip->entries()) {
-      std::string normal = name.front() == '/' ? name.substr(1) : name;
-      std::string prefix = folder.front() == '/' ? folder.substr(1) : folder;
-      if (normal.rfind(prefix, 0) == 0) h.add(std::string_view(normal)).add(uint64_t{zip->crc(name)});
+  if (!folder.empty() && folder.front() == '/') folder = folder.substr(1);
+  if (members) {
+    auto it = std::lower_bound(members->begin(), members->end(), std::make_pair(folder, uint32_t{0}));
+    for (; it != members->end() && it->first.compare(0, folder.size(), folder) == 0; ++it) {
+      h.add(std::string_view(it->first)).add(uint64_t{it->second});
     }
   } else if (files) {
     auto bytes = files->read(e.model_entry);
@@ -320,7 +333,7 @@ kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
     std::shared_ptr<FileSource> files;
     std::vector<CatalogEntry> entries;
     ContentHash input_hash;
-    const ZipArchive* zip = nullptr;
+    MemberCrcs members;
     if (input.is_folder) {
       auto parsed = readFolderManifest(input.path, summary.issues);
       if (!parsed) {
@@ -339,7 +352,7 @@ kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
         continue;
       }
       std::shared_ptr<ZipArchive> shared = std::move(archive).value();
-      zip = shared.get();
+      members = memberCrcs(*shared);
       auto properties = shared->read("PluginFurnitureCatalog.properties");
       if (!properties) {
         summary.issues.push_back({input.path, "PluginFurnitureCatalog.properties", 0,
@@ -349,7 +362,7 @@ kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
       }
       std::string_view text(reinterpret_cast<const char*>(properties->data()), properties->size());
       input_hash.add(text);
-      for (const std::string& name : shared->entries()) input_hash.add(uint64_t{shared->crc(name)});
+      for (const auto& [name, crc] : members) input_hash.add(std::string_view(name)).add(uint64_t{crc});
       auto parsed = parseCatalogProperties(text, input.path, summary.issues);
       if (!parsed) {
         summary.issues.push_back({input.path, "PluginFurnitureCatalog.properties", 0,
@@ -382,7 +395,7 @@ kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
         case CategoryMatch::How::CatalogFallback: item.category_how = "catalog"; break;
         case CategoryMatch::How::Unknown: item.category_how = "unknown"; break;
       }
-      item.content_hash = entryHash(e, vocab.analysis_key, files.get(), zip);
+      item.content_hash = entryHash(e, vocab.analysis_key, files.get(), input.is_folder ? nullptr : &members);
       item.entry = std::move(e);
       item.files = files;
       item.input_index = summary.inputs.size();
@@ -490,6 +503,15 @@ kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
                                           (options.keep_excluded ? "true" : "false") +
                                           ", \"procedural\": " + (options.procedural ? "true" : "false") +
                                           ", \"analysis\": \"" + kAnalysisVersion + "\"}"});
+  // Priors mined earlier stay: carry them over, with the categories they name.
+  if (auto old = kb::KnowledgeBase::open(options.kb_path)) {
+    for (const kb::CategoryInfo* info : (*old)->taxonomy().topologicalOrder()) {
+      if (!vocab.taxonomy.contains(info->name) && vocab.taxonomy.contains(info->parent)) {
+        (void)vocab.taxonomy.add(*info);
+      }
+    }
+    contents.carry_from = options.kb_path;
+  }
   if (kb::Status s = writeKb(options.kb_path, contents); !s) return s.error();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return summary;

@@ -1,14 +1,14 @@
 // The CGAL wrapper: convex hull and polygon area, the only file of the project that includes
 // CGAL. Uses the exact-predicates, inexact-constructions kernel: hull orientation tests are
 // exact, coordinates are doubles, and no CGAL type escapes this file.
-#include "kbuild/polygon_hull.h"
-
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/convex_hull_2.h>
 
 #include <cmath>
 #include <iterator>
+
+#include "kbuild/polygon_hull.h"
 
 namespace kbuild {
 

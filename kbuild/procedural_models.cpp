@@ -122,12 +122,12 @@ class SolidBuilder {
     normal = normal * (1.0 / len);
     uint32_t first = static_cast<uint32_t>(mesh_.vertexCount());
     for (const kb::Vec3& p : corners) {
-      mesh_.positions.insert(mesh_.positions.end(), {static_cast<float>(p.x),
-                                                     static_cast<float>(p.y),
-                                                     static_cast<float>(p.z)});
-      mesh_.normals.insert(mesh_.normals.end(), {static_cast<float>(normal.x),
-                                                 static_cast<float>(normal.y),
-                                                 static_cast<float>(normal.z)});
+      mesh_.positions.insert(
+          mesh_.positions.end(),
+          {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
+      mesh_.normals.insert(mesh_.normals.end(),
+                           {static_cast<float>(normal.x), static_cast<float>(normal.y),
+                            static_cast<float>(normal.z)});
     }
     for (uint32_t k = 1; k + 1 < corners.size(); ++k) {
       if (length(cross(corners[k] - corners[0], corners[k + 1] - corners[0])) < 1e-12) continue;
@@ -157,9 +157,9 @@ constexpr Rgb kBrown{0.45f, 0.27f, 0.13f};
 constexpr Rgb kYellow{0.93f, 0.78f, 0.16f};
 
 ProceduralModel finishModel(const std::string& slug, const std::string& name,
-                            const std::string& catalog_category,
-                            std::vector<std::string> tags, const std::string& category,
-                            SolidBuilder& builder, double elevation_m = 0) {
+                            const std::string& catalog_category, std::vector<std::string> tags,
+                            const std::string& category, SolidBuilder& builder,
+                            double elevation_m = 0) {
   ProceduralModel model;
   model.mesh = builder.finish();
   model.category = category;
@@ -185,9 +185,9 @@ ProceduralModel monitor() {
   SolidBuilder b;
   uint32_t body = b.material("plastic_monitor", kDarkGrey);
   uint32_t screen = b.material("glass_screen", kScreen);
-  b.boxAt({0, 0.02, 0.0075}, {0.24, 0.18, 0.015}, body);       // foot
-  b.boxAt({0, 0.05, 0.12}, {0.06, 0.025, 0.21}, body);         // neck
-  b.box({-0.28, 0.0, 0.11}, {0.28, 0.035, 0.45}, body);        // panel
+  b.boxAt({0, 0.02, 0.0075}, {0.24, 0.18, 0.015}, body);        // foot
+  b.boxAt({0, 0.05, 0.12}, {0.06, 0.025, 0.21}, body);          // neck
+  b.box({-0.28, 0.0, 0.11}, {0.28, 0.035, 0.45}, body);         // panel
   b.box({-0.265, -0.002, 0.125}, {0.265, 0.0, 0.435}, screen);  // display, on the front
   return finishModel("monitor", "Computer monitor", "Office",
                      {"Electronics", "Computer", "Screen", "Display"}, "monitor", b);
@@ -252,8 +252,8 @@ ProceduralModel framedPicture(const std::string& slug, const std::string& name,
                               double border, uint32_t frame, SolidBuilder& b, Inside inside,
                               double elevation_m) {
   const double depth = 0.03;
-  b.box({-width / 2, 0, 0}, {width / 2, depth, border}, frame);                       // bottom
-  b.box({-width / 2, 0, height - border}, {width / 2, depth, height}, frame);         // top
+  b.box({-width / 2, 0, 0}, {width / 2, depth, border}, frame);                          // bottom
+  b.box({-width / 2, 0, height - border}, {width / 2, depth, height}, frame);            // top
   b.box({-width / 2, 0, border}, {-width / 2 + border, depth, height - border}, frame);  // left
   b.box({width / 2 - border, 0, border}, {width / 2, depth, height - border}, frame);    // right
   inside(-width / 2 + border, width / 2 - border, border, height - border);
@@ -266,13 +266,15 @@ ProceduralModel paintingLandscape() {
   uint32_t sky = b.material("canvas_sky", {0.45f, 0.66f, 0.86f});
   uint32_t field = b.material("canvas_field", {0.3f, 0.55f, 0.22f});
   uint32_t sun = b.material("canvas_sun", kYellow);
-  return framedPicture("painting-landscape", "Landscape painting", "painting", 0.9, 0.65, 0.05,
-                       frame, b, [&](double x0, double x1, double z0, double z1) {
-                         double horizon = z0 + (z1 - z0) * 0.4;
-                         b.box({x0, 0.008, z0}, {x1, 0.022, horizon}, field);
-                         b.box({x0, 0.008, horizon}, {x1, 0.022, z1}, sky);
-                         b.box({x1 - 0.2, 0.006, z1 - 0.17}, {x1 - 0.1, 0.008, z1 - 0.07}, sun);
-                       }, 1.3);
+  return framedPicture(
+      "painting-landscape", "Landscape painting", "painting", 0.9, 0.65, 0.05, frame, b,
+      [&](double x0, double x1, double z0, double z1) {
+        double horizon = z0 + (z1 - z0) * 0.4;
+        b.box({x0, 0.008, z0}, {x1, 0.022, horizon}, field);
+        b.box({x0, 0.008, horizon}, {x1, 0.022, z1}, sky);
+        b.box({x1 - 0.2, 0.006, z1 - 0.17}, {x1 - 0.1, 0.008, z1 - 0.07}, sun);
+      },
+      1.3);
 }
 
 ProceduralModel paintingAbstract() {
@@ -282,14 +284,16 @@ ProceduralModel paintingAbstract() {
   uint32_t red = b.material("canvas_red", kRed);
   uint32_t blue = b.material("canvas_blue", kBlue);
   uint32_t yellow = b.material("canvas_yellow", kYellow);
-  return framedPicture("painting-abstract", "Abstract painting", "painting", 0.6, 0.8, 0.03,
-                       frame, b, [&](double x0, double x1, double z0, double z1) {
-                         double xm = x0 + (x1 - x0) * 0.55, zm = z0 + (z1 - z0) * 0.4;
-                         b.box({x0, 0.008, z0}, {x1, 0.022, z1}, white);
-                         b.box({x0, 0.006, zm}, {xm, 0.008, z1}, red);
-                         b.box({xm + 0.02, 0.006, z0}, {x1, 0.008, zm - 0.02}, blue);
-                         b.box({x0, 0.006, z0}, {x0 + 0.12, 0.008, z0 + 0.12}, yellow);
-                       }, 1.3);
+  return framedPicture(
+      "painting-abstract", "Abstract painting", "painting", 0.6, 0.8, 0.03, frame, b,
+      [&](double x0, double x1, double z0, double z1) {
+        double xm = x0 + (x1 - x0) * 0.55, zm = z0 + (z1 - z0) * 0.4;
+        b.box({x0, 0.008, z0}, {x1, 0.022, z1}, white);
+        b.box({x0, 0.006, zm}, {xm, 0.008, z1}, red);
+        b.box({xm + 0.02, 0.006, z0}, {x1, 0.008, zm - 0.02}, blue);
+        b.box({x0, 0.006, z0}, {x0 + 0.12, 0.008, z0 + 0.12}, yellow);
+      },
+      1.3);
 }
 
 ProceduralModel pictureFrame() {
@@ -297,21 +301,25 @@ ProceduralModel pictureFrame() {
   uint32_t frame = b.material("wood_frame_gold", kGold);
   uint32_t mat = b.material("paper_mount", kWhite);
   uint32_t photo = b.material("paper_photo", {0.55f, 0.45f, 0.38f});
-  return framedPicture("picture-frame", "Picture frame", "picture frame", 0.4, 0.5, 0.035,
-                       frame, b, [&](double x0, double x1, double z0, double z1) {
-                         b.box({x0, 0.01, z0}, {x1, 0.02, z1}, mat);
-                         b.box({x0 + 0.05, 0.008, z0 + 0.06}, {x1 - 0.05, 0.01, z1 - 0.06}, photo);
-                       }, 1.4);
+  return framedPicture(
+      "picture-frame", "Picture frame", "picture frame", 0.4, 0.5, 0.035, frame, b,
+      [&](double x0, double x1, double z0, double z1) {
+        b.box({x0, 0.01, z0}, {x1, 0.02, z1}, mat);
+        b.box({x0 + 0.05, 0.008, z0 + 0.06}, {x1 - 0.05, 0.01, z1 - 0.06}, photo);
+      },
+      1.4);
 }
 
 ProceduralModel mirror() {
   SolidBuilder b;
   uint32_t frame = b.material("wood_frame", kDarkWood);
   uint32_t glass = b.material("glass_mirror", kMirror);
-  return framedPicture("mirror", "Wall mirror", "mirror", 0.5, 0.8, 0.04, frame, b,
-                       [&](double x0, double x1, double z0, double z1) {
-                         b.box({x0, 0.01, z0}, {x1, 0.02, z1}, glass);
-                       }, 1.1);
+  return framedPicture(
+      "mirror", "Wall mirror", "mirror", 0.5, 0.8, 0.04, frame, b,
+      [&](double x0, double x1, double z0, double z1) {
+        b.box({x0, 0.01, z0}, {x1, 0.02, z1}, glass);
+      },
+      1.1);
 }
 
 // A pillow lying flat, puffed up in the middle.

@@ -152,9 +152,9 @@ kb::Result<RayCaster> RayCaster::build(const Mesh& mesh) {
     if (geometry == nullptr) return kb::fail(takeEmbreeError(device, "creating a geometry"));
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
         geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertex_count));
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-        triangle_count));
+    auto* indices = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(unsigned), triangle_count));
     if (vertices == nullptr || indices == nullptr) {
       rtcReleaseGeometry(geometry);
       return kb::fail(takeEmbreeError(device, "allocating geometry buffers"));
@@ -240,8 +240,7 @@ std::vector<RayHit> RayCaster::allHits(kb::Vec3 origin, kb::Vec3 dir, double max
   return hits;
 }
 
-std::optional<RayHit> RayCaster::firstHit(kb::Vec3 origin, kb::Vec3 dir,
-                                          double max_dist_m) const {
+std::optional<RayHit> RayCaster::firstHit(kb::Vec3 origin, kb::Vec3 dir, double max_dist_m) const {
   if (!impl_ || impl_->triangle_count == 0) return std::nullopt;
   RTCRayHit ray_hit;
   if (!makeRay(origin, dir, max_dist_m, ray_hit)) return std::nullopt;

@@ -60,8 +60,8 @@ std::string inferSceneType(const std::vector<std::string>& labels_or_categories)
   static const std::array<const char*, kTypeCount> kNames = {
       "bathroom", "bedroom", "kitchen", "office", "dining room", "living room"};
   std::array<int, kTypeCount> score{};
-  int desks = 0, chairs = 0;
-  bool computer = false, dining_table = false;
+  int desks = 0, chairs = 0, dining_chairs = 0;
+  bool computer = false, office_furniture = false, dining_table = false, table = false;
 
   // Evidence per label.
   for (const std::string& label : labels_or_categories) {
@@ -75,6 +75,9 @@ std::string inferSceneType(const std::vector<std::string>& labels_or_categories)
       score[kBathroom] += 3;
     }
     if (isOneOf(head, {"bed", "beds", "bunk", "crib", "cradle"}) && !sofa) score[kBedroom] += 3;
+    if (isOneOf(head, {"nightstand", "wardrobe"}) || (head == "table" && hasWord(words, "bedside"))) {
+      score[kBedroom] += 1;
+    }
     if (anyWordOneOf(words, {"stove", "oven", "cooker", "refrigerator", "fridge", "dishwasher",
                              "hob", "cooktop", "microwave"}) ||
         (head == "hood" && hasWord(words, "range"))) {
@@ -83,19 +86,27 @@ std::string inferSceneType(const std::vector<std::string>& labels_or_categories)
       score[kKitchen] += 1;
     }
     if (head == "desk") ++desks;
+    if ((hasWord(words, "office") && head != "desk") || head == "filecabinet" ||
+        (head == "cabinet" && hasWord(words, "file"))) {
+      office_furniture = true;
+    }
     if (isOneOf(head, {"monitor", "computer", "laptop", "keyboard", "pc", "desktop"}) &&
         !hasWord(words, "piano")) {
       computer = true;
     }
     if ((head == "table" && hasWord(words, "dining")) || head == "diningtable") dining_table = true;
-    if (isOneOf(head, {"chair", "chairs"}) && !sofa) ++chairs;
+    if (head == "table" || head == "diningtable") table = true;
+    if (isOneOf(head, {"chair", "chairs"}) && !sofa) {
+      ++chairs;
+      if (hasWord(words, "dining")) ++dining_chairs;
+    }
     if (sofa || isOneOf(head, {"tv", "television", "armchair", "fireplace", "coffeetable"}) ||
         (head == "table" && hasWord(words, "coffee"))) {
       score[kLiving] += 1;
     }
   }
-  if (computer) score[kOffice] += 2 * desks;
-  if (dining_table && chairs >= 2) score[kDining] += 2;
+  if (computer || office_furniture) score[kOffice] += 2 * desks;
+  if ((dining_table && chairs >= 2) || (table && dining_chairs >= 2)) score[kDining] += 2;
 
   // Highest score, earlier type on ties.
   int best = -1;

@@ -293,7 +293,9 @@ std::vector<CorpusScene> HomeReader::assemble() {
   std::map<std::string, int> name_uses;
   for (size_t r = 0; r < rooms_.size(); ++r) {
     const Room& room = rooms_[r];
-    if (room.name.empty() && room_pieces[r].empty()) continue;
+    const bool furnished = std::any_of(room_pieces[r].begin(), room_pieces[r].end(),
+                                       [&](size_t p) { return !pieces_[p].door_or_window; });
+    if (room.name.empty() && !furnished) continue;
     CorpusScene scene;
     if (room.name.empty()) {
       scene.id = stem + "/room" + std::to_string(r + 1);

@@ -104,6 +104,7 @@ struct RawModel {
 
 struct Relation {
   int a = 0, b = 0, line = 0;
+  std::string kind;  ///< Only for RawScene::pairs.
 };
 
 struct RawScene {
@@ -112,6 +113,7 @@ struct RawScene {
   std::unordered_map<int, std::string> categories;            // node id -> category
   std::unordered_map<int, std::vector<std::string>> attributes;  // object id -> words
   std::vector<Relation> vertsupport, horizonsupport;
+  std::vector<Relation> pairs;  ///< Every pair relation, in file order.
 };
 
 class Parser {
@@ -247,8 +249,9 @@ void Parser::nodeLine(std::string_view text, int line) {
             false);
       return;
     }
-    if (f[2] == "vertsupport") scene_.vertsupport.push_back({*a, *b, line});
-    if (f[2] == "horizonsupport") scene_.horizonsupport.push_back({*a, *b, line});
+    if (f[2] == "vertsupport") scene_.vertsupport.push_back({*a, *b, line, {}});
+    if (f[2] == "horizonsupport") scene_.horizonsupport.push_back({*a, *b, line, {}});
+    scene_.pairs.push_back({*a, *b, line, std::string(f[2])});
   }
   // group_relation_anno and unknown kinds: not used.
 }
@@ -402,6 +405,25 @@ CorpusObject modelBox(const RawModel& m) {
   o.model_id = m.model_id;
   o.line = m.line;
   return o;
+}
+
+/// The project's word for an SSG pair relation, or nullptr when it has none. Checked on the
+/// corpus (positions of a in b's frame): "front" puts a at b's -Y (3104 of 3123), "back" at
+/// +Y, "under" below b; "leftside" puts a at b's +X (2844 of 3213), i.e. on b's own left as
+/// b itself would see it, which is its right side as the project names sides (seen by a
+/// viewer in front of it: right = +X); "rightside" the mirror. onleft/onright/oncenter
+/// (where on b's top a sits) have no consistent side and are left out with pairaround and
+/// pairaligned; horizonsupport (hanging on b's side) becomes "on" like vertsupport.
+const char* projectRelation(const std::string& kind) {
+  static const std::pair<const char*, const char*> kTable[] = {
+      {"vertsupport", "on"},    {"horizonsupport", "on"}, {"leftside", "right_of"},
+      {"rightside", "left_of"}, {"front", "in_front_of"}, {"back", "behind"},
+      {"near", "near"},         {"under", "under"},
+  };
+  for (const auto& [from, to] : kTable) {
+    if (kind == from) return to;
+  }
+  return nullptr;
 }
 
 }  // namespace
@@ -560,6 +582,14 @@ kb::Result<CorpusScene> readSsgScene(std::string_view text, const std::string& f
         break;
       }
     }
+  }
+
+  // Annotated relations between two kept objects, in the project's words.
+  for (const Relation& r : raw.pairs) {
+    const char* relation = projectRelation(r.kind);
+    auto a = output_index.find(r.a), b = output_index.find(r.b);
+    if (relation == nullptr || a == output_index.end() || b == output_index.end()) continue;
+    scene.relations.push_back({relation, a->second, b->second});
   }
 
   // Scene type from "<attributes> <label>".

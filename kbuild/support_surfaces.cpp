@@ -133,8 +133,8 @@ class ColumnClassifier {
         Crossing& below = crossings_[k + 1];
         const bool below_parity = parts_.part_closed[below.part] && count_[below.part] % 2 == 0;
         const double thickness = c.z - below.z;
-        const bool facing_apart = !parity && !c.two_sided && !below.two_sided &&
-                                  (c.normal_z > 0) != (below.normal_z > 0);
+        const bool facing_apart =
+            !parity && !c.two_sided && !below.two_sided && (c.normal_z > 0) != (below.normal_z > 0);
         if (!below_parity && (thickness <= options_.slab_thickness_m ||
                               (facing_apart && thickness <= options_.max_shell_thickness_m))) {
           below.underside = true;
@@ -184,7 +184,7 @@ double diameter(const kb::Polygon2& polygon) {
 }  // namespace
 
 kb::Result<std::vector<kb::SupportSurface>> findSupportSurfaces(const Mesh& canonical_mesh,
-                                                               const SurfaceOptions& options) {
+                                                                const SurfaceOptions& options) {
   auto caster = RayCaster::build(canonical_mesh);
   if (!caster) return kb::fail("support surfaces: " + caster.error().message);
   std::vector<kb::SupportSurface> surfaces;
@@ -248,8 +248,7 @@ kb::Result<std::vector<kb::SupportSurface>> findSupportSurfaces(const Mesh& cano
         if (ni < 0 || nj < 0 || ni >= grid.nx || nj >= grid.ny) continue;
         uint32_t ncell = static_cast<uint32_t>(nj * grid.nx + ni);
         for (uint32_t t = cell_begin[ncell]; t < cell_begin[ncell + 1]; ++t) {
-          if (!visited[t] &&
-              std::abs(samples[t].z - samples[s].z) <= options.height_tolerance_m) {
+          if (!visited[t] && std::abs(samples[t].z - samples[s].z) <= options.height_tolerance_m) {
             visited[t] = 1;
             queue.push_back(t);
           }

@@ -35,7 +35,8 @@ std::vector<std::string> split(const std::string& text, char separator) {
 
 kb::Result<kb::Taxonomy> parseTaxonomy(const std::string& text, const std::string& source_name) {
   kb::Taxonomy taxonomy;
-  if (kb::Status s = taxonomy.add({kb::Taxonomy::kRoot, "", {}, "", "curated"}); !s) return s.error();
+  if (kb::Status s = taxonomy.add({kb::Taxonomy::kRoot, "", {}, "", "curated"}); !s)
+    return s.error();
   bool root_listed = false;
 
   std::istringstream in(text);
@@ -73,7 +74,8 @@ kb::Result<kb::Taxonomy> parseTaxonomy(const std::string& text, const std::strin
       return kb::fail(where + "unknown parent '" + info.parent + "' of '" + info.name +
                       "' (parents must come before their children)");
     }
-    if (kb::Status s = taxonomy.add(std::move(info)); !s) return kb::fail(where + s.error().message);
+    if (kb::Status s = taxonomy.add(std::move(info)); !s)
+      return kb::fail(where + s.error().message);
   }
   return taxonomy;
 }

@@ -88,9 +88,139 @@ CREATE TABLE inputs (
 -- What the import reported: problems (skipped = 1 when a model was left out) and notes such
 -- as names the curated taxonomy did not know (skipped = 0).
 CREATE TABLE import_issues (
+  stage   TEXT NOT NULL,   -- models (kbuild models) or corpus (kbuild build)
   file    TEXT NOT NULL,
   entry   TEXT NOT NULL,
   line    INTEGER NOT NULL,
   message TEXT NOT NULL,
   skipped INTEGER NOT NULL
+);
+
+-- ---------------------------------------------------------------------------------------
+-- Spatial priors mined from scene corpora (kbuild build). Observations are stored at the
+-- category the corpus gave (after mapping to the taxonomy); queries aggregate over the
+-- taxonomy and back off to a parent category when a category has fewer than k observations.
+-- ---------------------------------------------------------------------------------------
+
+-- Provenance of every corpus input: reader, content hash and what was read or skipped.
+CREATE TABLE corpus_inputs (
+  path              TEXT PRIMARY KEY,
+  reader            TEXT NOT NULL,   -- stanford-ssg, sh3d, procthor, scene-json
+  content_hash      TEXT NOT NULL,
+  scenes            INTEGER NOT NULL,
+  objects           INTEGER NOT NULL,
+  support_relations INTEGER NOT NULL,
+  skipped           INTEGER NOT NULL
+);
+
+-- Scene types and how many scenes of each the corpora hold ('unknown' included).
+CREATE TABLE scene_types (
+  name   TEXT PRIMARY KEY,
+  scenes INTEGER NOT NULL
+);
+
+-- P_occ(C | S): scenes of type S holding at least one C, and all instances of C in them.
+CREATE TABLE occurrence (
+  scene_type TEXT NOT NULL,
+  category   TEXT NOT NULL,
+  scenes     INTEGER NOT NULL,
+  instances  INTEGER NOT NULL,
+  PRIMARY KEY (scene_type, category)
+);
+
+-- Count distribution: scenes of type S with exactly n instances of C (n >= 1).
+CREATE TABLE object_counts (
+  scene_type TEXT NOT NULL,
+  category   TEXT NOT NULL,
+  n          INTEGER NOT NULL,
+  scenes     INTEGER NOT NULL,
+  PRIMARY KEY (scene_type, category, n)
+);
+
+-- One row per (child, parent, surface, attachment, scene type) with its count: the basis of
+-- P_support(C_p | C_c), P_surf_sup(s | C_c) and P_surf_att(s | C_c). parent is a category or
+-- 'floor', 'wall', 'ceiling'. surface is the parent surface feature: 'up-exterior',
+-- 'up-interior' (upward, covered by the parent, e.g. a shelf), 'down', 'vertical'.
+-- attachment is the child's side touching the parent: bottom, top, front, back, left, right.
+CREATE TABLE support_observations (
+  child      TEXT NOT NULL,
+  parent     TEXT NOT NULL,
+  surface    TEXT NOT NULL,
+  attachment TEXT NOT NULL,
+  scene_type TEXT NOT NULL,
+  count      INTEGER NOT NULL,
+  PRIMARY KEY (child, parent, surface, attachment, scene_type)
+);
+
+-- Children per parent instance: how many parents of category P carried exactly n children of
+-- category C (n >= 0 counts parents of P in scenes where C occurs on some P).
+CREATE TABLE child_counts (
+  parent  TEXT NOT NULL,
+  child   TEXT NOT NULL,
+  n       INTEGER NOT NULL,
+  parents INTEGER NOT NULL,
+  PRIMARY KEY (parent, child, n)
+);
+
+-- Relative-position samples for P_relpos: obj's bottom centre in ref's frame (x right, y
+-- back, z up from ref's bottom; metres) and obj's yaw relative to ref (radians, (-pi, pi]).
+-- relation: 'child_parent' (ref supports obj) or 'sibling' (same support parent).
+CREATE TABLE relpos_samples (
+  obj        TEXT NOT NULL,
+  ref        TEXT NOT NULL,
+  scene_type TEXT NOT NULL,
+  relation   TEXT NOT NULL,
+  x_m        REAL NOT NULL,
+  y_m        REAL NOT NULL,
+  z_m        REAL NOT NULL,
+  theta_rad  REAL NOT NULL
+);
+CREATE INDEX relpos_by_key ON relpos_samples(obj, ref, relation);
+
+-- Kernel bandwidths for the KDE over relpos_samples per (obj, ref, relation), all scene
+-- types together (Scott's rule on x, y and on theta, with floors).
+CREATE TABLE relpos_bandwidth (
+  obj           TEXT NOT NULL,
+  ref           TEXT NOT NULL,
+  relation      TEXT NOT NULL,
+  n             INTEGER NOT NULL,
+  bandwidth_m   REAL NOT NULL,
+  bandwidth_rad REAL NOT NULL,
+  PRIMARY KEY (obj, ref, relation)
+);
+
+-- Size distribution per category from corpus objects (source 'corpus') and from the model
+-- library (source 'models'): means of each extent and percentiles of the largest extent.
+CREATE TABLE sizes (
+  category   TEXT NOT NULL,
+  source     TEXT NOT NULL,
+  n          INTEGER NOT NULL,
+  width_m    REAL NOT NULL,
+  depth_m    REAL NOT NULL,
+  height_m   REAL NOT NULL,
+  largest_p10 REAL NOT NULL,
+  largest_p40 REAL NOT NULL,
+  largest_p50 REAL NOT NULL,
+  largest_p60 REAL NOT NULL,
+  largest_p90 REAL NOT NULL,
+  PRIMARY KEY (category, source)
+);
+
+-- Co-occurrence: scenes holding both a and b (a < b).
+CREATE TABLE cooccurrence (
+  a      TEXT NOT NULL,
+  b      TEXT NOT NULL,
+  scenes INTEGER NOT NULL,
+  PRIMARY KEY (a, b)
+);
+
+-- Grounding of spatial words: for each relation of the vocabulary (docs/metrics), over
+-- sibling pairs in the corpora for which the relation's predicate holds, the number of pairs
+-- and the distribution of the horizontal gap between their footprints.
+CREATE TABLE relation_stats (
+  relation   TEXT PRIMARY KEY,
+  pairs      INTEGER NOT NULL,
+  gap_p10_m  REAL NOT NULL,
+  gap_p50_m  REAL NOT NULL,
+  gap_p90_m  REAL NOT NULL
 );

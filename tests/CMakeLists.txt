@@ -33,6 +33,8 @@ set(KBUILD_ANALYSIS_TESTS
   kbuild/colour_naming_test.cpp
 )
 set(KBUILD_LEXICON_TESTS
+  kbuild/wordnet_test.cpp
+  kbuild/taxonomy_file_test.cpp
   kbuild/category_mapper_test.cpp
   kbuild/material_words_test.cpp
   kbuild/procedural_models_test.cpp

@@ -10,6 +10,7 @@
 
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
+#include "kb/priors.h"
 
 namespace {
 
@@ -97,6 +98,41 @@ void printModel(const kb::ModelRecord& m, const kb::KnowledgeBase& kb) {
   }
 }
 
+json backoffJson(const kb::Backoff& b) {
+  return {{"requested", b.requested}, {"used", b.used}, {"level", b.level}, {"observations", b.observations}};
+}
+
+json answerJson(const kb::PriorAnswer& a) {
+  json items = json::array();
+  for (const auto& i : a.items) items.push_back({{"name", i.name}, {"probability", i.probability}, {"count", i.count}});
+  return {{"items", items}, {"backoff", backoffJson(a.backoff)}};
+}
+
+std::string backoffText(const kb::Backoff& b) {
+  char text[160];
+  if (b.level == 0) {
+    std::snprintf(text, sizeof text, "%d observations of %s", b.observations, b.used.c_str());
+  } else {
+    std::snprintf(text, sizeof text, "backed off %d level%s to %s: %d observations", b.level,
+                  b.level > 1 ? "s" : "", b.used.c_str(), b.observations);
+  }
+  return text;
+}
+
+void printAnswer(const char* title, const kb::PriorAnswer& a, size_t limit = 8) {
+  std::printf("%s (%s)\n", title, backoffText(a.backoff).c_str());
+  if (a.items.empty()) std::printf("    none\n");
+  for (size_t i = 0; i < a.items.size() && i < limit; ++i) {
+    std::printf("    %-24s %5.3f  (%d)\n", a.items[i].name.c_str(), a.items[i].probability, a.items[i].count);
+  }
+}
+
+json countJson(const kb::CountPrior& c) {
+  json histogram = json::object();
+  for (const auto& [n, count] : c.histogram) histogram[std::to_string(n)] = count;
+  return {{"histogram", histogram}, {"mean", c.mean}, {"most_common", c.most_common}, {"backoff", backoffJson(c.backoff)}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,7 +152,20 @@ int main(int argc, char** argv) {
   CLI::App* model = app.add_subcommand("model", "Everything known about one model");
   model->add_option("id", id, "Model id (from `kb models`)")->required();
   CLI::App* categories = app.add_subcommand("categories", "The taxonomy with model counts");
-  for (CLI::App* sub : {models, model, categories}) {
+  std::string category, scene_type, obj, ref, relation = "";
+  CLI::App* stats = app.add_subcommand("stats", "Prior statistics of one category");
+  stats->add_option("category", category, "Category (or synonym)")->required();
+  stats->add_option("--scene-type", scene_type, "Restrict to one scene type where that applies");
+  CLI::App* support = app.add_subcommand("support", "P_support(parent | child) with backoff");
+  support->add_option("child", category, "Child category")->required();
+  support->add_option("--scene-type", scene_type, "Only scenes of this type");
+  CLI::App* relpos = app.add_subcommand("relpos", "Relative-position samples of OBJ about REF");
+  relpos->add_option("obj", obj, "Object category")->required();
+  relpos->add_option("ref", ref, "Reference category")->required();
+  relpos->add_option("--scene-type", scene_type, "Only scenes of this type");
+  relpos->add_option("--relation", relation, "child_parent or sibling (default: both)");
+  CLI::App* scene_types = app.add_subcommand("scene-types", "Scene types and how many scenes of each");
+  for (CLI::App* sub : {models, model, categories, stats, support, relpos, scene_types}) {
     sub->add_option("--kb", kb_path, "KB file");
     sub->add_flag("--json", as_json, "Print JSON for scripts");
   }
@@ -173,6 +222,144 @@ int main(int argc, char** argv) {
     }
     if (as_json) std::cout << modelJson(*m.value(), kb).dump(2) << "\n";
     else printModel(*m.value(), kb);
+    return 0;
+  }
+  // Prior queries: resolve synonyms first, and say so when a word is not a category.
+  auto resolve = [&](const std::string& word) {
+    auto c = kb.taxonomy().resolve(word);
+    if (!c) std::fprintf(stderr, "kb: note: '%s' is not a category of this KB; answering from the root\n", word.c_str());
+    return c.value_or(word);
+  };
+  if (*stats || *support || *relpos || *scene_types) {
+    auto loaded = kb.priors();
+    if (!loaded) {
+      std::fprintf(stderr, "kb: %s\n", loaded.error().message.c_str());
+      return 1;
+    }
+    const kb::Priors& p = *loaded.value();
+    if (p.empty()) {
+      std::fprintf(stderr, "kb: %s holds no priors yet; mine some with `kbuild build`\n", kb_path.c_str());
+      return 1;
+    }
+    if (*scene_types) {
+      auto types = p.sceneTypes();
+      if (as_json) {
+        json out = json::array();
+        for (const auto& t : types) out.push_back({{"name", t.name}, {"scenes", t.scenes}});
+        std::cout << out.dump(2) << "\n";
+      } else {
+        std::printf("%-20s %s\n", "scene type", "scenes");
+        for (const auto& t : types) std::printf("%-20s %d\n", t.name.c_str(), t.scenes);
+      }
+      return 0;
+    }
+    if (*support) {
+      std::string c = resolve(category);
+      auto a = p.supportParents(c, scene_type);
+      if (as_json) std::cout << answerJson(a).dump(2) << "\n";
+      else printAnswer(("P_support(parent | " + c + ")").c_str(), a, 20);
+      return 0;
+    }
+    if (*relpos) {
+      std::string o = resolve(obj), r = resolve(ref);
+      json out = json::object();
+      for (const char* rel : {"child_parent", "sibling"}) {
+        if (!relation.empty() && relation != rel) continue;
+        auto a = p.relativePositions(o, r, rel, scene_type);
+        if (!a) {
+          std::fprintf(stderr, "kb: %s\n", a.error().message.c_str());
+          return 1;
+        }
+        if (as_json) {
+          json samples = json::array();
+          for (const auto& x : a->samples) samples.push_back({x.x_m, x.y_m, x.z_m, x.theta_rad});
+          out[rel] = {{"samples", samples}, {"bandwidth_m", a->bandwidth_m}, {"bandwidth_rad", a->bandwidth_rad},
+                      {"obj_backoff", backoffJson(a->obj_backoff)}, {"ref_backoff", backoffJson(a->ref_backoff)}};
+          continue;
+        }
+        std::printf("%s of %s about %s: %zu samples (obj: %s; ref: %s), bandwidth %.2f m, %.2f rad\n", rel,
+                    o.c_str(), r.c_str(), a->samples.size(), backoffText(a->obj_backoff).c_str(),
+                    backoffText(a->ref_backoff).c_str(), a->bandwidth_m, a->bandwidth_rad);
+        for (size_t i = 0; i < a->samples.size() && i < 8; ++i) {
+          const auto& x = a->samples[i];
+          std::printf("    x %6.2f  y %6.2f  z %5.2f  theta %5.2f  (%s)\n", x.x_m, x.y_m, x.z_m, x.theta_rad, x.scene_type.c_str());
+        }
+        if (a->samples.size() > 8) std::printf("    ...\n");
+      }
+      if (as_json) std::cout << out.dump(2) << "\n";
+      return 0;
+    }
+    // stats
+    std::string c = resolve(category);
+    auto occurrence = p.occurrenceByType(c);
+    auto parents = p.supportParents(c, scene_type);
+    auto surfaces = p.supportSurfaces(c);
+    auto sides = p.attachmentSides(c);
+    auto size = p.size(c);
+    auto refs = p.relposReferences(c);
+    if (!refs) {
+      std::fprintf(stderr, "kb: %s\n", refs.error().message.c_str());
+      return 1;
+    }
+    int samples = 0;
+    for (const auto& item : refs->items) samples += item.count;
+    auto co = p.cooccurring(c, 8);
+    std::vector<std::pair<std::string, kb::CountPrior>> counts;
+    for (const auto& t : p.sceneTypes()) {
+      if (!scene_type.empty() && t.name != scene_type) continue;
+      auto cp = p.objectCounts(c, t.name);
+      if (cp.backoff.level == 0 && cp.backoff.observations > 0) counts.push_back({t.name, cp});
+    }
+    std::vector<std::pair<std::string, kb::CountPrior>> child_counts;
+    if (!parents.items.empty() && parents.items[0].name != "floor" && parents.items[0].name != "wall") {
+      child_counts.push_back({parents.items[0].name, p.childCounts(parents.items[0].name, c)});
+    }
+    if (as_json) {
+      json out = {{"category", c}, {"lineage", kb.taxonomy().lineage(c)},
+                  {"occurrence", answerJson(occurrence)}, {"support_parents", answerJson(parents)},
+                  {"support_surfaces", answerJson(surfaces)}, {"attachment", answerJson(sides)},
+                  {"relpos_samples", samples}, {"relpos_references", answerJson(refs.value())},
+                  {"cooccurring", answerJson(co)}};
+      if (size) {
+        out["size"] = {{"n", size->n}, {"source", size->source}, {"width_m", size->width_m}, {"depth_m", size->depth_m},
+                       {"height_m", size->height_m}, {"largest_p10", size->p10}, {"largest_p50", size->p50},
+                       {"largest_p90", size->p90}, {"backoff", backoffJson(size->backoff)}};
+      }
+      json cj = json::object();
+      for (const auto& [t, cp] : counts) cj[t] = countJson(cp);
+      out["counts_per_scene"] = cj;
+      json pj = json::object();
+      for (const auto& [parent, cp] : child_counts) pj[parent] = countJson(cp);
+      out["counts_per_parent"] = pj;
+      std::cout << out.dump(2) << "\n";
+      return 0;
+    }
+    std::printf("%s  (%s)\n", c.c_str(), joined(kb.taxonomy().lineage(c), " > ").c_str());
+    std::printf("  occurrence P_occ(%s | scene type):\n", c.c_str());
+    if (occurrence.items.empty()) std::printf("    none observed\n");
+    for (const auto& i : occurrence.items) std::printf("    %-24s %5.3f  (%d instances)\n", i.name.c_str(), i.probability, i.count);
+    printAnswer("  support parents", parents);
+    printAnswer("  support surfaces", surfaces);
+    printAnswer("  attachment sides", sides);
+    if (size) {
+      std::printf("  size (%s, %s): mean %.2f x %.2f x %.2f m; largest extent p10 %.2f, p50 %.2f, p90 %.2f m\n",
+                  size->source.c_str(), backoffText(size->backoff).c_str(), size->width_m, size->depth_m,
+                  size->height_m, size->p10, size->p50, size->p90);
+    } else {
+      std::printf("  size: no observations\n");
+    }
+    for (const auto& [t, cp] : counts) {
+      std::printf("  count per %s scene holding any: mean %.2f, most often %d\n", t.c_str(), cp.mean, cp.most_common);
+    }
+    for (const auto& [parent, cp] : child_counts) {
+      std::printf("  count per %s (%s): mean %.2f, most often %d\n", parent.c_str(), backoffText(cp.backoff).c_str(),
+                  cp.mean, cp.most_common);
+    }
+    std::printf("  relative-position samples: %d; top references:", samples);
+    for (const auto& item : refs->items) std::printf(" %s (%d)", item.name.c_str(), item.count);
+    std::printf("\n  occurs with:");
+    for (const auto& item : co.items) std::printf(" %s (%d)", item.name.c_str(), item.count);
+    std::printf("\n");
     return 0;
   }
   if (*categories) {

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "kb/default_paths.h"
+#include "kbuild/corpus_build.h"
 #include "kbuild/model_import.h"
 
 namespace {
@@ -37,6 +38,35 @@ void printSummary(const kbuild::ModelImportSummary& s, const std::string& kb_pat
   }
 }
 
+void printBuildSummary(const kbuild::CorpusBuildSummary& s, const std::string& kb_path, bool verbose) {
+  std::printf("kbuild build: %d scenes, %d objects, %d support relations, %d relative-position samples -> %s\n",
+              s.scenes, s.objects, s.support_relations, s.relpos_samples, kb_path.c_str());
+  std::printf("  %-14s %6s %7s %8s %8s %8s\n", "reader", "files", "scenes", "objects", "support", "skipped");
+  for (const kbuild::ReaderCounts& r : s.readers) {
+    std::printf("  %-14s %6d %7d %8d %8d %8d\n", r.reader.c_str(), r.files, r.scenes, r.objects,
+                r.support_relations, r.skipped);
+  }
+  if (s.ssg_metres_per_unit > 0) std::printf("  Stanford SSG unit: %.5f m\n", s.ssg_metres_per_unit);
+  std::printf("  time: read %.2f s, mine %.2f s, write %.2f s\n", s.read_seconds, s.mine_seconds, s.write_seconds);
+  if (!s.issues.empty()) {
+    std::printf("problems (%zu%s):\n", s.issues.size(), verbose ? "" : "; --verbose lists them all");
+    size_t shown = 0;
+    for (const kbuild::ImportIssue& issue : s.issues) {
+      if (!verbose && ++shown > 20) break;
+      std::printf("  %s\n", kbuild::formatIssue(issue).c_str());
+    }
+  }
+  if (!s.unmapped_labels.empty()) {
+    std::printf("labels with no category (%zu; add them to data/corpus_labels.tsv):", s.unmapped_labels.size());
+    size_t shown = 0;
+    for (const auto& [label, n] : s.unmapped_labels) {
+      if (!verbose && ++shown > 30) { std::printf(" ..."); break; }
+      std::printf(" %s(%d)", label.c_str(), n);
+    }
+    std::printf("\n");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -63,10 +93,42 @@ int main(int argc, char** argv) {
   models->add_flag("--quiet,-q", quiet, "No progress meter");
   models->add_flag("--verbose,-v", verbose, "List every category note");
 
+  kbuild::CorpusBuildOptions build_options;
+  build_options.kb_path = kb::defaultKbPath();
+  bool build_strict = false, build_verbose = false;
+  CLI::App* build = app.add_subcommand(
+      "build", "Mine spatial priors from scene corpora into a KB that holds the model library");
+  build->add_option("corpora", build_options.inputs,
+                    "Corpus folders or files: Stanford SSG, .sh3d homes, ProcTHOR, scene JSON "
+                    "(default: the embedded corpus " + kb::dataDir() + "/scenes)");
+  build->add_option("--kb", build_options.kb_path, "KB file to update")->capture_default_str();
+  build->add_option("--data", build_options.data_dir, "Curated data folder");
+  build->add_option("--ssg-unit", build_options.ssg_metres_per_unit,
+                    "Metres per Stanford SSG unit (default: estimated from the scenes)");
+  build->add_option("--replicate", build_options.replicate, "Repeat every scene N times (benchmarks)");
+  build->add_flag("--strict", build_strict, "Exit with status 3 when anything was skipped");
+  build->add_flag("--verbose,-v", build_verbose, "List every problem and unmapped label");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  if (*build) {
+    auto built = kbuild::buildPriors(build_options);
+    if (!built) {
+      std::fprintf(stderr, "kbuild: %s\n", built.error().message.c_str());
+      return 1;
+    }
+    printBuildSummary(built.value(), build_options.kb_path, build_verbose);
+    int skipped = 0;
+    for (const auto& issue : built->issues) skipped += issue.skipped ? 1 : 0;
+    if (build_strict && skipped > 0) {
+      std::fprintf(stderr, "kbuild: --strict: %d items were skipped\n", skipped);
+      return 3;
+    }
+    return 0;
   }
 
   options.reuse = !no_reuse;

@@ -43,8 +43,7 @@ TEST(Attachment, StickWithTwoThinAxesCountsAsBlocky) {
 TEST(Attachment, DegenerateSizesFallBackToBottom) {
   EXPECT_EQ(guessAttachment({0, 0, 0}, false), Side::Bottom);
   EXPECT_EQ(guessAttachment({-1, 1, 1}, false), Side::Bottom);
-  EXPECT_EQ(guessAttachment({std::numeric_limits<double>::quiet_NaN(), 1, 1}, false),
-            Side::Bottom);
+  EXPECT_EQ(guessAttachment({std::numeric_limits<double>::quiet_NaN(), 1, 1}, false), Side::Bottom);
   EXPECT_EQ(guessAttachment({0.6, 0.0, 0.4}, false), Side::Back);  // a single-sided picture
 }
 

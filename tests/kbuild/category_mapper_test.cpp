@@ -85,7 +85,7 @@ TEST(CategoryMapper, LongestPhraseWinsThenTheRightmost) {
   kb::Taxonomy t = smallTaxonomy();
   CategoryMapper mapper(t, {}, nullptr);
   EXPECT_EQ(mapper.map("Desk lamp", {}, "").category, "desk lamp");  // not "lamp"
-  EXPECT_EQ(mapper.map("Table lamp", {}, "").category, "lamp");     // head noun on the right
+  EXPECT_EQ(mapper.map("Table lamp", {}, "").category, "lamp");      // head noun on the right
   EXPECT_EQ(mapper.map("Lamp table", {}, "").category, "table");
   CategoryMatch m = mapper.map("Old wooden coffee table 2", {}, "");
   EXPECT_EQ(m.category, "coffee table");
@@ -195,10 +195,10 @@ TEST(CategoryMapper, WordNetSynonymMapsToTheCategoryItself) {
   if (wn == nullptr) GTEST_SKIP() << "SKIPPED: WordNet data absent (install wordnet-base)";
   kb::Taxonomy t = smallTaxonomy();
   CategoryMapper mapper(t, {}, wn);
-  CategoryMatch m = mapper.map("Settee", {}, "Living room");  // WordNet: settee -> sofa? no: a seat
+  CategoryMatch m = mapper.map("Settee", {}, "Living room");  // WordNet: settee -> bench -> seat
   EXPECT_EQ(m.how, How::WordNet);
   EXPECT_TRUE(t.isA(m.category, "seating")) << m.category << ": " << m.note;
-  CategoryMatch lounge = mapper.map("Lounge", {}, "Living room");  // sofa, couch, lounge
+  CategoryMatch lounge = mapper.map("Lounge", {}, "Living room");  // synset {lounge, sofa, couch}
   EXPECT_EQ(lounge.category, "sofa") << lounge.note;
   EXPECT_EQ(lounge.how, How::WordNet);
 }
@@ -262,8 +262,7 @@ TEST_F(RealCatalogNames, SofasAndChairs) {
 }
 
 TEST_F(RealCatalogNames, ElectronicsAndTableware) {
-  EXPECT_EQ(map("Wall flat TV", {"Electronics", "Appliance", "Television"}).category,
-            "television");
+  EXPECT_EQ(map("Wall flat TV", {"Electronics", "Appliance", "Television"}).category, "television");
   EXPECT_EQ(map("TV 16:9").category, "television");
   EXPECT_EQ(map("Apple iMac 2004", {"Computer", "Desktop", "PC"}, "Office").category,
             "desktop computer");
@@ -296,7 +295,7 @@ TEST_F(RealCatalogNames, PeopleVehiclesAndExteriorAreExcludedButPlantsKept) {
   EXPECT_TRUE(excluded("Smart car", {"SCPTS"}, "Vehicles"));
   EXPECT_TRUE(excluded("Palm tree", {"Outdoor", "Garden"}, "Exterior"));
   EXPECT_TRUE(excluded("Bench", {"Outdoor"}, "Exterior"));
-  EXPECT_TRUE(excluded("Street lamp", {"Outdoor"}, "Lights"));        // under exterior
+  EXPECT_TRUE(excluded("Street lamp", {"Outdoor"}, "Lights"));  // under exterior
   EXPECT_TRUE(excluded("Fence", {"Blend Swap", "Railing"}, "Miscellaneous"));
   EXPECT_TRUE(excluded("Round swimming pool", {}, "Miscellaneous"));
   EXPECT_FALSE(excluded("Ficus", {"Tree", "Patio", "Plant"}, "Living room"));

@@ -11,9 +11,7 @@
 namespace kbuild {
 namespace {
 
-std::array<float, 3> rgb255(int r, int g, int b) {
-  return {r / 255.0f, g / 255.0f, b / 255.0f};
-}
+std::array<float, 3> rgb255(int r, int g, int b) { return {r / 255.0f, g / 255.0f, b / 255.0f}; }
 
 TEST(ColourVocabulary, PureColoursGetTheirOwnWords) {
   const ColourVocabulary vocabulary = ColourVocabulary::builtin();
@@ -33,17 +31,17 @@ TEST(ColourVocabulary, PureColoursGetTheirOwnWords) {
 
 TEST(ColourVocabulary, NearColoursGetTheNearestWord) {
   const ColourVocabulary vocabulary = ColourVocabulary::builtin();
-  EXPECT_EQ(vocabulary.nearest(rgb255(139, 0, 0)), "red");      // dark red
-  EXPECT_EQ(vocabulary.nearest(rgb255(128, 0, 32)), "red");     // burgundy
+  EXPECT_EQ(vocabulary.nearest(rgb255(139, 0, 0)), "red");   // dark red
+  EXPECT_EQ(vocabulary.nearest(rgb255(128, 0, 32)), "red");  // burgundy
   const std::string tan = vocabulary.nearest(rgb255(210, 180, 140));
   EXPECT_TRUE(tan == "beige" || tan == "brown") << tan;
-  EXPECT_EQ(vocabulary.nearest(rgb255(0, 0, 128)), "blue");     // navy, not purple
-  EXPECT_EQ(vocabulary.nearest(rgb255(93, 67, 45)), "brown");   // walnut
+  EXPECT_EQ(vocabulary.nearest(rgb255(0, 0, 128)), "blue");      // navy, not purple
+  EXPECT_EQ(vocabulary.nearest(rgb255(93, 67, 45)), "brown");    // walnut
   EXPECT_EQ(vocabulary.nearest(rgb255(211, 211, 211)), "gray");  // light gray
-  EXPECT_EQ(vocabulary.nearest(rgb255(54, 69, 79)), "gray");    // charcoal
+  EXPECT_EQ(vocabulary.nearest(rgb255(54, 69, 79)), "gray");     // charcoal
   EXPECT_EQ(vocabulary.nearest(rgb255(15, 15, 18)), "black");
   EXPECT_EQ(vocabulary.nearest(rgb255(250, 250, 245)), "white");
-  EXPECT_EQ(vocabulary.nearest(rgb255(34, 139, 34)), "green");  // forest green
+  EXPECT_EQ(vocabulary.nearest(rgb255(34, 139, 34)), "green");   // forest green
   EXPECT_EQ(vocabulary.nearest(rgb255(255, 105, 180)), "pink");  // hot pink
 }
 
@@ -139,8 +137,8 @@ TEST(NameColours, MaterialsOfOneWordAddUp) {
 TEST(NameColours, AtMostThreeWordsAndAlwaysOneWhenNoneReachesTheShare) {
   std::vector<std::pair<kb::Vec3, Material>> boxes;
   const char* names[] = {"red", "green", "blue", "yellow", "white", "black"};
-  const std::array<float, 3> colours[] = {rgb255(255, 0, 0),   rgb255(0, 128, 0),
-                                          rgb255(0, 0, 255),   rgb255(255, 255, 0),
+  const std::array<float, 3> colours[] = {rgb255(255, 0, 0),     rgb255(0, 128, 0),
+                                          rgb255(0, 0, 255),     rgb255(255, 255, 0),
                                           rgb255(255, 255, 255), rgb255(0, 0, 0)};
   for (int k = 0; k < 6; ++k) {
     boxes.push_back({{1.0 + 0.05 * (6 - k), 1.0, 1.0}, test::plainMaterial(names[k], colours[k])});

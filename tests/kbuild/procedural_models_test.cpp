@@ -33,9 +33,9 @@ Key key(const Mesh& mesh, uint32_t index) {
 TEST(ProceduralModels, CoverTheCategoriesTheCatalogsLack) {
   std::set<std::string> categories;
   for (const ProceduralModel& m : models()) categories.insert(m.category);
-  for (const char* category : {"monitor", "computer mouse", "keyboard", "book", "painting",
-                               "picture frame", "mirror", "pillow", "sandwich", "bowl",
-                               "desktop computer", "floor lamp"}) {
+  for (const char* category :
+       {"monitor", "computer mouse", "keyboard", "book", "painting", "picture frame", "mirror",
+        "pillow", "sandwich", "bowl", "desktop computer", "floor lamp"}) {
     EXPECT_TRUE(categories.count(category)) << category;
   }
   int books = 0;
@@ -93,7 +93,8 @@ TEST(ProceduralModels, EverySurfaceIsClosed) {
     const Mesh& mesh = m.mesh;
     for (size_t t = 0; t < mesh.triangleCount(); ++t) {
       for (int k = 0; k < 3; ++k) {
-        Key a = key(mesh, mesh.indices[3 * t + k]), b = key(mesh, mesh.indices[3 * t + (k + 1) % 3]);
+        Key a = key(mesh, mesh.indices[3 * t + k]),
+            b = key(mesh, mesh.indices[3 * t + (k + 1) % 3]);
         ++edges[{a, b}];
       }
     }
@@ -173,8 +174,8 @@ TEST(ProceduralModels, AreColouredAndNamedForTheirMaterials) {
 }
 
 TEST(ProceduralModels, WallPiecesFaceForwardAndHangAboveTheFloor) {
-  for (const char* id : {"proc:painting-landscape", "proc:painting-abstract", "proc:mirror",
-                         "proc:picture-frame"}) {
+  for (const char* id :
+       {"proc:painting-landscape", "proc:painting-abstract", "proc:mirror", "proc:picture-frame"}) {
     const ProceduralModel* m = byId(id);
     ASSERT_NE(m, nullptr) << id;
     EXPECT_GT(m->entry.elevation_m, 0.8) << id;

@@ -1,10 +1,9 @@
 // The Embree ray caster: every crossing in order, nearest hit, normals, bad meshes.
-#include "kbuild/raycast_embree.h"
-
 #include <gtest/gtest.h>
 
 #include <thread>
 
+#include "kbuild/raycast_embree.h"
 #include "kbuild/test_meshes.h"
 
 namespace kbuild {

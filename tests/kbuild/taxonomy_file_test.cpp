@@ -84,13 +84,17 @@ TEST(TaxonomyFile, RealTableHasTheEvaluationsCategories) {
   auto t = loadTaxonomyFile(kTaxonomyPath);
   ASSERT_TRUE(t.ok()) << t.error().message;
   // Every category named in ../shared/eval/dev.jsonl, and the words its texts use.
-  for (const char* name :
-       {"armchair", "bathtub", "bed", "book", "bookcase", "bottle", "bowl", "cake", "candle",
-        "chair", "coffee table", "computer", "computer mouse", "counter", "desk", "dining table",
-        "dresser", "floor lamp", "glass", "keyboard", "lamp", "laptop", "microwave", "monitor",
-        "nightstand", "painting", "piano", "plant", "plate", "refrigerator", "rug", "sandwich",
-        "sink", "sofa", "speaker", "table", "television", "toilet", "trash can", "vase",
-        "wardrobe"}) {
+  for (const char* name : {"armchair",       "bathtub",      "bed",          "book",
+                           "bookcase",       "bottle",       "bowl",         "cake",
+                           "candle",         "chair",        "coffee table", "computer",
+                           "computer mouse", "counter",      "desk",         "dining table",
+                           "dresser",        "floor lamp",   "glass",        "keyboard",
+                           "lamp",           "laptop",       "microwave",    "monitor",
+                           "nightstand",     "painting",     "piano",        "plant",
+                           "plate",          "refrigerator", "rug",          "sandwich",
+                           "sink",           "sofa",         "speaker",      "table",
+                           "television",     "toilet",       "trash can",    "vase",
+                           "wardrobe"}) {
     EXPECT_TRUE(t->contains(name)) << name;
   }
   EXPECT_EQ(t->resolve("couch"), "sofa");

@@ -17,11 +17,11 @@ void ensureMaterial(Mesh& mesh, uint32_t material) {
 void appendFace(Mesh& mesh, const kb::Vec3 (&p)[4], kb::Vec3 normal, uint32_t material) {
   const uint32_t base = static_cast<uint32_t>(mesh.vertexCount());
   for (const kb::Vec3& v : p) {
-    mesh.positions.insert(mesh.positions.end(),
-                          {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)});
-    mesh.normals.insert(mesh.normals.end(), {static_cast<float>(normal.x),
-                                             static_cast<float>(normal.y),
-                                             static_cast<float>(normal.z)});
+    mesh.positions.insert(mesh.positions.end(), {static_cast<float>(v.x), static_cast<float>(v.y),
+                                                 static_cast<float>(v.z)});
+    mesh.normals.insert(
+        mesh.normals.end(),
+        {static_cast<float>(normal.x), static_cast<float>(normal.y), static_cast<float>(normal.z)});
     mesh.uvs.insert(mesh.uvs.end(), {0.0f, 0.0f});
   }
   const bool ccw = kb::dot(kb::cross(p[1] - p[0], p[2] - p[0]), normal) > 0;
@@ -48,15 +48,21 @@ void appendBox(Mesh& mesh, kb::Vec3 lo, kb::Vec3 hi, uint32_t material) {
   for (int side = 0; side < 2; ++side) {
     const double s = side == 0 ? -1 : 1;
     appendFace(mesh,
-               {{x[side], y[0], z[0]}, {x[side], y[1], z[0]}, {x[side], y[1], z[1]},
+               {{x[side], y[0], z[0]},
+                {x[side], y[1], z[0]},
+                {x[side], y[1], z[1]},
                 {x[side], y[0], z[1]}},
                {s, 0, 0}, material);
     appendFace(mesh,
-               {{x[0], y[side], z[0]}, {x[1], y[side], z[0]}, {x[1], y[side], z[1]},
+               {{x[0], y[side], z[0]},
+                {x[1], y[side], z[0]},
+                {x[1], y[side], z[1]},
                 {x[0], y[side], z[1]}},
                {0, s, 0}, material);
     appendFace(mesh,
-               {{x[0], y[0], z[side]}, {x[1], y[0], z[side]}, {x[1], y[1], z[side]},
+               {{x[0], y[0], z[side]},
+                {x[1], y[0], z[side]},
+                {x[1], y[1], z[side]},
                 {x[0], y[1], z[side]}},
                {0, 0, s}, material);
   }
@@ -108,10 +114,10 @@ Mesh makeBookcase(const BookcaseSpec& spec) {
   Mesh mesh;
   const double hw = spec.width_m / 2, hd = spec.depth_m / 2, b = spec.board_m;
   const double top_bottom = spec.height_m - b;
-  appendBox(mesh, {-hw, -hd, 0}, {-hw + b, hd, top_bottom});           // left side
-  appendBox(mesh, {hw - b, -hd, 0}, {hw, hd, top_bottom});             // right side
-  appendBox(mesh, {-hw, -hd, top_bottom}, {hw, hd, spec.height_m});    // top
-  appendBox(mesh, {-hw + b, hd - b, 0}, {hw - b, hd, top_bottom});     // back
+  appendBox(mesh, {-hw, -hd, 0}, {-hw + b, hd, top_bottom});             // left side
+  appendBox(mesh, {hw - b, -hd, 0}, {hw, hd, top_bottom});               // right side
+  appendBox(mesh, {-hw, -hd, top_bottom}, {hw, hd, spec.height_m});      // top
+  appendBox(mesh, {-hw + b, hd - b, 0}, {hw - b, hd, top_bottom});       // back
   appendBox(mesh, {-hw + b, -hd, 0}, {hw - b, -hd + b, spec.plinth_m});  // kick plate
   for (double top : bookcaseShelfHeights(spec)) {
     appendBox(mesh, {-hw + b, -hd, top - b}, {hw - b, hd - b, top});
@@ -152,9 +158,10 @@ Mesh makeChair(const ChairSpec& spec) {
 Mesh makeSofa(const SofaSpec& spec) {
   Mesh mesh;
   const double hw = spec.width_m / 2, hd = spec.depth_m / 2, a = spec.arm_width_m;
-  appendBox(mesh, {-hw + a, -hd, 0}, {hw - a, hd, spec.base_height_m});                    // base
-  appendBox(mesh, {-hw + a, hd - spec.back_depth_m, spec.base_height_m}, {hw - a, hd, spec.height_m});
-  appendBox(mesh, {-hw, -hd, 0}, {-hw + a, hd, spec.arm_height_m});                        // arms
+  appendBox(mesh, {-hw + a, -hd, 0}, {hw - a, hd, spec.base_height_m});  // base
+  appendBox(mesh, {-hw + a, hd - spec.back_depth_m, spec.base_height_m},
+            {hw - a, hd, spec.height_m});
+  appendBox(mesh, {-hw, -hd, 0}, {-hw + a, hd, spec.arm_height_m});  // arms
   appendBox(mesh, {hw - a, -hd, 0}, {hw, hd, spec.arm_height_m});
   const int n = std::max(1, spec.cushion_count);
   const double inner = spec.width_m - 2 * a;

@@ -13,13 +13,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct ToolRun {
   int status = -1;
   std::string output;
 };
 
-Run run(const std::string& command) {
-  Run r;
+ToolRun run(const std::string& command) {
+  ToolRun r;
   FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return r;
   char buffer[4096];
@@ -33,16 +33,16 @@ Run run(const std::string& command) {
 std::string bin(const std::string& tool) { return std::string(SCENESEER_BIN_DIR) + "/" + tool; }
 
 TEST(Tools, HelpNamesTheDefaultKb) {
-  Run kb = run(bin("kb") + " --help");
+  ToolRun kb = run(bin("kb") + " --help");
   EXPECT_EQ(kb.status, 0);
   EXPECT_NE(kb.output.find("Default KB:"), std::string::npos) << kb.output;
-  Run kbuild = run(bin("kbuild") + " models --help");
+  ToolRun kbuild = run(bin("kbuild") + " models --help");
   EXPECT_EQ(kbuild.status, 0);
   EXPECT_NE(kbuild.output.find("--strict"), std::string::npos) << kbuild.output;
 }
 
 TEST(Tools, KbWithoutAKbFileSaysHowToMakeOne) {
-  Run r = run(bin("kb") + " --kb /nonexistent/x.kb categories");
+  ToolRun r = run(bin("kb") + " --kb /nonexistent/x.kb categories");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("kbuild models"), std::string::npos) << r.output;
 }
@@ -56,12 +56,12 @@ TEST(Tools, StrictImportExitsThreeWhenAModelIsSkipped) {
                              {"t/model.obj", kbtest::tableObj()},
                              {"t/model.mtl", "newmtl oak\nKd 0.5 0.3 0.1\n"}});
   const std::string kb = (dir.path() / "s.kb").string();
-  Run lenient = run(bin("kbuild") + " models " + catalog + " --kb " + kb + " --no-procedural --quiet");
+  ToolRun lenient = run(bin("kbuild") + " models " + catalog + " --kb " + kb + " --no-procedural --quiet");
   EXPECT_EQ(lenient.status, 0) << lenient.output;
   EXPECT_NE(lenient.output.find("T#gone"), std::string::npos) << lenient.output;
-  Run strict = run(bin("kbuild") + " models " + catalog + " --kb " + kb + " --no-procedural --strict --quiet");
+  ToolRun strict = run(bin("kbuild") + " models " + catalog + " --kb " + kb + " --no-procedural --strict --quiet");
   EXPECT_EQ(strict.status, 3) << strict.output;
-  Run missing = run(bin("kb") + " --kb " + kb + " model no-such-id");
+  ToolRun missing = run(bin("kb") + " --kb " + kb + " model no-such-id");
   EXPECT_EQ(missing.status, 4) << missing.output;
 }
 
@@ -70,10 +70,10 @@ TEST(Tools, ImportOfARealCatalogAnswersModelQueries) {
   if (!fs::exists(catalog)) GTEST_SKIP() << "SKIPPED: " << catalog << " absent (install sweethome3d-furniture)";
   kbtest::TempDir dir;
   const std::string kb = (dir.path() / "real.kb").string();
-  Run import = run(bin("kbuild") + " models " + catalog + " --kb " + kb + " --quiet");
+  ToolRun import = run(bin("kbuild") + " models " + catalog + " --kb " + kb + " --quiet");
   ASSERT_EQ(import.status, 0) << import.output;
 
-  Run search = run(bin("kb") + " --kb " + kb + " models table --json");
+  ToolRun search = run(bin("kb") + " --kb " + kb + " models table --json");
   ASSERT_EQ(search.status, 0) << search.output;
   auto hits = nlohmann::json::parse(search.output, nullptr, false);
   ASSERT_TRUE(hits.is_array() && !hits.empty()) << search.output;
@@ -81,11 +81,11 @@ TEST(Tools, ImportOfARealCatalogAnswersModelQueries) {
   EXPECT_NE(std::find(lineage.begin(), lineage.end(), "table"), lineage.end()) << search.output.substr(0, 400);
   EXPECT_FALSE(hits[0]["surfaces"].empty()) << "a table has a top";
 
-  Run model = run(bin("kb") + " --kb " + kb + " model " + hits[0]["id"].get<std::string>());
+  ToolRun model = run(bin("kb") + " --kb " + kb + " model " + hits[0]["id"].get<std::string>());
   EXPECT_EQ(model.status, 0);
   EXPECT_NE(model.output.find("surfaces"), std::string::npos) << model.output;
 
-  Run categories = run(bin("kb") + " --kb " + kb + " categories");
+  ToolRun categories = run(bin("kb") + " --kb " + kb + " categories");
   EXPECT_EQ(categories.status, 0);
   EXPECT_NE(categories.output.find("furniture"), std::string::npos);
 }

@@ -14,8 +14,8 @@ const WordNet* wordNetOrNull() {
   return wn.ok() ? wn.value() : nullptr;
 }
 
-#define REQUIRE_WORDNET(wn)                                                      \
-  const WordNet* wn = wordNetOrNull();                                           \
+#define REQUIRE_WORDNET(wn)            \
+  const WordNet* wn = wordNetOrNull(); \
   if (wn == nullptr) GTEST_SKIP() << "SKIPPED: WordNet data absent (install wordnet-base)"
 
 bool contains(const std::vector<std::string>& words, const std::string& word) {

@@ -17,6 +17,7 @@
 namespace kb {
 
 class Database;
+class Priors;
 
 /// A model found by a keyword search, with the score it was ranked by (higher is better).
 struct ModelHit {
@@ -73,6 +74,10 @@ class KnowledgeBase {
   /// Everything the import recorded.
   Result<std::vector<RecordedIssue>> importIssues() const;
 
+  /// The spatial priors (kb/priors.h), read on first use; empty when no corpus was mined.
+  /// `k` is the backoff threshold of the first call.
+  Result<const Priors*> priors(int k = 5) const;
+
  private:
   KnowledgeBase(std::string path, std::unique_ptr<Database> db);
   Status loadTaxonomy();
@@ -81,6 +86,7 @@ class KnowledgeBase {
   std::string path_;
   std::unique_ptr<Database> db_;
   Taxonomy taxonomy_;
+  mutable std::unique_ptr<Priors> priors_;
 };
 
 }  // namespace kb

@@ -65,7 +65,9 @@ class CategoryMapper {
   ///    ("Lights" -> lamp, "Vehicles" -> vehicle, "Exterior" -> exterior, ...);
   /// 6. WordNet again, when its chain reached only the root: the noun is added under "object";
   /// 7. unknown: "object".
-  /// Thread-safe (calls are serialised); deterministic for a given taxonomy and overrides.
+  /// Calls are serialised, so threads may share a mapper; but since a call may add to the
+  /// taxonomy, nothing else may read the taxonomy while calls are running. Deterministic for
+  /// a given taxonomy, override table and WordNet.
   CategoryMatch map(const std::string& model_name, const std::vector<std::string>& tags,
                     const std::string& catalog_category);
 

@@ -37,6 +37,13 @@ struct CorpusObject {
   int line = 0;  ///< Line (or object index) in the source, for messages.
 };
 
+/// A relation the corpus itself annotates between two objects (the Stanford scenes carry
+/// "near", "leftside", "front"...), in the project's relation vocabulary where it maps.
+struct CorpusRelation {
+  std::string relation;  ///< near, next_to, left_of, right_of, in_front_of, behind, under, on...
+  int a = -1, b = -1;    ///< Object indices: relation(a, b).
+};
+
 struct CorpusScene {
   std::string id;           ///< Unique within the corpus: "<file stem>" or "<file stem>/<room>".
   std::string source_path;  ///< The file it came from.
@@ -47,6 +54,7 @@ struct CorpusScene {
   kb::Polygon2 room_polygon;  ///< Floor outline, CCW, metres; empty when unknown.
   double room_height_m = 0;   ///< 0 when unknown.
   std::vector<CorpusObject> objects;
+  std::vector<CorpusRelation> relations;  ///< Annotated relations, where the corpus has them.
 };
 
 /// Counts of what a reader read and what it skipped, per reader, for the summary.

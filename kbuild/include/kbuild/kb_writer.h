@@ -12,6 +12,7 @@
 #include "kb/result.h"
 #include "kb/taxonomy.h"
 #include "kbuild/import_issue.h"
+#include "kbuild/prior_miner.h"
 
 namespace kbuild {
 
@@ -24,12 +25,29 @@ struct InputRecord {
   int skipped = 0;
 };
 
+/// Provenance of one corpus input.
+struct CorpusInputRecord {
+  std::string path, reader, content_hash;
+  int scenes = 0, objects = 0, support_relations = 0, skipped = 0;
+};
+
 struct KbContents {
   const kb::Taxonomy* taxonomy = nullptr;  ///< Required.
   std::vector<kb::ModelRecord> models;
   std::vector<InputRecord> inputs;
   ImportIssues issues;  ///< Problems and notes, stored in import_issues.
+  std::string issue_stage = "models";  ///< "models" or "corpus": which step reported them.
   std::vector<std::pair<std::string, std::string>> meta;  ///< Extra meta rows.
+
+  /// The priors to write, or null to carry them over from `carry_from` (or to write none).
+  const MinedPriors* priors = nullptr;
+  std::vector<CorpusInputRecord> corpus_inputs;
+  /// When set, the model tables (models, surfaces, search, inputs, import issues, model
+  /// sizes) are copied from this KB instead of being written from `models`.
+  bool carry_models = false;
+  /// A KB of the current schema whose model or prior tables are carried over (see above and
+  /// `priors`); empty for none.
+  std::string carry_from;
 };
 
 /// Writes `contents` to `kb_path`. Errors: a model whose category is not in the taxonomy or

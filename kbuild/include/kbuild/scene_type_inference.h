@@ -6,12 +6,15 @@
 // "DiningTable" -> "dining table", "Double bed" -> "double bed"), then keyword evidence is
 // scored per type:
 //   bathroom    +3 per toilet, bathtub, bath, shower, washbasin, bidet
-//   bedroom     +3 per bed (the word "bed"; "sofa bed" counts as a sofa), bunk, crib
+//   bedroom     +3 per bed (the word "bed"; "sofa bed" counts as a sofa), bunk, crib, cradle;
+//               +1 per nightstand, bedside table, wardrobe
 //   kitchen     +2 per stove, oven, cooker, refrigerator, fridge, dishwasher, hob, cooktop,
 //               range hood, microwave; +1 per other label with the word "kitchen"
-//   office      +2 per desk, when some monitor, computer, laptop, keyboard or pc is present
+//   office      +2 per desk, when some monitor, computer, laptop, keyboard or pc is present,
+//               or office furniture (a label with the word "office" such as "office chair",
+//               a file cabinet)
 //   dining room +2 once, when a dining table (the words "dining" and "table" in one label)
-//               and at least two chairs are present
+//               and at least two chairs are present, or a table and two dining chairs
 //   living room +1 per sofa, couch, tv, television, armchair, coffee table, fireplace
 // The highest score wins; ties go to the earlier type in the order above. No evidence gives
 // "unknown".

@@ -12,8 +12,8 @@
 //    room_height_m is the level's height, else the home's wallHeight, else 0. z = 0 is the
 //    room's level floor.
 //  - Scenes: every named room, in document order, id "<stem>/<name>" ("#<n>" appended to a
-//    repeated name); unnamed rooms only when furniture stands in them, id "<stem>/room<n>"
-//    (n = 1-based position among the home's rooms). The scene type comes from the room
+//    repeated name); unnamed rooms only when furniture other than doors and windows stands
+//    in them, id "<stem>/room<n>" (n = 1-based position among the home's rooms). The scene type comes from the room
 //    name (sh3dRoomType); unknown names and unnamed rooms get inferSceneType over the labels.
 //  - Furniture: <pieceOfFurniture>, <light>, <doorOrWindow>; <furnitureGroup>s are flattened
 //    (their pieces carry absolute coordinates). A piece belongs to the smallest room of its

@@ -26,7 +26,13 @@
 //    A parent that was skipped leaves the child Unknown (inferSupport can fill it).
 //  - Labels are the node categories; attribute words go to CorpusObject::attributes; the
 //    scene type is inferred from "<attributes> <label>" strings (scene_type_inference.h).
-//  - group_relation_anno nodes, the other pair relations and the edge list are not read.
+//  - Pair relations between two kept objects go to CorpusScene::relations in the project's
+//    words: vertsupport and horizonsupport -> on, front -> in_front_of, back -> behind,
+//    near, under, and leftside -> right_of, rightside -> left_of. The last two swap because
+//    the corpus puts a "leftside" object at the reference's +X (checked: 2844 of 3213), its
+//    own left as it would see it, while the project names sides as a viewer in front of the
+//    object sees them (left = -X). onleft/onright/oncenter, pairaround, pairaligned,
+//    group_relation_anno nodes and the edge list are not read.
 // Problems: a missing or broken header (first line, modelCount) is an Error for the scene;
 // a malformed line, a missing field, NaN or a singular transform is an ImportIssue with the
 // file and line and skips that model (skipped = true); the rest of the file is read.

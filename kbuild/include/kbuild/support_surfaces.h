@@ -8,10 +8,10 @@
 // (within slab_thickness_m) is taken as that slab's underside, as is a sheet a little further
 // below that faces the opposite way. Only that relative orientation of two crossings is used,
 // which survives a globally flipped winding; doubled faces count as two-sided and fall back to
-// the distance rule. Nothing depends on normals pointing outwards. A crossing on a near-horizontal triangle with free
-// air above it, at least min_clearance_m high, is a support sample. Samples are grouped into
-// regions by grid connectivity and height; big enough regions become surfaces. The grid cell
-// follows the footprint (about 128 cells along the longer side), so a model costs a few
+// the distance rule. Nothing depends on normals pointing outwards. A crossing on a near-horizontal
+// triangle with free air above it, at least min_clearance_m high, is a support sample. Samples are
+// grouped into regions by grid connectivity and height; big enough regions become surfaces. The
+// grid cell follows the footprint (about 128 cells along the longer side), so a model costs a few
 // thousand to twenty thousand rays.
 #pragma once
 
@@ -60,6 +60,6 @@ struct SurfaceOptions {
 /// An empty or flat-footprint mesh gives no surfaces.
 /// Errors: a mesh that cannot be ray-cast (index out of range, non-finite position).
 kb::Result<std::vector<kb::SupportSurface>> findSupportSurfaces(const Mesh& canonical_mesh,
-                                                               const SurfaceOptions& options = {});
+                                                                const SurfaceOptions& options = {});
 
 }  // namespace kbuild

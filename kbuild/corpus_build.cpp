@@ -1,0 +1,302 @@
+// The KB builder pipeline: read corpora, map labels, complete scenes, mine, write.
+#include "kbuild/corpus_build.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "kb/default_paths.h"
+#include "kb/knowledge_base.h"
+#include "kbuild/category_mapper.h"
+#include "kbuild/content_hash.h"
+#include "kbuild/kb_writer.h"
+#include "kbuild/prior_miner.h"
+#include "kbuild/procthor_reader.h"
+#include "kbuild/scene_json_reader.h"
+#include "kbuild/scene_type_inference.h"
+#include "kbuild/sh3d_reader.h"
+#include "kbuild/ssg_reader.h"
+#include "kbuild/support_inference.h"
+#include "kbuild/wordnet.h"
+
+namespace kbuild {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string fileHash(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return ContentHash().add(std::string_view(bytes.str())).hex();
+}
+
+std::vector<fs::path> filesWithExtension(const fs::path& dir, const std::string& extension) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name.size() > extension.size() &&
+        name.compare(name.size() - extension.size(), extension.size(), extension) == 0) {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Corpus label -> category table (data/corpus_labels.tsv); "-" marks labels to drop.
+kb::Result<std::map<std::string, std::string>> loadLabelTable(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) return kb::fail(path.string() + ": cannot read the corpus label table");
+  std::map<std::string, std::string> table;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty() || line[0] == '#') continue;
+    size_t tab = line.find('\t');
+    if (tab == std::string::npos) {
+      return kb::fail(path.string() + ":" + std::to_string(number) + ": expected label<TAB>category");
+    }
+    table[line.substr(0, tab)] = line.substr(tab + 1);
+  }
+  return table;
+}
+
+// "DiningTable" -> "dining table", "desk_lamp" -> "desk lamp".
+std::string humanise(const std::string& label) {
+  std::string out;
+  for (size_t i = 0; i < label.size(); ++i) {
+    char c = label[i];
+    if (c == '_' || c == '-') {
+      out += ' ';
+      continue;
+    }
+    bool upper = std::isupper(static_cast<unsigned char>(c));
+    if (upper && i > 0 && std::islower(static_cast<unsigned char>(label[i - 1]))) out += ' ';
+    out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return out;
+}
+
+class LabelMapper {
+ public:
+  LabelMapper(std::map<std::string, std::string> table, CategoryMapper& mapper)
+      : table_(std::move(table)), mapper_(mapper) {}
+
+  /// The category of a label, or "" when it names nothing to mine.
+  const std::string& map(const std::string& label, std::map<std::string, int>& unmapped) {
+    auto cached = cache_.find(label);
+    if (cached != cache_.end()) {
+      if (cached->second.empty() && !dropped_.count(label)) ++unmapped[label];
+      return cached->second;
+    }
+    std::string category;
+    auto it = table_.find(label);
+    if (it == table_.end()) it = table_.find(humanise(label));
+    if (it != table_.end()) {
+      if (it->second == "-") dropped_.insert(label);
+      else category = it->second;
+    } else {
+      CategoryMatch match = mapper_.map(humanise(label), {}, "");
+      if (match.how != CategoryMatch::How::Unknown) category = match.category;
+      else ++unmapped[label];
+    }
+    return cache_[label] = category;
+  }
+
+ private:
+  std::map<std::string, std::string> table_;
+  CategoryMapper& mapper_;
+  std::map<std::string, std::string> cache_;
+  std::set<std::string> dropped_;
+};
+
+struct ReadInput {
+  std::string reader;
+  std::vector<fs::path> files;
+  fs::path procthor_assets;
+};
+
+kb::Result<ReadInput> classify(const std::string& input) {
+  const fs::path path(input);
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) {
+    if (path.extension() == ".ssg") return ReadInput{"stanford-ssg", {path}, {}};
+    if (path.extension() == ".sh3d") return ReadInput{"sh3d", {path}, {}};
+    if (path.extension() == ".json") return ReadInput{"scene-json", {path}, {}};
+    return kb::fail(input + ": not a corpus file (expected .ssg, .sh3d or .json, or a folder)");
+  }
+  if (!fs::is_directory(path, ec)) return kb::fail(input + ": no such file or folder");
+  if (fs::exists(path / "asset-database.json")) {
+    return ReadInput{"procthor", filesWithExtension(path, ".jsonl.gz"), path / "asset-database.json"};
+  }
+  for (const auto& [reader, extension] : std::vector<std::pair<std::string, std::string>>{
+           {"stanford-ssg", ".ssg"}, {"sh3d", ".sh3d"}, {"scene-json", ".json"}}) {
+    auto files = filesWithExtension(path, extension);
+    if (!files.empty()) return ReadInput{reader, files, {}};
+  }
+  return kb::fail(input + ": no .ssg, .sh3d, scene .json or ProcTHOR files in this folder");
+}
+
+}  // namespace
+
+kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
+  CorpusBuildSummary summary;
+  if (options.kb_path.empty()) return kb::fail("no KB path given (--kb)");
+  auto opened = kb::KnowledgeBase::open(options.kb_path);
+  if (!opened) {
+    return kb::fail(opened.error().message + " (run `kbuild models` first: priors are added to a KB that holds the model library)");
+  }
+  kb::Taxonomy taxonomy = (*opened)->taxonomy();
+  opened.value().reset();
+
+  const fs::path data_dir = options.data_dir.empty() ? fs::path(kb::dataDir()) : fs::path(options.data_dir);
+  auto labels = loadLabelTable(data_dir / "corpus_labels.tsv");
+  if (!labels) return labels.error();
+  auto overrides = loadNameOverrides((data_dir / "model_names.tsv").string());
+  if (!overrides) return overrides.error();
+  const WordNet* wordnet = nullptr;
+  if (auto wn = WordNet::instance()) wordnet = wn.value();
+  CategoryMapper mapper(taxonomy, overrides.value(), wordnet);
+  LabelMapper label_mapper(std::move(labels).value(), mapper);
+
+  // Phase: read.
+  const auto read_start = Clock::now();
+  std::vector<std::string> inputs = options.inputs;
+  if (inputs.empty()) inputs.push_back((data_dir / "scenes").string());
+  std::vector<CorpusScene> scenes;
+  std::vector<CorpusInputRecord> provenance;
+  std::map<std::string, ReaderCounts> counts;
+  for (const std::string& input : inputs) {
+    auto classified = classify(input);
+    if (!classified) {
+      summary.issues.push_back({input, "", 0, classified.error().message, true});
+      continue;
+    }
+    const ReadInput& in = classified.value();
+    ReaderCounts& rc = counts[in.reader];
+    rc.reader = in.reader;
+    double scale = options.ssg_metres_per_unit;
+    if (in.reader == "stanford-ssg" && scale <= 0) {
+      std::vector<std::string> paths;
+      for (const auto& f : in.files) paths.push_back(f.string());
+      scale = estimateSsgUnitScale(paths);
+      summary.ssg_metres_per_unit = scale;
+    }
+    std::optional<ProcthorAssets> assets;
+    if (in.reader == "procthor") {
+      auto loaded = ProcthorAssets::load(in.procthor_assets.string());
+      if (!loaded) {
+        summary.issues.push_back({in.procthor_assets.string(), "", 0, loaded.error().message, true});
+        continue;
+      }
+      assets = std::move(loaded).value();
+    }
+    for (const fs::path& file : in.files) {
+      const size_t issues_before = summary.issues.size();
+      std::vector<CorpusScene> read;
+      if (in.reader == "stanford-ssg") {
+        auto scene = readSsgFile(file.string(), scale, summary.issues);
+        if (scene) read.push_back(std::move(scene).value());
+        else summary.issues.push_back({file.string(), "", 0, scene.error().message, true});
+      } else if (in.reader == "sh3d") {
+        auto home = readSh3dHome(file.string(), summary.issues);
+        if (home) read = std::move(home).value();
+        else summary.issues.push_back({file.string(), "", 0, home.error().message, true});
+      } else if (in.reader == "procthor") {
+        auto houses = readProcthorHouses(file.string(), *assets, summary.issues);
+        if (houses) read = std::move(houses).value();
+        else summary.issues.push_back({file.string(), "", 0, houses.error().message, true});
+      } else {
+        std::ifstream stream(file, std::ios::binary);
+        std::ostringstream text;
+        text << stream.rdbuf();
+        auto scene = readSceneJson(text.str(), file.string(), summary.issues);
+        if (scene) read.push_back(std::move(scene).value());
+        else summary.issues.push_back({file.string(), "", 0, scene.error().message, true});
+      }
+      int skipped = 0;
+      for (size_t i = issues_before; i < summary.issues.size(); ++i) skipped += summary.issues[i].skipped ? 1 : 0;
+      CorpusInputRecord record{file.string(), in.reader, fileHash(file), 0, 0, 0, skipped};
+      ++rc.files;
+      rc.skipped += skipped;
+      for (CorpusScene& scene : read) {
+        ++record.scenes;
+        record.objects += static_cast<int>(scene.objects.size());
+        for (const CorpusObject& o : scene.objects) record.support_relations += o.support == SupportKind::Object ? 1 : 0;
+        scenes.push_back(std::move(scene));
+      }
+      rc.scenes += record.scenes;
+      rc.objects += record.objects;
+      rc.support_relations += record.support_relations;
+      provenance.push_back(record);
+    }
+  }
+  if (scenes.empty()) return kb::fail("no scene could be read from the corpus inputs (see the problems listed)");
+
+  // Phase: categories, then what the corpora leave out (support, scene type).
+  for (CorpusScene& scene : scenes) {
+    std::vector<std::string> categories;
+    for (CorpusObject& o : scene.objects) {
+      o.category = label_mapper.map(o.label, summary.unmapped_labels);
+      if (!o.category.empty()) categories.push_back(o.category);
+    }
+    inferSupport(scene);
+    if (scene.scene_type.empty() || scene.scene_type == "unknown") {
+      std::string guess = inferSceneType(categories);
+      if (!guess.empty() && guess != "unknown") {
+        scene.scene_type = guess;
+        scene.scene_type_inferred = true;
+      } else {
+        scene.scene_type = "unknown";
+      }
+    }
+  }
+  if (options.replicate > 1) {
+    const size_t original = scenes.size();
+    scenes.reserve(original * options.replicate);
+    for (int r = 1; r < options.replicate; ++r) {
+      for (size_t i = 0; i < original; ++i) scenes.push_back(scenes[i]);
+    }
+  }
+  summary.read_seconds = secondsSince(read_start);
+
+  // Phase: mine.
+  const auto mine_start = Clock::now();
+  MinedPriors priors = minePriors(scenes);
+  summary.mine_seconds = secondsSince(mine_start);
+  summary.scenes = static_cast<int>(scenes.size());
+  for (const CorpusScene& s : scenes) summary.objects += static_cast<int>(s.objects.size());
+  summary.support_relations = priors.support_relations;
+  summary.relpos_samples = static_cast<int>(priors.relpos.size());
+  for (auto& [name, rc] : counts) summary.readers.push_back(rc);
+
+  // Phase: write, carrying the model library over.
+  const auto write_start = Clock::now();
+  KbContents contents;
+  contents.taxonomy = &taxonomy;
+  contents.priors = &priors;
+  contents.corpus_inputs = provenance;
+  contents.carry_models = true;
+  contents.carry_from = options.kb_path;
+  contents.issues = summary.issues;
+  contents.issue_stage = "corpus";
+  char scale_text[32];
+  std::snprintf(scale_text, sizeof scale_text, "%.6f", summary.ssg_metres_per_unit);
+  contents.meta = {{"corpus_ssg_metres_per_unit", scale_text},
+                   {"corpus_backoff_k", "5"},
+                   {"corpus_built_at_scenes", std::to_string(summary.scenes)}};
+  if (kb::Status s = writeKb(options.kb_path, contents); !s) return s.error();
+  summary.write_seconds = secondsSince(write_start);
+  return summary;
+}
+
+}  // namespace kbuild

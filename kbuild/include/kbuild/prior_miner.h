@@ -1,0 +1,66 @@
+// Mines the spatial priors of the paper's appendix from a corpus whose objects already carry
+// project categories: occurrence, counts, support, surfaces, attachment, relative positions
+// with KDE bandwidths, sizes, co-occurrence and the gap statistics that ground spatial words.
+//
+// Observations are kept at the category the corpus gave; aggregation over the taxonomy and
+// backoff happen at query time (kb/priors.h), so the tables stay exact counts. The output is
+// deterministic: the same scenes in the same order give the same rows in the same order.
+#pragma once
+
+#include <map>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "kbuild/corpus.h"
+
+namespace kbuild {
+
+struct RelPosSample {
+  std::string obj, ref, scene_type, relation;  ///< relation: "child_parent" or "sibling"
+  double x_m = 0, y_m = 0, z_m = 0, theta_rad = 0;
+};
+
+struct SizeStats {
+  int n = 0;
+  double width_m = 0, depth_m = 0, height_m = 0;  ///< means
+  double p10 = 0, p40 = 0, p50 = 0, p60 = 0, p90 = 0;  ///< of the largest extent
+};
+
+struct GapStats {
+  int pairs = 0;
+  double p10 = 0, p50 = 0, p90 = 0;
+};
+
+struct MinedPriors {
+  std::map<std::string, int> scene_types;  ///< scene type -> scenes
+  /// (scene type, category) -> (scenes with it, instances)
+  std::map<std::pair<std::string, std::string>, std::pair<int, int>> occurrence;
+  /// (scene type, category, n) -> scenes with exactly n
+  std::map<std::tuple<std::string, std::string, int>, int> object_counts;
+  /// (child, parent, surface, attachment, scene type) -> count
+  std::map<std::tuple<std::string, std::string, std::string, std::string, std::string>, int> support;
+  /// (parent, child, n) -> parents with exactly n such children
+  std::map<std::tuple<std::string, std::string, int>, int> child_counts;
+  std::vector<RelPosSample> relpos;
+  /// (obj, ref, relation) -> (n, bandwidth_m, bandwidth_rad)
+  std::map<std::tuple<std::string, std::string, std::string>, std::tuple<int, double, double>> bandwidths;
+  std::map<std::string, SizeStats> sizes;  ///< from corpus objects
+  std::map<std::pair<std::string, std::string>, int> cooccurrence;  ///< a < b
+  std::map<std::string, GapStats> relation_gaps;  ///< relation word -> gaps where it holds
+  int support_relations = 0;
+};
+
+struct MiningOptions {
+  /// Sibling pairs farther apart than this (footprint gap) give no relative-position sample.
+  double max_sibling_gap_m = 2.0;
+};
+
+/// Mines every scene; objects with an empty category are ignored (and so are their
+/// relations), objects whose parent has no category count as supported by "object".
+MinedPriors minePriors(const std::vector<CorpusScene>& scenes, const MiningOptions& options = {});
+
+/// Size statistics of a list of extents (width, depth, height), for the model library.
+SizeStats sizeStats(const std::vector<kb::Vec3>& extents);
+
+}  // namespace kbuild
