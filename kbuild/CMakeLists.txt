@@ -11,6 +11,7 @@ find_package(tinyobjloader REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(pugixml REQUIRED)
 find_package(TBB REQUIRED)
+find_package(ZLIB REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
 find_library(WORDNET_LIBRARY wordnet REQUIRED)
@@ -45,6 +46,16 @@ set(KBUILD_LEXICON_SOURCES
   material_words.cpp
   procedural_models.cpp
 )
+# Scene corpora: readers into the common corpus model, and what the corpora leave out.
+set(KBUILD_CORPUS_SOURCES
+  corpus_geometry.cpp
+  ssg_reader.cpp
+  sh3d_reader.cpp
+  procthor_reader.cpp
+  scene_json_reader.cpp
+  scene_type_inference.cpp
+  support_inference.cpp
+)
 # The import pipeline and the KB writer.
 set(KBUILD_CORE_SOURCES
   import_issue.cpp
@@ -57,7 +68,8 @@ set(KBUILD_CORE_SOURCES
 )
 
 add_library(kbuild
-  ${KBUILD_IO_SOURCES} ${KBUILD_ANALYSIS_SOURCES} ${KBUILD_LEXICON_SOURCES} ${KBUILD_CORE_SOURCES})
+  ${KBUILD_IO_SOURCES} ${KBUILD_ANALYSIS_SOURCES} ${KBUILD_LEXICON_SOURCES} ${KBUILD_CORPUS_SOURCES}
+  ${KBUILD_CORE_SOURCES})
 add_library(sceneseer::kbuild ALIAS kbuild)
 target_include_directories(kbuild PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${WORDNET_INCLUDE_DIR})
@@ -65,7 +77,7 @@ target_compile_definitions(kbuild PRIVATE SCENESEER_VERSION="${PROJECT_VERSION}"
 target_link_libraries(kbuild
   PUBLIC kb
   PRIVATE CGAL::CGAL embree TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::LIBZIP
-          pugixml::pugixml TBB::tbb PkgConfig::STB ${WORDNET_LIBRARY} SQLite::SQLite3
+          pugixml::pugixml ZLIB::ZLIB TBB::tbb PkgConfig::STB ${WORDNET_LIBRARY} SQLite::SQLite3
           nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
 add_executable(kbuild_tool tool/kbuild_main.cpp)

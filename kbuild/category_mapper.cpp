@@ -2,11 +2,12 @@
 // the taxonomy, with WordNet for what the curated table does not know.
 //
 // The mapper keeps its own index from normalised phrase (the same normalisation as names:
-// lower case, no punctuation or digits) to category, built from the taxonomy's names and
-// synonyms and rebuilt whenever the taxonomy's size changes, so that "double-hung window" in
-// the table matches "Double-hung window" in a catalog. Categories the mapper adds from WordNet go
-// into the same index, and a later name that hits one is reported as WordNet again, never as
-// curated, so the report does not depend on the order of the models.
+// lower case, no punctuation or digits) to category, built from the names and synonyms of the
+// curated categories and rebuilt whenever the taxonomy's size changes, so that "double-hung
+// window" in the table matches "Double-hung window" in a catalog. Categories added from
+// WordNet stay out of the index: a later name reaches them through WordNet again, so that both
+// the category and the report of a name do not depend on the order of the models ("Key chain"
+// is keys whether or not a "chain" was added before).
 #include "kbuild/category_mapper.h"
 
 #include <algorithm>
@@ -122,12 +123,25 @@ void CategoryMapper::refreshIndex() {
   // In topological order, so that when two entries normalise alike the winner does not
   // depend on hash order.
   for (const kb::CategoryInfo* info : taxonomy_.topologicalOrder()) {
+    if (info->origin == "wordnet") continue;  // see the file comment
     phrase_index_.emplace(join(phraseWords(info->name)), info->name);
     for (const std::string& synonym : info->synonyms) {
       phrase_index_.emplace(join(phraseWords(synonym)), info->name);
     }
   }
   phrase_index_.erase("");
+  // The curated WordNet senses, where the table gives them.
+  sense_index_.clear();
+  category_lexfile_.clear();
+  if (wordnet_ != nullptr) {
+    for (const kb::CategoryInfo* info : taxonomy_.topologicalOrder()) {
+      if (info->wordnet.empty() || info->origin == "wordnet") continue;
+      if (auto synset = wordnet_->synset(info->wordnet)) {
+        sense_index_.emplace(synset->name, info->name);
+        category_lexfile_.emplace(info->name, synset->lexicographer_file);
+      }
+    }
+  }
   indexed_size_ = taxonomy_.size();
 }
 
@@ -248,10 +262,6 @@ CategoryMatch CategoryMapper::map(const std::string& model_name,
   std::lock_guard<std::mutex> lock(*mutex_);
   refreshIndex();
   const std::string root = kb::Taxonomy::kRoot;
-  auto fromWordNet = [&](const std::string& category) {
-    const kb::CategoryInfo* info = taxonomy_.find(category);
-    return info != nullptr && info->origin == "wordnet";
-  };
   std::string override_problem;
 
   // 1. The override table.
@@ -271,11 +281,6 @@ CategoryMatch CategoryMapper::map(const std::string& model_name,
     if (auto specific = refine(*match, tags, catalog_category, refined_by)) category = *specific;
     std::string note = "name " + quoted(match->phrase);
     if (!refined_by.empty()) note += ", made specific by " + refined_by;
-    if (fromWordNet(category)) {
-      return {category, CategoryMatch::How::WordNet,
-              note + " names " + quoted(category) + ", a category added from WordNet" +
-                  override_problem};
-    }
     return {category, CategoryMatch::How::Curated, note + override_problem};
   }
 
@@ -285,7 +290,7 @@ CategoryMatch CategoryMapper::map(const std::string& model_name,
     std::vector<std::string> tag_words = nameWords(tag);
     auto match = findPhrase(tag_words);
     if (!match) continue;
-    if (!hasCuratedChildren(match->category) && !fromWordNet(match->category)) {
+    if (!hasCuratedChildren(match->category)) {
       return {match->category, CategoryMatch::How::Curated,
               "tag " + quoted(trim(tag)) + " (the name " + quoted(trim(model_name)) +
                   " names no category)" + override_problem};
@@ -293,7 +298,10 @@ CategoryMatch CategoryMapper::map(const std::string& model_name,
     if (!group_tag) group_tag = std::make_pair(match->category, trim(tag));
   }
 
-  // 4. WordNet: the rightmost noun phrase it knows, up its hypernyms to a known category.
+  // 4. WordNet: the rightmost noun phrase it knows, up its hypernyms to a known category. A
+  // synset that is a category's own WordNet sense is the surest hit; a word that merely
+  // spells a category counts only when that category's sense (if known) comes from the same
+  // lexicographer file ("chessman" is a kind of "man" the game piece, not the person).
   struct WordNetFind {
     std::string noun, ancestor, via, sense;
     bool synonym = false;
@@ -307,16 +315,25 @@ CategoryMatch CategoryMapper::map(const std::string& model_name,
         if (!wordnet_->isNoun(phrase)) continue;
         head_found = true;  // the head noun; if its senses lead nowhere, neither do modifiers
         std::string noun = wordnet_->lemma(phrase).value_or(phrase);
-        std::vector<std::string> own = wordnet_->synonyms(phrase);
-        for (const std::string& up : wordnet_->hypernymChain(phrase)) {
-          std::vector<std::string> up_words = phraseWords(up);
-          if (up_words.empty()) continue;
-          auto found = phrase_index_.find(join(up_words));
-          if (found == phrase_index_.end()) continue;
-          bool synonym = std::find(own.begin(), own.end(), up) != own.end();
-          wordnet_find = WordNetFind{noun, found->second, up,
-                                     wordnet_->senseName(phrase).value_or(""), synonym};
-          break;
+        std::string sense = wordnet_->senseName(phrase).value_or("");
+        std::vector<WordNetSynset> chain = wordnet_->hypernymSynsets(phrase);
+        for (size_t level = 0; level < chain.size() && !wordnet_find; ++level) {
+          const WordNetSynset& synset = chain[level];
+          if (auto exact = sense_index_.find(synset.name); exact != sense_index_.end()) {
+            wordnet_find = WordNetFind{noun, exact->second, synset.name, sense, level == 0};
+            break;
+          }
+          for (const std::string& word : synset.words) {
+            if (level == 0 && word == noun) continue;
+            auto found = phrase_index_.find(join(phraseWords(word)));
+            if (found == phrase_index_.end()) continue;
+            auto file = category_lexfile_.find(found->second);
+            if (file != category_lexfile_.end() && file->second != synset.lexicographer_file) {
+              continue;
+            }
+            wordnet_find = WordNetFind{noun, found->second, word, sense, level == 0};
+            break;
+          }
         }
       }
     }
@@ -340,7 +357,7 @@ CategoryMatch CategoryMapper::map(const std::string& model_name,
                 "WordNet: " + quoted(find.noun) + sense + " is a kind of " + chain +
                     "; could not add it: " + added.error().message + override_problem};
       }
-      refreshIndex();
+      indexed_size_ = taxonomy_.size();  // WordNet's categories stay out of the index
     }
     return {category, CategoryMatch::How::WordNet,
             "WordNet: " + quoted(find.noun) + sense + " is a kind of " + chain + "; category " +

@@ -37,7 +37,8 @@ constexpr BuiltinReference kBuiltin[] = {
     {"brown", 75, 45, 25},    {"brown", 165, 110, 60},   {"brown", 180, 80, 30},
     {"brown", 105, 45, 30},   {"beige", 225, 205, 165},  {"beige", 205, 180, 135},
     {"beige", 240, 228, 190}, {"black", 20, 20, 20},     {"white", 245, 245, 245},
-    {"gray", 128, 128, 128},  {"gray", 70, 70, 70},      {"gray", 190, 190, 190},
+    {"white", 220, 220, 220}, {"gray", 128, 128, 128},   {"gray", 70, 70, 70},
+    {"gray", 170, 170, 170},
 };
 
 double srgbToLinear(double c) {

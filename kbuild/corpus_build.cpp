@@ -185,7 +185,7 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
     ReaderCounts& rc = counts[in.reader];
     rc.reader = in.reader;
     double scale = options.ssg_metres_per_unit;
-    if (in.reader == "stanford-ssg" && scale <= 0) {
+    if (in.reader == "stanford-ssg" && !(scale > 0)) {
       std::vector<std::string> paths;
       for (const auto& f : in.files) paths.push_back(f.string());
       scale = estimateSsgUnitScale(paths);
@@ -246,7 +246,9 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
   for (CorpusScene& scene : scenes) {
     std::vector<std::string> categories;
     for (CorpusObject& o : scene.objects) {
-      o.category = label_mapper.map(o.label, summary.unmapped_labels);
+      // A category the corpus already gives in the taxonomy's words (scene JSON) is kept.
+      auto given = o.category.empty() ? std::nullopt : taxonomy.resolve(o.category);
+      o.category = given ? *given : label_mapper.map(o.label, summary.unmapped_labels);
       if (!o.category.empty()) categories.push_back(o.category);
     }
     inferSupport(scene);

@@ -97,12 +97,4 @@ kb::Vec2 toObjectFrame(const CorpusObject& object, kb::Vec2 p) {
   return {c * dx + s * dy, -s * dx + c * dy};
 }
 
-double wrapAngle(double angle_rad) {
-  constexpr double kPi = 3.14159265358979323846;
-  double a = std::fmod(angle_rad, 2 * kPi);
-  if (a <= -kPi) a += 2 * kPi;
-  if (a > kPi) a -= 2 * kPi;
-  return a;
-}
-
 }  // namespace kbuild

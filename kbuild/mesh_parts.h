@@ -6,8 +6,9 @@
 // on vertices welded by position (quantised to a tolerance) and joined through triangles. A
 // part is closed when every one of its edges is shared by at least two triangles: true of a
 // watertight box, also of a box with a doubled face; false of a single-sided plane or a box
-// missing a face. Hash tables are flat open-addressing arrays: a 200k-triangle model takes a
-// few milliseconds.
+// missing a face. The weld is a flat open-addressing hash table and edges are counted by
+// radix-sorting their keys: a 200k-triangle model takes about 20 ms, a typical one well under
+// a millisecond.
 #pragma once
 
 #include <cstdint>

@@ -113,22 +113,29 @@ std::string safeFileName(const std::string& id) {
   return name;
 }
 
+// Ids are used on command lines: whitespace becomes '_' ("Kator Legaz#desk" -> "Kator_Legaz#desk").
 std::string modelId(const CatalogEntry& e) {
+  std::string id;
   switch (e.source) {
-    case kb::ModelSource::Sh3fCatalog: return "sh3f:" + e.id;
-    case kb::ModelSource::Folder: return "folder:" + e.id;
-    case kb::ModelSource::Procedural: return e.id;
+    case kb::ModelSource::Sh3fCatalog: id = "sh3f:" + e.id; break;
+    case kb::ModelSource::Folder: id = "folder:" + e.id; break;
+    case kb::ModelSource::Procedural: id = e.id; break;
   }
-  return e.id;
+  for (char& c : id) {
+    if (std::isspace(static_cast<unsigned char>(c))) c = '_';
+  }
+  return id;
 }
 
 // Wall pieces hang on or sit in a wall: openings, flat things high up, and categories that
 // people hang (pictures, mirrors, wall lamps, switches).
 bool isWallPiece(const CatalogEntry& e, const std::string& category, const kb::Taxonomy& taxonomy) {
   if (e.door_or_window) return true;
-  for (const char* group : {"picture", "painting", "picture frame", "poster", "mirror", "wall lamp",
-                            "switch", "socket", "whiteboard", "radiator", "wall clock"}) {
-    if (taxonomy.contains(group) && taxonomy.isA(category, group)) return true;
+  for (const char* group : {"painting", "picture frame", "mirror", "wall lamp", "light switch",
+                            "electrical fitting", "whiteboard", "radiator", "opening", "curtain",
+                            "window blind", "wall cabinet"}) {
+    auto resolved = taxonomy.resolve(group);
+    if (resolved && taxonomy.isA(category, *resolved)) return true;
   }
   std::string lower;
   for (char c : e.name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

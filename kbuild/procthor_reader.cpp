@@ -99,8 +99,7 @@ kb::Result<std::string> inflateFile(const std::string& path) {
 
 class HouseReader {
  public:
-  HouseReader(const std::string& file, int line, const ProcthorAssets& assets,
-              ImportIssues& issues)
+  HouseReader(const std::string& file, int line, const ProcthorAssets& assets, ImportIssues& issues)
       : file_(file), line_(line), assets_(assets), issues_(issues) {}
 
   /// The scenes of one house, appended to `out`; false (with an issue) when the house is
@@ -198,9 +197,11 @@ bool HouseReader::read(const json& house, std::vector<CorpusScene>& out) {
     for (const json& wall : house["walls"]) {
       const std::string room_id = stringAt(wall, "roomId");
       for (size_t r = 0; r < room_ids.size(); ++r) {
-        if (room_ids[r] != room_id || !wall.contains("polygon") || !wall["polygon"].is_array()) continue;
+        if (room_ids[r] != room_id || !wall.contains("polygon") || !wall["polygon"].is_array())
+          continue;
         for (const json& p : wall["polygon"]) {
-          if (auto y = numberAt(p, "y")) scenes[r].room_height_m = std::max(scenes[r].room_height_m, *y);
+          if (auto y = numberAt(p, "y"))
+            scenes[r].room_height_m = std::max(scenes[r].room_height_m, *y);
         }
       }
     }
@@ -259,7 +260,8 @@ kb::Result<ProcthorAssets> ProcthorAssets::parse(const std::string& json_text,
   const json db = json::parse(json_text, nullptr, /*allow_exceptions=*/false);
   if (db.is_discarded()) return kb::fail(file + ": the ProcTHOR asset database is not valid JSON");
   if (!db.is_object()) {
-    return kb::fail(file + ": the ProcTHOR asset database should be an object of objectType -> "
+    return kb::fail(file +
+                    ": the ProcTHOR asset database should be an object of objectType -> "
                     "asset list");
   }
   ProcthorAssets assets;
@@ -317,8 +319,9 @@ std::vector<CorpusScene> readProcthorJsonl(const std::string& text, const std::s
     try {
       reader.read(house, scenes);
     } catch (const json::exception& e) {
-      issues.push_back({file, "", line, std::string("unexpected house layout (") + e.what() +
-                                            "); house skipped", true});
+      issues.push_back({file, "", line,
+                        std::string("unexpected house layout (") + e.what() + "); house skipped",
+                        true});
     }
   }
   return scenes;

@@ -12,7 +12,6 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -141,7 +140,8 @@ class ErrorLocator : public nlohmann::json_sax<json> {
     const size_t bracket = what.find("] ");
     if (bracket != std::string::npos) what = what.substr(bracket + 2);
     const size_t colon = what.find(": ", what.find("column"));
-    if (what.rfind("parse error", 0) == 0 && colon != std::string::npos) what = what.substr(colon + 2);
+    if (what.rfind("parse error", 0) == 0 && colon != std::string::npos)
+      what = what.substr(colon + 2);
     return what;
   }
 
@@ -198,9 +198,9 @@ const json* findField(const json& object, const char* key) {
 }
 
 const std::set<std::string>& topLevelFields() {
-  static const std::set<std::string> fields = {"format",  "version", "id",         "scene_type",
-                                               "room",    "objects", "camera",     "provenance",
-                                               "warnings"};
+  static const std::set<std::string> fields = {"format",     "version",    "id",
+                                               "scene_type", "room",       "objects",
+                                               "camera",     "provenance", "warnings"};
   return fields;
 }
 const std::set<std::string>& roomFields() {
@@ -208,7 +208,7 @@ const std::set<std::string>& roomFields() {
   return fields;
 }
 const std::set<std::string>& objectFields() {
-  static const std::set<std::string> fields = {"id",         "category", "label",  "model_id",
+  static const std::set<std::string> fields = {"id",         "category",   "label",   "model_id",
                                                "attributes", "position_m", "yaw_rad", "size_m",
                                                "has_front",  "support"};
   return fields;
@@ -241,7 +241,8 @@ double orient(kb::Vec2 a, kb::Vec2 b, kb::Vec2 c) {
 
 /// True when the closed segments ab and cd share a point.
 bool segmentsTouch(kb::Vec2 a, kb::Vec2 b, kb::Vec2 c, kb::Vec2 d) {
-  const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a),
+               o4 = orient(c, d, b);
   auto within = [](kb::Vec2 p, kb::Vec2 q, kb::Vec2 r) {  // r on the line pq: inside its box?
     return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
            r.y <= std::max(p.y, q.y);
@@ -319,8 +320,10 @@ std::string checkCamera(const json& camera, std::vector<std::string>& unknown) {
   const json* t = findField(camera, "target");
   if (!p) return "field 'camera.position' is missing";
   if (!t) return "field 'camera.target' is missing";
-  if (std::string why = readNumbers(*p, 3, position); !why.empty()) return "field 'camera.position' " + why;
-  if (std::string why = readNumbers(*t, 3, target); !why.empty()) return "field 'camera.target' " + why;
+  if (std::string why = readNumbers(*p, 3, position); !why.empty())
+    return "field 'camera.position' " + why;
+  if (std::string why = readNumbers(*t, 3, target); !why.empty())
+    return "field 'camera.target' " + why;
   if (position[0] == target[0] && position[1] == target[1] && position[2] == target[2]) {
     return "fields 'camera.position' and 'camera.target' are the same point";
   }
@@ -330,7 +333,8 @@ std::string checkCamera(const json& camera, std::vector<std::string>& unknown) {
   }
   if (const json* fov = findField(camera, "fov_deg")) {
     double degrees = 0;
-    if (std::string why = readFiniteNumber(*fov, degrees); !why.empty()) return "field 'camera.fov_deg' " + why;
+    if (std::string why = readFiniteNumber(*fov, degrees); !why.empty())
+      return "field 'camera.fov_deg' " + why;
     if (degrees <= 0 || degrees >= 180) return "field 'camera.fov_deg' must be in (0, 180) degrees";
   }
   return {};
@@ -341,10 +345,10 @@ std::string checkCamera(const json& camera, std::vector<std::string>& unknown) {
 
 struct ParsedObject {
   CorpusObject object;
-  std::string entry;        ///< "objects[3] \"desk-1\"" for messages.
-  std::string id;           ///< Empty when unreadable.
-  std::string parent;       ///< Support parent as written; empty when unreadable.
-  bool usable = false;      ///< All own fields are valid.
+  std::string entry;    ///< "objects[3] \"desk-1\"" for messages.
+  std::string id;       ///< Empty when unreadable.
+  std::string parent;   ///< Support parent as written; empty when unreadable.
+  bool usable = false;  ///< All own fields are valid.
   bool object_parent = false;
 };
 
@@ -405,14 +409,15 @@ ParsedObject readObject(const json& element, size_t index, int line, size_t wall
     }
   }
   if (const json* attributes = findField(element, "attributes")) {
-    const bool strings = attributes->is_array() &&
-                         std::all_of(attributes->begin(), attributes->end(),
-                                     [](const json& a) { return a.is_string(); });
+    const bool strings =
+        attributes->is_array() && std::all_of(attributes->begin(), attributes->end(),
+                                              [](const json& a) { return a.is_string(); });
     if (!strings) {
       field_problem("attributes", "must be an array of strings");
     } else {
       for (const json& a : *attributes) {
-        if (!a.get_ref<const std::string&>().empty()) object.attributes.push_back(a.get<std::string>());
+        if (!a.get_ref<const std::string&>().empty())
+          object.attributes.push_back(a.get<std::string>());
       }
     }
   }
@@ -491,15 +496,17 @@ ParsedObject readObject(const json& element, size_t index, int line, size_t wall
       if (std::string why = readIndex(*surface, 1000, index); !why.empty()) {
         field_problem("support.surface", why + " or null");
       } else if (!parent.empty() && !parsed.object_parent) {
-        report("field 'support.surface' ignored: only an object parent has support surfaces", false);
+        report("field 'support.surface' ignored: only an object parent has support surfaces",
+               false);
       }
     }
     if (const json* attachment = findField(*support, "attachment")) {
       const std::optional<kb::Side> side =
           attachment->is_string() ? kb::sideFromName(attachment->get<std::string>()) : std::nullopt;
       if (!side) {
-        field_problem("support.attachment",
-                      "must be one of \"bottom\", \"top\", \"front\", \"back\", \"left\", \"right\"");
+        field_problem(
+            "support.attachment",
+            "must be one of \"bottom\", \"top\", \"front\", \"back\", \"left\", \"right\"");
       } else {
         object.attachment = *side;
       }
@@ -585,15 +592,19 @@ SceneOrFailure readScene(std::string_view text, const std::string& file, ImportI
       report("camera", 0, why + "; camera ignored", false);
     }
   }
-  if (const json* provenance = findField(root, "provenance"); provenance && !provenance->is_object()) {
+  if (const json* provenance = findField(root, "provenance");
+      provenance && !provenance->is_object()) {
     report("provenance", 0, "must be an object; ignored", false);
   }
   if (const json* warnings = findField(root, "warnings")) {
-    const bool strings = warnings->is_array() && std::all_of(warnings->begin(), warnings->end(),
-                                                             [](const json& w) { return w.is_string(); });
+    const bool strings =
+        warnings->is_array() && std::all_of(warnings->begin(), warnings->end(),
+                                            [](const json& w) { return w.is_string(); });
     if (!strings) report("warnings", 0, "must be an array of strings; ignored", false);
   }
-  for (const std::string& key : unknown) report("", 0, "unknown field '" + key + "' ignored", false);
+  for (const std::string& key : unknown) {
+    report("", 0, "unknown field '" + key + "' ignored", false);
+  }
   const json* objects = findField(root, "objects");
   if (!objects || !objects->is_array()) {
     return SceneFailure{0, "field 'objects' must be an array of objects"};
@@ -686,7 +697,8 @@ SceneOrFailure readScene(std::string_view text, const std::string& file, ImportI
       const bool parent_ok = !object.object_parent || (parent >= 0 && kept[parent] == 1);
       if (object.usable && !in_cycle[*it] && !parent_ok) {
         report(object.entry, object.object.line,
-               "field 'support.parent': \"" + object.parent + "\" was skipped, so this object "
+               "field 'support.parent': \"" + object.parent +
+                   "\" was skipped, so this object "
                    "has no support",
                true);
         object.usable = false;
@@ -707,6 +719,7 @@ SceneOrFailure readScene(std::string_view text, const std::string& file, ImportI
     if (object.support == SupportKind::Object) object.support_parent = new_index[parent_of[i]];
     scene.objects.push_back(std::move(object));
   }
+  if (n == 0) return SceneFailure{0, "field 'objects' is empty; a scene needs at least one object"};
   if (scene.objects.empty()) {
     return SceneFailure{0, "none of its " + std::to_string(n) +
                                " objects is usable (see the issues about them); scene skipped"};
@@ -753,8 +766,9 @@ kb::Result<std::vector<CorpusScene>> readSceneJsonFolder(const std::string& dir,
     }
   }
   if (error) return kb::fail("cannot list the scene folder '" + dir + "': " + error.message());
-  std::sort(files.begin(), files.end(),
-            [](const fs::path& a, const fs::path& b) { return a.filename().string() < b.filename().string(); });
+  std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
+    return a.filename().string() < b.filename().string();
+  });
 
   std::vector<CorpusScene> scenes;
   std::set<std::string> ids;

@@ -19,7 +19,8 @@ bool isOneOf(const std::string& word, std::initializer_list<const char*> words) 
 }
 
 bool anyWordOneOf(const std::vector<std::string>& words, std::initializer_list<const char*> set) {
-  return std::any_of(words.begin(), words.end(), [&](const std::string& w) { return isOneOf(w, set); });
+  return std::any_of(words.begin(), words.end(),
+                     [&](const std::string& w) { return isOneOf(w, set); });
 }
 
 bool hasWord(const std::vector<std::string>& words, const char* word) {
@@ -69,13 +70,16 @@ std::string inferSceneType(const std::vector<std::string>& labels_or_categories)
     if (words.empty()) continue;
     const std::string& head = words.back();
     const bool sofa = anyWordOneOf(words, {"sofa", "couch"});
+    const bool armchair = head == "armchair" || (head == "chair" && hasWord(words, "arm"));
 
-    if (isOneOf(head, {"toilet", "bathtub", "bath", "shower", "showerhead", "washbasin", "bidet"}) ||
+    if (isOneOf(head,
+                {"toilet", "bathtub", "bath", "shower", "showerhead", "washbasin", "bidet"}) ||
         (head == "basin" && hasWord(words, "wash"))) {
       score[kBathroom] += 3;
     }
     if (isOneOf(head, {"bed", "beds", "bunk", "crib", "cradle"}) && !sofa) score[kBedroom] += 3;
-    if (isOneOf(head, {"nightstand", "wardrobe"}) || (head == "table" && hasWord(words, "bedside"))) {
+    if (isOneOf(head, {"nightstand", "wardrobe"}) ||
+        (head == "table" && hasWord(words, "bedside"))) {
       score[kBedroom] += 1;
     }
     if (anyWordOneOf(words, {"stove", "oven", "cooker", "refrigerator", "fridge", "dishwasher",
@@ -96,11 +100,11 @@ std::string inferSceneType(const std::vector<std::string>& labels_or_categories)
     }
     if ((head == "table" && hasWord(words, "dining")) || head == "diningtable") dining_table = true;
     if (head == "table" || head == "diningtable") table = true;
-    if (isOneOf(head, {"chair", "chairs"}) && !sofa) {
+    if (isOneOf(head, {"chair", "chairs"}) && !sofa && !armchair) {
       ++chairs;
       if (hasWord(words, "dining")) ++dining_chairs;
     }
-    if (sofa || isOneOf(head, {"tv", "television", "armchair", "fireplace", "coffeetable"}) ||
+    if (sofa || armchair || isOneOf(head, {"tv", "television", "fireplace", "coffeetable"}) ||
         (head == "table" && hasWord(words, "coffee"))) {
       score[kLiving] += 1;
     }

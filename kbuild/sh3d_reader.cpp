@@ -8,14 +8,13 @@
 // converted with std::from_chars so that a malformed number is caught, not read as 0.
 #include "kbuild/sh3d_reader.h"
 
-#include <pugixml.hpp>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <optional>
+#include <pugixml.hpp>
 #include <set>
 
 #include "kbuild/corpus_geometry.h"
@@ -85,8 +84,10 @@ std::optional<double> number(const pugi::xml_node& node, const char* name,
 /// 1-based line of a byte offset, from the sorted offsets of the newlines.
 int lineOf(const std::vector<size_t>& newlines, ptrdiff_t offset) {
   if (offset < 0) return 0;
-  return static_cast<int>(std::upper_bound(newlines.begin(), newlines.end(),
-                                           static_cast<size_t>(offset)) - newlines.begin()) + 1;
+  return static_cast<int>(
+             std::upper_bound(newlines.begin(), newlines.end(), static_cast<size_t>(offset)) -
+             newlines.begin()) +
+         1;
 }
 
 class HomeReader {
@@ -140,8 +141,8 @@ void HomeReader::readRoom(const pugi::xml_node& node) {
   orientCounterClockwise(room.polygon);
   room.area_m2 = shoelaceArea(room.polygon);
   if (room.polygon.size() < 3) {
-    issue(room.line, "room '" + room.name + "'", "room with fewer than 3 points; nothing can be placed in it",
-          false);
+    issue(room.line, "room '" + room.name + "'",
+          "room with fewer than 3 points; nothing can be placed in it", false);
   }
   rooms_.push_back(std::move(room));
 }
@@ -184,7 +185,8 @@ void HomeReader::readPiece(const pugi::xml_node& node, const std::string& inheri
   }
   const auto x = number(node, "x", std::nullopt), y = number(node, "y", std::nullopt);
   const auto elevation = number(node, "elevation", 0.0), angle = number(node, "angle", 0.0);
-  const auto width = number(node, "width", std::nullopt), depth = number(node, "depth", std::nullopt);
+  const auto width = number(node, "width", std::nullopt),
+             depth = number(node, "depth", std::nullopt);
   const auto height = number(node, "height", std::nullopt);
   const auto drop = number(node, "dropOnTopElevation", 1.0);
   if (!x || !y || !elevation || !angle || !width || !depth || !height) {
@@ -281,9 +283,10 @@ std::vector<CorpusScene> HomeReader::assemble() {
     for (size_t i = 0; i < unplaced.size() && i < 5; ++i) {
       examples += (i ? ", '" : "'") + unplaced[i] + "'";
     }
-    issue(0, "", std::to_string(unplaced.size()) + " of " + std::to_string(pieces_.size()) +
-                     " pieces stand in no room and were left out (" + examples +
-                     (unplaced.size() > 5 ? ", ...)" : ")"),
+    issue(0, "",
+          std::to_string(unplaced.size()) + " of " + std::to_string(pieces_.size()) +
+              " pieces stand in no room and were left out (" + examples +
+              (unplaced.size() > 5 ? ", ...)" : ")"),
           false);
   }
 
@@ -377,7 +380,8 @@ kb::Result<std::vector<CorpusScene>> readSh3dHome(const std::string& path, Impor
   kb::Result<std::unique_ptr<ZipArchive>> archive = ZipArchive::open(path);
   if (!archive) return kb::fail("cannot read Sweet Home 3D home: " + archive.error().message);
   if (!(*archive)->exists("Home.xml")) {
-    return kb::fail(path + ": no Home.xml in the archive (homes saved by Sweet Home 3D before "
+    return kb::fail(path +
+                    ": no Home.xml in the archive (homes saved by Sweet Home 3D before "
                     "5.3 hold only the serialized 'Home' entry, which is not read)");
   }
   kb::Result<std::vector<unsigned char>> bytes = (*archive)->read("Home.xml");

@@ -110,7 +110,7 @@ struct Relation {
 struct RawScene {
   int model_count = 0;
   std::vector<RawModel> models;
-  std::unordered_map<int, std::string> categories;            // node id -> category
+  std::unordered_map<int, std::string> categories;               // node id -> category
   std::unordered_map<int, std::vector<std::string>> attributes;  // object id -> words
   std::vector<Relation> vertsupport, horizonsupport;
   std::vector<Relation> pairs;  ///< Every pair relation, in file order.
@@ -128,8 +128,8 @@ class Parser {
   }
   void modelLine(std::string_view key, const std::vector<std::string_view>& tokens, int line);
   void nodeLine(std::string_view text, int line);
-  bool readNumbers(const std::vector<std::string_view>& tokens, size_t count, double* out,
-                   int line, std::string_view key);
+  bool readNumbers(const std::vector<std::string_view>& tokens, size_t count, double* out, int line,
+                   std::string_view key);
 
   const std::string& file_;
   ImportIssues& issues_;
@@ -236,7 +236,8 @@ void Parser::nodeLine(std::string_view text, int line) {
     const std::optional<int> object = f.size() >= 5 ? parseInt(f[4]) : std::nullopt;
     if (!object || f[2].empty()) {
       issue(line, "node " + std::to_string(*id),
-            "malformed attribute node (expected 'id,attribute,<word>,,<object id>'); ignored", false);
+            "malformed attribute node (expected 'id,attribute,<word>,,<object id>'); ignored",
+            false);
       return;
     }
     scene_.attributes[*object].push_back(std::string(f[2]));
@@ -272,9 +273,10 @@ kb::Result<RawScene> Parser::parse(std::string_view text) {
     switch (state) {
       case State::kMagic:
         if (body != "StanfordSceneDatabase") {
-          return kb::fail(file_ + ":" + std::to_string(line) +
-                          ": not a Stanford scene graph: expected 'StanfordSceneDatabase', found '" +
-                          std::string(body.substr(0, 40)) + "'");
+          return kb::fail(
+              file_ + ":" + std::to_string(line) +
+              ": not a Stanford scene graph: expected 'StanfordSceneDatabase', found '" +
+              std::string(body.substr(0, 40)) + "'");
         }
         state = State::kCount;
         break;
@@ -442,8 +444,10 @@ kb::Result<CorpusScene> readSsgScene(std::string_view text, const std::string& f
   };
 
   if (static_cast<int>(raw.models.size()) != raw.model_count) {
-    issue(0, "", "modelCount says " + std::to_string(raw.model_count) + " but " +
-                     std::to_string(raw.models.size()) + " models follow", false);
+    issue(0, "",
+          "modelCount says " + std::to_string(raw.model_count) + " but " +
+              std::to_string(raw.models.size()) + " models follow",
+          false);
   }
 
   // Models by index; the room is the model with parentId -1.
@@ -462,7 +466,8 @@ kb::Result<CorpusScene> readSsgScene(std::string_view text, const std::string& f
       break;
     }
   }
-  if (room_index < 0) issue(0, "", "no room model (parentId -1); the room outline is unknown", false);
+  if (room_index < 0)
+    issue(0, "", "no room model (parentId -1); the room outline is unknown", false);
 
   std::unordered_map<int, int> horizon;  // child -> what it hangs on
   for (const Relation& r : raw.horizonsupport) horizon.emplace(r.a, r.b);
@@ -470,7 +475,8 @@ kb::Result<CorpusScene> readSsgScene(std::string_view text, const std::string& f
   // Floor height: the median bottom of what stands on the room.
   std::vector<double> floor_bottoms;
   for (const RawModel& m : raw.models) {
-    if (m.broken || !m.has_parent || !m.has_position || m.parent != room_index || room_index < 0) continue;
+    if (m.broken || !m.has_parent || !m.has_position || m.parent != room_index || room_index < 0)
+      continue;
     if (horizon.count(m.index) || !std::isfinite(m.position.z)) continue;
     floor_bottoms.push_back(m.position.z);
   }
@@ -501,7 +507,8 @@ kb::Result<CorpusScene> readSsgScene(std::string_view text, const std::string& f
       orientCounterClockwise(scene.room_polygon);
       scene.room_height_m = std::max(0.0, (top_z - floor_z) * s);
     } else {
-      issue(room.line, modelEntry(room), "room model has no usable bbTopPlane; outline unknown", false);
+      issue(room.line, modelEntry(room), "room model has no usable bbTopPlane; outline unknown",
+            false);
     }
   }
 
@@ -519,7 +526,8 @@ kb::Result<CorpusScene> readSsgScene(std::string_view text, const std::string& f
     }
     auto category = raw.categories.find(m.index);
     if (category == raw.categories.end()) {
-      issue(m.line, modelEntry(m), "no object node names this model's category; model skipped", true);
+      issue(m.line, modelEntry(m), "no object node names this model's category; model skipped",
+            true);
       continue;
     }
     CorpusObject o = modelBox(m);

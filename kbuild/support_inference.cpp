@@ -52,7 +52,8 @@ kb::Vec2 closestPoint(kb::Vec2 p, const Segment2& s) {
 double dropHeight(const SupportInferenceOptions& options, const CorpusObject& object, size_t i) {
   if (i >= options.drop_on_top_m.size()) return std::numeric_limits<double>::quiet_NaN();
   const double h = options.drop_on_top_m[i];
-  if (!std::isfinite(h) || h <= 0 || h > object.size_m.z) return std::numeric_limits<double>::quiet_NaN();
+  if (!std::isfinite(h) || h <= 0 || h > object.size_m.z)
+    return std::numeric_limits<double>::quiet_NaN();
   return h;
 }
 
@@ -72,7 +73,8 @@ int findSupportingObject(const CorpusScene& scene, const SupportInferenceOptions
     if (!footprintContains(other, centre)) continue;
     double gap = std::abs(child.position_m.z - (other.position_m.z + other.size_m.z));
     const double drop = dropHeight(options, other, j);
-    if (std::isfinite(drop)) gap = std::min(gap, std::abs(child.position_m.z - (other.position_m.z + drop)));
+    if (std::isfinite(drop))
+      gap = std::min(gap, std::abs(child.position_m.z - (other.position_m.z + drop)));
     if (gap > options.vertical_tolerance_m) continue;
     const double area = other.size_m.x * other.size_m.y;
     if (gap < best_gap - 1e-9 || (gap <= best_gap + 1e-9 && area < best_area)) {
@@ -142,9 +144,8 @@ void inferSupport(CorpusScene& scene, const SupportInferenceOptions& options) {
       continue;
     }
     // 4. Hanging from the ceiling.
-    if (scene.room_height_m > 0 &&
-        std::abs(object.position_m.z + object.size_m.z - scene.room_height_m) <=
-            options.vertical_tolerance_m) {
+    if (scene.room_height_m > 0 && std::abs(object.position_m.z + object.size_m.z -
+                                            scene.room_height_m) <= options.vertical_tolerance_m) {
       d = {SupportKind::Ceiling, -1, kb::Side::Top};
     }
   }

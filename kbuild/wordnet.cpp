@@ -59,9 +59,11 @@ std::string fromWordNetSpelling(const char* word) {
 // A synset read from the data file, reduced to what this file needs.
 struct SynsetData {
   long offset = 0;
-  std::vector<std::string> words;
-  std::vector<long> hypernyms;  // hypernym offsets, in file order
-  bool instance = false;        // a named individual ("Chevrolet" the person), not a kind
+  std::vector<std::string> words;  // our spelling
+  std::string first_word;          // WordNet's spelling of the first word, lower case
+  std::string lexicographer_file;  // "noun.artifact"
+  std::vector<long> hypernyms;     // hypernym offsets, in file order
+  bool instance = false;           // a named individual ("Chevrolet" the person), not a kind
 };
 
 // A sense: the synset offset and its 1-based sense number for the looked-up word.
@@ -108,6 +110,10 @@ class Database {
     SynsetPtr s = read_synset(NOUN, offset, empty);
     if (s != nullptr) {
       for (int i = 0; i < s->wcount; ++i) data.words.push_back(fromWordNetSpelling(s->words[i]));
+      if (s->wcount > 0) data.first_word = toWordNetSpelling(s->words[0]);
+      if (s->fnum >= 0 && s->fnum <= MAXFNUM && lexfiles[s->fnum] != nullptr) {
+        data.lexicographer_file = lexfiles[s->fnum];
+      }
       for (int i = 0; i < s->ptrcount; ++i) {
         if (s->ppos[i] != NOUN) continue;
         if (s->ptrtyp[i] == HYPERPTR) data.hypernyms.push_back(s->ptroff[i]);
@@ -136,8 +142,12 @@ class Database {
     return result;
   }
 
-  // The first sense under artifact, else the first sense; senses naming individuals (proper
-  // nouns such as "Barnum" the showman) are never kinds of object and are skipped.
+  // The sense that most likely names a thing in a room: the first from the artifact
+  // lexicographer file ("television" the set, not the broadcasting, which also lies under
+  // artifact through "medium"), else the first under artifact.n.01, else the first from a
+  // file of physical things (food, plants, animals, people, objects: "lettuce" the leaves, not
+  // the slang for money), else the first. Senses naming individuals (proper nouns such as
+  // "Barnum" the showman) are never kinds of object and are skipped.
   std::optional<Sense> preferredSense(const std::string& spelling) {
     std::vector<Sense> senses;
     for (const Sense& sense : sensesOf(spelling)) {
@@ -145,9 +155,42 @@ class Database {
     }
     if (senses.empty()) return std::nullopt;
     for (const Sense& sense : senses) {
+      if (synset(sense.offset).lexicographer_file == "noun.artifact") return sense;
+    }
+    for (const Sense& sense : senses) {
       if (underArtifact(sense.offset)) return sense;
     }
+    for (const Sense& sense : senses) {
+      const std::string& file = synset(sense.offset).lexicographer_file;
+      for (const char* physical : {"noun.food", "noun.plant", "noun.animal", "noun.person",
+                                   "noun.object", "noun.substance"}) {
+        if (file == physical) return sense;
+      }
+    }
     return senses.front();
+  }
+
+  // "firstword.n.NN": the synset's first word and the synset's sense number for it.
+  std::string canonicalName(long offset) {
+    const SynsetData& data = synset(offset);
+    int number = 0;
+    for (const Sense& sense : sensesOf(data.first_word)) {
+      if (sense.offset == offset) number = sense.number;
+    }
+    char suffix[16];
+    std::snprintf(suffix, sizeof suffix, ".n.%02d", number);
+    return data.first_word + suffix;
+  }
+
+  // The synset of "lemma.n.N", or nullopt.
+  std::optional<long> senseOffset(const std::string& sense_name) {
+    size_t dot = sense_name.rfind(".n.");
+    if (dot == std::string::npos || dot == 0) return std::nullopt;
+    int number = std::atoi(sense_name.c_str() + dot + 3);
+    for (const Sense& sense : sensesOf(toWordNetSpelling(sense_name.substr(0, dot)))) {
+      if (sense.number == number) return sense.offset;
+    }
+    return std::nullopt;
   }
 
   // morphstr's first base form, or the word itself when it is a noun, or nullopt.
@@ -181,6 +224,7 @@ struct NounAnswers {
   Sense sense;
   std::vector<std::string> synonyms;
   std::vector<std::string> chain;
+  std::vector<long> chain_offsets;  // the preferred sense, then its first hypernyms
 };
 
 std::unordered_map<std::string, NounAnswers>& answerCache() {
@@ -209,6 +253,7 @@ const NounAnswers& answersFor(const std::string& noun) {
       long offset = sense->offset;
       bool own = true;
       while (visited.insert(offset).second && visited.size() < 64) {
+        answers.chain_offsets.push_back(offset);
         const SynsetData& s = db.synset(offset);
         for (const std::string& word : s.words) {
           if (own && word != self) answers.synonyms.push_back(word);
@@ -221,6 +266,13 @@ const NounAnswers& answersFor(const std::string& noun) {
     }
   }
   return cache.emplace(spelling, std::move(answers)).first->second;
+}
+
+// Caller holds libraryMutex().
+WordNetSynset describe(long offset) {
+  Database& db = database();
+  const SynsetData& data = db.synset(offset);
+  return {db.canonicalName(offset), data.lexicographer_file, data.words};
 }
 
 }  // namespace
@@ -249,6 +301,20 @@ std::optional<std::string> WordNet::lemma(const std::string& noun) const {
 std::vector<std::string> WordNet::hypernymChain(const std::string& noun) const {
   std::lock_guard<std::mutex> lock(libraryMutex());
   return answersFor(noun).chain;
+}
+
+std::vector<WordNetSynset> WordNet::hypernymSynsets(const std::string& noun) const {
+  std::lock_guard<std::mutex> lock(libraryMutex());
+  std::vector<WordNetSynset> out;
+  for (long offset : answersFor(noun).chain_offsets) out.push_back(describe(offset));
+  return out;
+}
+
+std::optional<WordNetSynset> WordNet::synset(const std::string& sense_name) const {
+  std::lock_guard<std::mutex> lock(libraryMutex());
+  std::optional<long> offset = database().senseOffset(sense_name);
+  if (!offset) return std::nullopt;
+  return describe(*offset);
 }
 
 std::vector<std::string> WordNet::synonyms(const std::string& noun) const {

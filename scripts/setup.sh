@@ -9,6 +9,7 @@ packages=(
   libsqlite3-dev nlohmann-json3-dev libcli11-dev libzip-dev libpugixml-dev libstb-dev
   libtinyobjloader-dev libtbb-dev libgtest-dev libgmock-dev libbenchmark-dev
   wordnet-dev wordnet-base liblink-grammar-dev link-grammar-dictionaries-en
+  zlib1g-dev
   sweethome3d-furniture
 )
 

@@ -39,16 +39,27 @@ set(KBUILD_LEXICON_TESTS
   kbuild/material_words_test.cpp
   kbuild/procedural_models_test.cpp
 )
+set(KBUILD_CORPUS_TESTS
+  kbuild/ssg_reader_test.cpp
+  kbuild/sh3d_reader_test.cpp
+  kbuild/procthor_reader_test.cpp
+  kbuild/scene_json_reader_test.cpp
+  kbuild/scene_type_inference_test.cpp
+  kbuild/support_inference_test.cpp
+)
 set(KBUILD_CORE_TESTS
   kbuild/kb_writer_test.cpp
   kbuild/model_import_test.cpp
   kbuild/tools_test.cpp
+  kbuild/priors_test.cpp
 )
 add_executable(kbuild_tests
-  ${KBUILD_IO_TESTS} ${KBUILD_ANALYSIS_TESTS} ${KBUILD_LEXICON_TESTS} ${KBUILD_CORE_TESTS}
+  ${KBUILD_IO_TESTS} ${KBUILD_ANALYSIS_TESTS} ${KBUILD_LEXICON_TESTS} ${KBUILD_CORPUS_TESTS}
+  ${KBUILD_CORE_TESTS}
   kbuild/test_meshes.cpp kbuild/sh3f_fixture.cpp kb/kb_fixture.cpp)
 target_include_directories(kbuild_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kbuild_tests PRIVATE kbuild kb GTest::gtest_main PkgConfig::LIBZIP nlohmann_json::nlohmann_json sceneseer_warnings)
+find_package(ZLIB REQUIRED)
+target_link_libraries(kbuild_tests PRIVATE kbuild kb GTest::gtest_main PkgConfig::LIBZIP ZLIB::ZLIB nlohmann_json::nlohmann_json sceneseer_warnings)
 add_dependencies(kbuild_tests kbuild_tool kb_tool)
 target_compile_definitions(kbuild_tests PRIVATE
   SCENESEER_DATA_DIR="${SCENESEER_DATA_DIR}"

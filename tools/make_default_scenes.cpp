@@ -185,15 +185,15 @@ std::vector<V2> rectangle(V2 origin, double w, double d) {
 /// A w x d rectangle without an nw x nd notch at its far right (or far left) corner.
 std::vector<V2> lShape(V2 o, double w, double d, double nw, double nd, bool right) {
   if (right) {
-    return {o, o + V2{w, 0}, o + V2{w, d - nd}, o + V2{w - nw, d - nd}, o + V2{w - nw, d},
+    return {o,           o + V2{w, 0}, o + V2{w, d - nd}, o + V2{w - nw, d - nd}, o + V2{w - nw, d},
             o + V2{0, d}};
   }
   return {o, o + V2{w, 0}, o + V2{w, d}, o + V2{nw, d}, o + V2{nw, d - nd}, o + V2{0, d - nd}};
 }
 
 /// A room of the given size range; sometimes L-shaped, sometimes away from the origin.
-Room drawRoom(Rng& rng, const std::string& name, double w_lo, double w_hi, double d_lo,
-              double d_hi, double l_shape_chance) {
+Room drawRoom(Rng& rng, const std::string& name, double w_lo, double w_hi, double d_lo, double d_hi,
+              double l_shape_chance) {
   const double w = rng.cm(w_lo, w_hi), d = rng.cm(d_lo, d_hi);
   const double height = rng.pick(std::vector<double>{2.4, 2.5, 2.5, 2.6, 2.6, 2.7, 2.8});
   V2 origin{0, 0};
@@ -212,8 +212,8 @@ Room drawRoom(Rng& rng, const std::string& name, double w_lo, double w_hi, doubl
 struct Item {
   std::string category, label;
   std::vector<std::string> attributes;
-  double w = 0, d = 0, h = 0;       ///< extent along its own X, Y, Z [m]
-  std::vector<double> surfaces;     ///< heights of its support surfaces above its bottom, lowest first
+  double w = 0, d = 0, h = 0;    ///< extent along its own X, Y, Z [m]
+  std::vector<double> surfaces;  ///< heights of its support surfaces above its bottom, lowest first
   bool has_front = true;
   double inset_x = 0.01, inset_back = 0.01, inset_front = 0.01;  ///< keep children this far in
 };
@@ -242,8 +242,8 @@ struct Placed {
   double z = 0, yaw = 0;
   std::string support = "floor";  ///< floor, wall, ceiling or object
   int parent = -1, surface = -1, wall = -1;
-  int edge = -1;      ///< for floor objects against a wall: the edge
-  double along = 0;   ///< and the distance of the centre along it from its start
+  int edge = -1;     ///< for floor objects against a wall: the edge
+  double along = 0;  ///< and the distance of the centre along it from its start
 };
 
 /// A region kept free: in front of a door, in front of a window.
@@ -254,7 +254,7 @@ struct Zone {
 
 class Builder {
  public:
-  Builder(Room room, Rng& rng) : rng(rng), room(std::move(room)) {}
+  Builder(Room room_in, Rng& rng_in) : rng(rng_in), room(std::move(room_in)) {}
 
   Rng& rng;
   Room room;
@@ -440,7 +440,8 @@ class Builder {
     if (x0 > x1 || y0 > y1) return -1;
     const double xm = (x0 + x1) / 2, ym = (y0 + y1) / 2;
     for (int t = 0; t < tries; ++t) {
-      const V2 local{xm + spread * rng.uniform(x0 - xm, x1 - xm), ym + spread * rng.uniform(y0 - ym, y1 - ym)};
+      const V2 local{xm + spread * rng.uniform(x0 - xm, x1 - xm),
+                     ym + spread * rng.uniform(y0 - ym, y1 - ym)};
       if (const int i = on(parent, surface, it, local, local_yaw); i >= 0) return i;
     }
     return -1;
@@ -504,8 +505,12 @@ class Builder {
       const int edge = rng.integer(0, static_cast<int>(room.edges.size()) - 1);
       const Edge& e = room.edges[edge];
       if (e.length < width + 0.2) continue;
-      const double along = rng.chance(0.6) ? width / 2 + 0.1 : rng.uniform(width / 2 + 0.1, e.length - width / 2 - 0.1);
-      zones.push_back({rectOf(e.a + e.dir * along + e.normal * (depth / 2), yawFacing(e.normal), width, depth), 0, 2.1});
+      const double along = rng.chance(0.6)
+                               ? width / 2 + 0.1
+                               : rng.uniform(width / 2 + 0.1, e.length - width / 2 - 0.1);
+      zones.push_back(
+          {rectOf(e.a + e.dir * along + e.normal * (depth / 2), yawFacing(e.normal), width, depth),
+           0, 2.1});
       door_edges.push_back(edge);
       return true;
     }
@@ -515,12 +520,15 @@ class Builder {
   /// A window on a wall without a door: nothing tall in front of it, nothing hung over it.
   void addWindow(double width, double sill, double top, int edge = -1) {
     for (int t = 0; t < 40; ++t) {
-      const int e_index = edge >= 0 ? edge : rng.integer(0, static_cast<int>(room.edges.size()) - 1);
+      const int e_index =
+          edge >= 0 ? edge : rng.integer(0, static_cast<int>(room.edges.size()) - 1);
       const Edge& e = room.edges[e_index];
       if (e.length < width + 0.4) continue;
       if (edge < 0 && std::count(door_edges.begin(), door_edges.end(), e_index)) continue;
       const double along = rng.uniform(width / 2 + 0.2, e.length - width / 2 - 0.2);
-      zones.push_back({rectOf(e.a + e.dir * along + e.normal * 0.05, yawFacing(e.normal), width, 0.1), sill, top});
+      zones.push_back(
+          {rectOf(e.a + e.dir * along + e.normal * 0.05, yawFacing(e.normal), width, 0.1), sill,
+           top});
       window_edges.push_back(e_index);
       return;
     }
@@ -568,10 +576,10 @@ std::vector<std::string> someOf(Rng& rng, const std::vector<std::string>& words,
 }
 
 const std::vector<std::string> kWoodColours = {"wood", "wood", "white", "black", "brown", "gray"};
-const std::vector<std::string> kFabricColours = {"gray", "gray", "blue", "beige", "green", "red",
-                                                 "brown", "black", "leather", "fabric"};
-const std::vector<std::string> kColours = {"white", "black", "red", "blue", "green", "yellow",
-                                           "gray", "orange", "pink", "brown"};
+const std::vector<std::string> kFabricColours = {"gray", "gray",  "blue",  "beige",   "green",
+                                                 "red",  "brown", "black", "leather", "fabric"};
+const std::vector<std::string> kColours = {"white",  "black", "red",    "blue", "green",
+                                           "yellow", "gray",  "orange", "pink", "brown"};
 
 Item bookcase(Rng& rng, int shelves = 0) {
   Item it = item("bookcase", rng.pick(std::vector<double>{0.6, 0.8, 0.8, 0.9, 1.0}),
@@ -579,7 +587,8 @@ Item bookcase(Rng& rng, int shelves = 0) {
   if (shelves == 0) shelves = it.h >= 1.8 ? rng.integer(4, 5) : 4;
   const double spacing = (it.h - 0.06 - 0.02) / shelves;
   it.surfaces.clear();
-  for (int i = 0; i < shelves; ++i) it.surfaces.push_back(std::round((0.06 + i * spacing) * 1000) / 1000);
+  for (int i = 0; i < shelves; ++i)
+    it.surfaces.push_back(std::round((0.06 + i * spacing) * 1000) / 1000);
   it.surfaces.push_back(it.h);
   it.inset_x = 0.02, it.inset_back = 0.02, it.inset_front = 0.0;
   it.attributes = someOf(rng, kWoodColours, 0.5);
@@ -610,8 +619,11 @@ Item vase(Rng& rng) {
 }
 Item painting(Rng& rng, double w_lo = 0.4, double w_hi = 1.2) {
   const double w = rng.cm(w_lo, w_hi);
-  Item it = item("painting", w, rng.cm(0.02, 0.05), rng.cm(std::max(0.3, 0.5 * w), std::min(1.0, 1.1 * w)));
-  if (rng.chance(0.25)) it.label = rng.pick(std::vector<std::string>{"picture", "poster", "canvas"});
+  Item it = item("painting", w, rng.cm(0.02, 0.05),
+                 rng.cm(std::max(0.3, 0.5 * w), std::min(1.0, 1.1 * w)));
+  // Not "picture": data/corpus_labels.tsv reads that label as a picture frame.
+  if (rng.chance(0.25))
+    it.label = rng.pick(std::vector<std::string>{"poster", "canvas", "artwork"});
   return it;
 }
 Item wallClock(Rng& rng) {
@@ -624,9 +636,12 @@ Item mirror(Rng& rng) {
   Item it = item("mirror", rng.cm(0.45, 0.9), rng.cm(0.02, 0.04), rng.cm(0.6, 1.0));
   return it;
 }
-Item ceilingLamp(Rng& rng) { return roundItem("ceiling lamp", rng.cm(0.25, 0.5), rng.cm(0.08, 0.25)); }
+Item ceilingLamp(Rng& rng) {
+  return roundItem("ceiling lamp", rng.cm(0.25, 0.5), rng.cm(0.08, 0.25));
+}
 Item pendantLamp(Rng& rng) {
-  Item it = roundItem(rng.chance(0.3) ? "chandelier" : "pendant lamp", rng.cm(0.35, 0.7), rng.cm(0.45, 0.9));
+  Item it = roundItem(rng.chance(0.3) ? "chandelier" : "pendant lamp", rng.cm(0.35, 0.7),
+                      rng.cm(0.45, 0.9));
   return it;
 }
 Item floorLamp(Rng& rng) { return roundItem("floor lamp", rng.cm(0.28, 0.45), rng.cm(1.45, 1.8)); }
@@ -684,8 +699,9 @@ int fillShelf(Builder& b, int parent, int surface, double fill) {
   const double x_end = x + (q.w - 2 * q.inset_x) * fill;
   int placed = 0;
   while (x < x_end) {
-    if (b.rng.chance(0.12)) {  // an ornament or a gap
-      Item it = b.rng.chance(0.5) ? vase(b.rng) : (b.rng.chance(0.5) ? box(b.rng) : smallPlant(b.rng));
+    if (b.rng.chance(0.07)) {  // an ornament
+      Item it =
+          b.rng.chance(0.5) ? vase(b.rng) : (b.rng.chance(0.5) ? box(b.rng) : smallPlant(b.rng));
       it.h = std::min(it.h, std::floor(clearance * 100) / 100);
       it.d = std::min(it.d, std::floor((q.d - q.inset_back - q.inset_front - 0.01) * 100) / 100);
       if (!it.has_front) it.w = std::min(it.w, it.d);  // round things stay round
@@ -698,7 +714,8 @@ int fillShelf(Builder& b, int parent, int surface, double fill) {
     Item book = standingBook(b.rng, clearance);
     book.d = std::min(book.d, std::floor((q.d - q.inset_back - q.inset_front - 0.01) * 100) / 100);
     const double slack = q.d - q.inset_back - q.inset_front - book.d;
-    const double y = -q.d / 2 + q.inset_front + book.d / 2 + b.rng.uniform(0.0, std::min(0.03, slack));
+    const double y =
+        -q.d / 2 + q.inset_front + book.d / 2 + b.rng.uniform(0.0, std::min(0.03, slack));
     if (b.on(parent, surface, book, {x + book.w / 2, y}, 0) >= 0) ++placed;
     x += book.w + (b.rng.chance(0.85) ? 0.002 : b.rng.uniform(0.03, 0.12));
   }
@@ -711,10 +728,11 @@ int addBookcase(Builder& b) {
   if (i < 0) return -1;
   const int shelves = static_cast<int>(b.at(i).item.surfaces.size()) - 1;
   for (int s = 0; s < shelves; ++s) {
-    if (b.rng.chance(0.75)) fillShelf(b, i, s, b.rng.uniform(0.3, 0.95));
+    if (b.rng.chance(0.5)) fillShelf(b, i, s, b.rng.uniform(0.15, 0.75));
   }
   if (b.rng.chance(0.35)) {
-    b.onTop(i, b.rng.chance(0.5) ? smallPlant(b.rng) : (b.rng.chance(0.5) ? vase(b.rng) : box(b.rng)));
+    b.onTop(i,
+            b.rng.chance(0.5) ? smallPlant(b.rng) : (b.rng.chance(0.5) ? vase(b.rng) : box(b.rng)));
   }
   return i;
 }
@@ -760,9 +778,10 @@ int addDeskWithChair(Builder& b, bool prefer_window, bool office) {
   desk.attributes = someOf(b.rng, kWoodColours, 0.6);
   desk.inset_x = desk.inset_back = desk.inset_front = 0.02;
   const bool chair_is_office = office || b.rng.chance(0.4);
-  Item chair = chair_is_office
-                   ? item("office chair", b.rng.cm(0.58, 0.68), b.rng.cm(0.58, 0.68), b.rng.cm(0.92, 1.15))
-                   : diningChair(b.rng.cm(0.42, 0.48), b.rng.cm(0.46, 0.54), b.rng.cm(0.82, 0.95));
+  Item chair =
+      chair_is_office
+          ? item("office chair", b.rng.cm(0.58, 0.68), b.rng.cm(0.58, 0.68), b.rng.cm(0.92, 1.15))
+          : diningChair(b.rng.cm(0.42, 0.48), b.rng.cm(0.46, 0.54), b.rng.cm(0.82, 0.95));
   if (chair_is_office) chair.surfaces = {b.rng.cm(0.44, 0.52)};
   chair.attributes = someOf(b.rng, {"black", "gray", "blue", "fabric", "leather"}, 0.4);
   for (int t = 0; t < 30; ++t) {
@@ -772,11 +791,15 @@ int addDeskWithChair(Builder& b, bool prefer_window, bool office) {
     if (d < 0) continue;
     const double lateral = b.rng.uniform(-0.15, 0.15) * (desk.w - 0.6);
     const double gap = b.rng.uniform(0.06, 0.3);
-    const int c = b.nearObject(d, chair, {lateral, -(desk.d / 2 + gap + chair.d / 2)},
-                               kPi + b.rng.uniform(-0.2, 0.2));
+    // Room behind the chair to pull it out, then the chair.
     const Placed& desk_placed = b.at(d);
-    const V2 behind = desk_placed.pos + rotate({lateral, -(desk.d / 2 + gap + chair.d + 0.2)}, desk_placed.yaw);
-    if (c < 0 || !b.isFree(behind, desk_placed.yaw, chair.w, 0.4, 0.02, 0.6)) {
+    const V2 behind =
+        desk_placed.pos + rotate({lateral, -(desk.d / 2 + gap + chair.d + 0.25)}, desk_placed.yaw);
+    const bool room_behind = b.isFree(behind, desk_placed.yaw, chair.w, 0.4, 0.02, 0.6);
+    const int c = room_behind ? b.nearObject(d, chair, {lateral, -(desk.d / 2 + gap + chair.d / 2)},
+                                             kPi + b.rng.uniform(-0.2, 0.2))
+                              : -1;
+    if (c < 0) {
       b.truncate(mark);
       continue;
     }
@@ -784,9 +807,10 @@ int addDeskWithChair(Builder& b, bool prefer_window, bool office) {
     const double xc = std::clamp(lateral, -desk.w / 2 + 0.3, desk.w / 2 - 0.3);
     const double back = desk.d / 2 - desk.inset_back, front = -desk.d / 2 + desk.inset_front;
     const double setup = b.rng.uniform();
-    if (setup < 0.6) {
+    if (setup < 0.65) {
       const bool two = b.rng.chance(0.25) && desk.w >= 1.4;
-      Item monitor = item("monitor", b.rng.cm(0.5, 0.62), b.rng.cm(0.17, 0.22), b.rng.cm(0.38, 0.5));
+      Item monitor =
+          item("monitor", b.rng.cm(0.5, 0.62), b.rng.cm(0.17, 0.22), b.rng.cm(0.38, 0.5));
       monitor.attributes = someOf(b.rng, {"black", "black", "white", "gray"}, 0.4);
       const double my = back - monitor.d / 2 - b.rng.uniform(0.0, 0.08);
       if (two) {
@@ -799,12 +823,15 @@ int addDeskWithChair(Builder& b, bool prefer_window, bool office) {
       const double ky = front + keyboard.d / 2 + b.rng.uniform(0.06, 0.15);
       b.on(d, 0, keyboard, {xc, ky}, b.rng.uniform(-0.05, 0.05));
       Item mouse = item("computer mouse", 0.06, b.rng.cm(0.1, 0.12), 0.04);
-      b.on(d, 0, mouse, {xc + keyboard.w / 2 + b.rng.uniform(0.06, 0.12), ky + b.rng.uniform(-0.03, 0.03)},
+      b.on(d, 0, mouse,
+           {xc + keyboard.w / 2 + b.rng.uniform(0.06, 0.12), ky + b.rng.uniform(-0.03, 0.03)},
            b.rng.uniform(-0.2, 0.2));
-    } else if (setup < 0.85) {
-      Item laptop = item("laptop", b.rng.cm(0.32, 0.38), b.rng.cm(0.23, 0.26), b.rng.cm(0.21, 0.24));
+    } else if (setup < 0.9) {
+      Item laptop =
+          item("laptop", b.rng.cm(0.32, 0.38), b.rng.cm(0.23, 0.26), b.rng.cm(0.21, 0.24));
       laptop.attributes = someOf(b.rng, {"metal", "black", "gray"}, 0.4);
-      b.on(d, 0, laptop, {xc, front + laptop.d / 2 + b.rng.uniform(0.08, 0.2)}, b.rng.uniform(-0.15, 0.15));
+      b.on(d, 0, laptop, {xc, front + laptop.d / 2 + b.rng.uniform(0.08, 0.2)},
+           b.rng.uniform(-0.15, 0.15));
       if (b.rng.chance(0.5)) {
         b.on(d, 0, item("computer mouse", 0.06, 0.1, 0.04),
              {xc + laptop.w / 2 + b.rng.uniform(0.08, 0.15), front + 0.25}, 0);
@@ -814,7 +841,8 @@ int addDeskWithChair(Builder& b, bool prefer_window, bool office) {
       const int base = b.onRandom(d, 0, lyingBook(b.rng), b.rng.uniform(-0.3, 0.3));
       if (base >= 0 && b.rng.chance(0.6)) {
         Item second = lyingBook(b.rng);
-        second.w = std::min(second.w, b.at(base).item.w), second.d = std::min(second.d, b.at(base).item.d);
+        second.w = std::min(second.w, b.at(base).item.w),
+        second.d = std::min(second.d, b.at(base).item.d);
         b.on(base, 0, second, {0, 0}, b.rng.uniform(-0.1, 0.1));
       }
     }
@@ -822,12 +850,14 @@ int addDeskWithChair(Builder& b, bool prefer_window, bool office) {
       Item lamp = roundItem("desk lamp", b.rng.cm(0.14, 0.2), b.rng.cm(0.35, 0.5));
       lamp.attributes = someOf(b.rng, kColours, 0.3);
       const double side = b.rng.sign();
-      b.on(d, 0, lamp, {side * (desk.w / 2 - desk.inset_x - lamp.w / 2 - 0.02), back - lamp.d / 2 - 0.02}, 0);
+      b.on(d, 0, lamp,
+           {side * (desk.w / 2 - desk.inset_x - lamp.w / 2 - 0.02), back - lamp.d / 2 - 0.02}, 0);
     }
     if (b.rng.chance(0.5)) b.onRandom(d, 0, mug(b.rng), 0);
     if (b.rng.chance(0.3)) b.onRandom(d, 0, roundItem("pen holder", 0.08, 0.11), 0);
     if (b.rng.chance(0.25)) b.onRandom(d, 0, lyingBook(b.rng), b.rng.uniform(-0.5, 0.5));
-    if (b.rng.chance(0.15)) b.onRandom(d, 0, item("telephone", 0.2, 0.18, 0.09), b.rng.uniform(-0.4, 0.4));
+    if (b.rng.chance(0.15))
+      b.onRandom(d, 0, item("telephone", 0.2, 0.18, 0.09), b.rng.uniform(-0.4, 0.4));
     if (b.rng.chance(0.15)) b.onRandom(d, 0, smallPlant(b.rng), 0);
     return d;
   }
@@ -839,17 +869,19 @@ int addDeskWithChair(Builder& b, bool prefer_window, bool office) {
 struct TableSet {
   int table = -1;
   std::vector<int> chairs;
-  std::vector<V2> edges;    ///< per chair: the point of the table's edge in front of it (table frame)
+  std::vector<V2> edges;  ///< per chair: the point of the table's edge in front of it (table frame)
   std::vector<V2> towards;  ///< per chair: unit direction from the chair to the table (table frame)
 };
 
 TableSet addTableWithChairs(Builder& b, const Item& table, V2 centre, double yaw, bool round,
-                            int per_long_side, int at_ends, int around, double occupancy, int on_rug) {
+                            int per_long_side, int at_ends, int around, double occupancy,
+                            int on_rug, size_t min_chairs = 2) {
   TableSet set;
   const size_t mark = b.size();
-  set.table = on_rug >= 0 ? b.on(on_rug, 0, table, rotate(centre - b.at(on_rug).pos, -b.at(on_rug).yaw),
-                                 yaw - b.at(on_rug).yaw)
-                          : b.onFloor(table, centre, yaw);
+  set.table = on_rug >= 0
+                  ? b.on(on_rug, 0, table, rotate(centre - b.at(on_rug).pos, -b.at(on_rug).yaw),
+                         yaw - b.at(on_rug).yaw)
+                  : b.onFloor(table, centre, yaw);
   if (set.table < 0) return set;
   const Placed& t = b.at(set.table);
   const Item chair = diningChair(b.rng.cm(0.42, 0.5), b.rng.cm(0.46, 0.55), b.rng.cm(0.82, 0.98));
@@ -880,7 +912,8 @@ TableSet addTableWithChairs(Builder& b, const Item& table, V2 centre, double yaw
     const V2 local = slot.local - slot.towards_table * (gap + chair.d / 2);
     const V2 world = t.pos + rotate(local, t.yaw);
     const V2 out = rotate(slot.towards_table, t.yaw) * -1;
-    const double chair_yaw = yawFacing(rotate(slot.towards_table, t.yaw)) + b.rng.uniform(-0.12, 0.12);
+    const double chair_yaw =
+        yawFacing(rotate(slot.towards_table, t.yaw)) + b.rng.uniform(-0.12, 0.12);
     // Room behind it to pull it out and sit down.
     if (!b.isFree(world + out * (chair.d / 2 + 0.15), chair_yaw, chair.w, 0.3, 0.02, 0.6)) continue;
     const int c = on_rug >= 0
@@ -893,7 +926,7 @@ TableSet addTableWithChairs(Builder& b, const Item& table, V2 centre, double yaw
       set.towards.push_back(slot.towards_table);
     }
   }
-  if (set.chairs.size() < 2) {
+  if (set.chairs.size() < std::max<size_t>(2, min_chairs)) {
     b.truncate(mark);
     set = {};
   }
@@ -910,10 +943,12 @@ void setPlaces(Builder& b, const TableSet& set, double chance) {
     const V2 plate_at = edge + towards * (plate.w / 2 + b.rng.uniform(0.04, 0.08));
     const int p = b.on(set.table, 0, plate, plate_at, 0);
     if (p < 0) continue;
-    if (b.rng.chance(0.2)) b.on(p, 0, roundItem("bowl", b.rng.cm(0.13, 0.16), b.rng.cm(0.05, 0.07)), {0, 0}, 0);
+    if (b.rng.chance(0.2))
+      b.on(p, 0, roundItem("bowl", b.rng.cm(0.13, 0.16), b.rng.cm(0.05, 0.07)), {0, 0}, 0);
     if (b.rng.chance(0.65)) {
-      const Item drink = b.rng.chance(0.7) ? roundItem("glass", b.rng.cm(0.07, 0.08), b.rng.cm(0.1, 0.16))
-                                           : roundItem("cup", 0.08, b.rng.cm(0.07, 0.09));
+      const Item drink = b.rng.chance(0.7)
+                             ? roundItem("glass", b.rng.cm(0.07, 0.08), b.rng.cm(0.1, 0.16))
+                             : roundItem("cup", 0.08, b.rng.cm(0.07, 0.09));
       b.on(set.table, 0, drink, plate_at + towards * 0.1 + right * (plate.w / 2 + 0.05), 0);
     }
   }
@@ -922,22 +957,30 @@ void setPlaces(Builder& b, const TableSet& set, double chance) {
 /// Things in the middle of a dining table: a cake on a plate, a vase, candles, a bottle, a bowl.
 void centrePieces(Builder& b, int table, bool cake) {
   if (cake) {
-    const int plate = b.onRandom(table, 0, roundItem("plate", b.rng.cm(0.3, 0.34), 0.02), 0, 40, 0.3);
-    if (plate >= 0) b.on(plate, 0, roundItem("cake", b.rng.cm(0.2, 0.26), b.rng.cm(0.08, 0.12)), {0, 0}, 0);
+    const int plate =
+        b.onRandom(table, 0, roundItem("plate", b.rng.cm(0.3, 0.34), 0.02), 0, 40, 0.3);
+    if (plate >= 0)
+      b.on(plate, 0, roundItem("cake", b.rng.cm(0.2, 0.26), b.rng.cm(0.08, 0.12)), {0, 0}, 0);
   }
   if (b.rng.chance(0.45)) b.onRandom(table, 0, vase(b.rng), 0, 40, 0.4);
   const int candles = b.rng.chance(0.3) ? b.rng.integer(1, 3) : 0;
-  for (int k = 0; k < candles; ++k) b.onRandom(table, 0, roundItem("candle", b.rng.cm(0.04, 0.07), b.rng.cm(0.12, 0.25)), 0, 40, 0.5);
+  for (int k = 0; k < candles; ++k)
+    b.onRandom(table, 0, roundItem("candle", b.rng.cm(0.04, 0.07), b.rng.cm(0.12, 0.25)), 0, 40,
+               0.5);
   if (b.rng.chance(0.35)) {
-    const Item bottle = b.rng.chance(0.6) ? roundItem("wine bottle", 0.08, b.rng.cm(0.29, 0.32))
-                                          : roundItem("bottle", b.rng.cm(0.07, 0.09), b.rng.cm(0.22, 0.3));
+    const Item bottle = b.rng.chance(0.6)
+                            ? roundItem("wine bottle", 0.08, b.rng.cm(0.29, 0.32))
+                            : roundItem("bottle", b.rng.cm(0.07, 0.09), b.rng.cm(0.22, 0.3));
     b.onRandom(table, 0, bottle, 0, 40, 0.5);
   }
-  if (b.rng.chance(0.3)) b.onRandom(table, 0, roundItem("bowl", b.rng.cm(0.16, 0.24), b.rng.cm(0.07, 0.1)), 0, 40, 0.5);
+  if (b.rng.chance(0.3))
+    b.onRandom(table, 0, roundItem("bowl", b.rng.cm(0.16, 0.24), b.rng.cm(0.07, 0.1)), 0, 40, 0.5);
   if (b.rng.chance(0.2)) {
-    const int plate = b.onRandom(table, 0, roundItem("plate", b.rng.cm(0.26, 0.3), 0.02), 0, 40, 0.5);
+    const int plate =
+        b.onRandom(table, 0, roundItem("plate", b.rng.cm(0.26, 0.3), 0.02), 0, 40, 0.5);
     if (plate >= 0) {
-      for (int k = 0; k < 3; ++k) b.onRandom(plate, 0, roundItem(b.rng.chance(0.6) ? "apple" : "fruit", 0.07, 0.07), 0);
+      for (int k = 0; k < 3; ++k)
+        b.onRandom(plate, 0, roundItem(b.rng.chance(0.6) ? "apple" : "fruit", 0.07, 0.07), 0);
     }
   }
 }
@@ -988,7 +1031,8 @@ bool buildOffice(Builder& b) {
   decorateWalls(b, b.rng.integer(0, 2), 0.05, 0.4);
   if (b.rng.chance(0.2)) {
     const V2 centre = (b.room.min + b.room.max) * 0.5;
-    b.onFloor(rug(b.rng, 1.2, 1.8, 0.8, 1.2), centre + V2{b.rng.uniform(-0.3, 0.3), b.rng.uniform(-0.3, 0.3)},
+    b.onFloor(rug(b.rng, 1.2, 1.8, 0.8, 1.2),
+              centre + V2{b.rng.uniform(-0.3, 0.3), b.rng.uniform(-0.3, 0.3)},
               b.rng.pick(std::vector<double>{0, kPi / 2}));
   }
   addCeilingLight(b, 0.5);
@@ -997,7 +1041,8 @@ bool buildOffice(Builder& b) {
 
 bool buildDiningRoom(Builder& b) {
   b.addDoor(0.9, 0.9);
-  for (int k = b.rng.integer(1, 2); k > 0; --k) b.addWindow(b.rng.cm(1.0, 1.8), b.rng.cm(0.8, 0.95), 2.2);
+  for (int k = b.rng.integer(1, 2); k > 0; --k)
+    b.addWindow(b.rng.cm(1.0, 1.8), b.rng.cm(0.8, 0.95), 2.2);
   const double room_w = b.room.max.x - b.room.min.x, room_d = b.room.max.y - b.room.min.y;
   const double along_room = room_w >= room_d ? 0 : kPi / 2;
   // The table: long, round or square.
@@ -1024,28 +1069,35 @@ bool buildDiningRoom(Builder& b) {
   table.inset_x = table.inset_back = table.inset_front = 0.02;
   if (!round) table.attributes = someOf(b.rng, kWoodColours, 0.6);
   TableSet set;
-  for (int t = 0; t < 20 && set.table < 0; ++t) {
-    const V2 centre = (b.room.min + b.room.max) * 0.5 + V2{b.rng.uniform(-0.4, 0.4), b.rng.uniform(-0.4, 0.4)};
-    const double yaw = along_room + (b.rng.chance(0.5) ? 0 : kPi) + (b.rng.chance(0.15) ? kPi / 2 : 0);
+  for (int t = 0; t < 24 && set.table < 0; ++t) {
+    const V2 centre =
+        (b.room.min + b.room.max) * 0.5 + V2{b.rng.uniform(-0.4, 0.4), b.rng.uniform(-0.4, 0.4)};
+    const double yaw =
+        along_room + (b.rng.chance(0.5) ? 0 : kPi) + (b.rng.chance(0.15) ? kPi / 2 : 0);
     int under = -1;
     const size_t mark = b.size();
     if (b.rng.chance(0.3)) {
       Item carpet = rug(b.rng, table.w + 1.3, table.w + 1.8, table.d + 1.3, table.d + 1.7);
       under = b.onFloor(carpet, centre, yaw);
     }
-    set = addTableWithChairs(b, table, centre, yaw, round, per_side, ends, around, 0.85, under);
+    // Most seats filled at first; fewer only when the room will not have more.
+    const int seats = round ? around : 2 * per_side + ends;
+    const size_t wanted = t < 14 ? static_cast<size_t>(std::lround(0.7 * seats)) : 2;
+    set = addTableWithChairs(b, table, centre, yaw, round, per_side, ends, around, 0.85, under,
+                             wanted);
     if (set.table < 0) b.truncate(mark);
   }
   if (set.table < 0) return false;
   setPlaces(b, set, b.rng.pick(std::vector<double>{0.0, 0.5, 1.0, 1.0}));
-  centrePieces(b, set.table, b.rng.chance(0.4));
+  centrePieces(b, set.table, b.rng.chance(0.55));
   if (b.rng.chance(0.7)) {
     const Placed& t = b.at(set.table);
     b.onCeiling(pendantLamp(b.rng), t.pos, t.yaw);
   }
   // Along the walls.
   if (b.rng.chance(0.65)) {
-    Item sideboard = item("sideboard", b.rng.cm(1.2, 2.0), b.rng.cm(0.4, 0.5), b.rng.cm(0.78, 0.92));
+    Item sideboard =
+        item("sideboard", b.rng.cm(1.2, 2.0), b.rng.cm(0.4, 0.5), b.rng.cm(0.78, 0.92));
     sideboard.attributes = someOf(b.rng, kWoodColours, 0.5);
     sideboard.inset_x = sideboard.inset_back = sideboard.inset_front = 0.02;
     const int s = b.atWallRandom(sideboard);
@@ -1055,16 +1107,21 @@ bool buildDiningRoom(Builder& b) {
       if (b.rng.chance(0.35)) {
         const int tray = b.onTop(s, item("tray", b.rng.cm(0.4, 0.5), b.rng.cm(0.28, 0.34), 0.03));
         if (tray >= 0) {
-          for (int k = b.rng.integer(1, 4); k > 0; --k) b.onTop(tray, roundItem("glass", 0.07, b.rng.cm(0.1, 0.15)));
+          for (int k = b.rng.integer(1, 4); k > 0; --k)
+            b.onTop(tray, roundItem("glass", 0.07, b.rng.cm(0.1, 0.15)));
         }
       }
-      if (b.rng.chance(0.3)) b.onTop(s, roundItem("bowl", b.rng.cm(0.18, 0.28), b.rng.cm(0.07, 0.12)));
+      if (b.rng.chance(0.3))
+        b.onTop(s, roundItem("bowl", b.rng.cm(0.18, 0.28), b.rng.cm(0.07, 0.12)));
       if (b.rng.chance(0.3)) b.onTop(s, roundItem("candle", 0.06, b.rng.cm(0.15, 0.3)));
-      if (b.rng.chance(0.55)) b.onWallAbove(s, painting(b.rng, 0.5, 1.2), b.rng.uniform(-0.1, 0.1), b.rng.uniform(0.2, 0.4));
+      if (b.rng.chance(0.55))
+        b.onWallAbove(s, painting(b.rng, 0.5, 1.2), b.rng.uniform(-0.1, 0.1),
+                      b.rng.uniform(0.2, 0.4));
     }
   }
   if (b.rng.chance(0.35)) {
-    Item cabinet = item("display cabinet", b.rng.cm(0.8, 1.1), b.rng.cm(0.38, 0.45), b.rng.cm(1.7, 2.0));
+    Item cabinet =
+        item("display cabinet", b.rng.cm(0.8, 1.1), b.rng.cm(0.38, 0.45), b.rng.cm(1.7, 2.0));
     cabinet.surfaces = {0.1, 0.1 + (cabinet.h - 0.14) / 4, 0.1 + 2 * (cabinet.h - 0.14) / 4,
                         0.1 + 3 * (cabinet.h - 0.14) / 4, cabinet.h};
     for (double& s : cabinet.surfaces) s = std::round(s * 1000) / 1000;
@@ -1074,7 +1131,7 @@ bool buildDiningRoom(Builder& b) {
       for (int s = 1; s < 4; ++s) {
         for (int k = b.rng.integer(1, 4); k > 0; --k) {
           const double pick = b.rng.uniform();
-          const Item thing = pick < 0.4 ? roundItem("plate", 0.26, 0.03)
+          const Item thing = pick < 0.4    ? roundItem("plate", 0.26, 0.03)
                              : pick < 0.75 ? roundItem("glass", 0.07, b.rng.cm(0.1, 0.16))
                                            : roundItem("bowl", b.rng.cm(0.13, 0.2), 0.07);
           b.onRandom(c, s, thing, 0);
@@ -1089,7 +1146,8 @@ bool buildDiningRoom(Builder& b) {
 
 bool buildLivingRoom(Builder& b) {
   b.addDoor(0.9, 0.9);
-  for (int k = b.rng.integer(1, 2); k > 0; --k) b.addWindow(b.rng.cm(1.0, 2.0), b.rng.cm(0.85, 0.95), 2.3);
+  for (int k = b.rng.integer(1, 2); k > 0; --k)
+    b.addWindow(b.rng.cm(1.0, 2.0), b.rng.cm(0.85, 0.95), 2.3);
   Item sofa = item("sofa", b.rng.cm(1.8, 2.4), b.rng.cm(0.85, 0.98), b.rng.cm(0.78, 0.9));
   sofa.surfaces = {b.rng.cm(0.4, 0.46)};
   sofa.inset_x = 0.18, sofa.inset_back = 0.22, sofa.inset_front = 0.05;
@@ -1101,7 +1159,8 @@ bool buildLivingRoom(Builder& b) {
     s = b.atWallRandom(sofa, {}, 0.01, 5);
     if (s < 0) continue;
     across = b.oppositeEdge(b.at(s).edge, b.at(s).pos);
-    const double distance = across < 0 ? 0 : dot(b.at(s).pos - b.room.edges[across].a, b.room.edges[across].normal);
+    const double distance =
+        across < 0 ? 0 : dot(b.at(s).pos - b.room.edges[across].a, b.room.edges[across].normal);
     if (across < 0 || distance < 2.6 || distance > 5.5) {
       b.truncate(b.size() - 1);
       across = -1, s = -1;
@@ -1117,7 +1176,8 @@ bool buildLivingRoom(Builder& b) {
   stand.surfaces = {0.1, stand.h};
   stand.inset_x = stand.inset_back = stand.inset_front = 0.02;
   stand.attributes = someOf(b.rng, kWoodColours, 0.5);
-  Item tv = item("television", std::min(b.rng.cm(0.95, 1.45), stand.w - 0.1), b.rng.cm(0.2, 0.27), 0);
+  Item tv =
+      item("television", std::min(b.rng.cm(0.95, 1.45), stand.w - 0.1), b.rng.cm(0.2, 0.27), 0);
   tv.h = std::round(tv.w * 0.6 * 100) / 100;
   tv.surfaces = {tv.h};
   if (b.rng.chance(0.2)) tv.label = "tv";
@@ -1130,18 +1190,21 @@ bool buildLivingRoom(Builder& b) {
   if (mounted) {
     Item flat = tv;
     flat.d = b.rng.cm(0.05, 0.08);
-    const double bottom = st >= 0 ? b.at(st).item.h + b.rng.uniform(0.25, 0.45) : b.rng.cm(0.9, 1.1);
+    const double bottom =
+        st >= 0 ? b.at(st).item.h + b.rng.uniform(0.25, 0.45) : b.rng.cm(0.9, 1.1);
     tv_index = b.onWall(flat, across, st >= 0 ? b.at(st).along : tv_along, bottom);
   } else if (st >= 0) {
     tv_index = b.on(st, 1, tv, {0, 0.02}, 0);
   }
   if (tv_index < 0) return false;
   if (st >= 0 && b.rng.chance(0.4)) {
-    b.on(st, 0, item("game console", b.rng.cm(0.28, 0.4), b.rng.cm(0.22, 0.3), b.rng.cm(0.05, 0.09)),
+    b.on(st, 0,
+         item("game console", b.rng.cm(0.28, 0.4), b.rng.cm(0.22, 0.3), b.rng.cm(0.05, 0.09)),
          {b.rng.uniform(-0.3, 0.3), 0}, 0);
   }
   if (st >= 0 && b.rng.chance(0.25)) {
-    const Item speaker = item("speaker", b.rng.cm(0.18, 0.25), b.rng.cm(0.22, 0.3), b.rng.cm(0.8, 1.0));
+    const Item speaker =
+        item("speaker", b.rng.cm(0.18, 0.25), b.rng.cm(0.22, 0.3), b.rng.cm(0.8, 1.0));
     b.besideAtWall(st, speaker, 1, 0.1);
     b.besideAtWall(st, speaker, -1, 0.1);
   }
@@ -1151,23 +1214,34 @@ bool buildLivingRoom(Builder& b) {
   if (b.rng.chance(0.7)) {
     Item r = rug(b.rng, 1.6, 2.4, 1.2, std::max(1.2, std::min(1.8, sofa_to_tv - 0.8)));
     const double gap = b.rng.uniform(0.05, 0.25);
-    carpet = b.onFloor(r, sofa_placed.pos + front * (sofa_placed.item.d / 2 + gap + r.d / 2), sofa_placed.yaw);
+    carpet = b.onFloor(r, sofa_placed.pos + front * (sofa_placed.item.d / 2 + gap + r.d / 2),
+                       sofa_placed.yaw);
   }
   int coffee = -1;
-  if (b.rng.chance(0.85)) {
-    Item table = b.rng.chance(0.8) ? item("coffee table", b.rng.cm(0.9, 1.3), b.rng.cm(0.5, 0.7), b.rng.cm(0.38, 0.46))
-                                   : roundItem("coffee table", b.rng.cm(0.7, 0.9), b.rng.cm(0.38, 0.45));
-    if (!table.has_front) table.attributes = {"round"};
-    else table.attributes = someOf(b.rng, {"wood", "glass", "white", "black"}, 0.5);
+  if (b.rng.chance(0.9)) {
+    Item table =
+        b.rng.chance(0.8)
+            ? item("coffee table", b.rng.cm(0.9, 1.3), b.rng.cm(0.5, 0.7), b.rng.cm(0.38, 0.46))
+            : roundItem("coffee table", b.rng.cm(0.7, 0.9), b.rng.cm(0.38, 0.45));
+    if (!table.has_front)
+      table.attributes = {"round"};
+    else
+      table.attributes = someOf(b.rng, {"wood", "glass", "white", "black"}, 0.5);
     table.inset_x = table.inset_back = table.inset_front = 0.02;
     const double distance = sofa_placed.item.d / 2 + b.rng.uniform(0.35, 0.5) + table.d / 2;
-    const V2 at = sofa_placed.pos + front * distance + V2{b.rng.uniform(-0.05, 0.05), b.rng.uniform(-0.05, 0.05)};
+    const V2 at = sofa_placed.pos + front * distance +
+                  V2{b.rng.uniform(-0.05, 0.05), b.rng.uniform(-0.05, 0.05)};
     if (carpet >= 0) {
-      coffee = b.on(carpet, 0, table, rotate(at - b.at(carpet).pos, -b.at(carpet).yaw), b.rng.uniform(-0.05, 0.05));
+      coffee = b.on(carpet, 0, table, rotate(at - b.at(carpet).pos, -b.at(carpet).yaw),
+                    b.rng.uniform(-0.05, 0.05));
+      if (coffee < 0) coffee = b.on(carpet, 0, table, {0, 0}, 0);  // in the middle of the rug
+    } else {
+      coffee = b.onFloor(table, at, sofa_placed.yaw);
     }
-    if (coffee < 0) coffee = b.onFloor(table, at, sofa_placed.yaw);
     if (coffee >= 0) {
-      if (b.rng.chance(0.6)) b.onTop(coffee, item("remote control", 0.05, b.rng.cm(0.17, 0.21), 0.02), b.rng.uniform(-0.5, 0.5));
+      if (b.rng.chance(0.6))
+        b.onTop(coffee, item("remote control", 0.05, b.rng.cm(0.17, 0.21), 0.02),
+                b.rng.uniform(-0.5, 0.5));
       if (b.rng.chance(0.4)) {
         Item magazine = item("newspaper", 0.21, 0.28, 0.01);
         withLabel(magazine, "magazine");
@@ -1183,7 +1257,8 @@ bool buildLivingRoom(Builder& b) {
   // Cushions on the sofa seat, against its back.
   for (int k = b.rng.chance(0.7) ? b.rng.integer(1, 3) : 0; k > 0; --k) {
     Item cushion = item("pillow", b.rng.cm(0.38, 0.46), b.rng.cm(0.12, 0.16), 0);
-    cushion.h = std::min(b.rng.cm(0.34, 0.4), sofa_placed.item.h - sofa_placed.item.surfaces[0] - 0.02);
+    cushion.h =
+        std::min(b.rng.cm(0.34, 0.4), sofa_placed.item.h - sofa_placed.item.surfaces[0] - 0.02);
     cushion.surfaces = {cushion.h};
     withLabel(cushion, "cushion");
     cushion.attributes = someOf(b.rng, kColours, 0.5);
@@ -1204,7 +1279,8 @@ bool buildLivingRoom(Builder& b) {
     const Item chair = armchair(b.rng);
     const double side = k == 0 ? first_side : -first_side;
     for (int t = 0; t < 8; ++t) {
-      const V2 at = focus + side_dir * (side * (reach + 0.08 + chair.d / 2 + b.rng.uniform(0, 0.2))) +
+      const V2 at = focus +
+                    side_dir * (side * (reach + 0.08 + chair.d / 2 + b.rng.uniform(0, 0.2))) +
                     front * b.rng.uniform(-0.3, 0.3);
       const double yaw = yawFacing(focus - at) + b.rng.uniform(-0.35, 0.35);
       if (b.onFloor(chair, at, yaw) >= 0) break;
@@ -1218,7 +1294,8 @@ bool buildLivingRoom(Builder& b) {
     if (t >= 0 && b.rng.chance(0.2)) b.onTop(t, lyingBook(b.rng), 0.3);
   }
   if (b.rng.chance(0.5)) {
-    if (b.besideAtWall(s, floorLamp(b.rng), -lamp_side, b.rng.uniform(0.05, 0.2)) < 0) b.inCorner(floorLamp(b.rng));
+    if (b.besideAtWall(s, floorLamp(b.rng), -lamp_side, b.rng.uniform(0.05, 0.2)) < 0)
+      b.inCorner(floorLamp(b.rng));
   }
   // Pictures over the sofa, in a row.
   if (b.rng.chance(0.65)) {
@@ -1242,9 +1319,12 @@ bool buildLivingRoom(Builder& b) {
 
 bool buildBedroom(Builder& b) {
   b.addDoor(0.9, 0.9);
-  for (int k = b.rng.integer(1, 2); k > 0; --k) b.addWindow(b.rng.cm(0.9, 1.6), b.rng.cm(0.85, 0.95), 2.2);
+  for (int k = b.rng.integer(1, 2); k > 0; --k)
+    b.addWindow(b.rng.cm(0.9, 1.6), b.rng.cm(0.85, 0.95), 2.2);
   const bool double_bed = b.rng.chance(0.7);
-  Item bed = item("bed", double_bed ? b.rng.pick(std::vector<double>{1.4, 1.6, 1.6, 1.8}) : b.rng.pick(std::vector<double>{0.9, 0.9, 1.0}),
+  Item bed = item("bed",
+                  double_bed ? b.rng.pick(std::vector<double>{1.4, 1.6, 1.6, 1.8})
+                             : b.rng.pick(std::vector<double>{0.9, 0.9, 1.0}),
                   b.rng.pick(std::vector<double>{2.0, 2.0, 2.1}), 0);
   const double mattress = b.rng.cm(0.45, 0.56);
   const bool headboard = b.rng.chance(0.5);
@@ -1258,7 +1338,8 @@ bool buildBedroom(Builder& b) {
     const Edge& e = b.room.edges[edge];
     if (e.length < bed.w + 0.1) continue;
     double along = e.length / 2 + b.rng.uniform(-0.3, 0.3);
-    if (!double_bed && b.rng.chance(0.5)) along = b.rng.chance(0.5) ? bed.w / 2 + 0.02 : e.length - bed.w / 2 - 0.02;
+    if (!double_bed && b.rng.chance(0.5))
+      along = b.rng.chance(0.5) ? bed.w / 2 + 0.02 : e.length - bed.w / 2 - 0.02;
     bed_index = b.atWall(bed, edge, along, 0.01);
   }
   if (bed_index < 0) return false;
@@ -1271,7 +1352,8 @@ bool buildBedroom(Builder& b) {
   const double first = b.rng.sign();
   const bool lamps = b.rng.chance(0.8);
   for (int k = 0; k < stands; ++k) {
-    const int n = b.besideAtWall(bed_index, stand, k == 0 ? first : -first, b.rng.uniform(0.02, 0.08));
+    const int n =
+        b.besideAtWall(bed_index, stand, k == 0 ? first : -first, b.rng.uniform(0.02, 0.08));
     if (n < 0) continue;
     if (lamps) {
       Item lamp = tableLamp(b.rng);
@@ -1288,7 +1370,8 @@ bool buildBedroom(Builder& b) {
   }
   // Pillows at the head, a blanket at the foot.
   const int pillows = double_bed ? 2 : 1;
-  Item pillow = item("pillow", double_bed ? b.rng.cm(0.5, 0.65) : b.rng.cm(0.5, 0.6), b.rng.cm(0.35, 0.45), b.rng.cm(0.1, 0.16));
+  Item pillow = item("pillow", double_bed ? b.rng.cm(0.5, 0.65) : b.rng.cm(0.5, 0.6),
+                     b.rng.cm(0.35, 0.45), b.rng.cm(0.1, 0.16));
   pillow.attributes = someOf(b.rng, {"white", "white", "gray", "blue"}, 0.4);
   const double head_y = bed.d / 2 - bed.inset_back - pillow.d / 2 - 0.01;
   for (int k = 0; k < pillows; ++k) {
@@ -1307,7 +1390,8 @@ bool buildBedroom(Builder& b) {
     b.on(bed_index, 0, blanket, {0, -bed.d / 2 + bed.inset_front + blanket.d / 2 + 0.02}, 0);
   }
   if (b.rng.chance(0.55)) {
-    b.onWallAbove(bed_index, painting(b.rng, 0.5, std::min(1.4, bed.w)), b.rng.uniform(-0.05, 0.05), b.rng.uniform(0.2, 0.45));
+    b.onWallAbove(bed_index, painting(b.rng, 0.5, std::min(1.4, bed.w)), b.rng.uniform(-0.05, 0.05),
+                  b.rng.uniform(0.2, 0.45));
   }
   // Storage along the other walls.
   if (b.rng.chance(0.85)) {
@@ -1325,7 +1409,9 @@ bool buildBedroom(Builder& b) {
     const int d = b.atWallRandom(dresser);
     if (d >= 0) {
       if (b.rng.chance(0.5)) b.onWallAbove(d, mirror(b.rng), 0, b.rng.uniform(0.12, 0.3));
-      if (b.rng.chance(0.4)) b.onTop(d, item("picture frame", b.rng.cm(0.13, 0.22), 0.06, b.rng.cm(0.18, 0.26)), b.rng.uniform(-0.3, 0.3));
+      if (b.rng.chance(0.4))
+        b.onTop(d, item("picture frame", b.rng.cm(0.13, 0.22), 0.06, b.rng.cm(0.18, 0.26)),
+                b.rng.uniform(-0.3, 0.3));
       if (b.rng.chance(0.3)) b.onTop(d, smallPlant(b.rng));
       if (b.rng.chance(0.3)) b.onTop(d, tableLamp(b.rng));
       if (b.rng.chance(0.25)) b.onTop(d, box(b.rng));
@@ -1336,7 +1422,8 @@ bool buildBedroom(Builder& b) {
   if (b.rng.chance(0.5)) {
     const V2 foot = frontOf(placed_bed.yaw);
     Item r = rug(b.rng, 1.2, std::max(1.3, bed.w + 0.6), 0.7, 1.2);
-    if (b.onFloor(r, placed_bed.pos + foot * (bed.d / 2 + b.rng.uniform(0.05, 0.3) + r.d / 2), placed_bed.yaw) < 0) {
+    if (b.onFloor(r, placed_bed.pos + foot * (bed.d / 2 + b.rng.uniform(0.05, 0.3) + r.d / 2),
+                  placed_bed.yaw) < 0) {
       const Item side_rug = rug(b.rng, 1.2, 1.8, 0.6, 0.8);
       const V2 side = rotate({1, 0}, placed_bed.yaw) * b.rng.sign();
       b.onFloor(side_rug, placed_bed.pos + side * (bed.w / 2 + 0.05 + side_rug.d / 2) + foot * 0.3,
@@ -1344,8 +1431,10 @@ bool buildBedroom(Builder& b) {
     }
   }
   if (b.rng.chance(0.25)) b.inCorner(armchair(b.rng));
-  if (b.rng.chance(0.25)) b.inCorner(roundItem("laundry basket", b.rng.cm(0.38, 0.48), b.rng.cm(0.45, 0.6)));
-  if (b.rng.chance(0.2)) b.inCorner(item("chair", b.rng.cm(0.42, 0.5), b.rng.cm(0.45, 0.52), b.rng.cm(0.8, 0.95)));
+  if (b.rng.chance(0.25))
+    b.inCorner(roundItem("laundry basket", b.rng.cm(0.38, 0.48), b.rng.cm(0.45, 0.6)));
+  if (b.rng.chance(0.2))
+    b.inCorner(item("chair", b.rng.cm(0.42, 0.5), b.rng.cm(0.45, 0.52), b.rng.cm(0.8, 0.95)));
   addFloorPlant(b, 0.3);
   decorateWalls(b, b.rng.integer(0, 1), 0.25, 0.2);
   addCeilingLight(b, 0.6);
@@ -1375,7 +1464,8 @@ bool buildKitchen(Builder& b) {
   };
   std::vector<Unit> units;
   const bool fridge_first = b.rng.chance(0.5);
-  Unit fridge{item("refrigerator", b.rng.cm(0.6, 0.75), b.rng.cm(0.63, 0.72), b.rng.cm(1.75, 2.0)), "fridge"};
+  Unit fridge{item("refrigerator", b.rng.cm(0.6, 0.75), b.rng.cm(0.63, 0.72), b.rng.cm(1.75, 2.0)),
+              "fridge"};
   fridge.item.attributes = someOf(b.rng, {"white", "metal", "black"}, 0.5);
   if (fridge_first) units.push_back(fridge);
   units.push_back(base(b.rng.pick(std::vector<double>{0.4, 0.5, 0.6})));
@@ -1387,15 +1477,18 @@ bool buildKitchen(Builder& b) {
   units.push_back(stove_first ? stove : sink);
   units.push_back(base(b.rng.pick(std::vector<double>{0.6, 0.8})));
   units.push_back(stove_first ? sink : stove);
-  if (b.rng.chance(0.5)) units.push_back({item("dishwasher", 0.6, 0.6, 0.9), "dishwasher"});
-  for (int k = b.rng.integer(1, 3); k > 0; --k) units.push_back(base(b.rng.pick(std::vector<double>{0.4, 0.6, 0.8})));
+  const Unit dishwasher{item("dishwasher", 0.6, 0.6, 0.9), "dishwasher"};
+  const bool want_dishwasher = b.rng.chance(0.6);
+  if (want_dishwasher) units.push_back(dishwasher);
+  for (int k = b.rng.integer(1, 3); k > 0; --k)
+    units.push_back(base(b.rng.pick(std::vector<double>{0.4, 0.6, 0.8})));
   if (!fridge_first) units.push_back(fridge);
   // Lay the run from one end; units that do not fit are left out, the fridge kept if possible.
   const Edge& e = b.room.edges[run_edge];
   const bool from_start = b.rng.chance(0.5);
   double cursor = 0.01;
   std::vector<int> bases, placed_units;
-  int stove_index = -1, sink_index = -1;
+  int stove_index = -1, sink_index = -1, fridge_index = -1, dishwasher_index = -1;
   for (const Unit& unit : units) {
     // Where a unit does not fit (a door, a window over a tall unit), skip ahead along the wall.
     int i = -1;
@@ -1411,17 +1504,24 @@ bool buildKitchen(Builder& b) {
     if (unit.role == "base") bases.push_back(i);
     if (unit.role == "stove") stove_index = i;
     if (unit.role == "sink") sink_index = i;
+    if (unit.role == "fridge") fridge_index = i;
+    if (unit.role == "dishwasher") dishwasher_index = i;
   }
   if (stove_index < 0 || sink_index < 0) return false;
   // A second run on the next wall round the corner (an L-shaped kitchen).
   if (b.rng.chance(0.45)) {
-    const int next = from_start ? (run_edge + static_cast<int>(b.room.edges.size()) - 1) % static_cast<int>(b.room.edges.size())
+    const int next = from_start ? (run_edge + static_cast<int>(b.room.edges.size()) - 1) %
+                                      static_cast<int>(b.room.edges.size())
                                 : (run_edge + 1) % static_cast<int>(b.room.edges.size());
     const Edge& n = b.room.edges[next];
     double c2 = 0.02 + (fridge_first ? fridge.item.d : 0.6);  // clear of the first run's depth
+    std::vector<Unit> second;
+    if (want_dishwasher && dishwasher_index < 0) second.push_back(dishwasher);
     for (int k = b.rng.integer(2, 4); k > 0; --k) {
-      Unit unit = b.rng.chance(0.15) ? Unit{item("kitchen cabinet", 0.6, 0.6, 2.1), "tall"}
-                                     : base(b.rng.pick(std::vector<double>{0.4, 0.6, 0.8}));
+      second.push_back(b.rng.chance(0.15) ? Unit{item("kitchen cabinet", 0.6, 0.6, 2.1), "tall"}
+                                          : base(b.rng.pick(std::vector<double>{0.4, 0.6, 0.8})));
+    }
+    for (const Unit& unit : second) {
       if (c2 + unit.item.w > n.length - 0.01) break;
       // The next edge ends (from_start) or begins at the corner it shares with the run.
       const double along = from_start ? n.length - c2 - unit.item.w / 2 : c2 + unit.item.w / 2;
@@ -1431,6 +1531,9 @@ bool buildKitchen(Builder& b) {
       if (unit.role == "base") bases.push_back(i);
     }
   }
+  // A fridge that did not fit in the run stands against another wall.
+  if (fridge_index < 0) fridge_index = b.atWallRandom(fridge.item);
+  if (fridge_index < 0) return false;
   // Wall cabinets over the base units and the sink, a hood over the stove.
   const double upper_bottom = b.rng.cm(1.42, 1.52);
   const double upper_h = std::min(b.rng.cm(0.6, 0.75), b.room.height_m - upper_bottom - 0.1);
@@ -1439,15 +1542,18 @@ bool buildKitchen(Builder& b) {
     if (!uppers) break;
     const Placed& u = b.at(i);
     if (b.rng.chance(0.15)) continue;
-    Item upper = item("wall cabinet", u.item.w, b.rng.pick(std::vector<double>{0.32, 0.35}), upper_h);
+    Item upper =
+        item("wall cabinet", u.item.w, b.rng.pick(std::vector<double>{0.32, 0.35}), upper_h);
     if (b.onWallAbove(i, upper, 0, upper_bottom - u.item.h) >= 0) continue;
   }
   if (uppers && b.rng.chance(0.5)) {
     const Placed& u = b.at(sink_index);
-    b.onWallAbove(sink_index, item("wall cabinet", u.item.w, 0.35, upper_h), 0, upper_bottom - u.item.h);
+    b.onWallAbove(sink_index, item("wall cabinet", u.item.w, 0.35, upper_h), 0,
+                  upper_bottom - u.item.h);
   }
   if (b.rng.chance(0.7)) {
-    b.onWallAbove(stove_index, item("range hood", 0.6, b.rng.cm(0.42, 0.5), b.rng.cm(0.3, 0.45)), 0, b.rng.uniform(0.65, 0.75));
+    b.onWallAbove(stove_index, item("range hood", 0.6, b.rng.cm(0.42, 0.5), b.rng.cm(0.3, 0.45)), 0,
+                  b.rng.uniform(0.65, 0.75));
   }
   // On the counter.
   auto on_some_base = [&](const Item& it, double yaw) {
@@ -1456,15 +1562,27 @@ bool buildKitchen(Builder& b) {
     }
     return false;
   };
-  if (b.rng.chance(0.6)) on_some_base(item("microwave", b.rng.cm(0.45, 0.5), b.rng.cm(0.35, 0.4), b.rng.cm(0.26, 0.3)), 0);
-  if (b.rng.chance(0.6)) on_some_base(item("kettle", b.rng.cm(0.2, 0.23), b.rng.cm(0.15, 0.17), b.rng.cm(0.22, 0.26)), b.rng.uniform(-0.5, 0.5));
-  if (b.rng.chance(0.4)) on_some_base(item("toaster", b.rng.cm(0.27, 0.32), b.rng.cm(0.16, 0.2), b.rng.cm(0.18, 0.21)), 0);
-  if (b.rng.chance(0.4)) on_some_base(item("coffee maker", b.rng.cm(0.2, 0.28), b.rng.cm(0.25, 0.3), b.rng.cm(0.3, 0.38)), 0);
-  if (b.rng.chance(0.4)) on_some_base(item("chopping board", b.rng.cm(0.35, 0.45), b.rng.cm(0.22, 0.3), 0.02), b.rng.uniform(-0.3, 0.3));
-  if (b.rng.chance(0.3)) on_some_base(item("knife block", 0.12, b.rng.cm(0.15, 0.2), b.rng.cm(0.22, 0.3)), 0);
+  if (b.rng.chance(0.6))
+    on_some_base(item("microwave", b.rng.cm(0.45, 0.5), b.rng.cm(0.35, 0.4), b.rng.cm(0.26, 0.3)),
+                 0);
+  if (b.rng.chance(0.6))
+    on_some_base(item("kettle", b.rng.cm(0.2, 0.23), b.rng.cm(0.15, 0.17), b.rng.cm(0.22, 0.26)),
+                 b.rng.uniform(-0.5, 0.5));
+  if (b.rng.chance(0.4))
+    on_some_base(item("toaster", b.rng.cm(0.27, 0.32), b.rng.cm(0.16, 0.2), b.rng.cm(0.18, 0.21)),
+                 0);
+  if (b.rng.chance(0.4))
+    on_some_base(
+        item("coffee maker", b.rng.cm(0.2, 0.28), b.rng.cm(0.25, 0.3), b.rng.cm(0.3, 0.38)), 0);
+  if (b.rng.chance(0.4))
+    on_some_base(item("chopping board", b.rng.cm(0.35, 0.45), b.rng.cm(0.22, 0.3), 0.02),
+                 b.rng.uniform(-0.3, 0.3));
+  if (b.rng.chance(0.3))
+    on_some_base(item("knife block", 0.12, b.rng.cm(0.15, 0.2), b.rng.cm(0.22, 0.3)), 0);
   if (b.rng.chance(0.25)) on_some_base(smallPlant(b.rng), 0);
   if (b.rng.chance(0.25)) on_some_base(roundItem("bottle", 0.08, b.rng.cm(0.25, 0.32)), 0);
-  if (b.rng.chance(0.3)) on_some_base(roundItem("bowl", b.rng.cm(0.18, 0.26), b.rng.cm(0.08, 0.12)), 0);
+  if (b.rng.chance(0.3))
+    on_some_base(roundItem("bowl", b.rng.cm(0.18, 0.26), b.rng.cm(0.08, 0.12)), 0);
   if (b.rng.chance(0.5)) {
     const Item pot = b.rng.chance(0.6) ? roundItem("pot", b.rng.cm(0.2, 0.28), b.rng.cm(0.12, 0.18))
                                        : roundItem("pan", b.rng.cm(0.24, 0.3), 0.06);
@@ -1474,27 +1592,34 @@ bool buildKitchen(Builder& b) {
     Item soap = roundItem("soap", 0.07, b.rng.cm(0.15, 0.19));
     withLabel(soap, "soap dispenser");
     const Item& s = b.at(sink_index).item;
-    b.on(sink_index, 0, soap, {b.rng.sign() * (s.w / 2 - s.inset_x - 0.05), s.d / 2 - s.inset_back - 0.05}, 0);
+    b.on(sink_index, 0, soap,
+         {b.rng.sign() * (s.w / 2 - s.inset_x - 0.05), s.d / 2 - s.inset_back - 0.05}, 0);
   }
   // A table with chairs, or an island with stools, in larger kitchens.
   const V2 centre = (b.room.min + b.room.max) * 0.5;
   const double roll = b.rng.uniform();
   if (roll < 0.5) {
-    Item table = b.rng.chance(0.7) ? item("dining table", b.rng.cm(0.9, 1.3), b.rng.cm(0.7, 0.85), b.rng.cm(0.73, 0.76))
+    Item table = b.rng.chance(0.7) ? item("dining table", b.rng.cm(0.9, 1.3), b.rng.cm(0.7, 0.85),
+                                          b.rng.cm(0.73, 0.76))
                                    : roundItem("dining table", b.rng.cm(0.8, 1.0), 0.75);
     if (!table.has_front) table.attributes = {"round"};
     if (b.rng.chance(0.4)) table.label = "kitchen table";
     table.inset_x = table.inset_back = table.inset_front = 0.02;
     for (int t = 0; t < 25; ++t) {
       // Away from the run: shift the centre off the run wall.
-      const V2 at = centre + e.normal * b.rng.uniform(0.2, 0.6) + V2{b.rng.uniform(-0.4, 0.4), b.rng.uniform(-0.4, 0.4)};
+      const V2 at = centre + e.normal * b.rng.uniform(0.2, 0.6) +
+                    V2{b.rng.uniform(-0.4, 0.4), b.rng.uniform(-0.4, 0.4)};
       const double yaw = yawFacing(e.normal) + (b.rng.chance(0.5) ? 0 : kPi / 2);
-      const TableSet set = addTableWithChairs(b, table, at, yaw, !table.has_front, 1, b.rng.integer(0, 2),
-                                              b.rng.integer(2, 4), 0.9, -1);
+      const int ends = b.rng.integer(0, 2), around = b.rng.integer(2, 4);
+      const size_t wanted = t < 12 ? static_cast<size_t>(table.has_front ? 2 + ends : around) : 2;
+      const TableSet set =
+          addTableWithChairs(b, table, at, yaw, !table.has_front, 1, ends, around, 0.9, -1, wanted);
       if (set.table < 0) continue;
       setPlaces(b, set, b.rng.pick(std::vector<double>{0.0, 0.0, 0.5}));
       if (b.rng.chance(0.3)) b.onRandom(set.table, 0, vase(b.rng), 0);
-      if (b.rng.chance(0.3)) b.onRandom(set.table, 0, roundItem("bowl", b.rng.cm(0.18, 0.24), 0.08), 0);
+      if (b.rng.chance(0.3))
+        b.onRandom(set.table, 0, roundItem("bowl", b.rng.cm(0.18, 0.24), 0.08), 0);
+      if (b.rng.chance(0.15)) centrePieces(b, set.table, true);
       break;
     }
   } else if (roll < 0.72) {
@@ -1502,7 +1627,8 @@ bool buildKitchen(Builder& b) {
     island.inset_x = island.inset_back = island.inset_front = 0.03;
     for (int t = 0; t < 25; ++t) {
       const size_t mark = b.size();
-      const V2 at = centre + e.normal * b.rng.uniform(0.0, 0.5) + V2{b.rng.uniform(-0.3, 0.3), b.rng.uniform(-0.3, 0.3)};
+      const V2 at = centre + e.normal * b.rng.uniform(0.0, 0.5) +
+                    V2{b.rng.uniform(-0.3, 0.3), b.rng.uniform(-0.3, 0.3)};
       // The island's front faces away from the run, where the stools stand.
       const int i = b.onFloor(island, at, yawFacing(e.normal));
       if (i < 0) continue;
@@ -1537,14 +1663,17 @@ bool buildBathroom(Builder& b) {
   int tub = -1, shower = -1;
   const bool want_tub = b.rng.chance(area > 4.5 ? 0.75 : 0.45);
   if (want_tub) {
-    Item bathtub = item("bathtub", b.rng.pick(std::vector<double>{1.5, 1.6, 1.7, 1.8}), b.rng.cm(0.7, 0.8), b.rng.cm(0.52, 0.6));
+    Item bathtub = item("bathtub", b.rng.pick(std::vector<double>{1.5, 1.6, 1.7, 1.8}),
+                        b.rng.cm(0.7, 0.8), b.rng.cm(0.52, 0.6));
     bathtub.inset_x = bathtub.inset_back = bathtub.inset_front = 0.02;
     bathtub.attributes = someOf(b.rng, {"white", "white", "ceramic"}, 0.4);
     for (int t = 0; t < 40 && tub < 0; ++t) {
       const int edge = b.rng.integer(0, static_cast<int>(b.room.edges.size()) - 1);
       const double length = b.room.edges[edge].length;
       if (length < bathtub.w + 0.02) continue;
-      tub = b.atWall(bathtub, edge, b.rng.chance(0.5) ? bathtub.w / 2 + 0.01 : length - bathtub.w / 2 - 0.01, 0.01);
+      tub =
+          b.atWall(bathtub, edge,
+                   b.rng.chance(0.5) ? bathtub.w / 2 + 0.01 : length - bathtub.w / 2 - 0.01, 0.01);
     }
   }
   if (tub < 0 || (area > 6 && b.rng.chance(0.4))) {
@@ -1561,19 +1690,24 @@ bool buildBathroom(Builder& b) {
   {
     const Placed& w = b.at(wc);
     const Item holder = item("toilet paper holder", b.rng.cm(0.13, 0.16), 0.09, 0.1);
-    b.onWall(holder, w.edge, w.along - paper_side * (toilet.w / 2 + b.rng.uniform(0.1, 0.2) + holder.w / 2), b.rng.cm(0.6, 0.75));
+    b.onWall(holder, w.edge,
+             w.along - paper_side * (toilet.w / 2 + b.rng.uniform(0.1, 0.2) + holder.w / 2),
+             b.rng.cm(0.6, 0.75));
   }
-  if (b.rng.chance(0.5)) b.besideAtWall(wc, roundItem("toilet brush", 0.1, b.rng.cm(0.35, 0.42)), -paper_side, 0.08);
+  if (b.rng.chance(0.5))
+    b.besideAtWall(wc, roundItem("toilet brush", 0.1, b.rng.cm(0.35, 0.42)), -paper_side, 0.08);
   // The washbasin: on the wall or a vanity unit, a mirror or a mirror cabinet above.
   int basin = -1;
   const bool vanity = b.rng.chance(0.45);
   if (vanity) {
-    Item unit = item("vanity", b.rng.pick(std::vector<double>{0.6, 0.8, 1.0, 1.2}), b.rng.cm(0.45, 0.5), b.rng.cm(0.82, 0.88));
+    Item unit = item("vanity", b.rng.pick(std::vector<double>{0.6, 0.8, 1.0, 1.2}),
+                     b.rng.cm(0.45, 0.5), b.rng.cm(0.82, 0.88));
     unit.inset_x = 0.03, unit.inset_back = 0.02, unit.inset_front = 0.03;
     basin = b.atWallRandom(unit, {}, 0.01, 120);
   }
   if (basin < 0) {
-    Item washbasin = item("washbasin", b.rng.cm(0.45, 0.6), b.rng.cm(0.35, 0.45), b.rng.cm(0.15, 0.2));
+    Item washbasin =
+        item("washbasin", b.rng.cm(0.45, 0.6), b.rng.cm(0.35, 0.45), b.rng.cm(0.15, 0.2));
     washbasin.inset_x = 0.02, washbasin.inset_back = 0.01, washbasin.inset_front = 0.02;
     const double bottom = b.rng.cm(0.65, 0.7);
     for (int t = 0; t < 80 && basin < 0; ++t) {
@@ -1584,7 +1718,9 @@ bool buildBathroom(Builder& b) {
       const double along = b.rng.uniform(washbasin.w / 2 + 0.1, length - washbasin.w / 2 - 0.1);
       const Edge& e = b.room.edges[edge];
       const double free_d = 0.55 + washbasin.d;
-      if (!b.isFree(e.a + e.dir * along + e.normal * (free_d / 2), yawFacing(e.normal), washbasin.w, free_d, 0.02, 0.6)) continue;
+      if (!b.isFree(e.a + e.dir * along + e.normal * (free_d / 2), yawFacing(e.normal), washbasin.w,
+                    free_d, 0.02, 0.6))
+        continue;
       basin = b.onWall(washbasin, edge, along, bottom);
     }
   }
@@ -1599,7 +1735,8 @@ bool buildBathroom(Builder& b) {
       m.h = std::min(m.h, 0.8);
       b.onWall(m, edge, w.along, top + b.rng.uniform(0.2, 0.35));
     } else {
-      Item cabinet = item("bathroom cabinet", std::min(0.6, w.item.w + 0.1), b.rng.cm(0.12, 0.18), b.rng.cm(0.5, 0.7));
+      Item cabinet = item("bathroom cabinet", std::min(0.6, w.item.w + 0.1), b.rng.cm(0.12, 0.18),
+                          b.rng.cm(0.5, 0.7));
       withLabel(cabinet, "medicine cabinet");
       b.onWall(cabinet, edge, w.along, top + b.rng.uniform(0.3, 0.45));
     }
@@ -1609,7 +1746,9 @@ bool buildBathroom(Builder& b) {
       if (b.rng.chance(0.6)) withLabel(soap, "soap dispenser");
       b.on(basin, 0, soap, {w.item.w / 2 - w.item.inset_x - 0.04, back}, 0);
     }
-    if (b.rng.chance(0.4)) b.on(basin, 0, roundItem("cup", 0.07, 0.1), {-(w.item.w / 2 - w.item.inset_x - 0.04), back}, 0);
+    if (b.rng.chance(0.4))
+      b.on(basin, 0, roundItem("cup", 0.07, 0.1), {-(w.item.w / 2 - w.item.inset_x - 0.04), back},
+           0);
   }
   // A mat in front of the tub or shower.
   if (b.rng.chance(0.6)) {
@@ -1617,24 +1756,31 @@ bool buildBathroom(Builder& b) {
     const Placed& t = b.at(by);
     Item mat = item("bath mat", b.rng.cm(0.5, 0.8), b.rng.cm(0.4, 0.55), 0.01);
     mat.has_front = false;
-    b.onFloor(mat, t.pos + frontOf(t.yaw) * (t.item.d / 2 + 0.03 + mat.d / 2) + rotate({b.rng.uniform(-0.2, 0.2), 0}, t.yaw), t.yaw);
+    b.onFloor(mat,
+              t.pos + frontOf(t.yaw) * (t.item.d / 2 + 0.03 + mat.d / 2) +
+                  rotate({b.rng.uniform(-0.2, 0.2), 0}, t.yaw),
+              t.yaw);
   }
   if (tub >= 0 && b.rng.chance(0.3)) {
     const Placed& t = b.at(tub);
-    b.on(tub, 0, roundItem("bottle", 0.06, b.rng.cm(0.18, 0.24)), {t.item.w / 2 - t.item.inset_x - 0.04, t.item.d / 2 - t.item.inset_back - 0.04}, 0);
+    b.on(tub, 0, roundItem("bottle", 0.06, b.rng.cm(0.18, 0.24)),
+         {t.item.w / 2 - t.item.inset_x - 0.04, t.item.d / 2 - t.item.inset_back - 0.04}, 0);
   }
   // On the walls and the floor that is left.
-  if (b.rng.chance(0.7)) b.onWallRandom(item("towel rack", b.rng.cm(0.45, 0.65), 0.1, b.rng.cm(0.05, 0.08)), 0.9, 1.2);
+  if (b.rng.chance(0.7))
+    b.onWallRandom(item("towel rack", b.rng.cm(0.45, 0.65), 0.1, b.rng.cm(0.05, 0.08)), 0.9, 1.2);
   if (b.rng.chance(0.3)) {
     Item radiator = item("radiator", b.rng.cm(0.45, 0.6), 0.1, b.rng.cm(0.8, 1.2));
     if (b.rng.chance(0.6)) withLabel(radiator, "towel radiator");
     b.onWallRandom(radiator, 0.15, 0.25);
   }
   if (b.rng.chance(0.3)) {
-    Item cabinet = item("bathroom cabinet", b.rng.cm(0.3, 0.45), b.rng.cm(0.3, 0.35), b.rng.cm(0.8, 1.6));
+    Item cabinet =
+        item("bathroom cabinet", b.rng.cm(0.3, 0.45), b.rng.cm(0.3, 0.35), b.rng.cm(0.8, 1.6));
     cabinet.inset_x = cabinet.inset_back = cabinet.inset_front = 0.02;
     const int c = b.atWallRandom(cabinet);
-    if (c >= 0 && b.rng.chance(0.6)) b.onTop(c, item("towel", b.rng.cm(0.25, 0.3), b.rng.cm(0.2, 0.25), b.rng.cm(0.06, 0.1)));
+    if (c >= 0 && b.rng.chance(0.6))
+      b.onTop(c, item("towel", b.rng.cm(0.25, 0.3), b.rng.cm(0.2, 0.25), b.rng.cm(0.06, 0.1)));
   }
   if (b.rng.chance(0.25)) {
     const int m = b.atWallRandom(item("washing machine", 0.6, 0.6, 0.85));
@@ -1648,7 +1794,8 @@ bool buildBathroom(Builder& b) {
     shelf.inset_x = 0.01, shelf.inset_back = 0.005, shelf.inset_front = 0;
     const int s = b.onWallRandom(shelf, 1.3, 1.6);
     if (s >= 0) {
-      for (int k = b.rng.integer(1, 3); k > 0; --k) b.onTop(s, roundItem("bottle", 0.06, b.rng.cm(0.12, 0.2)));
+      for (int k = b.rng.integer(1, 3); k > 0; --k)
+        b.onTop(s, roundItem("bottle", 0.06, b.rng.cm(0.12, 0.2)));
     }
   }
   if (b.rng.chance(0.35)) b.inCorner(roundItem("trash can", 0.22, 0.28));
@@ -1682,7 +1829,8 @@ Json sceneJson(const std::string& id, const std::string& type, const Builder& b,
   scene["scene_type"] = type;
   Json polygon = Json::array();
   for (const V2& p : b.room.polygon) polygon.push_back({number(round3(p.x)), number(round3(p.y))});
-  scene["room"] = {{"name", b.room.name}, {"polygon", polygon}, {"height_m", number(b.room.height_m)}};
+  scene["room"] = {
+      {"name", b.room.name}, {"polygon", polygon}, {"height_m", number(b.room.height_m)}};
   std::map<std::string, int> counts;
   std::vector<std::string> ids;
   for (const Placed& p : b.objects) ids.push_back(idFor(p.item.category, counts));
@@ -1726,9 +1874,8 @@ Json sceneJson(const std::string& id, const std::string& type, const Builder& b,
                      {"target", {number(round3(mid.x)), number(round3(mid.y)), 0.8}},
                      {"up", {0, 0, 1}},
                      {"fov_deg", 60}};
-  scene["provenance"] = {{"generator", "tools/make_default_scenes.cpp"},
-                         {"seed", seed},
-                         {"condition", "authored"}};
+  scene["provenance"] = {
+      {"generator", "tools/make_default_scenes.cpp"}, {"seed", seed}, {"condition", "authored"}};
   return scene;
 }
 
@@ -1753,7 +1900,8 @@ std::string compact(const Json& j) {
 
 std::string pretty(const Json& j, int indent, int used) {
   const std::string one = compact(j);
-  if (used + static_cast<int>(one.size()) <= 100 || (!j.is_object() && !j.is_array()) || j.empty()) return one;
+  if (used + static_cast<int>(one.size()) <= 100 || (!j.is_object() && !j.is_array()) || j.empty())
+    return one;
   const std::string pad(indent + 2, ' ');
   std::string s;
   if (j.is_object()) {
@@ -1761,13 +1909,15 @@ std::string pretty(const Json& j, int indent, int used) {
     size_t k = 0;
     for (const auto& [key, value] : j.items()) {
       const std::string head = pad + Json(key).dump() + ": ";
-      s += head + pretty(value, indent + 2, static_cast<int>(head.size())) + (++k < j.size() ? ",\n" : "\n");
+      s += head + pretty(value, indent + 2, static_cast<int>(head.size())) +
+           (++k < j.size() ? ",\n" : "\n");
     }
     return s + std::string(indent, ' ') + "}";
   }
   s = "[\n";
   for (size_t i = 0; i < j.size(); ++i) {
-    s += pad + pretty(j[i], indent + 2, static_cast<int>(pad.size())) + (i + 1 < j.size() ? ",\n" : "\n");
+    s += pad + pretty(j[i], indent + 2, static_cast<int>(pad.size())) +
+         (i + 1 < j.size() ? ",\n" : "\n");
   }
   return s + std::string(indent, ' ') + "]";
 }
@@ -1791,12 +1941,57 @@ int main(int argc, char** argv) {
   std::error_code error;
   std::filesystem::create_directories(out, error);
   const std::vector<SceneType> types = {
-      {"office", "office", {"office", "study", "home office"}, 2.8, 4.8, 2.6, 4.2, 0.15, buildOffice, 9},
-      {"dining room", "dining-room", {"dining room", "dining area"}, 3.4, 5.2, 3.2, 4.6, 0.1, buildDiningRoom, 9},
-      {"living room", "living-room", {"living room", "lounge", "sitting room"}, 4.0, 6.2, 3.6, 5.4, 0.25, buildLivingRoom, 9},
-      {"bedroom", "bedroom", {"bedroom", "master bedroom", "guest room", "kid's room"}, 3.0, 4.8, 3.0, 4.4, 0.1, buildBedroom, 9},
-      {"kitchen", "kitchen", {"kitchen"}, 2.8, 4.6, 2.6, 4.2, 0.15, buildKitchen, 9},
-      {"bathroom", "bathroom", {"bathroom", "washroom", "en-suite"}, 1.8, 3.2, 1.9, 3.4, 0.0, buildBathroom, 9},
+      {"office",
+       "office",
+       {"office", "study", "home office"},
+       2.8,
+       4.8,
+       2.6,
+       4.2,
+       0.15,
+       buildOffice,
+       9},
+      {"dining room",
+       "dining-room",
+       {"dining room", "dining area"},
+       3.4,
+       5.2,
+       3.2,
+       4.6,
+       0.1,
+       buildDiningRoom,
+       9},
+      {"living room",
+       "living-room",
+       {"living room", "lounge", "sitting room"},
+       4.0,
+       6.2,
+       3.6,
+       5.4,
+       0.25,
+       buildLivingRoom,
+       9},
+      {"bedroom",
+       "bedroom",
+       {"bedroom", "master bedroom", "guest room", "kid's room"},
+       3.0,
+       4.8,
+       3.0,
+       4.4,
+       0.1,
+       buildBedroom,
+       9},
+      {"kitchen", "kitchen", {"kitchen"}, 3.0, 4.8, 2.7, 4.2, 0.15, buildKitchen, 9},
+      {"bathroom",
+       "bathroom",
+       {"bathroom", "washroom", "en-suite"},
+       1.8,
+       3.2,
+       1.9,
+       3.4,
+       0.0,
+       buildBathroom,
+       9},
   };
   int written = 0;
   for (size_t t = 0; t < types.size(); ++t) {
@@ -1806,7 +2001,8 @@ int main(int argc, char** argv) {
       for (int attempt = 0; attempt < 500 && !done; ++attempt) {
         const uint64_t seed = 100000 * (t + 1) + 1000 * k + attempt;
         Rng rng(seed);
-        Room room = drawRoom(rng, rng.pick(type.room_names), type.w_lo, type.w_hi, type.d_lo, type.d_hi, type.l_shape);
+        Room room = drawRoom(rng, rng.pick(type.room_names), type.w_lo, type.w_hi, type.d_lo,
+                             type.d_hi, type.l_shape);
         Builder builder(std::move(room), rng);
         if (!type.build(builder)) continue;
         char stem[64];

@@ -21,10 +21,19 @@ void printSummary(const kbuild::ModelImportSummary& s, const std::string& kb_pat
     std::printf("  %-60s %4d entries, %4d imported, %4d reused, %3d excluded, %3d skipped\n",
                 in.path.c_str(), in.entries, in.imported, in.reused, in.excluded, in.skipped);
   }
-  if (!s.issues.empty()) {
-    std::printf("problems (%zu):\n", s.issues.size());
+  size_t skipped = 0, warnings = 0;
+  for (const kbuild::ImportIssue& issue : s.issues) (issue.skipped ? skipped : warnings)++;
+  if (skipped > 0) {
+    std::printf("skipped (%zu):\n", skipped);
     for (const kbuild::ImportIssue& issue : s.issues) {
-      std::printf("  %s\n", kbuild::formatIssue(issue).c_str());
+      if (issue.skipped) std::printf("  %s\n", kbuild::formatIssue(issue).c_str());
+    }
+  }
+  if (warnings > 0) {
+    std::printf("warnings (%zu: imported anyway, e.g. a missing texture%s)%s\n", warnings,
+                verbose ? "" : "; --verbose lists them", verbose ? ":" : "");
+    for (const kbuild::ImportIssue& issue : s.issues) {
+      if (verbose && !issue.skipped) std::printf("  %s\n", kbuild::formatIssue(issue).c_str());
     }
   }
   if (!s.notes.empty()) {

@@ -12,8 +12,9 @@ using kb::Side;
 
 TEST(Attachment, BlockyBoxRestsOnItsBottom) {
   EXPECT_EQ(guessAttachment({0.5, 0.5, 0.5}, false), Side::Bottom);
-  EXPECT_EQ(guessAttachment({0.45, 0.5, 0.9}, false), Side::Bottom);  // a chair
-  EXPECT_EQ(guessAttachment({0.8, 0.3, 1.8}, false), Side::Bottom);   // a bookcase
+  EXPECT_EQ(guessAttachment({0.45, 0.5, 0.9}, false), Side::Bottom);    // a chair
+  EXPECT_EQ(guessAttachment({0.8, 0.3, 1.8}, false), Side::Bottom);     // a bookcase
+  EXPECT_EQ(guessAttachment({1.66, 0.33, 1.86}, false), Side::Bottom);  // a shallow one
 }
 
 TEST(Attachment, PictureAndFlatTelevisionHangOnTheirBack) {

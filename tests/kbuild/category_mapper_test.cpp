@@ -285,6 +285,32 @@ TEST_F(RealCatalogNames, XylophoneComesFromWordNet) {
   EXPECT_FALSE(m.note.empty());
 }
 
+TEST_F(RealCatalogNames, WordNetWordsMustShareTheCategorysSense) {
+  if (wordNetOrNull() == nullptr) GTEST_SKIP() << "SKIPPED: WordNet data absent";
+  // A chessman is a "man", the game piece; the category "man" is the person.
+  CategoryMatch chessman = map("Chessman", {}, "Miscellaneous");
+  EXPECT_EQ(chessman.how, How::WordNet);
+  EXPECT_FALSE(taxonomy_.isA(chessman.category, "person")) << chessman.note;
+  // A lamp's chain meets the lighting group through its WordNet sense.
+  CategoryMatch light = map("Light source", {}, "Miscellaneous");
+  EXPECT_TRUE(taxonomy_.isA(light.category, "lighting")) << light.note;
+}
+
+TEST_F(RealCatalogNames, ResultsDoNotDependOnWhatWordNetAddedBefore) {
+  if (wordNetOrNull() == nullptr) GTEST_SKIP() << "SKIPPED: WordNet data absent";
+  CategoryMatch before = map("Key chain", {}, "Miscellaneous");
+  CategoryMatch chain = map("Chain", {}, "Miscellaneous");  // WordNet adds "chain"
+  ASSERT_EQ(chain.how, How::WordNet);
+  ASSERT_TRUE(taxonomy_.contains("chain"));
+  CategoryMatch after = map("Key chain", {}, "Miscellaneous");
+  EXPECT_EQ(before.category, "keys");
+  EXPECT_EQ(after.category, before.category);
+  EXPECT_EQ(after.how, before.how);
+  CategoryMatch again = map("Chains", {}, "Miscellaneous");
+  EXPECT_EQ(again.category, "chain");
+  EXPECT_EQ(again.how, How::WordNet);
+}
+
 TEST_F(RealCatalogNames, PeopleVehiclesAndExteriorAreExcludedButPlantsKept) {
   auto excluded = [&](const std::string& name, const std::vector<std::string>& tags,
                       const std::string& catalog) {

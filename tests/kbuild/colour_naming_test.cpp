@@ -37,7 +37,8 @@ TEST(ColourVocabulary, NearColoursGetTheNearestWord) {
   EXPECT_TRUE(tan == "beige" || tan == "brown") << tan;
   EXPECT_EQ(vocabulary.nearest(rgb255(0, 0, 128)), "blue");      // navy, not purple
   EXPECT_EQ(vocabulary.nearest(rgb255(93, 67, 45)), "brown");    // walnut
-  EXPECT_EQ(vocabulary.nearest(rgb255(211, 211, 211)), "gray");  // light gray
+  EXPECT_EQ(vocabulary.nearest(rgb255(169, 169, 169)), "gray");  // dark gray (CSS)
+  EXPECT_EQ(vocabulary.nearest({0.8f, 0.8f, 0.8f}), "white");    // exporters' white, Kd 0.8
   EXPECT_EQ(vocabulary.nearest(rgb255(54, 69, 79)), "gray");     // charcoal
   EXPECT_EQ(vocabulary.nearest(rgb255(15, 15, 18)), "black");
   EXPECT_EQ(vocabulary.nearest(rgb255(250, 250, 245)), "white");

@@ -154,7 +154,9 @@ TEST(KbWriter, KilledWriteLeavesAReadableKbAndNextWriteCleansUp) {
     ASSERT_TRUE(models.ok());
     if (WIFSIGNALED(status)) {
       EXPECT_TRUE(models->size() == 1 || models->size() == big.models.size());
-      if (models->size() == 1) EXPECT_EQ(fileBytes(path), before);
+      if (models->size() == 1) {
+        EXPECT_EQ(fileBytes(path), before);
+      }
     }
   }
   // A later write removes the temporaries the killed writers left behind.

@@ -6,6 +6,7 @@
 #include "kbuild/scene_json_reader.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,11 +14,8 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <numbers>
-#include <set>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace kbuild {
 namespace {
@@ -58,7 +56,8 @@ TEST(SceneJsonReader, ReadsEveryFieldOfAGoodScene) {
       R"({"id": "monitor-1", "category": "monitor", "label": "screen", "model_id": "proc:monitor",
   "attributes": ["black"], "position_m": [2, 2.8, 0.75], "yaw_rad": 0.5, "size_m": [0.6, 0.2, 0.45],
   "support": {"parent": "desk-1", "surface": 0}},
-)" + std::string(kDesk) + R"(,
+)" + std::string(kDesk) +
+          R"(,
 {"id": "painting-1", "category": "painting", "position_m": [2, 2.98, 1.4], "yaw_rad": 0,
   "size_m": [0.8, 0.04, 0.6], "has_front": true, "support": {"parent": "wall", "wall": 2}},
 {"id": "pendant-lamp-1", "category": "pendant lamp", "position_m": [2, 1.5, 1.9], "yaw_rad": 0,
@@ -135,7 +134,8 @@ TEST(SceneJsonReader, RejectsEmptyTextAndANonObjectTopLevel) {
 }
 
 TEST(SceneJsonReader, RejectsAnotherFormatOrVersion) {
-  EXPECT_NE(sceneError(R"({"format": "procthor", "version": 1})").find("field 'format' must be \"sceneseer-scene\""),
+  EXPECT_NE(sceneError(R"({"format": "procthor", "version": 1})")
+                .find("field 'format' must be \"sceneseer-scene\""),
             std::string::npos);
   EXPECT_NE(sceneError(R"({"version": 1})").find("field 'format'"), std::string::npos);
   EXPECT_NE(sceneError(R"({"format": "sceneseer-scene"})").find("field 'version' is missing"),
@@ -176,8 +176,8 @@ TEST(SceneJsonReader, RejectsMissingOrMalformedSceneFields) {
     ASSERT_NE(at, std::string::npos) << c.from;
     text.replace(at, c.from.size(), c.to);
     const std::string message = sceneError(text);
-    EXPECT_NE(message.find(c.message), std::string::npos) << "expected '" << c.message << "' in '"
-                                                          << message << "'";
+    EXPECT_NE(message.find(c.message), std::string::npos)
+        << "expected '" << c.message << "' in '" << message << "'";
     EXPECT_EQ(message.rfind("bad.json: ", 0), 0u) << message;
   }
   std::string no_objects = sceneWith(kDesk);
@@ -187,7 +187,8 @@ TEST(SceneJsonReader, RejectsMissingOrMalformedSceneFields) {
 
 TEST(SceneJsonReader, ReversesAClockwiseRoomWithAnIssue) {
   std::string text = sceneWith(kDesk);
-  text.replace(text.find("[[0, 0], [4, 0], [4, 3], [0, 3]]"), 32, "[[0, 0], [0, 3], [4, 3], [4, 0]]");
+  text.replace(text.find("[[0, 0], [4, 0], [4, 3], [0, 3]]"), 32,
+               "[[0, 0], [0, 3], [4, 3], [4, 0]]");
   ImportIssues issues;
   kb::Result<CorpusScene> scene = readSceneJson(text, "cw.json", issues);
   ASSERT_TRUE(scene.ok()) << scene.error().message;
@@ -206,14 +207,16 @@ TEST(SceneJsonReader, SkipsEachMalformedObjectNamingItsField) {
   const std::string floor = R"("support": {"parent": "floor"})";
   const std::vector<Case> cases = {
       {"42", "objects[1]: is not an object"},
-      {R"({"category": "chair", )" + pose + ", " + floor + "}", "objects[1]: field 'id' is missing"},
+      {R"({"category": "chair", )" + pose + ", " + floor + "}",
+       "objects[1]: field 'id' is missing"},
       {R"({"id": "", "category": "chair", )" + pose + ", " + floor + "}",
        "objects[1]: field 'id' must not be empty"},
       {R"({"id": "floor", "category": "chair", )" + pose + ", " + floor + "}",
        "objects[1] \"floor\": field 'id' must not be \"floor\""},
       {R"({"id": "desk-1", "category": "chair", )" + pose + ", " + floor + "}",
        "objects[1] \"desk-1\": field 'id': \"desk-1\" is already used by objects[0]"},
-      {R"({"id": "c", )" + pose + ", " + floor + "}", "objects[1] \"c\": field 'category' is missing"},
+      {R"({"id": "c", )" + pose + ", " + floor + "}",
+       "objects[1] \"c\": field 'category' is missing"},
       {R"({"id": "c", "category": ["chair"], )" + pose + ", " + floor + "}",
        "field 'category' must be a string"},
       {R"({"id": "c", "category": "chair", "label": 5, )" + pose + ", " + floor + "}",
@@ -230,7 +233,8 @@ TEST(SceneJsonReader, SkipsEachMalformedObjectNamingItsField) {
       {R"({"id": "c", "category": "chair", "position_m": [1, null, 0], "yaw_rad": 0, "size_m": [1, 1, 1], )" +
            floor + "}",
        "field 'position_m' element 1 must be a number"},
-      {R"({"id": "c", "category": "chair", "position_m": [1, 1, 0], "size_m": [1, 1, 1], )" + floor + "}",
+      {R"({"id": "c", "category": "chair", "position_m": [1, 1, 0], "size_m": [1, 1, 1], )" +
+           floor + "}",
        "field 'yaw_rad' is missing"},
       {R"({"id": "c", "category": "chair", "position_m": [1, 1, 0], "yaw_rad": "north", "size_m": [1, 1, 1], )" +
            floor + "}",
@@ -249,15 +253,20 @@ TEST(SceneJsonReader, SkipsEachMalformedObjectNamingItsField) {
        "field 'support.parent' is missing"},
       {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": {"parent": 3}})",
        "field 'support.parent' must be a string"},
-      {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": {"parent": "desk-1", "surface": -1}})",
+      {R"({"id": "c", "category": "chair", )" + pose +
+           R"(, "support": {"parent": "desk-1", "surface": -1}})",
        "field 'support.surface' must be >= 0 or null"},
-      {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": {"parent": "desk-1", "surface": 0.5}})",
+      {R"({"id": "c", "category": "chair", )" + pose +
+           R"(, "support": {"parent": "desk-1", "surface": 0.5}})",
        "field 'support.surface' must be an integer >= 0 or null"},
-      {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": {"parent": "floor", "attachment": "side"}})",
+      {R"({"id": "c", "category": "chair", )" + pose +
+           R"(, "support": {"parent": "floor", "attachment": "side"}})",
        "field 'support.attachment' must be one of"},
-      {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": {"parent": "wall", "wall": 4}})",
+      {R"({"id": "c", "category": "chair", )" + pose +
+           R"(, "support": {"parent": "wall", "wall": 4}})",
        "field 'support.wall' must be at most 3"},
-      {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": {"parent": "floor", "wall": 1}})",
+      {R"({"id": "c", "category": "chair", )" + pose +
+           R"(, "support": {"parent": "floor", "wall": 1}})",
        "field 'support.wall' is only allowed with parent \"wall\""},
       {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": {"parent": "table-9"}})",
        "field 'support.parent': \"table-9\" names no object in this scene"},
@@ -270,8 +279,8 @@ TEST(SceneJsonReader, SkipsEachMalformedObjectNamingItsField) {
     EXPECT_EQ(scene->objects.size(), 1u) << c.object;  // the desk is kept
     EXPECT_EQ(scene->objects[0].category, "desk");
     ASSERT_FALSE(issues.empty()) << c.object;
-    EXPECT_TRUE(anyIssueContains(issues, c.message))
-        << "expected '" << c.message << "' in:\n" << allIssues(issues);
+    EXPECT_TRUE(anyIssueContains(issues, c.message)) << "expected '" << c.message << "' in:\n"
+                                                     << allIssues(issues);
     EXPECT_TRUE(issues.back().skipped) << allIssues(issues);
     EXPECT_EQ(issues.back().file, "scene.json");
     EXPECT_EQ(issues.back().line, 6) << allIssues(issues);  // the line the object starts on
@@ -309,24 +318,29 @@ TEST(SceneJsonReader, SkipsObjectsOnASupportCycle) {
   kb::Result<CorpusScene> scene = readSceneJson(text, "scene.json", issues);
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   ASSERT_EQ(scene->objects.size(), 1u) << allIssues(issues);
-  EXPECT_TRUE(anyIssueContains(issues, "scene.json:6: objects[1] \"a\": field 'support.parent': "
-                                       "support cycle \"a\" -> \"b\" -> \"a\""))
+  EXPECT_TRUE(anyIssueContains(issues,
+                               "scene.json:6: objects[1] \"a\": field 'support.parent': "
+                               "support cycle \"a\" -> \"b\" -> \"a\""))
       << allIssues(issues);
   EXPECT_TRUE(anyIssueContains(issues, "objects[2] \"b\": field 'support.parent': support cycle"));
-  EXPECT_TRUE(anyIssueContains(issues, "objects[3] \"self\": field 'support.parent': support cycle "
-                                       "\"self\" -> \"self\""));
-  EXPECT_TRUE(anyIssueContains(issues, "objects[4] \"on-a\": field 'support.parent': \"a\" was skipped"));
+  EXPECT_TRUE(anyIssueContains(issues,
+                               "objects[3] \"self\": field 'support.parent': support cycle "
+                               "\"self\" -> \"self\""));
+  EXPECT_TRUE(
+      anyIssueContains(issues, "objects[4] \"on-a\": field 'support.parent': \"a\" was skipped"));
   EXPECT_EQ(issues.size(), 4u) << allIssues(issues);
 }
 
 TEST(SceneJsonReader, SkipsChildrenOfSkippedParentsAndRenumbersTheRest) {
-  const std::string text = sceneWith(R"({"id": "table-1", "category": "table", "position_m": [1, 1, 0],
+  const std::string text =
+      sceneWith(R"({"id": "table-1", "category": "table", "position_m": [1, 1, 0],
   "yaw_rad": 0, "size_m": [1, 0, 0.7], "support": {"parent": "floor"}},
 {"id": "plate-1", "category": "plate", "position_m": [1, 1, 0.7], "yaw_rad": 0,
   "size_m": [0.25, 0.25, 0.02], "support": {"parent": "table-1"}},
 {"id": "cake-1", "category": "cake", "position_m": [1, 1, 0.72], "yaw_rad": 0,
   "size_m": [0.2, 0.2, 0.1], "support": {"parent": "plate-1"}},
-)" + std::string(kDesk) + R"(,
+)" + std::string(kDesk) +
+                R"(,
 {"id": "mug-1", "category": "mug", "position_m": [2, 2.6, 0.75], "yaw_rad": 0,
   "size_m": [0.1, 0.1, 0.1], "support": {"parent": "desk-1", "surface": 0}})");
   ImportIssues issues;
@@ -337,12 +351,14 @@ TEST(SceneJsonReader, SkipsChildrenOfSkippedParentsAndRenumbersTheRest) {
   EXPECT_EQ(scene->objects[1].category, "mug");
   EXPECT_EQ(scene->objects[1].support_parent, 0);
   EXPECT_TRUE(anyIssueContains(issues, "objects[0] \"table-1\": field 'size_m' must be > 0"));
-  EXPECT_TRUE(anyIssueContains(issues, "objects[1] \"plate-1\": field 'support.parent': \"table-1\" was skipped"));
-  EXPECT_TRUE(anyIssueContains(issues, "objects[2] \"cake-1\": field 'support.parent': \"plate-1\" was skipped"));
+  EXPECT_TRUE(anyIssueContains(
+      issues, "objects[1] \"plate-1\": field 'support.parent': \"table-1\" was skipped"));
+  EXPECT_TRUE(anyIssueContains(
+      issues, "objects[2] \"cake-1\": field 'support.parent': \"plate-1\" was skipped"));
 }
 
 TEST(SceneJsonReader, FailsASceneWithNoUsableObject) {
-  EXPECT_NE(sceneError(sceneWith("")).find("none of its 0 objects is usable"), std::string::npos);
+  EXPECT_NE(sceneError(sceneWith("")).find("field 'objects' is empty"), std::string::npos);
   EXPECT_NE(sceneError(sceneWith(R"({"id": "x"})")).find("none of its 1 objects is usable"),
             std::string::npos);
 }
@@ -396,7 +412,8 @@ TEST(SceneJsonFolder, FailsOnAMissingFolder) {
   ImportIssues issues;
   kb::Result<std::vector<CorpusScene>> scenes = readSceneJsonFolder("/nonexistent/scenes", issues);
   ASSERT_FALSE(scenes.ok());
-  EXPECT_NE(scenes.error().message.find("'/nonexistent/scenes' is not a folder"), std::string::npos);
+  EXPECT_NE(scenes.error().message.find("'/nonexistent/scenes' is not a folder"),
+            std::string::npos);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -440,7 +457,8 @@ bool overlaps(const Footprint& a, const Footprint& b) {
 
 double distanceToSegment(kb::Vec2 p, kb::Vec2 a, kb::Vec2 b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
-  const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  const double t =
+      std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
   return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
 }
 
@@ -466,7 +484,8 @@ bool strictlyInside(kb::Vec2 p, const Footprint& f) {
 }
 
 bool isAncestor(const CorpusScene& scene, int ancestor, int object) {
-  for (int at = scene.objects[object].support_parent; at >= 0; at = scene.objects[at].support_parent) {
+  for (int at = scene.objects[object].support_parent; at >= 0;
+       at = scene.objects[at].support_parent) {
     if (at == ancestor) return true;
     if (scene.objects[at].support != SupportKind::Object) break;
   }
@@ -478,7 +497,7 @@ std::string describe(const CorpusScene& scene, int index) {
   return scene.id + " " + o.category + " (line " + std::to_string(o.line) + ")";
 }
 
-class DefaultCorpus : public ::testing::Test {
+class DefaultSceneCorpus : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     issues_ = new ImportIssues;
@@ -496,23 +515,24 @@ class DefaultCorpus : public ::testing::Test {
   static ImportIssues* issues_;
   static std::string error_;
 };
-std::vector<CorpusScene>* DefaultCorpus::scenes_ = nullptr;
-ImportIssues* DefaultCorpus::issues_ = nullptr;
-std::string DefaultCorpus::error_;
+std::vector<CorpusScene>* DefaultSceneCorpus::scenes_ = nullptr;
+ImportIssues* DefaultSceneCorpus::issues_ = nullptr;
+std::string DefaultSceneCorpus::error_;
 
-TEST_F(DefaultCorpus, ReadsWithoutIssuesAndCoversSixSceneTypes) {
+TEST_F(DefaultSceneCorpus, ReadsWithoutIssuesAndCoversSixSceneTypes) {
   ASSERT_TRUE(error_.empty()) << error_;
   EXPECT_TRUE(issues_->empty()) << allIssues(*issues_);
   EXPECT_GE(scenes_->size(), 48u);
   std::map<std::string, int> per_type;
   for (const CorpusScene& scene : *scenes_) ++per_type[scene.scene_type];
-  for (const char* type : {"office", "dining room", "living room", "bedroom", "kitchen", "bathroom"}) {
+  for (const char* type :
+       {"office", "dining room", "living room", "bedroom", "kitchen", "bathroom"}) {
     EXPECT_GE(per_type[type], 8) << type;
   }
   EXPECT_EQ(per_type.size(), 6u);
 }
 
-TEST_F(DefaultCorpus, EveryObjectIsInsideItsRoom) {
+TEST_F(DefaultSceneCorpus, EveryObjectIsInsideItsRoom) {
   for (const CorpusScene& scene : *scenes_) {
     ASSERT_GE(scene.room_polygon.size(), 3u) << scene.id;
     for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
@@ -531,7 +551,7 @@ TEST_F(DefaultCorpus, EveryObjectIsInsideItsRoom) {
   }
 }
 
-TEST_F(DefaultCorpus, EveryObjectRestsOnItsSupport) {
+TEST_F(DefaultSceneCorpus, EveryObjectRestsOnItsSupport) {
   for (const CorpusScene& scene : *scenes_) {
     for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
       const CorpusObject& o = scene.objects[i];
@@ -548,7 +568,8 @@ TEST_F(DefaultCorpus, EveryObjectRestsOnItsSupport) {
           EXPECT_GT(bottom, 0.1) << describe(scene, i);
           // The back face's centre lies on a wall and the back is parallel to it.
           const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
-          const kb::Vec2 back{o.position_m.x - s * o.size_m.y / 2, o.position_m.y + c * o.size_m.y / 2};
+          const kb::Vec2 back{o.position_m.x - s * o.size_m.y / 2,
+                              o.position_m.y + c * o.size_m.y / 2};
           bool on_wall = false;
           const kb::Polygon2& room = scene.room_polygon;
           for (size_t e = 0; e < room.size(); ++e) {
@@ -573,9 +594,9 @@ TEST_F(DefaultCorpus, EveryObjectRestsOnItsSupport) {
           // Wholly over the parent's footprint.
           const Footprint parent = footprintOf(p, -0.005);
           for (const kb::Vec2& corner : footprintOf(o).corner) {
-            EXPECT_TRUE(insidePolygon(corner, {parent.corner[0], parent.corner[1], parent.corner[2],
-                                               parent.corner[3]},
-                                      0.0))
+            EXPECT_TRUE(insidePolygon(
+                corner, {parent.corner[0], parent.corner[1], parent.corner[2], parent.corner[3]},
+                0.0))
                 << describe(scene, i) << " overhangs " << p.category;
           }
           break;
@@ -588,7 +609,7 @@ TEST_F(DefaultCorpus, EveryObjectRestsOnItsSupport) {
   }
 }
 
-TEST_F(DefaultCorpus, NoTwoObjectsOverlapExceptAChildInItsParent) {
+TEST_F(DefaultSceneCorpus, NoTwoObjectsOverlapExceptAChildInItsParent) {
   for (const CorpusScene& scene : *scenes_) {
     const int n = static_cast<int>(scene.objects.size());
     for (int i = 0; i < n; ++i) {
@@ -613,7 +634,7 @@ TEST_F(DefaultCorpus, NoTwoObjectsOverlapExceptAChildInItsParent) {
   }
 }
 
-TEST_F(DefaultCorpus, SupportSurfaceIndicesAreConsistentHeights) {
+TEST_F(DefaultSceneCorpus, SupportSurfaceIndicesAreConsistentHeights) {
   // The reader does not keep the surface index, so read it from the files: objects on the
   // same surface of one parent rest at one height, and higher indices are higher.
   for (const CorpusScene& scene : *scenes_) {
@@ -621,10 +642,6 @@ TEST_F(DefaultCorpus, SupportSurfaceIndicesAreConsistentHeights) {
     std::stringstream text;
     text << in.rdbuf();
     const nlohmann::json root = nlohmann::json::parse(text.str());
-    std::map<std::string, double> top_of;
-    for (const nlohmann::json& o : root["objects"]) {
-      top_of[o["id"]] = o["position_m"][2].get<double>() + o["size_m"][2].get<double>();
-    }
     std::map<std::string, std::map<int, double>> heights;  // parent -> surface -> bottom
     for (const nlohmann::json& o : root["objects"]) {
       const nlohmann::json& support = o["support"];

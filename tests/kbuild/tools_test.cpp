@@ -81,9 +81,10 @@ TEST(Tools, ImportOfARealCatalogAnswersModelQueries) {
   EXPECT_NE(std::find(lineage.begin(), lineage.end(), "table"), lineage.end()) << search.output.substr(0, 400);
   EXPECT_FALSE(hits[0]["surfaces"].empty()) << "a table has a top";
 
-  ToolRun model = run(bin("kb") + " --kb " + kb + " model " + hits[0]["id"].get<std::string>());
+  ToolRun model = run(bin("kb") + " --kb " + kb + " model '" + hits[0]["id"].get<std::string>() + "'");
   EXPECT_EQ(model.status, 0);
   EXPECT_NE(model.output.find("surfaces"), std::string::npos) << model.output;
+  EXPECT_EQ(hits[0]["id"].get<std::string>().find(' '), std::string::npos) << "ids must be shell-friendly";
 
   ToolRun categories = run(bin("kb") + " --kb " + kb + " categories");
   EXPECT_EQ(categories.status, 0);

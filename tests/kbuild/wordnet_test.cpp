@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <thread>
+
+#include "kbuild/taxonomy_file.h"
 
 namespace kbuild {
 namespace {
@@ -68,6 +71,52 @@ TEST(WordNet, KnowsNounsButNotProperNamesOnly) {
   EXPECT_TRUE(wn->isNoun("lamps"));
   EXPECT_FALSE(wn->isNoun("qwertyuiop"));
   EXPECT_FALSE(wn->isNoun("barnum"));  // only the showman, an individual
+}
+
+TEST(WordNet, PrefersTheSenseFromTheArtifactFile) {
+  REQUIRE_WORDNET(wn);
+  std::vector<WordNetSynset> tv = wn->hypernymSynsets("television");
+  ASSERT_FALSE(tv.empty());
+  EXPECT_EQ(tv.front().lexicographer_file, "noun.artifact");  // not the broadcasting
+  std::vector<WordNetSynset> lettuce = wn->hypernymSynsets("lettuce");
+  ASSERT_FALSE(lettuce.empty());
+  EXPECT_NE(lettuce.front().lexicographer_file, "noun.possession");  // not slang for money
+}
+
+TEST(WordNet, NamesSynsetsByTheirFirstWord) {
+  REQUIRE_WORDNET(wn);
+  std::optional<WordNetSynset> tv = wn->synset("television.n.03");
+  ASSERT_TRUE(tv);
+  EXPECT_EQ(tv->name, "television_receiver.n.01");
+  EXPECT_EQ(tv->lexicographer_file, "noun.artifact");
+  EXPECT_TRUE(contains(tv->words, "tv set"));
+  std::optional<WordNetSynset> sofa = wn->synset("couch.n.01");
+  ASSERT_TRUE(sofa);
+  EXPECT_EQ(sofa->name, "sofa.n.01");
+  EXPECT_FALSE(wn->synset("sofa.n.99"));
+  EXPECT_FALSE(wn->synset("qwertyuiop.n.01"));
+  EXPECT_FALSE(wn->synset("sofa"));
+  std::vector<WordNetSynset> chain = wn->hypernymSynsets("couches");
+  ASSERT_GE(chain.size(), 3u);
+  EXPECT_EQ(chain[0].name, "sofa.n.01");
+  EXPECT_EQ(chain.back().name, "entity.n.01");
+}
+
+TEST(WordNet, EveryCuratedSenseExistsAndNamesOneCategory) {
+  REQUIRE_WORDNET(wn);
+  auto taxonomy = loadTaxonomyFile(std::string(SCENESEER_DATA_DIR) + "/taxonomy.tsv");
+  ASSERT_TRUE(taxonomy.ok()) << taxonomy.error().message;
+  std::map<std::string, std::string> owner;
+  int senses = 0;
+  for (const kb::CategoryInfo* info : taxonomy->topologicalOrder()) {
+    if (info->wordnet.empty()) continue;
+    ++senses;
+    std::optional<WordNetSynset> synset = wn->synset(info->wordnet);
+    ASSERT_TRUE(synset) << info->name << ": " << info->wordnet;
+    auto [at, fresh] = owner.emplace(synset->name, info->name);
+    EXPECT_TRUE(fresh) << info->name << " and " << at->second << " share " << synset->name;
+  }
+  EXPECT_GT(senses, 200);
 }
 
 TEST(WordNet, ServesThreadsConcurrently) {

@@ -4,7 +4,9 @@
 //
 // Proportions are compared with one ratio, kThinRatio: an extent is "small" when it is at
 // most kThinRatio times the smaller of the other two. Only one axis can be small at a time;
-// a stick (two small axes) counts as blocky.
+// a stick (two small axes) counts as blocky. 0.18 was chosen on the Sweet Home 3D catalogs:
+// pictures, switches and flat TVs are below it (a wall flat TV 103x11x66 cm is 0.165), the
+// shallowest bookcases above it (166x33x186 cm is 0.199).
 #pragma once
 
 #include "kb/geometry.h"

@@ -59,12 +59,17 @@ class CategoryMapper {
   ///    names a more specific category refines it ("Table" + tag "Dining" -> dining table);
   /// 3. curated: the first tag that names a category without curated subcategories;
   /// 4. WordNet: the hypernym chain of the rightmost noun phrase WordNet knows, up to the
-  ///    first word naming a category; the noun is added as a category under it (a synonym in
-  ///    the noun's own synset maps to that category directly);
+  ///    first synset that is a category's WordNet sense or has a word naming a category (of
+  ///    the same lexicographer file as that category's sense, when the table gives one); the
+  ///    noun is added as a category under it (a hit on the noun's own synset maps to that
+  ///    category directly);
   /// 5. catalog fallback: a tag naming a group category ("Toy"), else the catalog category
   ///    ("Lights" -> lamp, "Vehicles" -> vehicle, "Exterior" -> exterior, ...);
   /// 6. WordNet again, when its chain reached only the root: the noun is added under "object";
   /// 7. unknown: "object".
+  /// Rules 2-4 look only at curated categories (origin other than "wordnet"): a name reaches
+  /// a category added from WordNet only through WordNet, so results do not depend on the
+  /// order in which names are mapped.
   /// Calls are serialised, so threads may share a mapper; but since a call may add to the
   /// taxonomy, nothing else may read the taxonomy while calls are running. Deterministic for
   /// a given taxonomy, override table and WordNet.
@@ -89,7 +94,9 @@ class CategoryMapper {
   kb::Taxonomy& taxonomy_;
   std::unordered_map<std::string, std::string> overrides_;
   const WordNet* wordnet_;
-  std::unordered_map<std::string, std::string> phrase_index_;  // normalised phrase -> category
+  std::unordered_map<std::string, std::string> phrase_index_;      // normalised phrase -> category
+  std::unordered_map<std::string, std::string> sense_index_;       // WordNet synset -> category
+  std::unordered_map<std::string, std::string> category_lexfile_;  // category -> "noun.artifact"
   size_t indexed_size_ = 0;
   std::unique_ptr<std::mutex> mutex_;
 };

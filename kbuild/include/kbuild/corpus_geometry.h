@@ -10,6 +10,7 @@
 #include <array>
 
 #include "kb/geometry.h"
+#include "kb/oriented_box.h"
 #include "kbuild/corpus.h"
 
 namespace kbuild {
@@ -49,7 +50,7 @@ std::array<kb::Vec2, 4> footprintCorners(const CorpusObject& object);
 /// the object's right, +Y towards its back). [Units: m]
 kb::Vec2 toObjectFrame(const CorpusObject& object, kb::Vec2 p);
 
-/// Angle wrapped into (-pi, pi]. [Units: rad]
-double wrapAngle(double angle_rad);
+/// Angle wrapped into (-pi, pi]: the one shared definition lives in kb.
+using kb::wrapAngle;
 
 }  // namespace kbuild

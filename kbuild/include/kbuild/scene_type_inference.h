@@ -15,7 +15,8 @@
 //               a file cabinet)
 //   dining room +2 once, when a dining table (the words "dining" and "table" in one label)
 //               and at least two chairs are present, or a table and two dining chairs
-//   living room +1 per sofa, couch, tv, television, armchair, coffee table, fireplace
+//   living room +1 per sofa, couch, tv, television, armchair ("ArmChair" too; it is no
+//               dining chair), coffee table, fireplace
 // The highest score wins; ties go to the earlier type in the order above. No evidence gives
 // "unknown".
 #pragma once

@@ -13,8 +13,9 @@
 //    room's level floor.
 //  - Scenes: every named room, in document order, id "<stem>/<name>" ("#<n>" appended to a
 //    repeated name); unnamed rooms only when furniture other than doors and windows stands
-//    in them, id "<stem>/room<n>" (n = 1-based position among the home's rooms). The scene type comes from the room
-//    name (sh3dRoomType); unknown names and unnamed rooms get inferSceneType over the labels.
+//    in them, id "<stem>/room<n>" (n = 1-based position among the home's rooms). The scene type
+//    comes from the room name (sh3dRoomType); unknown names and unnamed rooms get inferSceneType
+//    over the labels.
 //  - Furniture: <pieceOfFurniture>, <light>, <doorOrWindow>; <furnitureGroup>s are flattened
 //    (their pieces carry absolute coordinates). A piece belongs to the smallest room of its
 //    level whose polygon contains its centre. Doors and windows sit in walls, outside the

@@ -61,11 +61,11 @@ kb::Result<CorpusScene> readSsgFile(const std::string& path, double metres_per_u
 
 /// One reference category of the unit-scale estimate.
 struct SsgScaleReference {
-  std::string what;            ///< "desk", "dining table", "kitchen counter".
-  double real_top_m = 0;       ///< Assumed real height of its top above the floor. [m]
-  int count = 0;               ///< Upright floor-standing instances found.
-  double median_top_units = 0; ///< Median height of their box tops above the floor. [units]
-  double metres_per_unit = 0;  ///< real_top_m / median_top_units; 0 when count < kMin.
+  std::string what;             ///< "desk", "dining table", "kitchen counter".
+  double real_top_m = 0;        ///< Assumed real height of its top above the floor. [m]
+  int count = 0;                ///< Upright floor-standing instances found.
+  double median_top_units = 0;  ///< Median height of their box tops above the floor. [units]
+  double metres_per_unit = 0;   ///< real_top_m / median_top_units; 0 when count < kMin.
 };
 
 struct SsgScaleEstimate {

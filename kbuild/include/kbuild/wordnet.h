@@ -6,8 +6,10 @@
 // wordnet.cpp. Names use spaces ("coffee table"); WordNet's underscores never leave the file.
 //
 // For objects WordNet's first sense is often the wrong one (mug -> mugful, plate -> home
-// plate, monitor -> proctor), so sense-dependent answers use the first sense that lies under
-// artifact.n.01, and the first sense only when no sense is an artifact.
+// plate, monitor -> proctor), so sense-dependent answers use the noun's preferred sense: the
+// first sense of an artifact (lexicographer file noun.artifact, else any sense under
+// artifact.n.01), else the first sense of a physical thing (food, plant, animal, person,
+// object, substance), and the first sense only when there is none of these.
 #pragma once
 
 #include <optional>
@@ -17,6 +19,16 @@
 #include "kb/result.h"
 
 namespace kbuild {
+
+/// One synset, in our spelling.
+struct WordNetSynset {
+  /// Its canonical name, WordNet's first word and that word's sense number: "sofa.n.01"
+  /// (underscores, as WordNet spells it: "coffee_table.n.01").
+  std::string name;
+  /// The lexicographer file, e.g. "noun.artifact", "noun.food", "noun.person".
+  std::string lexicographer_file;
+  std::vector<std::string> words;  ///< "sofa", "couch", "lounge"
+};
 
 class WordNet {
  public:
@@ -36,6 +48,14 @@ class WordNet {
   /// "lounge", "seat", "furniture", "piece of furniture", ...}. Empty for unknown nouns. The
   /// noun may be a plural; it is lemmatised first.
   std::vector<std::string> hypernymChain(const std::string& noun) const;
+
+  /// The synsets behind hypernymChain(): the noun's preferred sense first, then its first
+  /// hypernym at each level up to entity. Empty for unknown nouns.
+  std::vector<WordNetSynset> hypernymSynsets(const std::string& noun) const;
+
+  /// The synset a sense name ("television.n.03", any of its words) denotes, or nullopt when
+  /// there is no such sense.
+  std::optional<WordNetSynset> synset(const std::string& sense_name) const;
 
   /// The other words of the noun's preferred sense ("couch" -> {"sofa", "lounge"}).
   std::vector<std::string> synonyms(const std::string& noun) const;
