@@ -8,7 +8,7 @@ std::string formatIssue(const ImportIssue& issue) {
   if (issue.line > 0) text += ":" + std::to_string(issue.line);
   if (!issue.entry.empty()) text += (text.empty() ? "" : ": ") + issue.entry;
   text += (text.empty() ? "" : ": ") + issue.message;
-  if (issue.skipped) text += " (skipped)";
+  if (issue.skipped && issue.message.find("skipped") == std::string::npos) text += " (skipped)";
   return text;
 }
 
