@@ -1,5 +1,6 @@
 # kb: the runtime library that reads a KB (models, taxonomy, priors) and the `kb` tool.
-# Public headers name no third-party types; SQLite stays inside sqlite_db.cpp.
+# Public headers name no third-party types; SQLite stays inside sqlite_db.cpp and WordNet
+# inside wordnet.cpp (the lexical database behind the taxonomy, shared by kbuild and generate).
 
 # The schema is compiled into the library so that tools never depend on the source tree.
 file(READ "${SCENESEER_SCHEMA_DIR}/kb.sql" KB_SCHEMA_SQL)
@@ -16,6 +17,7 @@ add_library(kb
   priors.cpp
   taxonomy.cpp
   default_paths.cpp
+  wordnet.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cpp"
 )
 add_library(sceneseer::kb ALIAS kb)
@@ -25,7 +27,10 @@ target_compile_definitions(kb PRIVATE
   SCENESEER_DEFAULT_KB="${SCENESEER_DEFAULT_KB}"
   SCENESEER_DATA_DIR="${SCENESEER_DATA_DIR}"
   SCENESEER_VERSION="${PROJECT_VERSION}")
-target_link_libraries(kb PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json sceneseer_warnings)
+find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
+find_library(WORDNET_LIBRARY wordnet REQUIRED)
+target_include_directories(kb PRIVATE ${WORDNET_INCLUDE_DIR})
+target_link_libraries(kb PRIVATE ${WORDNET_LIBRARY} Threads::Threads SQLite::SQLite3 nlohmann_json::nlohmann_json sceneseer_warnings)
 
 add_executable(kb_tool tool/kb_main.cpp)
 set_target_properties(kb_tool PROPERTIES OUTPUT_NAME kb RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

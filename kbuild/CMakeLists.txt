@@ -1,6 +1,6 @@
 # kbuild: the offline library that imports model catalogs and corpora into a KB, and the
 # `kbuild` tool. Each dependency lives behind one wrapper .cpp (Embree, CGAL, libzip,
-# tinyobjloader, tinygltf, stb, WordNet); public headers name none of their types.
+# tinyobjloader, tinygltf, stb); public headers name none of their types.
 
 find_package(PkgConfig REQUIRED)
 find_package(CGAL REQUIRED)
@@ -13,8 +13,6 @@ find_package(pugixml REQUIRED)
 find_package(TBB REQUIRED)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
-find_library(WORDNET_LIBRARY wordnet REQUIRED)
 
 # Catalog and mesh input/output.
 set(KBUILD_IO_SOURCES
@@ -40,7 +38,6 @@ set(KBUILD_ANALYSIS_SOURCES
 )
 # Categories, words and the project's procedural models.
 set(KBUILD_LEXICON_SOURCES
-  wordnet.cpp
   taxonomy_file.cpp
   category_mapper.cpp
   material_words.cpp
@@ -72,12 +69,12 @@ add_library(kbuild
   ${KBUILD_CORE_SOURCES})
 add_library(sceneseer::kbuild ALIAS kbuild)
 target_include_directories(kbuild PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${WORDNET_INCLUDE_DIR})
+                                  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(kbuild PRIVATE SCENESEER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(kbuild
   PUBLIC kb
   PRIVATE CGAL::CGAL embree TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::LIBZIP
-          pugixml::pugixml ZLIB::ZLIB TBB::tbb PkgConfig::STB ${WORDNET_LIBRARY} SQLite::SQLite3
+          pugixml::pugixml ZLIB::ZLIB TBB::tbb PkgConfig::STB SQLite::SQLite3
           nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
 add_executable(kbuild_tool tool/kbuild_main.cpp)

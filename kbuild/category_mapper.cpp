@@ -15,7 +15,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "kbuild/wordnet.h"
+#include "kb/wordnet.h"
 
 namespace kbuild {
 

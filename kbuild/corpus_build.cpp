@@ -21,7 +21,7 @@
 #include "kbuild/sh3d_reader.h"
 #include "kbuild/ssg_reader.h"
 #include "kbuild/support_inference.h"
-#include "kbuild/wordnet.h"
+#include "kb/wordnet.h"
 
 namespace kbuild {
 

@@ -33,7 +33,7 @@
 #include "kbuild/properties.h"
 #include "kbuild/support_surfaces.h"
 #include "kbuild/taxonomy_file.h"
-#include "kbuild/wordnet.h"
+#include "kb/wordnet.h"
 #include "kbuild/zip_archive.h"
 
 namespace kbuild {

@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "kbuild/taxonomy_file.h"
-#include "kbuild/wordnet.h"
+#include "kb/wordnet.h"
 
 namespace kbuild {
 namespace {

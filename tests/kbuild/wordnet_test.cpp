@@ -1,5 +1,5 @@
 // The WordNet wrapper against Debian's wordnet-base: lemmas, artifact-first senses, chains.
-#include "kbuild/wordnet.h"
+#include "kb/wordnet.h"
 
 #include <gtest/gtest.h>
 
@@ -10,6 +10,8 @@
 #include "kbuild/taxonomy_file.h"
 
 namespace kbuild {
+using kb::WordNet;
+using kb::WordNetSynset;
 namespace {
 
 const WordNet* wordNetOrNull() {

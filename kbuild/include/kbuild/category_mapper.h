@@ -18,10 +18,12 @@
 
 #include "kb/result.h"
 #include "kb/taxonomy.h"
+#include "kb/wordnet.h"
 
 namespace kbuild {
 
-class WordNet;
+using kb::WordNet;
+using kb::WordNetSynset;
 
 struct CategoryMatch {
   std::string category;  ///< A category of the taxonomy (after the call), "object" if unknown.

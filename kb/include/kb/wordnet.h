@@ -18,7 +18,7 @@
 
 #include "kb/result.h"
 
-namespace kbuild {
+namespace kb {
 
 /// One synset, in our spelling.
 struct WordNetSynset {
@@ -73,4 +73,4 @@ class WordNet {
   WordNet() = default;
 };
 
-}  // namespace kbuild
+}  // namespace kb

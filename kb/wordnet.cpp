@@ -4,7 +4,7 @@
 // so one mutex serialises every call into it, and every public answer is cached (the importer
 // asks about the same few hundred nouns again and again). Synsets are read by offset with
 // read_synset() and freed at once; nothing of the library's types escapes this file.
-#include "kbuild/wordnet.h"
+#include "kb/wordnet.h"
 
 #include <wn.h>
 
@@ -16,7 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
-namespace kbuild {
+namespace kb {
 
 namespace {
 
@@ -336,4 +336,4 @@ bool WordNet::isNoun(const std::string& word) const {
   return answersFor(word).has_sense;
 }
 
-}  // namespace kbuild
+}  // namespace kb
