@@ -2,3 +2,7 @@
 add_executable(bench_model_import bench_model_import.cpp)
 target_link_libraries(bench_model_import PRIVATE kbuild kb sceneseer_warnings)
 set_target_properties(bench_model_import PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+add_executable(bench_kb_build bench_kb_build.cpp)
+target_link_libraries(bench_kb_build PRIVATE kbuild kb sceneseer_warnings)
+set_target_properties(bench_kb_build PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

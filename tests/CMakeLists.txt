@@ -52,6 +52,7 @@ set(KBUILD_CORE_TESTS
   kbuild/model_import_test.cpp
   kbuild/tools_test.cpp
   kbuild/priors_test.cpp
+  kbuild/corpus_build_test.cpp
 )
 add_executable(kbuild_tests
   ${KBUILD_IO_TESTS} ${KBUILD_ANALYSIS_TESTS} ${KBUILD_LEXICON_TESTS} ${KBUILD_CORPUS_TESTS}

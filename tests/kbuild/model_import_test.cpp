@@ -9,6 +9,8 @@
 
 #include "kb/kb_fixture.h"
 #include "kb/knowledge_base.h"
+#include "kb/priors.h"
+#include "kbuild/corpus_build.h"
 #include "kbuild/sh3f_fixture.h"
 
 namespace {
@@ -94,6 +96,21 @@ TEST_F(ModelImport, SecondRunWithUnchangedInputsReusesTheAnalysis) {
   EXPECT_EQ(again->reused, 1);
   EXPECT_EQ(again->analysed, 0);
   EXPECT_EQ(again->imported, 1);
+}
+
+TEST_F(ModelImport, ReimportKeepsThePriorsMinedBefore) {
+  ASSERT_TRUE(kbuild::importModels(options_).ok());
+  kbuild::CorpusBuildOptions build;
+  build.kb_path = options_.kb_path;
+  build.data_dir = SCENESEER_DATA_DIR;
+  ASSERT_TRUE(kbuild::buildPriors(build).ok());
+  ASSERT_TRUE(kbuild::importModels(options_).ok());
+  auto kb = kb::KnowledgeBase::open(options_.kb_path);
+  ASSERT_TRUE(kb.ok());
+  auto priors = (*kb)->priors();
+  ASSERT_TRUE(priors.ok());
+  EXPECT_FALSE(priors.value()->empty());
+  EXPECT_EQ(priors.value()->supportParents("monitor").items.front().name, "desk");
 }
 
 TEST_F(ModelImport, StrictCountsAreAvailableAndNothingUsableIsAnError) {
