@@ -8,6 +8,8 @@
 #include "generate/lexicon.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
@@ -235,7 +237,12 @@ class StandardLexicon final : public Lexicon {
   void addCategoryName(const std::string& name, const std::string& category) {
     if (name.empty()) return;
     categories_.emplace(name, category);
-    for (const auto& word : splitOn(name, ' ')) category_words_.insert(word);
+    // Grammar words inside names ("table on trestles") do not make a word a noun.
+    static const std::unordered_set<std::string> kGrammar = {"on", "of", "the", "a", "an", "and", "for", "with",
+                                                              "to", "in", "at", "by", "from", "s"};
+    for (const auto& word : splitOn(name, ' ')) {
+      if (!kGrammar.count(word)) category_words_.insert(word);
+    }
   }
 
   void addPhrase(const std::string& phrase, PhraseEntry entry) {

@@ -1,0 +1,38 @@
+# generate: understanding English (descriptions and edit commands into scene templates and
+# operations) and the `generate` tool. Link Grammar stays inside link_grammar_parser.cpp,
+# nlohmann_json inside parse_output.cpp; WordNet is reached through kb::WordNet.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LINK_GRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
+
+add_library(generate
+  scene_template.cpp
+  edit_distance.cpp
+  lexicon.cpp
+  tokenizer.cpp
+  link_grammar_parser.cpp
+  chunker.cpp
+  text_parser.cpp
+  parse_output.cpp
+  taxonomy_tsv.cpp
+)
+add_library(sceneseer::generate ALIAS generate)
+target_include_directories(generate PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
+
+add_executable(generate_tool tool/generate_main.cpp)
+set_target_properties(generate_tool PROPERTIES OUTPUT_NAME generate RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+target_link_libraries(generate_tool PRIVATE generate kb CLI11::CLI11 sceneseer_warnings)
+
+# libFuzzer target for the parser: needs clang (scripts/fuzz.sh configures a clang build).
+option(SCENESEER_BUILD_FUZZER "Build the libFuzzer target for the text parser (clang only)" OFF)
+if(SCENESEER_BUILD_FUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SCENESEER_BUILD_FUZZER needs clang++ (-fsanitize=fuzzer); configure with CMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_executable(parser_fuzzer fuzz/parser_fuzzer.cpp)
+  target_compile_options(parser_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(parser_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(parser_fuzzer PRIVATE generate kb)
+  set_target_properties(parser_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+endif()

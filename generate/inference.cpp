@@ -1,0 +1,265 @@
+// Inference from a scene template to a completed plan (instances, scene type, supports,
+// implied objects), using the KB's priors with backoff.
+#include "generate/inference.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "kb/priors.h"
+
+namespace generate {
+
+namespace {
+
+bool isPlacementSupport(Relation r) { return r == Relation::On || r == Relation::Inside; }
+
+// The scene type under which the objects are most likely, from P_occ; "unknown" without data.
+std::string likeliestSceneType(const std::vector<PlannedObject>& objects, const kb::Priors& priors) {
+  std::map<std::string, double> score;
+  for (const kb::SceneTypeCount& t : priors.sceneTypes()) {
+    if (t.name != "unknown") score[t.name] = 0;
+  }
+  for (const PlannedObject& o : objects) {
+    kb::PriorAnswer by_type = priors.occurrenceByType(o.category);
+    for (auto& [type, s] : score) {
+      double p = 0;
+      for (const auto& item : by_type.items) {
+        if (item.name == type) p = item.probability;
+      }
+      s += std::log(p + 0.02);
+    }
+  }
+  std::string best = "unknown";
+  double best_score = -1e300;
+  for (const auto& [type, s] : score) {
+    if (s > best_score) {
+      best_score = s;
+      best = type;
+    }
+  }
+  return objects.empty() ? std::string("unknown") : best;
+}
+
+class Inferrer {
+ public:
+  Inferrer(const kb::KnowledgeBase& kb, const kb::Priors* priors, const InferenceOptions& options,
+           std::mt19937_64& rng, ScenePlan& plan)
+      : kb_(kb), priors_(priors), options_(options), rng_(rng), plan_(plan) {}
+
+  // Gives object i a support parent, adding parents that are missing.
+  void inferSupport(int i, int depth) {
+    PlannedObject& o = plan_.objects[i];
+    if (o.support_stated) return;
+    if (!priors_ || !usesSupportPriors(options_.condition)) {
+      o.support = PlannedSupport::Floor;
+      return;
+    }
+    kb::PriorAnswer parents = priors_->supportParents(o.category, plan_.scene_type);
+    if (parents.items.empty()) parents = priors_->supportParents(o.category);
+    if (parents.items.empty()) {
+      o.support = PlannedSupport::Floor;
+      return;
+    }
+    // Weigh each candidate: present categories are preferred, absent ones must be plausible
+    // in the scene type and must not be the object's own category or one of its descendants.
+    std::vector<double> weights;
+    std::vector<std::string> names;
+    for (const kb::WeightedItem& item : parents.items) {
+      double w = item.probability;
+      if (item.name == "floor" || item.name == "wall" || item.name == "ceiling") {
+        names.push_back(item.name);
+        weights.push_back(w);
+        continue;
+      }
+      if (item.name == "object" || kb_.taxonomy().isA(item.name, o.category) ||
+          kb_.taxonomy().isA(o.category, item.name)) {
+        continue;
+      }
+      if (presentInstance(item.name, i) >= 0) {
+        w *= 4.0;
+      } else if (depth >= options_.max_chain) {
+        continue;
+      } else if (!plausibleInScene(item.name)) {
+        w *= 0.1;
+      }
+      names.push_back(item.name);
+      weights.push_back(w);
+    }
+    if (names.empty()) {
+      o.support = PlannedSupport::Floor;
+      return;
+    }
+    std::discrete_distribution<size_t> pick(weights.begin(), weights.end());
+    const std::string chosen = names[pick(rng_)];
+    if (chosen == "floor") {
+      o.support = PlannedSupport::Floor;
+    } else if (chosen == "wall") {
+      o.support = PlannedSupport::Wall;
+    } else if (chosen == "ceiling") {
+      o.support = PlannedSupport::Ceiling;
+    } else {
+      int parent = presentInstance(chosen, i);
+      if (parent < 0) {
+        PlannedObject added;
+        added.category = chosen;
+        added.word = chosen;
+        added.inferred = true;
+        plan_.objects.push_back(added);
+        parent = static_cast<int>(plan_.objects.size()) - 1;
+        plan_.warnings.push_back("added a " + chosen + " to support the " + plan_.objects[i].category);
+        inferSupport(parent, depth + 1);
+      }
+      PlannedObject& child = plan_.objects[i];  // the vector may have grown
+      child.support = PlannedSupport::Object;
+      child.parent = parent;
+    }
+  }
+
+  // An instance of a category (or one below it) other than `except`, not supported by it.
+  int presentInstance(const std::string& category, int except) const {
+    for (size_t j = 0; j < plan_.objects.size(); ++j) {
+      if (static_cast<int>(j) == except) continue;
+      if (plan_.objects[j].parent == except) continue;
+      if (kb_.taxonomy().isA(plan_.objects[j].category, category)) return static_cast<int>(j);
+    }
+    return -1;
+  }
+
+  bool plausibleInScene(const std::string& category) const {
+    if (!priors_) return true;
+    for (const auto& item : priors_->occurrenceByType(category).items) {
+      if (item.name == plan_.scene_type && item.probability > 0.05) return true;
+    }
+    return false;
+  }
+
+ private:
+  const kb::KnowledgeBase& kb_;
+  const kb::Priors* priors_;
+  const InferenceOptions& options_;
+  std::mt19937_64& rng_;
+  ScenePlan& plan_;
+};
+
+}  // namespace
+
+kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::KnowledgeBase& kb,
+                                const InferenceOptions& options, std::mt19937_64& rng) {
+  ScenePlan plan;
+  const kb::Priors* priors = nullptr;
+  if (auto loaded = kb.priors(); loaded && !loaded.value()->empty()) priors = loaded.value();
+  else if (!loaded) return loaded.error();
+
+  // Phase: instances.
+  std::map<std::string, std::vector<int>> instances;  // spec id -> plan indices
+  for (const ObjectSpec& spec : scene_template.objects) {
+    int n = std::max(1, spec.count.n);
+    if (spec.count.at_least) {
+      int extra = options.at_least_default_extra;
+      if (priors && !scene_template.scene_type.empty()) {
+        kb::CountPrior c = priors->objectCounts(spec.category, scene_template.scene_type);
+        if (c.backoff.observations > 0) extra = std::max(0, static_cast<int>(std::lround(c.mean)) - n);
+      }
+      n += std::min(extra, 4);
+    }
+    for (int k = 0; k < n; ++k) {
+      PlannedObject o;
+      o.spec_id = spec.id;
+      o.category = spec.category;
+      o.word = spec.word;
+      o.attributes = spec.attributes;
+      o.region = spec.region;
+      instances[spec.id].push_back(static_cast<int>(plan.objects.size()));
+      plan.objects.push_back(o);
+    }
+  }
+
+  // Phase: scene type.
+  plan.scene_type = scene_template.scene_type;
+  if (plan.scene_type.empty()) {
+    plan.scene_type = priors ? likeliestSceneType(plan.objects, *priors) : "unknown";
+    plan.scene_type_inferred = true;
+  }
+
+  // Phase: stated constraints. Support relations set parents; the rest become constraints.
+  for (const Constraint& c : scene_template.constraints) {
+    auto a = instances.find(c.a);
+    if (a == instances.end()) continue;
+    auto b = instances.find(c.b);
+    if (c.relation == Relation::OnWall || c.relation == Relation::AgainstWall) {
+      for (int i : a->second) {
+        if (c.relation == Relation::OnWall) {
+          plan.objects[i].support = PlannedSupport::Wall;
+          plan.objects[i].support_stated = true;
+        }
+        plan.constraints.push_back({c.relation, i, -1, true, {}});
+      }
+      continue;
+    }
+    if (b == instances.end() || b->second.empty()) continue;
+    const std::vector<int>& bs = b->second;
+    if (isPlacementSupport(c.relation)) {
+      // Several children share the first parent; several parents take children in turn.
+      for (size_t k = 0; k < a->second.size(); ++k) {
+        PlannedObject& child = plan.objects[a->second[k]];
+        if (child.support_stated) continue;
+        child.support = PlannedSupport::Object;
+        child.parent = bs[k % bs.size()];
+        child.support_stated = true;
+        plan.constraints.push_back({c.relation, a->second[k], child.parent, true, {}});
+      }
+      continue;
+    }
+    if (c.relation == Relation::Around) {
+      PlannedConstraint pc{c.relation, a->second.front(), bs.front(), true, a->second};
+      plan.constraints.push_back(pc);
+      for (int i : a->second) {
+        plan.objects[i].support = PlannedSupport::Floor;
+        plan.objects[i].support_stated = true;
+      }
+      continue;
+    }
+    if (c.relation == Relation::Under) {
+      for (int i : a->second) {
+        plan.objects[i].support = PlannedSupport::Floor;
+        plan.objects[i].support_stated = true;
+      }
+    }
+    for (int i : a->second) plan.constraints.push_back({c.relation, i, bs.front(), true, {}});
+  }
+
+  // Phase: supports the text leaves out, adding parents where needed.
+  Inferrer inferrer(kb, priors, options, rng, plan);
+  const size_t stated = plan.objects.size();
+  for (size_t i = 0; i < stated; ++i) inferrer.inferSupport(static_cast<int>(i), 0);
+
+  // Phase: objects the scene type implies.
+  if (infersObjects(options.condition) && priors && plan.scene_type != "unknown") {
+    int added = 0;
+    for (const kb::WeightedItem& item : priors->occurrence(plan.scene_type).items) {
+      if (item.probability < options.implied_occurrence || added >= 6) break;
+      bool present = false;
+      for (const PlannedObject& o : plan.objects) {
+        present = present || kb.taxonomy().isA(o.category, item.name) || kb.taxonomy().isA(item.name, o.category);
+      }
+      if (present) continue;
+      kb::CountPrior count = priors->objectCounts(item.name, plan.scene_type);
+      int n = std::clamp(count.most_common, 1, 4);
+      for (int k = 0; k < n; ++k) {
+        PlannedObject o;
+        o.category = item.name;
+        o.word = item.name;
+        o.inferred = true;
+        plan.objects.push_back(o);
+        inferrer.inferSupport(static_cast<int>(plan.objects.size()) - 1, 0);
+      }
+      plan.warnings.push_back("added " + std::to_string(n) + " " + item.name + " (common in a " +
+                              plan.scene_type + ")");
+      ++added;
+    }
+  }
+  return plan;
+}
+
+}  // namespace generate

@@ -1,0 +1,145 @@
+// Model selection: FTS candidates, attribute re-ranking, a seeded draw among the best.
+#include "generate/model_selection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "kb/priors.h"
+
+namespace generate {
+
+namespace {
+
+bool contains(const std::vector<std::string>& words, const std::string& w) {
+  return !w.empty() && std::find(words.begin(), words.end(), w) != words.end();
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+double largestExtent(const kb::Vec3& s) { return std::max({s.x, s.y, s.z}); }
+
+// Models of a category and below, best keyword matches first; falls back to a scan of the
+// whole library when the keyword query finds none of them.
+std::vector<kb::ModelRecord> candidates(const std::string& category, const Attributes& attributes,
+                                        const kb::KnowledgeBase& kb) {
+  std::string query = category;
+  for (const std::string& w : {attributes.colour, attributes.material}) {
+    if (!w.empty()) query = w + " " + query;
+  }
+  for (const std::string& m : attributes.modifiers) query = m + " " + query;
+  std::vector<kb::ModelRecord> out;
+  if (auto hits = kb.searchModels(query, 200)) {
+    for (auto& h : hits.value()) {
+      if (kb.taxonomy().isA(h.model.category, category)) out.push_back(std::move(h.model));
+    }
+  }
+  if (out.empty()) {
+    if (auto all = kb.modelsOfCategory(category)) out = std::move(all).value();
+  }
+  return out;
+}
+
+}  // namespace
+
+double attributeScore(const kb::ModelRecord& model, const Attributes& attributes, const kb::KnowledgeBase& kb) {
+  double score = 0;
+  if (!attributes.colour.empty()) {
+    if (!model.colours.empty() && model.colours.front() == attributes.colour) score += 4;
+    else if (contains(model.colours, attributes.colour)) score += 2.5;
+  }
+  if (!attributes.material.empty() && contains(model.materials, attributes.material)) score += 3;
+  if (!attributes.size.empty()) {
+    auto priors = kb.priors();
+    if (priors) {
+      if (auto size = priors.value()->size(model.category)) {
+        double largest = largestExtent(model.size_m);
+        if (attributes.size == "big" && largest >= size->p60) score += 2;
+        if (attributes.size == "small" && largest <= size->p40) score += 2;
+      }
+    }
+  }
+  const std::string name = lower(model.name);
+  for (const std::string& m : attributes.modifiers) {
+    if (name.find(m) != std::string::npos) score += 1.5;
+    for (const std::string& t : model.tags) {
+      if (lower(t) == m) score += 1;
+    }
+  }
+  return score;
+}
+
+kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const ModelSelectionOptions& options,
+                        std::mt19937_64& rng) {
+  const kb::Priors* priors = nullptr;
+  if (auto loaded = kb.priors(); loaded) priors = loaded.value();
+
+  // One choice per template object (or per inferred category), shared by its instances.
+  std::map<std::string, std::pair<kb::ModelRecord, bool>> chosen;  // key -> (model, is stand-in)
+  for (PlannedObject& o : plan.objects) {
+    const std::string key = o.spec_id.empty() ? "inferred:" + o.category : o.spec_id;
+    auto done = chosen.find(key);
+    if (done == chosen.end()) {
+      // Phase: candidates of the category, else of the nearest ancestor with models.
+      std::vector<kb::ModelRecord> models;
+      std::string used = o.category;
+      for (const std::string& c : kb.taxonomy().lineage(o.category)) {
+        if (c == kb::Taxonomy::kRoot) break;
+        models = candidates(c, o.attributes, kb);
+        used = c;
+        if (!models.empty()) break;
+      }
+      if (!models.empty() && used != o.category) {
+        plan.warnings.push_back("no model of '" + o.category + "' in the library; used a model of '" + used + "'");
+      }
+      // Phase: rank by attributes, then by what suits the support (wall pieces on walls).
+      std::vector<std::pair<double, size_t>> ranked;
+      for (size_t i = 0; i < models.size(); ++i) {
+        double s = attributeScore(models[i], o.attributes, kb);
+        if ((o.support == PlannedSupport::Wall) == models[i].wall_piece) s += 0.5;
+        if (models[i].category == o.category) s += 0.5;
+        ranked.push_back({s, i});
+      }
+      std::stable_sort(ranked.begin(), ranked.end(), [](auto& a, auto& b) { return a.first > b.first; });
+      // Draw among the best, but never below the best score's attribute matches.
+      size_t pool = std::min<size_t>(ranked.size(), static_cast<size_t>(options.top_k));
+      while (pool > 1 && ranked[pool - 1].first < ranked[0].first - 1.0) --pool;
+      if (pool > 0) {
+        std::uniform_int_distribution<size_t> pick(0, pool - 1);
+        chosen[key] = {models[ranked[pick(rng)].second], false};
+      } else {
+        kb::ModelRecord box;
+        box.category = o.category;
+        box.size_m = {0.3, 0.3, 0.3};
+        if (priors) {
+          if (auto size = priors->size(o.category)) box.size_m = {size->width_m, size->depth_m, size->height_m};
+        }
+        box.bbox.grow({-box.size_m.x / 2, -box.size_m.y / 2, 0});
+        box.bbox.grow({box.size_m.x / 2, box.size_m.y / 2, box.size_m.z});
+        chosen[key] = {box, true};
+        plan.warnings.push_back("no model of '" + o.category + "' or of a broader category; a plain box stands in");
+      }
+      done = chosen.find(key);
+    }
+    const kb::ModelRecord& m = done->second.first;
+    o.model = m;
+    o.model_id = done->second.second ? std::string() : m.id;
+    o.size_m = m.size_m;
+    o.scale = 1;
+    // Size words the model does not meet are honoured by scaling within reason.
+    if (!o.attributes.size.empty() && priors) {
+      if (auto size = priors->size(o.category)) {
+        double largest = largestExtent(m.size_m);
+        if (largest > 0 && o.attributes.size == "big" && largest < size->p60) o.scale = std::min(1.6, size->p60 * 1.05 / largest);
+        if (largest > 0 && o.attributes.size == "small" && largest > size->p40) o.scale = std::max(0.6, size->p40 * 0.95 / largest);
+        o.size_m = m.size_m * o.scale;
+      }
+    }
+  }
+  return kb::ok();
+}
+
+}  // namespace generate

@@ -1,0 +1,133 @@
+// Scene objects, floor and walls as RayInstances. Stand-in boxes of one category share one
+// mesh (and so one Embree bottom level) through a small process-wide table.
+#include "generate/scene_instances.h"
+
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "generate/scene_geometry.h"
+
+namespace generate {
+
+namespace {
+
+std::shared_ptr<const ModelMesh> standInBox(const std::string& category) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const ModelMesh>> boxes;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& box = boxes[category];
+  if (!box) box = std::make_shared<const ModelMesh>(unitBoxMesh(categoryColour(category)));
+  return box;
+}
+
+MeshMaterial plainMaterial(const char* name, std::array<float, 3> colour) {
+  MeshMaterial m;
+  m.name = name;
+  m.base_colour = colour;
+  return m;
+}
+
+}  // namespace
+
+ModelMesh floorMesh(const kb::Polygon2& polygon, std::array<float, 3> colour) {
+  ModelMesh m;
+  for (const kb::Vec2& p : polygon) {
+    m.positions.insert(m.positions.end(), {static_cast<float>(p.x), static_cast<float>(p.y), 0.0f});
+    m.normals.insert(m.normals.end(), {0.0f, 0.0f, 1.0f});
+    m.bounds.grow({p.x, p.y, 0});
+  }
+  for (const int i : triangulatePolygon(polygon)) m.indices.push_back(static_cast<uint32_t>(i));
+  m.triangle_material.assign(m.triangleCount(), 0);
+  m.materials.push_back(plainMaterial("floor", colour));
+  return m;
+}
+
+ModelMesh wallMesh(const kb::Polygon2& polygon, int edge, double height_m,
+                   std::array<float, 3> colour) {
+  ModelMesh m;
+  const kb::Vec2 p = polygon[static_cast<size_t>(edge)];
+  const kb::Vec2 q = polygon[(static_cast<size_t>(edge) + 1) % polygon.size()];
+  const double length = std::hypot(q.x - p.x, q.y - p.y);
+  // Inward normal of a counter-clockwise polygon: left of the edge.
+  const float nx = length > 0 ? static_cast<float>(-(q.y - p.y) / length) : 0;
+  const float ny = length > 0 ? static_cast<float>((q.x - p.x) / length) : 0;
+  const double corners[4][3] = {
+      {p.x, p.y, 0}, {q.x, q.y, 0}, {q.x, q.y, height_m}, {p.x, p.y, height_m}};
+  for (const auto& c : corners) {
+    m.positions.insert(m.positions.end(), {static_cast<float>(c[0]), static_cast<float>(c[1]),
+                                           static_cast<float>(c[2])});
+    m.normals.insert(m.normals.end(), {nx, ny, 0.0f});
+    m.bounds.grow({c[0], c[1], c[2]});
+  }
+  // Wound so that the winding normal points into the room.
+  m.indices = {0, 1, 2, 0, 2, 3};
+  m.triangle_material = {0, 0};
+  m.materials.push_back(plainMaterial("wall", colour));
+  return m;
+}
+
+SceneInstances sceneInstances(const Scene& scene, const kb::KnowledgeBase* kb,
+                              ModelMeshCache& cache, const InstanceOptions& options) {
+  SceneInstances out;
+  auto add = [&](RayInstance instance, int object, int wall) {
+    out.instances.push_back(std::move(instance));
+    out.object_of_instance.push_back(object);
+    out.wall_of_instance.push_back(wall);
+  };
+
+  // Objects.
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& o = scene.objects[i];
+    std::shared_ptr<const ModelMesh> mesh;
+    if (!o.model_id.empty() && kb != nullptr) {
+      kb::Result<std::shared_ptr<const ModelMesh>> loaded = cache.get(*kb, o.model_id);
+      if (loaded) {
+        mesh = *loaded;
+      } else {
+        out.warnings.push_back(o.id + ": drawn as a box (" + loaded.error().message + ")");
+      }
+    }
+    if (!mesh) mesh = standInBox(o.category);
+    const kb::Vec3 size = mesh->bounds.size();
+    RayInstance instance;
+    instance.mesh = mesh;
+    instance.position = o.position_m;
+    instance.yaw_rad = o.yaw_rad;
+    instance.scale = {size.x > 1e-9 ? o.size_m.x / size.x : 1,
+                      size.y > 1e-9 ? o.size_m.y / size.y : 1,
+                      size.z > 1e-9 ? o.size_m.z / size.z : 1};
+    const kb::Vec3 c = mesh->bounds.centre();
+    instance.mesh_origin = {c.x, c.y, mesh->bounds.min.z};
+    add(std::move(instance), static_cast<int>(i), -1);
+  }
+
+  // Floor and walls.
+  const kb::Polygon2& polygon = scene.room.polygon;
+  if (polygon.size() >= 3) {
+    if (options.floor) {
+      RayInstance floor;
+      floor.mesh = std::make_shared<const ModelMesh>(floorMesh(polygon, kFloorColour));
+      out.floor_instance = static_cast<int>(out.instances.size());
+      add(std::move(floor), -1, -1);
+    }
+    if (options.walls) {
+      for (size_t e = 0; e < polygon.size(); ++e) {
+        const kb::Vec2 p = polygon[e], q = polygon[(e + 1) % polygon.size()];
+        if (options.cull_walls_facing) {
+          const kb::Vec3 c = *options.cull_walls_facing;
+          // Outward normal (right of the edge); cull when the point is outside this wall.
+          const double ox = q.y - p.y, oy = -(q.x - p.x);
+          if ((c.x - p.x) * ox + (c.y - p.y) * oy > 0) continue;
+        }
+        RayInstance wall;
+        wall.mesh = std::make_shared<const ModelMesh>(
+            wallMesh(polygon, static_cast<int>(e), scene.room.height_m, kWallColour));
+        add(std::move(wall), -1, static_cast<int>(e));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace generate

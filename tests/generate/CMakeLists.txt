@@ -1,0 +1,20 @@
+# generate_tests: the text parser's behaviour tests and its regression set
+# (tests/data/parser_regression.jsonl). Builds its taxonomy from data/taxonomy.tsv, so it
+# needs no KB. Added by tests/CMakeLists.txt with add_subdirectory(generate).
+add_executable(generate_tests
+  generate_fixture.cpp
+  edit_distance_test.cpp
+  tokenizer_test.cpp
+  lexicon_test.cpp
+  text_parser_test.cpp
+  parse_output_test.cpp
+  regression_test.cpp
+)
+target_include_directories(generate_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(generate_tests PRIVATE generate kb GTest::gtest_main nlohmann_json::nlohmann_json sceneseer_warnings)
+target_compile_definitions(generate_tests PRIVATE
+  SCENESEER_DATA_DIR="${SCENESEER_DATA_DIR}"
+  SCENESEER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+  SCENESEER_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+add_dependencies(generate_tests generate_tool)
+gtest_discover_tests(generate_tests DISCOVERY_TIMEOUT 60)
