@@ -29,6 +29,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(kb)
 add_subdirectory(kbuild)
+add_subdirectory(generate)
 
 if(SCENESEER_BUILD_TESTS)
   enable_testing()

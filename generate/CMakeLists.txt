@@ -4,7 +4,39 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LINK_GRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
 
+# Scene output and judgement (scene JSON, GLB, preview, camera, metrics) and the generation
+# pipeline (inference, model selection, layout, evaluation). Embree stays inside
+# raycast_embree.cpp, tinygltf inside model_mesh.cpp and scene_glb.cpp, stb inside
+# render_preview.cpp.
+find_package(embree 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+set(GENERATE_SCENE_SOURCES
+  scene.cpp
+  atomic_file.cpp
+  scene_json.cpp
+  scene_geometry.cpp
+  relations.cpp
+  metrics.cpp
+  model_mesh.cpp
+  raycast_embree.cpp
+  scene_instances.cpp
+  render_preview.cpp
+  camera.cpp
+  scene_glb.cpp
+)
+set(GENERATE_PIPELINE_SOURCES
+  conditions.cpp
+  inference.cpp
+  model_selection.cpp
+  layout.cpp
+  generator.cpp
+  evaluation.cpp
+)
+
 add_library(generate
+  ${GENERATE_SCENE_SOURCES}
+  ${GENERATE_PIPELINE_SOURCES}
   scene_template.cpp
   edit_distance.cpp
   lexicon.cpp
@@ -18,7 +50,8 @@ add_library(generate
 add_library(sceneseer::generate ALIAS generate)
 target_include_directories(generate PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
+target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR embree TinyGLTF::TinyGLTF PkgConfig::STB
+                                                   nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
 add_executable(generate_tool tool/generate_main.cpp)
 set_target_properties(generate_tool PROPERTIES OUTPUT_NAME generate RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -235,6 +235,12 @@ class Chunker {
 
   bool lastIsVerbFiller() const { return false; }
 
+  bool isAttributeWord(int i) const {
+    auto phrase = lexicon_.phraseAt(words_, i);
+    return phrase && std::any_of(phrase->entries.begin(), phrase->entries.end(),
+                                 [](const PhraseEntry& x) { return isAttributeKind(x.kind); });
+  }
+
   // Can token i be part of a noun phrase's span? `after_noun`: a noun was already taken, so
   // attribute-only words (and spatial look-alikes such as "round") end the span.
   bool npAble(int i, bool after_noun) const {
@@ -378,11 +384,7 @@ class Chunker {
         np.category = match->category;
         np.plural = match->plural;
         np.via_hypernym = true;
-      } else if (const bool attribute_word = [&] {
-                   auto phrase = lexicon_.phraseAt(words_, e - 1);
-                   return phrase && std::any_of(phrase->entries.begin(), phrase->entries.end(),
-                                                [](const PhraseEntry& x) { return isAttributeKind(x.kind); });
-                 }()) {
+      } else if (isAttributeWord(e - 1)) {
         head_begin = e;
         np.attributes_only = true;
       } else {

@@ -77,7 +77,7 @@ class Inferrer {
         continue;
       }
       if (presentInstance(item.name, i) >= 0) {
-        w *= 4.0;
+        w *= 1.5;
       } else if (depth >= options_.max_chain) {
         continue;
       } else if (!plausibleInScene(item.name)) {
@@ -227,6 +227,50 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
       }
     }
     for (int i : a->second) plan.constraints.push_back({c.relation, i, bs.front(), true, {}});
+  }
+
+  // Phase: what usually comes between a stated child and parent ("a table with a cake": the
+  // cake is on a plate on the table). Inserted when the child's likeliest direct parent is
+  // another category that itself usually rests on the stated parent.
+  if (priors && usesSupportPriors(options.condition)) {
+    const size_t stated_count = plan.objects.size();
+    std::map<std::pair<int, std::string>, int> inserted;  // (parent, category) -> new index
+    for (size_t i = 0; i < stated_count; ++i) {
+      if (!plan.objects[i].support_stated || plan.objects[i].support != PlannedSupport::Object) continue;
+      const int parent = plan.objects[i].parent;
+      const std::string parent_category = plan.objects[parent].category;
+      kb::PriorAnswer direct = priors->supportParents(plan.objects[i].category);
+      if (direct.items.empty() || direct.backoff.level > 0) continue;
+      const kb::WeightedItem& top = direct.items.front();
+      if (top.probability < 0.5 || top.name == "floor" || top.name == "wall" || top.name == "ceiling") continue;
+      if (kb.taxonomy().isA(parent_category, top.name) || kb.taxonomy().isA(top.name, parent_category)) continue;
+      double via = 0;
+      for (const auto& item : priors->supportParents(top.name).items) {
+        if (kb.taxonomy().isA(parent_category, item.name)) via += item.probability;
+      }
+      if (via < 0.2) continue;
+      auto key = std::make_pair(parent, top.name);
+      auto found = inserted.find(key);
+      int middle;
+      if (found != inserted.end()) {
+        middle = found->second;
+      } else {
+        PlannedObject added;
+        added.category = top.name;
+        added.word = top.name;
+        added.inferred = true;
+        added.support = PlannedSupport::Object;
+        added.parent = parent;
+        added.support_stated = true;
+        plan.objects.push_back(added);
+        middle = static_cast<int>(plan.objects.size()) - 1;
+        inserted[key] = middle;
+        plan.warnings.push_back("added a " + top.name + " under the " + plan.objects[i].category + " (" +
+                                std::to_string(static_cast<int>(std::lround(100 * top.probability))) +
+                                "% of them rest on one)");
+      }
+      plan.objects[i].parent = middle;
+    }
   }
 
   // Phase: supports the text leaves out, adding parents where needed.

@@ -245,16 +245,16 @@ class Layout {
     return false;
   }
 
-  // Free space below another object's lowest surface (under a table top) is not a collision.
-  bool fitsBeneath(const kb::OrientedBox& a, int j) const {
+  // Free space below another object's raised surface (under a table top) is not a collision.
+  bool fitsUnder(const kb::OrientedBox& a, int j, const kb::OrientedBox& b) const {
     const PlannedObject& o = plan_.objects[j];
-    if (o.model.surfaces.empty()) return false;
     double sz = o.model.size_m.z > 0 ? o.size_m.z / o.model.size_m.z : 1;
-    double lowest = 1e9;
+    std::optional<double> lowest;
     for (const auto& s : o.model.surfaces) {
-      if (s.height_m * sz > 0.3) lowest = std::min(lowest, s.height_m * sz);
+      double h = s.height_m * sz;
+      if (h > 0.3 && (!lowest || h < *lowest)) lowest = h;
     }
-    return a.top() <= placed_[j]->box.bottom() + lowest - 0.05;
+    return lowest && fitsBeneath(a, b, *lowest);
   }
 
   bool collides(int i, const kb::OrientedBox& box) const {
@@ -262,7 +262,7 @@ class Layout {
       if (!placed_[j] || static_cast<int>(j) == i) continue;
       if (ancestorOf(static_cast<int>(j), i)) continue;
       if (!boxesCollide(box, placed_[j]->box)) continue;
-      if (fitsBeneath(box, static_cast<int>(j))) continue;
+      if (fitsUnder(box, static_cast<int>(j), placed_[j]->box) || fitsUnder(placed_[j]->box, i, box)) continue;
       return true;
     }
     return false;
@@ -270,16 +270,36 @@ class Layout {
 
   // --- Scoring ------------------------------------------------------------------------------
 
+  // True when d rests (through any chain) on i.
+  bool descendantOf(int d, int i) const {
+    for (int p = d; p >= 0 && plan_.objects[p].support == PlannedSupport::Object;) {
+      p = plan_.objects[p].parent;
+      if (p == i) return true;
+    }
+    return false;
+  }
+
+  // How i takes part in a constraint: as a ('a'), as b ('b'), or not ('-'). An unplaced object
+  // resting on i takes part through i: the television's constraints place its stand.
+  char role(const PlannedConstraint& c, int i) const {
+    auto stands_for = [&](int x) { return x == i || (x >= 0 && !placed_[x] && descendantOf(x, i)); };
+    if (stands_for(c.a) || std::any_of(c.group.begin(), c.group.end(), stands_for)) return 'a';
+    if (stands_for(c.b)) return 'b';
+    return '-';
+  }
+
   bool holds(const PlannedConstraint& c, int i, const kb::OrientedBox& box) const {
-    const bool i_is_a = c.a == i || std::find(c.group.begin(), c.group.end(), i) != c.group.end();
+    const bool i_is_a = role(c, i) == 'a';
     if (c.b < 0) {
       if (c.relation == Relation::AgainstWall) return againstWallIndex(box, true, room_.polygon) >= 0;
       return plan_.objects[i].support == PlannedSupport::Wall;
     }
     const int other = i_is_a ? c.b : c.a;
     if (!placed_[other]) return true;  // judged when the other one is placed
-    const kb::OrientedBox& a = i_is_a ? box : placed_[c.a]->box;
-    const kb::OrientedBox& b = i_is_a ? placed_[c.b]->box : box;
+    // A proxy (the stand under the television) is judged at its top, where the object will be.
+    kb::OrientedBox proxy = box;
+    const kb::OrientedBox& a = i_is_a ? proxy : placed_[c.a]->box;
+    const kb::OrientedBox& b = i_is_a ? placed_[c.b]->box : proxy;
     const bool b_front = hasFront(plan_.objects[c.b]);
     switch (c.relation) {
       case Relation::On: case Relation::Inside: return true;  // by construction of the support
@@ -301,9 +321,11 @@ class Layout {
     return true;
   }
 
-  // Kernel similarity of a placement to the relative-position samples of (i about ref).
-  double priorScore(int i, const kb::OrientedBox& box, int ref, const char* relation) {
-    const std::string key = std::to_string(i) + ":" + std::to_string(ref) + relation;
+  // The relative-position samples of i's category about ref's, read once per pair. Answers
+  // that had to back off far (the object to a grandparent, the reference at all) say little
+  // about this pair and are treated as none.
+  const kb::RelPosAnswer& relpos(int i, int ref, const char* relation) {
+    const std::string key = plan_.objects[i].category + "|" + plan_.objects[ref].category + "|" + relation;
     auto cached = relpos_.find(key);
     if (cached == relpos_.end()) {
       kb::RelPosAnswer answer;
@@ -316,7 +338,12 @@ class Layout {
       }
       cached = relpos_.emplace(key, std::move(answer)).first;
     }
-    const kb::RelPosAnswer& a = cached->second;
+    return cached->second;
+  }
+
+  // Kernel similarity of a placement to the relative-position samples of (i about ref).
+  double priorScore(int i, const kb::OrientedBox& box, int ref, const char* relation) {
+    const kb::RelPosAnswer& a = relpos(i, ref, relation);
     if (a.samples.empty()) return 0.5;
     const kb::OrientedBox& r = placed_[ref]->box;
     kb::Vec3 local = r.toLocal(box.bottom_centre);
@@ -336,8 +363,7 @@ class Layout {
     // L_rel: the object's explicit constraints.
     int n = 0, met = 0;
     for (const PlannedConstraint& c : plan_.constraints) {
-      bool involved = c.a == i || c.b == i || std::find(c.group.begin(), c.group.end(), i) != c.group.end();
-      if (!involved) continue;
+      if (role(c, i) == '-') continue;
       ++n;
       met += holds(c, i, p.box) ? 1 : 0;
     }
@@ -435,12 +461,21 @@ class Layout {
   std::optional<kb::OrientedBox> constraintProposal(int i, double z) {
     std::vector<const PlannedConstraint*> mine;
     for (const PlannedConstraint& c : plan_.constraints) {
-      bool is_a = c.a == i || std::find(c.group.begin(), c.group.end(), i) != c.group.end();
-      if (is_a && (c.b < 0 || placed_[c.b])) mine.push_back(&c);
+      const char r = role(c, i);
+      if (r == 'a' && (c.b < 0 || placed_[c.b])) mine.push_back(&c);
+      if (r == 'b' && c.relation == Relation::Facing && c.a >= 0 && placed_[c.a]) mine.push_back(&c);
     }
     if (mine.empty()) return std::nullopt;
     const PlannedConstraint& c = *mine[std::uniform_int_distribution<size_t>(0, mine.size() - 1)(rng_)];
     const kb::Vec3 size = plan_.objects[i].size_m;
+    if (role(c, i) == 'b') {
+      // i (or what it carries) is what a faces: put it across from a's front, facing back.
+      const kb::OrientedBox& a = placed_[c.a]->box;
+      const kb::Vec2 front = frontDirection(a);
+      const double d = a.size.y / 2 + size.y / 2 + uniform(1.2, 3.0);
+      kb::Vec2 p{a.bottom_centre.x + front.x * d, a.bottom_centre.y + front.y * d};
+      return kb::OrientedBox{{p.x, p.y, z}, yawFacing({-front.x, -front.y}), size};
+    }
     if (c.b < 0) {
       if (c.relation != Relation::AgainstWall) return std::nullopt;
       int k = randomWall(true);
@@ -521,11 +556,10 @@ class Layout {
       if (floor.empty()) return std::nullopt;
       ref = floor[std::uniform_int_distribution<size_t>(0, floor.size() - 1)(rng_)];
     }
-    if (!priors_) return std::nullopt;
-    auto r = priors_->relativePositions(o.category, plan_.objects[ref].category, relation, plan_.scene_type);
-    if (!r || r->samples.empty() || r->obj_backoff.level > 1) return std::nullopt;
-    const kb::RelPos& s = r->samples[std::uniform_int_distribution<size_t>(0, r->samples.size() - 1)(rng_)];
-    std::normal_distribution<double> noise(0, r->bandwidth_m), turn(0, r->bandwidth_rad);
+    const kb::RelPosAnswer& r = relpos(i, ref, relation);
+    if (r.samples.empty()) return std::nullopt;
+    const kb::RelPos& s = r.samples[std::uniform_int_distribution<size_t>(0, r.samples.size() - 1)(rng_)];
+    std::normal_distribution<double> noise(0, r.bandwidth_m), turn(0, r.bandwidth_rad);
     const kb::OrientedBox& rb = placed_[ref]->box;
     // Scale parent-relative offsets to this parent's size where the sample came from another.
     kb::Vec2 local{s.x_m + noise(rng_), s.y_m + noise(rng_)};
@@ -580,7 +614,7 @@ class Layout {
         if (kind < 0.55) proposal = constraintProposal(i, 0);
         if (!proposal && kind < 0.8 && use_support_priors) proposal = priorProposal(i, 0);
         if (!proposal && kind < 0.9 && use_support_priors && wallAffine(o.category, kb_.taxonomy())) {
-          int k = randomWall(false);
+          int k = randomWall(true);
           double lo = o.size_m.x / 2 + 0.02, hi = walls_[k].length - o.size_m.x / 2 - 0.02;
           if (hi > lo) proposal = againstWallBox(i, k, uniform(lo, hi), 0);
         }

@@ -153,6 +153,19 @@ double footprintShareOutside(const kb::OrientedBox& a, const kb::Polygon2& suppo
   return static_cast<double>(outside) / (kGrid * kGrid);
 }
 
+bool fitsBeneath(const kb::OrientedBox& a, const kb::OrientedBox& b, double lowest_raised_m) {
+  return a.top() <= b.bottom() + lowest_raised_m - 0.03;
+}
+
+std::optional<double> lowestRaisedSurface(const BoxObject& b) {
+  std::optional<double> lowest;
+  for (const SupportLevel& s : b.surfaces) {
+    double h = s.z_m - b.box.bottom();
+    if (h > 0.3 && (!lowest || h < *lowest)) lowest = h;
+  }
+  return lowest;
+}
+
 Plausibility plausibility(const SceneGeometry& g) {
   Plausibility p;
   const size_t n = g.objects.size();
@@ -161,7 +174,12 @@ Plausibility plausibility(const SceneGeometry& g) {
     for (size_t j = i + 1; j < n; ++j) {
       const int a = static_cast<int>(i), b = static_cast<int>(j);
       if (g.supportedBy(a, b) || g.supportedBy(b, a)) continue;
-      if (boxesCollide(g.objects[i].box, g.objects[j].box)) colliding[i] = colliding[j] = 1;
+      const BoxObject &oa = g.objects[i], &ob = g.objects[j];
+      if (!boxesCollide(oa.box, ob.box)) continue;
+      auto under_b = lowestRaisedSurface(ob), under_a = lowestRaisedSurface(oa);
+      if (under_b && fitsBeneath(oa.box, ob.box, *under_b)) continue;
+      if (under_a && fitsBeneath(ob.box, oa.box, *under_a)) continue;
+      colliding[i] = colliding[j] = 1;
     }
   }
   for (size_t i = 0; i < n; ++i) {

@@ -43,6 +43,24 @@ std::vector<kb::ModelRecord> candidates(const std::string& category, const Attri
   return out;
 }
 
+// True when one of the model's surfaces (or its top, without surfaces) can hold a footprint of
+// the given extents, in either orientation.
+bool canHold(const kb::ModelRecord& m, double a, double b) {
+  auto fits = [&](double w, double d) {
+    return (w >= 0.9 * a && d >= 0.9 * b) || (w >= 0.9 * b && d >= 0.9 * a);
+  };
+  if (m.surfaces.empty()) return fits(m.size_m.x, m.size_m.y);
+  for (const kb::SupportSurface& s : m.surfaces) {
+    double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+    for (const kb::Vec2& v : s.polygon) {
+      min_x = std::min(min_x, v.x); max_x = std::max(max_x, v.x);
+      min_y = std::min(min_y, v.y); max_y = std::max(max_y, v.y);
+    }
+    if (fits(max_x - min_x, max_y - min_y)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 double attributeScore(const kb::ModelRecord& model, const Attributes& attributes, const kb::KnowledgeBase& kb) {
@@ -77,9 +95,30 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
   const kb::Priors* priors = nullptr;
   if (auto loaded = kb.priors(); loaded) priors = loaded.value();
 
+  // Children are chosen before their parents so that a parent can be asked to hold them.
+  std::vector<int> order;
+  std::vector<int> depth(plan.objects.size(), 0);
+  for (size_t i = 0; i < plan.objects.size(); ++i) {
+    for (int p = plan.objects[i].parent, d = 1; p >= 0 && plan.objects[i].support == PlannedSupport::Object && d < 16;
+         p = plan.objects[p].support == PlannedSupport::Object ? plan.objects[p].parent : -1, ++d) {
+      depth[i] = d;
+    }
+    order.push_back(static_cast<int>(i));
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[a] > depth[b]; });
+
   // One choice per template object (or per inferred category), shared by its instances.
   std::map<std::string, std::pair<kb::ModelRecord, bool>> chosen;  // key -> (model, is stand-in)
-  for (PlannedObject& o : plan.objects) {
+  for (int index : order) {
+    PlannedObject& o = plan.objects[index];
+    // The largest child footprint this object must hold.
+    double need_a = 0, need_b = 0;
+    for (const PlannedObject& c : plan.objects) {
+      if (c.support == PlannedSupport::Object && &plan.objects[c.parent] == &o && c.size_m.x > 0) {
+        need_a = std::max(need_a, std::max(c.size_m.x, c.size_m.y));
+        need_b = std::max(need_b, std::min(c.size_m.x, c.size_m.y));
+      }
+    }
     const std::string key = o.spec_id.empty() ? "inferred:" + o.category : o.spec_id;
     auto done = chosen.find(key);
     if (done == chosen.end()) {
@@ -101,6 +140,7 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
         double s = attributeScore(models[i], o.attributes, kb);
         if ((o.support == PlannedSupport::Wall) == models[i].wall_piece) s += 0.5;
         if (models[i].category == o.category) s += 0.5;
+        if (need_a > 0 && !canHold(models[i], need_a, need_b)) s -= 5;
         ranked.push_back({s, i});
       }
       std::stable_sort(ranked.begin(), ranked.end(), [](auto& a, auto& b) { return a.first > b.first; });

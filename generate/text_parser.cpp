@@ -58,12 +58,6 @@ bool isSupportRelation(Relation r) {
          r == Relation::OnWall || r == Relation::AgainstWall;
 }
 
-std::string formatFactor(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
-}
-
 class Extractor {
  public:
   Extractor(const Lexicon& lexicon, ParsedText& out) : lexicon_(lexicon), out_(out) {}
@@ -350,14 +344,23 @@ class Extractor {
     if (!m.id.empty()) return m.id;
     if (m.pronoun) {
       const bool plural = m.pronoun_word == "them" || m.pronoun_word == "they" || m.pronoun_word == "themselves";
-      if (!context.with_head.empty()) {
+      // "it" is never a group ("five chairs around the table and a lamp above it").
+      const auto fits = [&](const std::string& id) {
+        const ObjectSpec* o = object(id);
+        return o && id != context.exclude && (plural || (o->count.n == 1 && !o->count.at_least));
+      };
+      if (!context.with_head.empty() && fits(context.with_head)) {
         m.id = context.with_head;
-      } else if (!context.subject.empty()) {
+      } else if (!context.subject.empty() && fits(context.subject)) {
         m.id = context.subject;
-      } else if (!previous_subject_.empty() && !plural) {
+      } else if (!previous_subject_.empty() && !plural && fits(previous_subject_)) {
         m.id = previous_subject_;
       } else {
-        m.id = lastObject(plural, context.exclude);
+        m.id = "";
+        for (auto it = recent_.rbegin(); it != recent_.rend() && m.id.empty(); ++it) {
+          if (fits(*it)) m.id = *it;
+        }
+        if (m.id.empty()) m.id = lastObject(plural, context.exclude);
       }
       if (!m.id.empty()) touch(m.id);
       return m.id;
@@ -481,8 +484,15 @@ class Extractor {
       return false;
     }
     if (special == "between") {
+      // "between them": the two objects named last.
+      if (bs.size() == 1 && attach.objects.size() == 1 && attach.objects[0].pronoun) {
+        bs.clear();
+        for (auto it = recent_.rbegin(); it != recent_.rend() && bs.size() < 2; ++it) {
+          if (*it != a) bs.push_back(*it);
+        }
+      }
       for (const auto& b : bs) addConstraint(out, Relation::NextTo, a, b);
-      return false;
+      return true;
     }
     if (special == "each_side") {
       eachSide(a, bs.front(), out);
@@ -903,7 +913,7 @@ class Extractor {
       }
       if (item.kind == ItemKind::Comparative) {
         consumed_[p++] = true;
-        op.factor = item.entry.factor;
+        if (op.factor == 1.0) op.factor = item.entry.factor;  // "3 times bigger" keeps the 3
         if (op.kind != OperationKind::Scale && special == "make") op.kind = OperationKind::Scale;
         continue;
       }

@@ -67,3 +67,5 @@ target_compile_definitions(kbuild_tests PRIVATE
   SCENESEER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   SCENESEER_SHARED_DIR="${SCENESEER_SHARED_DIR}")
 gtest_discover_tests(kbuild_tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(generate)

@@ -9,12 +9,20 @@ add_executable(generate_tests
   text_parser_test.cpp
   parse_output_test.cpp
   regression_test.cpp
+  scene_output_test.cpp
+  metrics_test.cpp
+  camera_test.cpp
+  render_test.cpp
+  model_fixture.cpp
+  ../kb/kb_fixture.cpp
 )
-target_include_directories(generate_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(generate_tests PRIVATE generate kb GTest::gtest_main nlohmann_json::nlohmann_json sceneseer_warnings)
+find_package(TinyGLTF REQUIRED)
+target_include_directories(generate_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(generate_tests PRIVATE generate kb GTest::gtest_main TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json sceneseer_warnings)
 target_compile_definitions(generate_tests PRIVATE
   SCENESEER_DATA_DIR="${SCENESEER_DATA_DIR}"
   SCENESEER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
-  SCENESEER_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  SCENESEER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+  SCENESEER_SHARED_DIR="${SCENESEER_SHARED_DIR}")
 add_dependencies(generate_tests generate_tool)
 gtest_discover_tests(generate_tests DISCOVERY_TIMEOUT 60)

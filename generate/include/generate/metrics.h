@@ -8,6 +8,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,6 +46,15 @@ struct Plausibility {
 
 /// The boxes of a and b, each shrunk by 0.01 on every side, interpenetrate. Ignores support.
 bool boxesCollide(const kb::OrientedBox& a, const kb::OrientedBox& b);
+/// True when a stands in the free space under b's raised surface (a bin under a desk, a chair
+/// tucked under a table): a's top is at least 0.03 below `lowest_raised_m`, the height above
+/// b's bottom of b's lowest support surface higher than 0.3 m (its top when b has none).
+/// Box tests cannot see that space; the collision rate and the layout both allow it.
+bool fitsBeneath(const kb::OrientedBox& a, const kb::OrientedBox& b, double lowest_raised_m);
+/// The lowest support surface of b more than 0.3 m above its bottom, as a height above its
+/// bottom, or none.
+std::optional<double> lowestRaisedSurface(const BoxObject& b);
+
 /// Share of a's footprint outside `support` (a counter-clockwise polygon), by a 10 x 10 grid.
 double footprintShareOutside(const kb::OrientedBox& a, const kb::Polygon2& support);
 

@@ -1,0 +1,20 @@
+// Lookups on a scene.
+#include "generate/scene.h"
+
+namespace generate {
+
+const SceneObject* Scene::find(const std::string& object_id) const {
+  for (const SceneObject& o : objects) {
+    if (o.id == object_id) return &o;
+  }
+  return nullptr;
+}
+
+SceneObject* Scene::find(const std::string& object_id) {
+  for (SceneObject& o : objects) {
+    if (o.id == object_id) return &o;
+  }
+  return nullptr;
+}
+
+}  // namespace generate
