@@ -6,3 +6,8 @@ set_target_properties(bench_model_import PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${
 add_executable(bench_kb_build bench_kb_build.cpp)
 target_link_libraries(bench_kb_build PRIVATE kbuild kb sceneseer_warnings)
 set_target_properties(bench_kb_build PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+find_package(benchmark REQUIRED)
+add_executable(bench_parser bench_parser.cpp)
+target_link_libraries(bench_parser PRIVATE generate kb benchmark::benchmark sceneseer_warnings)
+set_target_properties(bench_parser PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "kb/priors.h"
 
@@ -51,6 +52,21 @@ class Inferrer {
   void inferSupport(int i, int depth) {
     PlannedObject& o = plan_.objects[i];
     if (o.support_stated) return;
+    // An object placed beside another ("a plant to the right of the sofa", "a lamp behind the
+    // monitor") stands on what that one stands on.
+    for (const PlannedConstraint& c : plan_.constraints) {
+      if (c.a != i || c.b < 0 || !c.stated || !besideRelation(c.relation)) continue;
+      if (visiting_.count(c.b)) continue;
+      visiting_.insert(i);
+      inferSupport(c.b, depth);
+      visiting_.erase(i);
+      PlannedObject& self = plan_.objects[i];
+      const PlannedObject& ref = plan_.objects[c.b];
+      self.support = ref.support;
+      self.parent = ref.parent;
+      self.support_stated = true;
+      return;
+    }
     if (!priors_ || !usesSupportPriors(options_.condition)) {
       o.support = PlannedSupport::Floor;
       return;
@@ -135,6 +151,12 @@ class Inferrer {
   }
 
  private:
+  static bool besideRelation(Relation r) {
+    return r == Relation::LeftOf || r == Relation::RightOf || r == Relation::NextTo || r == Relation::InFrontOf ||
+           r == Relation::Behind || r == Relation::Near;
+  }
+
+  std::set<int> visiting_;
   const kb::KnowledgeBase& kb_;
   const kb::Priors* priors_;
   const InferenceOptions& options_;

@@ -358,11 +358,53 @@ class Layout {
     return best;
   }
 
-  double score(int i, const Placement& p) {
+  // Where a would go to meet relation(a, b) at a small gap, for looking ahead.
+  std::optional<kb::OrientedBox> besideBox(Relation relation, const kb::Vec3& size, const kb::OrientedBox& b) const {
+    const kb::Vec2 bc{b.bottom_centre.x, b.bottom_centre.y};
+    const kb::Vec2 front = frontDirection(b);
+    const double gap = 0.1;
+    switch (relation) {
+      case Relation::LeftOf: case Relation::RightOf: {
+        double sign = relation == Relation::RightOf ? 1 : -1;
+        double reach = std::abs(b.size.x * std::cos(b.yaw_rad)) / 2 + std::abs(b.size.y * std::sin(b.yaw_rad)) / 2;
+        return kb::OrientedBox{{bc.x + sign * (reach + size.x / 2 + gap), bc.y, b.bottom_centre.z}, b.yaw_rad, size};
+      }
+      case Relation::InFrontOf: case Relation::Behind: {
+        double sign = relation == Relation::InFrontOf ? 1 : -1;
+        double d = b.size.y / 2 + size.y / 2 + gap;
+        return kb::OrientedBox{{bc.x + sign * front.x * d, bc.y + sign * front.y * d, b.bottom_centre.z}, b.yaw_rad, size};
+      }
+      default: return std::nullopt;
+    }
+  }
+
+  // For a constraint relation(a, i) whose a is not placed yet: is there room for a where the
+  // relation would hold, next to this placement of i?
+  bool roomBeside(const PlannedConstraint& c, int i, const Placement& p, const Surface* surface) const {
+    if (c.a < 0 || placed_[c.a] || c.b != i) return true;
+    auto proxy = besideBox(c.relation, plan_.objects[c.a].size_m, p.box);
+    if (!proxy) return true;
+    if (!insideRoom(*proxy) || boxesCollide(*proxy, p.box)) return false;
+    if (surface && footprintShareOutside(*proxy, surface->world) > 0.1) return false;
+    for (size_t j = 0; j < placed_.size(); ++j) {
+      if (placed_[j] && static_cast<int>(j) != plan_.objects[i].parent && boxesCollide(*proxy, placed_[j]->box)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  double score(int i, const Placement& p, const Surface* surface = nullptr) {
     const PlannedObject& o = plan_.objects[i];
-    // L_rel: the object's explicit constraints.
+    // L_rel: the object's explicit constraints, and room for the objects still to come that
+    // must stand beside it.
     int n = 0, met = 0;
     for (const PlannedConstraint& c : plan_.constraints) {
+      if (c.b == i && c.a >= 0 && !placed_[c.a] && besideBox(c.relation, {0.1, 0.1, 0.1}, p.box)) {
+        ++n;
+        met += roomBeside(c, i, p, surface) ? 1 : 0;
+        continue;
+      }
       if (role(c, i) == '-') continue;
       ++n;
       met += holds(c, i, p.box) ? 1 : 0;
@@ -648,7 +690,11 @@ class Layout {
         if (p.box.size.z > s->clearance + 1e-6) continue;
       }
       if (!insideRoom(p.box) || collides(i, p.box)) continue;
-      double sc = score(i, p) + uniform(0, 1e-3);
+      const Surface* on_surface = nullptr;
+      for (const Surface& sf : surfaces) {
+        if (sf.index == p.surface) on_surface = &sf;
+      }
+      double sc = score(i, p, on_surface) + uniform(0, 1e-3);
       if (sc > best_score) {
         best_score = sc;
         best = p;

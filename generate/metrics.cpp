@@ -382,9 +382,9 @@ kb::Result<CaseFigures> evaluateCase(const GoldCase& gold, const Scene& scene,
             continue;
           }
           const std::vector<std::string>& words = kind == "color" ? (*m)->colours : (*m)->materials;
-          met = std::any_of(words.begin(), words.end(), [&](const std::string& w) {
-            return normalWord(w) == normalWord(value);
-          });
+          const std::string wanted = normalWord(value);
+          met = std::any_of(words.begin(), words.end(),
+                            [&wanted](const std::string& w) { return normalWord(w) == wanted; });
           if (!met) why = "its model is not " + value;
         }
         if (met) break;

@@ -109,6 +109,10 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
 
   // One choice per template object (or per inferred category), shared by its instances.
   std::map<std::string, std::pair<kb::ModelRecord, bool>> chosen;  // key -> (model, is stand-in)
+  std::vector<char> goes_under(plan.objects.size(), 0);
+  for (const PlannedConstraint& c : plan.constraints) {
+    if (c.relation == Relation::Under && c.a >= 0) goes_under[c.a] = 1;
+  }
   for (int index : order) {
     PlannedObject& o = plan.objects[index];
     // The largest child footprint this object must hold.
@@ -141,6 +145,8 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
         if ((o.support == PlannedSupport::Wall) == models[i].wall_piece) s += 0.5;
         if (models[i].category == o.category) s += 0.5;
         if (need_a > 0 && !canHold(models[i], need_a, need_b)) s -= 5;
+        // Under a table or desk there is about 0.65 m of room.
+        if (goes_under[index] && models[i].size_m.z > 0.6) s -= 5;
         ranked.push_back({s, i});
       }
       std::stable_sort(ranked.begin(), ranked.end(), [](auto& a, auto& b) { return a.first > b.first; });

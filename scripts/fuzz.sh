@@ -29,14 +29,12 @@ SEEDS="$BUILD_DIR/fuzz-seeds"
 CORPUS="$BUILD_DIR/fuzz-corpus"
 ARTIFACTS="$BUILD_DIR/fuzz-artifacts/"
 mkdir -p "$SEEDS" "$CORPUS" "$ARTIFACTS"
-python3 - "$SEEDS" <<'PY'
-import json, sys, os
-out = sys.argv[1]
-for n, line in enumerate(open("tests/data/parser_regression.jsonl")):
-    text = json.loads(line).get("text", "")
-    with open(os.path.join(out, "seed%03d" % n), "w") as f:
-        f.write(text)
-PY
+n=0
+grep -o '"text": "[^"]*"' tests/data/parser_regression.jsonl | sed 's/^"text": "//; s/"$//' |
+  while IFS= read -r text; do
+    printf '%s' "$text" > "$SEEDS/seed$(printf '%03d' "$n")"
+    n=$((n + 1))
+  done
 # -max_len bounds one input; -timeout catches hangs; leaks of the process-wide dictionaries
 # are reachable, not lost, so leak detection stays on.
 exec "$BUILD_DIR/bin/parser_fuzzer" "$CORPUS" "$SEEDS" \

@@ -1,13 +1,18 @@
-// generate: the thin tool over the generate library. `generate parse "TEXT"` prints the
-// scene template or operations the text states (human-readable, or --json per
-// schema/template.schema.json). Exit codes: 0 parsed; 1 the lexicon could not be loaded;
-// 2 bad flags; 3 the text could not be parsed (the message says which words and why).
+// generate: the thin tool over the generate library.
+//   generate "TEXT" -o DIR    the main job: a scene from a description (scene.json, scene.glb,
+//                             preview.png in DIR; --samples K writes K alternatives)
+//   generate parse "TEXT"     the scene template or operations the text states
+//   generate eval CASES.jsonl the metrics table of ../shared/design/metrics.md
+// Exit codes: 0 done; 1 the KB or lexicon could not be loaded, or files could not be
+// written; 2 bad flags; 3 the text could not be used (the message says which words and why).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "generate/evaluation.h"
+#include "generate/generator.h"
 #include "generate/lexicon.h"
 #include "generate/parse_output.h"
 #include "generate/taxonomy_tsv.h"
@@ -82,11 +87,160 @@ int runParse(const ParseSettings& settings) {
   return 0;
 }
 
+struct GenerateSettings {
+  std::string text;
+  std::string out_dir = "out";
+  std::string kb_path;
+  std::string condition = "full";
+  long long seed = 1;
+  int samples = 1;
+  bool no_preview = false;
+  bool quiet = false;
+};
+
+struct EvalSettings {
+  std::string cases;
+  std::string kb_path;
+  std::string condition = "full";
+  std::string out_dir;
+  long long seed = 1;
+  bool json = false;
+  bool previews = false;
+};
+
+// The KB the user chose (or the default), with a message saying how to build one.
+std::unique_ptr<kb::KnowledgeBase> openKb(std::string& kb_path) {
+  if (kb_path.empty()) kb_path = kb::defaultKbPath();
+  auto opened = kb::KnowledgeBase::open(kb_path);
+  if (!opened) {
+    std::fprintf(stderr, "generate: %s\n", opened.error().message.c_str());
+    return nullptr;
+  }
+  return std::move(opened).value();
+}
+
+int runGenerate(GenerateSettings settings) {
+  auto condition = generate::conditionFromName(settings.condition);
+  if (!condition) {
+    std::fprintf(stderr, "generate: unknown condition '%s' (basic, +sup, +sup+spat, +sup+prior, full, full+infer)\n",
+                 settings.condition.c_str());
+    return 2;
+  }
+  auto kb = openKb(settings.kb_path);
+  if (!kb) return 1;
+  auto lexicon = generate::makeStandardLexicon(kb->taxonomy(), generate::defaultLexiconPaths());
+  if (!lexicon) {
+    std::fprintf(stderr, "generate: %s\n", lexicon.error().message.c_str());
+    return 1;
+  }
+  generate::TextParser parser(**lexicon);
+  auto parsed = parser.parse(settings.text);
+  if (!parsed) {
+    std::fprintf(stderr, "generate: %s\n", parsed.error().message.c_str());
+    return 3;
+  }
+  for (int k = 0; k < std::max(1, settings.samples); ++k) {
+    generate::GenerateOptions options;
+    options.condition = *condition;
+    options.seed = settings.seed + k;
+    options.kb_label = settings.kb_path;
+    auto scene = generate::generateScene(*parsed, settings.text, *kb, options);
+    if (!scene) {
+      std::fprintf(stderr, "generate: %s\n", scene.error().message.c_str());
+      return 3;
+    }
+    generate::OutputOptions out;
+    out.png = !settings.no_preview;
+    if (settings.samples > 1) out.stem = "scene-" + std::to_string(k + 1);
+    auto written = generate::writeSceneOutputs(*scene, *kb, settings.out_dir, out);
+    if (!written) {
+      std::fprintf(stderr, "generate: %s\n", written.error().message.c_str());
+      return 1;
+    }
+    if (!settings.quiet) {
+      std::printf("scene %d: %zu objects, scene type %s (seed %lld, condition %s)\n", k + 1, scene->objects.size(),
+                  scene->scene_type.c_str(), options.seed, settings.condition.c_str());
+      for (const auto& o : scene->objects) {
+        std::printf("  %-18s %-40s on %s\n", o.id.c_str(), o.model_id.empty() ? "(stand-in box)" : o.model_id.c_str(),
+                    o.support_parent.c_str());
+      }
+      for (const std::string& w : scene->warnings) std::printf("  warning: %s\n", w.c_str());
+      for (const std::string& path : *written) std::printf("  wrote %s\n", path.c_str());
+    }
+  }
+  return 0;
+}
+
+int runEval(EvalSettings settings) {
+  auto kb = openKb(settings.kb_path);
+  if (!kb) return 1;
+  auto cases = generate::readGoldCases(settings.cases);
+  if (!cases) {
+    std::fprintf(stderr, "generate: %s\n", cases.error().message.c_str());
+    return 1;
+  }
+  generate::EvalOptions options;
+  if (settings.condition == "all") {
+    options.conditions = generate::allConditions();
+  } else if (auto c = generate::conditionFromName(settings.condition)) {
+    options.conditions = {*c};
+  } else {
+    std::fprintf(stderr, "generate: unknown condition '%s'\n", settings.condition.c_str());
+    return 2;
+  }
+  options.seed = settings.seed;
+  options.out_dir = settings.out_dir;
+  options.kb_label = settings.kb_path;
+  options.previews = settings.previews;
+  auto lexicon = generate::makeStandardLexicon(kb->taxonomy(), generate::defaultLexiconPaths());
+  if (!lexicon) {
+    std::fprintf(stderr, "generate: %s\n", lexicon.error().message.c_str());
+    return 1;
+  }
+  generate::TextParser parser(**lexicon);
+  auto report = generate::evaluateCases(*cases, parser, *kb, options);
+  if (!report) {
+    std::fprintf(stderr, "generate: %s\n", report.error().message.c_str());
+    return 1;
+  }
+  if (settings.json) {
+    std::cout << generate::evalReportJson(*report) << "\n";
+    return 0;
+  }
+  std::cout << generate::formatEvalTable(*report);
+  for (const auto& c : report->cases) {
+    for (const std::string& f : c.figures.failed) {
+      std::printf("  %s [%s]: %s\n", c.id.c_str(), generate::conditionName(c.condition), f.c_str());
+    }
+  }
+  for (const std::string& note : report->notes) std::printf("  note: %s\n", note.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"generate: text to scene templates and operations"};
-  app.require_subcommand(1);
+  CLI::App app{"generate: 3D scenes from text"};
+  app.require_subcommand(0, 1);
+  app.footer("Default KB: " + kb::defaultKbPath() + " (override with --kb or $SCENESEER_KB)");
+  GenerateSettings gen;
+  app.add_option("text", gen.text, "A description, e.g. \"There is a dining table with a cake.\"");
+  app.add_option("-o,--out", gen.out_dir, "Output folder")->capture_default_str();
+  app.add_option("--kb", gen.kb_path, "KB file");
+  app.add_option("--seed", gen.seed, "Random seed")->capture_default_str();
+  app.add_option("--condition", gen.condition, "basic, +sup, +sup+spat, +sup+prior, full, full+infer")->capture_default_str();
+  app.add_option("--samples", gen.samples, "Write K alternative scenes (scene-1.json ...)")->capture_default_str();
+  app.add_flag("--no-preview", gen.no_preview, "Do not render preview.png");
+  app.add_flag("--quiet,-q", gen.quiet, "Print nothing on success");
+  EvalSettings eval;
+  CLI::App* eval_command = app.add_subcommand("eval", "Run gold cases and print the metrics table");
+  eval_command->add_option("cases", eval.cases, "Cases in JSON Lines (../shared/eval/dev.jsonl)")->required();
+  eval_command->add_option("--kb", eval.kb_path, "KB file");
+  eval_command->add_option("--condition", eval.condition, "A condition or 'all'")->capture_default_str();
+  eval_command->add_option("--out", eval.out_dir, "Keep every case's scene files here");
+  eval_command->add_option("--seed", eval.seed, "Random seed")->capture_default_str();
+  eval_command->add_flag("--json", eval.json, "Print the JSON report");
+  eval_command->add_flag("--previews", eval.previews, "Render previews of kept scenes");
   ParseSettings parse;
   CLI::App* parse_command = app.add_subcommand("parse", "Parse a description or edit command and print what it states");
   parse_command->add_option("text", parse.text, "The text (quote it)")->required();
@@ -101,5 +255,11 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (*parse_command) return runParse(parse);
-  return 2;
+  if (*eval_command) return runEval(eval);
+  if (gen.text.empty()) {
+    std::fprintf(stderr, "generate: give a description, e.g. generate \"There is a desk with a lamp.\" -o out/\n%s",
+                 app.help().c_str());
+    return 2;
+  }
+  return runGenerate(gen);
 }
