@@ -27,6 +27,7 @@ set(GENERATE_SCENE_SOURCES
 )
 set(GENERATE_PIPELINE_SOURCES
   conditions.cpp
+  scene_plan.cpp
   inference.cpp
   model_selection.cpp
   layout.cpp

@@ -66,14 +66,14 @@ class Layout {
     for (const PlannedObject& o : plan_.objects) {
       if (o.support == PlannedSupport::Floor) footprint += o.size_m.x * o.size_m.y;
     }
-    room_ = roomFor(plan_.scene_type, footprint);
+    room_ = plan_.room ? *plan_.room : roomFor(plan_.scene_type, footprint);
     scene.room = room_;
     for (size_t k = 0; k < room_.polygon.size(); ++k) {
       kb::Vec2 a = room_.polygon[k], b = room_.polygon[(k + 1) % room_.polygon.size()];
       double len = std::hypot(b.x - a.x, b.y - a.y);
       walls_.push_back({a, b, {-(b.y - a.y) / len, (b.x - a.x) / len}, len});
     }
-    camera_ = generationCamera(room_);
+    camera_ = plan_.camera ? *plan_.camera : generationCamera(room_);
     view_ = viewAxes(camera_);
     scene.camera = camera_;
     scene.warnings = plan_.warnings;
@@ -99,16 +99,34 @@ class Layout {
     };
     std::stable_sort(roots.begin(), roots.end(), bigger);
     for (auto& list : children_) std::stable_sort(list.begin(), list.end(), bigger);
+    // Objects of an existing scene stay where they are.
+    for (size_t i = 0; i < plan_.objects.size(); ++i) {
+      const PlannedObject& o = plan_.objects[i];
+      if (o.fixed) placed_[i] = Placement{*o.fixed, o.fixed_surface, o.fixed_wall};
+    }
     for (int r : roots) placeTree(r, scene.warnings);
 
-    // Phase: the scene, with ids "<category>-<n>".
-    std::map<std::string, int> used;
+    // Phase: the scene. Kept objects keep their ids; new ones get "<category>-<n>".
+    std::set<std::string> taken;
+    for (const PlannedObject& o : plan_.objects) {
+      if (!o.id.empty()) taken.insert(o.id);
+    }
     std::vector<std::string> ids(plan_.objects.size());
     for (size_t i = 0; i < plan_.objects.size(); ++i) {
       if (!placed_[i]) continue;
+      if (!plan_.objects[i].id.empty()) {
+        ids[i] = plan_.objects[i].id;
+        continue;
+      }
       std::string base = plan_.objects[i].category;
       std::replace(base.begin(), base.end(), ' ', '-');
-      ids[i] = base + "-" + std::to_string(++used[base]);
+      for (int n = 1;; ++n) {
+        std::string candidate = base + "-" + std::to_string(n);
+        if (taken.insert(candidate).second) {
+          ids[i] = candidate;
+          break;
+        }
+      }
     }
     for (size_t i = 0; i < plan_.objects.size(); ++i) {
       if (!placed_[i]) continue;
@@ -117,6 +135,7 @@ class Layout {
       s.id = ids[i];
       s.category = o.category;
       s.label = o.word != o.category ? o.word : "";
+      if (o.fixed && o.word == o.category) s.label.clear();
       s.model_id = o.model_id;
       if (!o.attributes.colour.empty()) s.attributes.push_back(o.attributes.colour);
       if (!o.attributes.material.empty()) s.attributes.push_back(o.attributes.material);
@@ -158,7 +177,7 @@ class Layout {
   }
 
   void placeTree(int i, std::vector<std::string>& warnings) {
-    if (!place(i)) {
+    if (!placed_[i] && !place(i)) {
       std::string what = plan_.objects[i].category;
       int lost = 0;
       std::vector<int> stack = children_[i];

@@ -6,11 +6,15 @@
 // Scene. Indices refer to ScenePlan::objects.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "generate/scene.h"
 #include "generate/scene_template.h"
+#include "kb/knowledge_base.h"
 #include "kb/model_record.h"
+#include "kb/result.h"
 
 namespace generate {
 
@@ -33,6 +37,11 @@ struct PlannedObject {
   kb::ModelRecord model; ///< The selected model (size, surfaces, front), or a stand-in's size.
   kb::Vec3 size_m;       ///< Extent after scaling.
   double scale = 1;
+
+  // Set for objects of an existing scene that layout must keep where they are (editing).
+  std::string id;                         ///< Keep this scene id ("" for new objects).
+  std::optional<kb::OrientedBox> fixed;   ///< Keep this placement.
+  int fixed_surface = -1, fixed_wall = -1;
 };
 
 /// A constraint between planned instances (b < 0 for against_wall and on_wall).
@@ -50,6 +59,14 @@ struct ScenePlan {
   std::vector<PlannedObject> objects;
   std::vector<PlannedConstraint> constraints;
   std::vector<std::string> warnings;
+  std::optional<Room> room;      ///< Use this room instead of sizing one (editing).
+  std::optional<Camera> camera;  ///< Use this camera for left and right (editing).
 };
+
+/// An existing scene as a plan whose objects are all fixed where they are, with their models
+/// read from the KB (objects without a model keep their size as a stand-in box), its room and
+/// camera: the starting point of an edit. Errors: a support parent id that names no object,
+/// KB failures.
+kb::Result<ScenePlan> planFromScene(const Scene& scene, const kb::KnowledgeBase& kb);
 
 }  // namespace generate
