@@ -11,3 +11,7 @@ find_package(benchmark REQUIRED)
 add_executable(bench_parser bench_parser.cpp)
 target_link_libraries(bench_parser PRIVATE generate kb benchmark::benchmark sceneseer_warnings)
 set_target_properties(bench_parser PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+add_executable(bench_generate bench_generate.cpp)
+target_link_libraries(bench_generate PRIVATE generate kb sceneseer_warnings)
+set_target_properties(bench_generate PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

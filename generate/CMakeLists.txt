@@ -35,8 +35,18 @@ set(GENERATE_PIPELINE_SOURCES
   evaluation.cpp
 )
 
+# Interactive editing (docs/editing.md): the editor, its operations, object resolution and
+# the session journal.
+set(GENERATE_EDIT_SOURCES
+  object_resolution.cpp
+  edit_operations.cpp
+  editor.cpp
+  journal.cpp
+)
+
 add_library(generate
   ${GENERATE_SCENE_SOURCES}
+  ${GENERATE_EDIT_SOURCES}
   ${GENERATE_PIPELINE_SOURCES}
   scene_template.cpp
   edit_distance.cpp

@@ -45,11 +45,14 @@ std::vector<kb::ModelRecord> candidates(const std::string& category, const Attri
 
 // True when one of the model's surfaces (or its top, without surfaces) can hold a footprint of
 // the given extents, in either orientation.
-bool canHold(const kb::ModelRecord& m, double a, double b) {
+bool canHold(const kb::ModelRecord& m, double a, double b, double total_area) {
   auto fits = [&](double w, double d) {
     return (w >= 0.9 * a && d >= 0.9 * b) || (w >= 0.9 * b && d >= 0.9 * a);
   };
-  if (m.surfaces.empty()) return fits(m.size_m.x, m.size_m.y);
+  if (m.surfaces.empty()) return fits(m.size_m.x, m.size_m.y) && total_area <= 0.8 * m.size_m.x * m.size_m.y;
+  double area = 0;
+  for (const kb::SupportSurface& s : m.surfaces) area += s.area_m2;
+  if (total_area > 0.8 * area) return false;
   for (const kb::SupportSurface& s : m.surfaces) {
     double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
     for (const kb::Vec2& v : s.polygon) {
@@ -116,11 +119,20 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
   for (int index : order) {
     PlannedObject& o = plan.objects[index];
     // The largest child footprint this object must hold.
-    double need_a = 0, need_b = 0;
+    double need_a = 0, need_b = 0, need_area = 0;
     for (const PlannedObject& c : plan.objects) {
       if (c.support == PlannedSupport::Object && &plan.objects[c.parent] == &o && c.size_m.x > 0) {
         need_a = std::max(need_a, std::max(c.size_m.x, c.size_m.y));
         need_b = std::max(need_b, std::min(c.size_m.x, c.size_m.y));
+        need_area += c.size_m.x * c.size_m.y;
+      }
+    }
+    // What a typical parent of this object offers, from the size prior of its category.
+    double room_a = 0, room_b = 0;
+    if (o.support == PlannedSupport::Object && o.parent >= 0 && priors) {
+      if (auto size = priors->size(plan.objects[o.parent].category)) {
+        room_a = std::max(size->width_m, size->depth_m);
+        room_b = std::min(size->width_m, size->depth_m);
       }
     }
     const std::string key = o.spec_id.empty() ? "inferred:" + o.category : o.spec_id;
@@ -144,7 +156,11 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
         double s = attributeScore(models[i], o.attributes, kb);
         if ((o.support == PlannedSupport::Wall) == models[i].wall_piece) s += 0.5;
         if (models[i].category == o.category) s += 0.5;
-        if (need_a > 0 && !canHold(models[i], need_a, need_b)) s -= 5;
+        if (need_a > 0 && !canHold(models[i], need_a, need_b, need_area)) s -= 5;
+        if (room_a > 0) {
+          double a = std::max(models[i].size_m.x, models[i].size_m.y), b = std::min(models[i].size_m.x, models[i].size_m.y);
+          if (a > 0.8 * room_a || b > 0.8 * room_b) s -= 4;  // a floor lamp on a nightstand
+        }
         // Under a table or desk there is about 0.65 m of room.
         if (goes_under[index] && models[i].size_m.z > 0.6) s -= 5;
         ranked.push_back({s, i});

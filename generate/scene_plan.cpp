@@ -13,7 +13,7 @@ kb::Result<ScenePlan> planFromScene(const Scene& scene, const kb::KnowledgeBase&
   std::map<std::string, int> index;
   for (size_t i = 0; i < scene.objects.size(); ++i) index[scene.objects[i].id] = static_cast<int>(i);
   for (const SceneObject& s : scene.objects) {
-    PlannedObject o;
+    PlannedObject o{};
     o.id = s.id;
     o.category = s.category;
     o.word = s.label.empty() ? s.category : s.label;

@@ -120,11 +120,27 @@ std::vector<std::string> Taxonomy::lineage(const std::string& name) const {
   return out;
 }
 
+const CategoryInfo* Taxonomy::lookup(const std::string& name_or_synonym) const {
+  // Hot path (priors and matching call this in loops): exact names first, no copies.
+  if (auto found = categories_.find(name_or_synonym); found != categories_.end()) return &found->second;
+  std::string key = normaliseName(name_or_synonym);
+  if (auto found = categories_.find(key); found != categories_.end()) return &found->second;
+  if (auto synonym = synonyms_.find(key); synonym != synonyms_.end()) {
+    if (auto found = categories_.find(synonym->second); found != categories_.end()) return &found->second;
+  }
+  return nullptr;
+}
+
 bool Taxonomy::isA(const std::string& name, const std::string& ancestor) const {
-  std::optional<std::string> target = resolve(ancestor);
+  const CategoryInfo* target = lookup(ancestor);
   if (!target) return false;
-  for (const std::string& up : lineage(name)) {
-    if (up == *target) return true;
+  const CategoryInfo* current = lookup(name);
+  // add() rules out cycles; the bound only guards against a corrupted map.
+  for (size_t steps = 0; current && steps <= categories_.size(); ++steps) {
+    if (current == target) return true;
+    if (current->parent.empty()) break;
+    auto up = categories_.find(current->parent);
+    current = up == categories_.end() ? nullptr : &up->second;
   }
   return false;
 }

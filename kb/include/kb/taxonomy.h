@@ -52,6 +52,9 @@ class Taxonomy {
   size_t size() const { return categories_.size(); }
 
  private:
+  /// The category a name or synonym denotes, or null.
+  const CategoryInfo* lookup(const std::string& name_or_synonym) const;
+
   std::unordered_map<std::string, CategoryInfo> categories_;
   std::unordered_map<std::string, std::string> synonyms_;  // synonym -> category
 };

@@ -1,0 +1,741 @@
+// The editor's operations (see edit_operations.h for the rules they follow).
+#include "generate/edit_operations.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "generate/camera.h"
+#include "generate/inference.h"
+#include "generate/layout.h"
+#include "generate/metrics.h"
+#include "generate/model_selection.h"
+#include "generate/object_resolution.h"
+#include "generate/relations.h"
+#include "generate/scene_plan.h"
+
+namespace generate {
+namespace {
+
+
+bool contains(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+
+std::string joinIds(const std::vector<std::string>& ids) {
+  std::string out;
+  for (size_t i = 0; i < ids.size(); ++i) out += (i ? ", " : "") + ids[i];
+  return out;
+}
+
+int indexOf(const Scene& scene, const std::string& id) {
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    if (scene.objects[i].id == id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+/// Ids resting on `id`, directly or through others, parents before children.
+std::vector<std::string> descendants(const Scene& scene, const std::string& id) {
+  std::vector<std::string> out, frontier{id};
+  while (!frontier.empty()) {
+    std::string p = frontier.back();
+    frontier.pop_back();
+    for (const SceneObject& o : scene.objects) {
+      if (o.support_parent == p && !contains(out, o.id)) {
+        out.push_back(o.id);
+        frontier.push_back(o.id);
+      }
+    }
+  }
+  return out;
+}
+
+bool restsOn(const Scene& scene, const std::string& id, const std::string& ancestor) {
+  return contains(descendants(scene, ancestor), id);
+}
+
+std::map<std::string, int> planIndex(const ScenePlan& plan) {
+  std::map<std::string, int> index;
+  for (size_t i = 0; i < plan.objects.size(); ++i) {
+    if (!plan.objects[i].id.empty()) index[plan.objects[i].id] = static_cast<int>(i);
+  }
+  return index;
+}
+
+/// Resolves the operation's targets (without its goal constraints for insert and move).
+kb::Result<std::vector<std::string>> resolveTargets(const Operation& op, OperationContext& ctx, const EditState& state,
+                                                    const SceneGeometry& geometry, EditStep& step, bool describe) {
+  ResolutionContext rc{state.scene, geometry, ctx.kb, state.selection, ctx.bound};
+  std::vector<std::string> ids;
+  for (const ObjectSpec& target : op.targets) {
+    auto r = resolveObject(target, describe ? op.constraints : std::vector<Constraint>{}, ctx.parsed, rc);
+    if (!r) return r.error();
+    if (!r->note.empty()) step.messages.push_back(r->note);
+    ctx.bound[target.id] = r->ids;
+    for (const std::string& id : r->ids) {
+      if (!contains(ids, id)) ids.push_back(id);
+    }
+  }
+  if (ids.empty()) return kb::fail("the command names no object to act on");
+  return ids;
+}
+
+/// The scene id a parse id means (bound earlier, or resolved without constraints).
+kb::Result<std::string> resolveReference(const std::string& parse_id, OperationContext& ctx, const EditState& state,
+                                         const SceneGeometry& geometry) {
+  if (auto b = ctx.bound.find(parse_id); b != ctx.bound.end() && !b->second.empty()) return b->second.front();
+  const ObjectSpec* spec = ctx.parsed.findObject(parse_id);
+  if (!spec) return kb::fail("the command refers to an object it does not name");
+  ResolutionContext rc{state.scene, geometry, ctx.kb, state.selection, ctx.bound};
+  auto r = resolveObject(*spec, {}, ctx.parsed, rc);
+  if (!r) {
+    // A reference to one of several alike objects: any will do as a place ("next to the chair").
+    ObjectSpec loose = *spec;
+    loose.count.at_least = true;
+    r = resolveObject(loose, {}, ctx.parsed, rc);
+    if (!r) return r.error();
+  }
+  ctx.bound[parse_id] = r->ids;
+  return r->ids.front();
+}
+
+struct Laid {
+  Scene scene;
+  std::vector<std::string> ids;  ///< Per plan object: its scene id, or "" when left out.
+};
+
+/// Lays the plan out, giving kept objects back what the plan does not carry (attributes,
+/// labels, provenance).
+kb::Result<Laid> runLayout(const Scene& before, const ScenePlan& plan, OperationContext& ctx) {
+  LayoutOptions options;
+  options.samples = ctx.samples;
+  auto laid = layoutScene(plan, ctx.kb, options, ctx.rng);
+  if (!laid) return laid.error();
+  Laid out;
+  out.scene = std::move(laid).value();
+  out.ids.assign(plan.objects.size(), "");
+  size_t j = 0;
+  for (size_t i = 0; i < plan.objects.size() && j < out.scene.objects.size(); ++i) {
+    const SceneObject& o = out.scene.objects[j];
+    const PlannedObject& p = plan.objects[i];
+    bool match = p.id.empty() ? o.category == p.category && indexOf(before, o.id) < 0 : o.id == p.id;
+    if (p.id.empty() && o.category == p.category && !contains(out.ids, o.id)) match = true;
+    if (match) {
+      out.ids[i] = o.id;
+      ++j;
+    }
+  }
+  for (SceneObject& o : out.scene.objects) {
+    if (const SceneObject* old = before.find(o.id)) {
+      o.attributes = old->attributes;
+      o.label = old->label;
+      o.has_front = old->has_front;
+    }
+  }
+  out.scene.id = before.id;
+  out.scene.provenance = before.provenance;
+  out.scene.warnings = before.warnings;
+  out.scene.camera = before.camera;
+  return out;
+}
+
+/// Carries what rested on `id` along with it from `old_box` to its new box, keeping offsets.
+void carryChildren(Scene& scene, const std::string& id, const kb::OrientedBox& old_box) {
+  const SceneObject* moved = scene.find(id);
+  if (!moved) return;
+  const kb::OrientedBox now = moved->box();
+  const double dyaw = now.yaw_rad - old_box.yaw_rad;
+  const double c = std::cos(dyaw), s = std::sin(dyaw);
+  for (const std::string& d : descendants(scene, id)) {
+    SceneObject* o = scene.find(d);
+    const double ox = o->position_m.x - old_box.bottom_centre.x, oy = o->position_m.y - old_box.bottom_centre.y;
+    o->position_m = {now.bottom_centre.x + c * ox - s * oy, now.bottom_centre.y + s * ox + c * oy,
+                     o->position_m.z + now.bottom_centre.z - old_box.bottom_centre.z};
+    o->yaw_rad += dyaw;
+  }
+}
+
+int collisionCount(const Scene& scene, const kb::KnowledgeBase& kb) {
+  auto g = sceneGeometry(scene, &kb);
+  if (!g) return 1 << 20;
+  Plausibility p = plausibility(*g);
+  return p.collision.met + p.unsupported.met + p.out_of_room.met;
+}
+
+/// How many of the goal constraints of `op` hold for the bound objects in `scene`.
+int goalsHeld(const Operation& op, OperationContext& ctx, const Scene& scene, int* total) {
+  auto g = sceneGeometry(scene, &ctx.kb);
+  *total = 0;
+  if (!g) return 0;
+  int held = 0;
+  for (const Constraint& c : op.constraints) {
+    auto a = ctx.bound.find(c.a);
+    if (a == ctx.bound.end()) continue;
+    std::vector<int> as, bs;
+    for (const std::string& id : a->second) as.push_back(g->indexOf(id));
+    if (!c.b.empty()) {
+      auto b = ctx.bound.find(c.b);
+      if (b == ctx.bound.end()) continue;
+      for (const std::string& id : b->second) bs.push_back(g->indexOf(id));
+    }
+    ++*total;
+    auto h = relationHolds(*g, relationName(c.relation), as, bs);
+    if (h && *h) ++held;
+  }
+  return held;
+}
+
+/// A new planned object for a spec: support by the KB's priors (a one-object inference) and a
+/// model honouring its attributes.
+kb::Result<PlannedObject> newObject(const ObjectSpec& spec, const Scene& scene, OperationContext& ctx,
+                                    std::string* inferred_parent_category) {
+  SceneTemplate t;
+  t.scene_type = scene.scene_type;
+  ObjectSpec one = spec;
+  one.count = {};
+  one.definite = false;
+  t.objects.push_back(one);
+  InferenceOptions inference;
+  inference.condition = Condition::Full;
+  auto plan = inferPlan(t, ctx.kb, inference, ctx.rng);
+  if (!plan) return plan.error();
+  if (kb::Status s = selectModels(plan.value(), ctx.kb, ModelSelectionOptions{}, ctx.rng); !s) return s.error();
+  for (const PlannedObject& o : plan->objects) {
+    if (o.spec_id != spec.id) continue;
+    PlannedObject out = o;
+    if (out.support == PlannedSupport::Object) {
+      if (inferred_parent_category && out.parent >= 0) *inferred_parent_category = plan->objects[out.parent].category;
+      out.support = PlannedSupport::Floor;
+    }
+    out.parent = -1;
+    out.id.clear();
+    out.fixed.reset();
+    return out;
+  }
+  return kb::fail("could not make a " + spec.category);
+}
+
+/// The nearest scene object of a category (for "add a lamp": on the nearest table).
+int nearestOfCategory(const Scene& scene, const kb::Taxonomy& taxonomy, const std::string& category) {
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    if (categoryAnswers(taxonomy, scene.objects[i].category, category)) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void addGoal(ScenePlan& plan, Relation relation, int a, int b) {
+  PlannedConstraint c;
+  c.relation = relation;
+  c.a = a;
+  c.b = b;
+  plan.constraints.push_back(c);
+}
+
+bool insideRoom(const kb::OrientedBox& box, const Room& room) {
+  for (const kb::Vec2& p : box.footprint()) {
+    if (!polygonContains(room.polygon, p) && polygonBoundaryDistance(room.polygon, p) > 0.01) return false;
+  }
+  return box.top() <= room.height_m + 0.01;
+}
+
+/// Objects of `scene` (other than `self`, its ancestors and what rests on it) whose boxes
+/// collide with `box`.
+std::vector<std::string> colliders(const Scene& scene, const SceneGeometry& g, const std::string& self,
+                                   const kb::OrientedBox& box) {
+  std::vector<std::string> out;
+  const std::vector<std::string> below = descendants(scene, self);
+  for (const BoxObject& o : g.objects) {
+    if (o.id == self || contains(below, o.id) || restsOn(scene, self, o.id)) continue;
+    if (!boxesCollide(box, o.box)) continue;
+    if (auto low = lowestRaisedSurface(o); low && fitsBeneath(box, o.box, *low)) continue;
+    out.push_back(o.id);
+  }
+  return out;
+}
+
+// --- Operations ---------------------------------------------------------------------------------
+
+kb::Status selectOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
+                    const SceneGeometry& g, bool look) {
+  auto ids = resolveTargets(op, ctx, state, g, step, true);
+  if (!ids) return ids.error();
+  state.selection = *ids;
+  if (!look) {
+    step.messages.push_back("selected " + joinIds(*ids));
+    return kb::ok();
+  }
+  VisibilityFn visibility;
+  if (ctx.ray_visibility) {
+    auto rays = rayVisibility(state.scene, &ctx.kb);
+    if (!rays) return rays.error();
+    visibility = *rays;
+  } else {
+    size_t n = state.scene.objects.size();
+    visibility = [n](const Camera&) {
+      std::vector<ObjectView> v(n);
+      for (ObjectView& o : v) o = {true, 1.0, {0.3, 0.3, 0.7, 0.7}};
+      return v;
+    };
+  }
+  state.camera = chooseCamera(state.scene, *ids, visibility);
+  state.scene.camera = state.camera;
+  step.camera_changed = true;
+  step.messages.push_back("looking at " + joinIds(*ids));
+  return kb::ok();
+}
+
+kb::Status insertOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
+                    const SceneGeometry& g) {
+  auto base = planFromScene(state.scene, ctx.kb);
+  if (!base) return base.error();
+  std::map<std::string, std::vector<int>> made;  // parse id -> plan indices
+  std::map<std::string, std::string> parent_hint;
+  ScenePlan plan = std::move(base).value();
+  for (const ObjectSpec& target : op.targets) {
+    const int n = std::max(1, target.count.n);
+    std::string hint;
+    auto o = newObject(target, state.scene, ctx, &hint);
+    if (!o) return o.error();
+    for (int k = 0; k < n; ++k) {
+      made[target.id].push_back(static_cast<int>(plan.objects.size()));
+      plan.objects.push_back(*o);
+    }
+    parent_hint[target.id] = hint;
+  }
+  std::map<std::string, int> index = planIndex(plan);
+  auto refIndex = [&](const std::string& parse_id) -> kb::Result<int> {
+    if (auto m = made.find(parse_id); m != made.end()) return m->second.front();
+    auto id = resolveReference(parse_id, ctx, state, g);
+    if (!id) return id.error();
+    return index.at(*id);
+  };
+  // Phase: supports and goals.
+  std::set<std::string> supported;
+  for (const Constraint& c : op.constraints) {
+    auto a = made.find(c.a);
+    if (a == made.end()) continue;
+    int b = -1;
+    if (!c.b.empty()) {
+      auto r = refIndex(c.b);
+      if (!r) return r.error();
+      b = *r;
+    }
+    for (int i : a->second) {
+      if (c.relation == Relation::On && b >= 0) {
+        plan.objects[i].support = PlannedSupport::Object;
+        plan.objects[i].parent = b;
+        plan.objects[i].support_stated = true;
+        supported.insert(c.a);
+      } else if (c.relation == Relation::OnWall) {
+        plan.objects[i].support = PlannedSupport::Wall;
+      } else {
+        addGoal(plan, c.relation, i, b);
+      }
+    }
+  }
+  for (auto& [spec_id, indices] : made) {
+    if (supported.count(spec_id) || parent_hint[spec_id].empty()) continue;
+    int p = nearestOfCategory(state.scene, ctx.kb.taxonomy(), parent_hint[spec_id]);
+    if (p < 0) continue;
+    for (int i : indices) {
+      plan.objects[i].support = PlannedSupport::Object;
+      plan.objects[i].parent = index.at(state.scene.objects[p].id);
+    }
+  }
+  // Phase: layout, a few tries for the goals to hold.
+  std::optional<Laid> best;
+  int best_held = -1;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    auto laid = runLayout(state.scene, plan, ctx);
+    if (!laid) return laid.error();
+    bool all_placed = true;
+    for (auto& [spec_id, indices] : made) {
+      std::vector<std::string> ids;
+      for (int i : indices) {
+        if (laid->ids[i].empty()) all_placed = false;
+        else ids.push_back(laid->ids[i]);
+      }
+      ctx.bound[spec_id] = ids;
+    }
+    if (!all_placed) continue;
+    int total = 0;
+    int held = goalsHeld(op, ctx, laid->scene, &total);
+    if (held > best_held) {
+      best_held = held;
+      best = std::move(laid).value();
+    }
+    if (held == total) break;
+  }
+  if (!best) return kb::fail("could not find room for the new object without a collision or overhang");
+  std::vector<std::string> added;
+  for (auto& [spec_id, indices] : made) {
+    std::vector<std::string> ids;
+    for (int i : indices) ids.push_back(best->ids[i]);
+    ctx.bound[spec_id] = ids;
+    for (const std::string& id : ids) added.push_back(id);
+  }
+  state.scene = std::move(best->scene);
+  state.selection = added;
+  std::string where;
+  for (const std::string& id : added) {
+    const SceneObject* o = state.scene.find(id);
+    where += (where.empty() ? "" : "; ") + id + " on " + o->support_parent;
+  }
+  step.messages.push_back("added " + where);
+  return kb::ok();
+}
+
+kb::Status removeOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
+                    const SceneGeometry& g) {
+  auto ids = resolveTargets(op, ctx, state, g, step, true);
+  if (!ids) return ids.error();
+  std::vector<std::string> gone = *ids, with;
+  for (const std::string& id : *ids) {
+    for (const std::string& d : descendants(state.scene, id)) {
+      if (!contains(gone, d)) {
+        gone.push_back(d);
+        with.push_back(d);
+      }
+    }
+  }
+  std::erase_if(state.scene.objects, [&](const SceneObject& o) { return contains(gone, o.id); });
+  std::erase_if(state.selection, [&](const std::string& id) { return contains(gone, id); });
+  step.messages.push_back("removed " + joinIds(*ids) + (with.empty() ? "" : " and what rested on it: " + joinIds(with)));
+  return kb::ok();
+}
+
+kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
+                     const SceneGeometry& g) {
+  if (!op.replacement) return kb::fail("say what to replace it with (\"replace the lamp with a floor lamp\")");
+  auto ids = resolveTargets(op, ctx, state, g, step, true);
+  if (!ids) return ids.error();
+  std::vector<std::string> new_ids;
+  for (const std::string& old_id : *ids) {
+    auto base = planFromScene(state.scene, ctx.kb);
+    if (!base) return base.error();
+    ScenePlan plan = std::move(base).value();
+    std::map<std::string, int> index = planIndex(plan);
+    const int i = index.at(old_id);
+    auto made = newObject(*op.replacement, state.scene, ctx, nullptr);
+    if (!made) return made.error();
+    PlannedObject& o = plan.objects[i];
+    const kb::OrientedBox old_box = *o.fixed;
+    PlannedObject fresh = *made;
+    fresh.support = o.support;
+    fresh.parent = o.parent;
+    fresh.support_stated = true;
+    fresh.fixed = kb::OrientedBox{old_box.bottom_centre, old_box.yaw_rad, fresh.size_m};
+    fresh.fixed_surface = o.fixed_surface;
+    fresh.fixed_wall = o.fixed_wall;
+    o = fresh;
+    // Phase: what it supported is re-placed on the new object.
+    std::vector<std::string> children;
+    for (size_t k = 0; k < plan.objects.size(); ++k) {
+      if (plan.objects[k].support == PlannedSupport::Object && plan.objects[k].parent == i) {
+        plan.objects[k].fixed.reset();
+        children.push_back(plan.objects[k].id);
+      }
+    }
+    // Phase: neighbours that would collide make room, keeping the relations they had.
+    std::vector<std::string> released;
+    if (!insideRoom(*o.fixed, state.scene.room)) {
+      o.fixed.reset();
+    } else {
+      for (const std::string& c : colliders(state.scene, g, old_id, *o.fixed)) {
+        const int k = index.at(c);
+        plan.objects[k].fixed.reset();
+        released.push_back(c);
+        const int gi = g.indexOf(c), go = g.indexOf(old_id);
+        for (Relation r : {Relation::NextTo, Relation::Facing, Relation::Near}) {
+          auto h = relationHolds(g, relationName(r), {gi}, {go});
+          if (h && *h) addGoal(plan, r, k, i);
+        }
+        for (const std::string& d : descendants(state.scene, c)) plan.objects[index.at(d)].fixed.reset();
+      }
+    }
+    auto laid = runLayout(state.scene, plan, ctx);
+    if (!laid) return laid.error();
+    if (laid->ids[i].empty()) return kb::fail("could not fit the new " + op.replacement->category + " where " + old_id + " was");
+    std::vector<std::string> lost;
+    for (size_t k = 0; k < plan.objects.size(); ++k) {
+      if (laid->ids[k].empty()) lost.push_back(plan.objects[k].id);
+    }
+    if (!lost.empty() && lost.size() > children.size()) {
+      return kb::fail("replacing " + old_id + " would leave no room for " + joinIds(lost));
+    }
+    state.scene = std::move(laid->scene);
+    new_ids.push_back(laid->ids[i]);
+    std::string msg = "replaced " + old_id + " with " + laid->ids[i];
+    std::vector<std::string> kept;
+    for (const std::string& c : children) {
+      if (!contains(lost, c)) kept.push_back(c);
+    }
+    if (!kept.empty()) msg += "; re-placed " + joinIds(kept) + " on it";
+    if (!lost.empty()) msg += "; " + joinIds(lost) + " did not fit on it and were removed";
+    if (!released.empty()) msg += "; moved " + joinIds(released) + " to make room";
+    step.messages.push_back(msg);
+    for (std::string& s : state.selection) {
+      if (s == old_id) s = laid->ids[i];
+    }
+  }
+  for (const ObjectSpec& t : op.targets) ctx.bound[t.id] = new_ids;
+  ctx.bound[op.replacement->id] = new_ids;
+  state.selection = new_ids;
+  return kb::ok();
+}
+
+/// Viewer-centric direction on the floor for a move word, or nullopt.
+std::optional<kb::Vec2> directionVector(const std::string& direction, const Camera& camera) {
+  ViewAxes v = viewAxes(camera);
+  if (direction == "left") return kb::Vec2{-v.right.x, -v.right.y};
+  if (direction == "right") return v.right;
+  if (direction == "back" || direction == "backward" || direction == "backwards") return v.forward;
+  if (direction == "forward" || direction == "front" || direction == "forwards") return kb::Vec2{-v.forward.x, -v.forward.y};
+  return std::nullopt;
+}
+
+/// True when `box` is a valid place for object `id` on its current support.
+bool validPlace(const Scene& scene, const SceneGeometry& g, const std::string& id, const kb::OrientedBox& box) {
+  const SceneObject* o = scene.find(id);
+  if (!insideRoom(box, scene.room)) return false;
+  if (o->support_parent != "floor" && o->support_parent != "wall" && o->support_parent != "ceiling") {
+    const int p = g.indexOf(o->support_parent);
+    if (p < 0) return false;
+    const BoxObject& parent = g.objects[p];
+    kb::Polygon2 surface;
+    for (const SupportLevel& s : parent.surfaces) {
+      if (std::abs(s.z_m - box.bottom()) < 0.03) surface = s.polygon;
+    }
+    if (surface.empty()) {
+      auto f = parent.box.footprint();
+      surface.assign(f.begin(), f.end());
+    }
+    if (footprintShareOutside(box, surface) > 0.1) return false;
+  }
+  return colliders(scene, g, id, box).empty();
+}
+
+kb::Status moveByDirection(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
+                           const SceneGeometry& g, const std::string& id) {
+  SceneObject* o = state.scene.find(id);
+  if (o->support_parent == "wall" || o->support_parent == "ceiling") {
+    return kb::fail(id + " hangs on the " + o->support_parent + "; say where to put it instead of a direction");
+  }
+  std::optional<kb::Vec2> dir;
+  if (op.direction == "closer" || op.direction == "away") {
+    if (op.direction_reference.empty()) return kb::fail("closer to what? (\"move the chair closer to the desk\")");
+    auto ref = resolveReference(op.direction_reference, ctx, state, g);
+    if (!ref) return ref.error();
+    const SceneObject* r = state.scene.find(*ref);
+    kb::Vec2 d{r->position_m.x - o->position_m.x, r->position_m.y - o->position_m.y};
+    double len = std::hypot(d.x, d.y);
+    if (len < 1e-6) return kb::fail(id + " is already at " + *ref);
+    dir = kb::Vec2{d.x / len, d.y / len};
+    if (op.direction == "away") dir = kb::Vec2{-dir->x, -dir->y};
+  } else {
+    dir = directionVector(op.direction, state.camera);
+  }
+  if (!dir) return kb::fail("cannot move " + id + " " + op.direction + ": things rest on supports; say where to put it");
+  const kb::OrientedBox old_box = o->box();
+  const bool on_floor = o->support_parent == "floor";
+  const bool to_room_edge = op.text.find("of the room") != std::string::npos;
+  double step_m = op.distance_m.value_or(on_floor ? 0.5 : 0.2);
+  std::vector<double> tries;
+  if (to_room_edge) {
+    for (double d = 12.0; d > 0.04; d -= 0.05) tries.push_back(d);
+  } else if (op.distance_m) {
+    tries = {step_m};
+  } else {
+    for (double f : {1.0, 0.75, 1.25, 0.5, 1.5, 0.25, 2.0}) tries.push_back(step_m * f);
+  }
+  for (double d : tries) {
+    kb::OrientedBox box = old_box;
+    box.bottom_centre.x += dir->x * d;
+    box.bottom_centre.y += dir->y * d;
+    if (!validPlace(state.scene, g, id, box)) continue;
+    o->position_m = box.bottom_centre;
+    carryChildren(state.scene, id, old_box);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.2f m", d);
+    step.messages.push_back("moved " + id + " " + op.direction + " by " + buf);
+    return kb::ok();
+  }
+  return kb::fail("there is no room to move " + id + " " + op.direction + " without a collision or leaving its support");
+}
+
+kb::Status moveToGoal(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
+                      const SceneGeometry& g, const std::string& id, const std::string& target_spec) {
+  auto base = planFromScene(state.scene, ctx.kb);
+  if (!base) return base.error();
+  ScenePlan plan = std::move(base).value();
+  std::map<std::string, int> index = planIndex(plan);
+  const int i = index.at(id);
+  const SceneObject* o = state.scene.find(id);
+  const kb::OrientedBox old_box = o->box();
+  plan.objects[i].fixed.reset();
+  std::vector<std::string> refs;
+  bool new_support = false;
+  for (const Constraint& c : op.constraints) {
+    if (c.a != target_spec) continue;
+    int b = -1;
+    if (!c.b.empty()) {
+      auto r = resolveReference(c.b, ctx, state, g);
+      if (!r) return r.error();
+      if (*r == id || restsOn(state.scene, *r, id)) return kb::fail("cannot put " + id + " on or by what rests on it");
+      b = index.at(*r);
+      refs.push_back(*r);
+    }
+    if (c.relation == Relation::On && b >= 0) {
+      plan.objects[i].support = PlannedSupport::Object;
+      plan.objects[i].parent = b;
+      new_support = true;
+    } else if (c.relation == Relation::OnWall) {
+      plan.objects[i].support = PlannedSupport::Wall;
+      new_support = true;
+    } else {
+      addGoal(plan, c.relation, i, b);
+    }
+  }
+  if (!op.support.empty() && !new_support) {
+    auto r = resolveReference(op.support, ctx, state, g);
+    if (!r) return r.error();
+    plan.objects[i].support = PlannedSupport::Object;
+    plan.objects[i].parent = index.at(*r);
+    new_support = true;
+  }
+  // Rule: an object on another keeps that support when what it is placed by shares it; else
+  // it goes to the floor ("move the lamp next to the sofa").
+  if (!new_support && plan.objects[i].support == PlannedSupport::Object && !refs.empty()) {
+    bool shared = true;
+    for (const std::string& r : refs) {
+      const SceneObject* ro = state.scene.find(r);
+      if (ro->support_parent != o->support_parent && r != o->support_parent) shared = false;
+    }
+    if (!shared) {
+      plan.objects[i].support = PlannedSupport::Floor;
+      plan.objects[i].parent = -1;
+    }
+  }
+  const int before_bad = collisionCount(state.scene, ctx.kb);
+  std::optional<Scene> best;
+  int best_held = -1;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    auto laid = runLayout(state.scene, plan, ctx);
+    if (!laid) return laid.error();
+    if (laid->ids[i].empty()) continue;
+    Scene s = std::move(laid->scene);
+    carryChildren(s, id, old_box);
+    if (collisionCount(s, ctx.kb) > before_bad) continue;
+    int total = 0;
+    int held = goalsHeld(op, ctx, s, &total);
+    if (held > best_held) {
+      best_held = held;
+      best = std::move(s);
+    }
+    if (held == total) break;
+  }
+  if (!best) return kb::fail("could not find a place for " + id + " as asked without a collision or overhang");
+  state.scene = std::move(*best);
+  step.messages.push_back("moved " + id + " (now on " + state.scene.find(id)->support_parent + ")");
+  return kb::ok();
+}
+
+kb::Status moveOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
+                  const SceneGeometry& g) {
+  auto ids = resolveTargets(op, ctx, state, g, step, false);
+  if (!ids) return ids.error();
+  for (const std::string& id : *ids) {
+    auto geometry = sceneGeometry(state.scene, &ctx.kb);
+    if (!geometry) return geometry.error();
+    std::string spec = op.targets.empty() ? "" : op.targets.front().id;
+    for (const ObjectSpec& t : op.targets) {
+      if (contains(ctx.bound[t.id], id)) spec = t.id;
+    }
+    kb::Status s = !op.direction.empty() && op.constraints.empty()
+                       ? moveByDirection(op, ctx, state, step, *geometry, id)
+                       : moveToGoal(op, ctx, state, step, *geometry, id, spec);
+    if (!s) return s;
+  }
+  state.selection = *ids;
+  return kb::ok();
+}
+
+kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
+                   const SceneGeometry& g) {
+  if (!(op.factor > 0.05 && op.factor < 20)) return kb::fail("a scale factor must be between 0.05 and 20");
+  auto ids = resolveTargets(op, ctx, state, g, step, true);
+  if (!ids) return ids.error();
+  for (const std::string& id : *ids) {
+    Scene scaled = state.scene;
+    SceneObject* o = scaled.find(id);
+    const kb::OrientedBox old_box = o->box();
+    o->size_m = o->size_m * op.factor;
+    o->scale *= op.factor;
+    // Children keep their horizontal offsets and rise or sink with the surface they are on.
+    for (const std::string& d : descendants(scaled, id)) {
+      SceneObject* c = scaled.find(d);
+      c->position_m.z = old_box.bottom() + (c->position_m.z - old_box.bottom()) * op.factor;
+    }
+    auto base = planFromScene(scaled, ctx.kb);
+    if (!base) return base.error();
+    ScenePlan plan = std::move(base).value();
+    std::map<std::string, int> index = planIndex(plan);
+    auto sg = sceneGeometry(scaled, &ctx.kb);
+    if (!sg) return sg.error();
+    std::vector<std::string> replaced, released;
+    for (const std::string& d : descendants(scaled, id)) {
+      const SceneObject* c = scaled.find(d);
+      if (c->support_parent != id) continue;
+      if (!validPlace(scaled, *sg, d, c->box())) {
+        plan.objects[index.at(d)].fixed.reset();
+        replaced.push_back(d);
+      }
+    }
+    const SceneObject* so = scaled.find(id);
+    if (!insideRoom(so->box(), scaled.room) ||
+        (so->support_parent != "floor" && !validPlace(scaled, *sg, id, so->box()) &&
+         colliders(scaled, *sg, id, so->box()).empty())) {
+      plan.objects[index.at(id)].fixed.reset();
+      replaced.push_back(id);
+    } else {
+      for (const std::string& c : colliders(scaled, *sg, id, so->box())) {
+        plan.objects[index.at(c)].fixed.reset();
+        released.push_back(c);
+        for (const std::string& d : descendants(scaled, c)) plan.objects[index.at(d)].fixed.reset();
+      }
+    }
+    auto laid = runLayout(scaled, plan, ctx);
+    if (!laid) return laid.error();
+    for (size_t k = 0; k < plan.objects.size(); ++k) {
+      if (laid->ids[k].empty()) return kb::fail("scaling " + id + " leaves no room for " + plan.objects[k].id);
+    }
+    state.scene = std::move(laid->scene);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", op.factor);
+    std::string msg = "scaled " + id + " by " + buf;
+    if (!replaced.empty()) msg += "; re-placed " + joinIds(replaced);
+    if (!released.empty()) msg += "; moved " + joinIds(released) + " to make room";
+    step.messages.push_back(msg);
+  }
+  state.selection = *ids;
+  return kb::ok();
+}
+
+}  // namespace
+
+kb::Status applyOperation(const Operation& operation, OperationContext& context, EditState& state, EditStep& step) {
+  auto geometry = sceneGeometry(state.scene, &context.kb);
+  if (!geometry) return geometry.error();
+  const SceneGeometry& g = *geometry;
+  switch (operation.kind) {
+    case OperationKind::Select: return selectOp(operation, context, state, step, g, false);
+    case OperationKind::LookAt: return selectOp(operation, context, state, step, g, true);
+    case OperationKind::Insert: return insertOp(operation, context, state, step, g);
+    case OperationKind::Remove: return removeOp(operation, context, state, step, g);
+    case OperationKind::Replace: return replaceOp(operation, context, state, step, g);
+    case OperationKind::Move: return moveOp(operation, context, state, step, g);
+    case OperationKind::Scale: return scaleOp(operation, context, state, step, g);
+  }
+  return kb::fail("unknown operation");
+}
+
+}  // namespace generate

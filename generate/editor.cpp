@@ -1,0 +1,144 @@
+// The editor: parse a command, apply its operations to a copy of the state, keep the state
+// before for undo. See editor.h.
+#include "generate/editor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+
+#include <nlohmann/json.hpp>
+
+#include "generate/edit_operations.h"
+#include "generate/layout.h"
+
+namespace generate {
+namespace {
+
+std::string trimmedLower(const std::string& text) {
+  std::string s;
+  for (char c : text) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  while (!s.empty() && (std::isspace(static_cast<unsigned char>(s.back())) || s.back() == '.' || s.back() == '!')) s.pop_back();
+  size_t b = 0;
+  while (b < s.size() && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  return s.substr(b);
+}
+
+bool placementChanged(const SceneObject& a, const SceneObject& b) {
+  auto far = [](double x, double y) { return std::abs(x - y) > 1e-6; };
+  return far(a.position_m.x, b.position_m.x) || far(a.position_m.y, b.position_m.y) ||
+         far(a.position_m.z, b.position_m.z) || far(a.yaw_rad, b.yaw_rad) || far(a.size_m.x, b.size_m.x) ||
+         far(a.size_m.y, b.size_m.y) || far(a.size_m.z, b.size_m.z) || a.support_parent != b.support_parent;
+}
+
+void diff(const Scene& before, const Scene& after, EditStep& step) {
+  for (const SceneObject& o : after.objects) {
+    const SceneObject* old = before.find(o.id);
+    if (!old || old->category != o.category) step.added.push_back(o.id);
+    else if (placementChanged(*old, o)) step.changed.push_back(o.id);
+  }
+  for (const SceneObject& o : before.objects) {
+    const SceneObject* now = after.find(o.id);
+    if (!now || now->category != o.category) step.removed.push_back(o.id);
+  }
+}
+
+}  // namespace
+
+Editor::Editor(const kb::KnowledgeBase& kb, const TextParser& parser, Scene scene, EditorOptions options)
+    : kb_(kb), parser_(parser), options_(options) {
+  if (!scene.camera) scene.camera = generationCamera(scene.room);
+  state_.camera = *scene.camera;
+  state_.scene = std::move(scene);
+}
+
+kb::Result<EditStep> Editor::apply(const std::string& command) {
+  const std::string word = trimmedLower(command);
+  if (word == "undo") return undo();
+  if (word == "redo") return redo();
+  auto parsed = parser_.parse(command);
+  if (!parsed) return parsed.error();
+  if (!parsed->isCommand()) {
+    return kb::fail("that reads as a description, not a command; say what to change (\"add a lamp\", \"move the chair to the left\")");
+  }
+  if (!parsed->unused.empty()) {
+    const UnusedWord& w = parsed->unused.front();
+    std::string message = "did not understand '" + w.word + "'";
+    if (!w.suggestions.empty()) message += "; did you mean " + w.suggestions.front() + "?";
+    return kb::fail(message + "; nothing changed");
+  }
+  // Phase: operations in order on a copy; the first failure discards the copy.
+  EditState next = state_;
+  EditStep step;
+  step.command = command;
+  std::mt19937_64 rng(static_cast<uint64_t>(options_.seed) * 1000003ULL + static_cast<uint64_t>(steps_) + 1);
+  std::map<std::string, std::vector<std::string>> bound;
+  OperationContext context{kb_, *parsed, rng, options_.samples, options_.ray_visibility, bound};
+  for (const Operation& op : parsed->operations) {
+    kb::Status s = applyOperation(op, context, next, step);
+    if (!s) {
+      std::string what = parsed->operations.size() > 1 ? " (in \"" + op.text + "\")" : "";
+      return kb::fail(s.error().message + what + "; nothing changed");
+    }
+  }
+  diff(state_.scene, next.scene, step);
+  std::erase_if(next.selection, [&](const std::string& id) { return !next.scene.find(id); });
+  next.scene.provenance.commands.push_back(command);
+  step.selection = next.selection;
+  undo_.push_back(std::move(state_));
+  redo_.clear();
+  state_ = std::move(next);
+  ++steps_;
+  return step;
+}
+
+kb::Result<EditStep> Editor::undo() {
+  if (undo_.empty()) return kb::fail("nothing to undo");
+  EditStep step;
+  step.command = "undo";
+  diff(state_.scene, undo_.back().scene, step);
+  step.messages.push_back("undid \"" + state_.scene.provenance.commands.back() + "\"");
+  redo_.push_back(std::move(state_));
+  state_ = std::move(undo_.back());
+  undo_.pop_back();
+  step.selection = state_.selection;
+  ++steps_;
+  return step;
+}
+
+kb::Result<EditStep> Editor::redo() {
+  if (redo_.empty()) return kb::fail("nothing to redo");
+  EditStep step;
+  step.command = "redo";
+  diff(state_.scene, redo_.back().scene, step);
+  undo_.push_back(std::move(state_));
+  state_ = std::move(redo_.back());
+  redo_.pop_back();
+  step.messages.push_back("redid \"" + state_.scene.provenance.commands.back() + "\"");
+  step.selection = state_.selection;
+  ++steps_;
+  return step;
+}
+
+std::string editStepJson(const EditStep& step) {
+  nlohmann::json j;
+  j["ok"] = true;
+  j["command"] = step.command;
+  j["messages"] = step.messages;
+  j["added"] = step.added;
+  j["removed"] = step.removed;
+  j["changed"] = step.changed;
+  j["selection"] = step.selection;
+  j["camera_changed"] = step.camera_changed;
+  return j.dump();
+}
+
+std::string editErrorJson(const std::string& command, const std::string& error) {
+  nlohmann::json j;
+  j["ok"] = false;
+  j["command"] = command;
+  j["error"] = error;
+  return j.dump();
+}
+
+}  // namespace generate
