@@ -41,6 +41,7 @@ set(GENERATE_EDIT_SOURCES
   object_resolution.cpp
   edit_operations.cpp
   editor.cpp
+  editor_session.cpp
   journal.cpp
 )
 
@@ -64,9 +65,17 @@ target_include_directories(generate PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR embree TinyGLTF::TinyGLTF PkgConfig::STB
                                                    nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
-add_executable(generate_tool tool/generate_main.cpp)
+add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp)
 set_target_properties(generate_tool PROPERTIES OUTPUT_NAME generate RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 target_link_libraries(generate_tool PRIVATE generate kb CLI11::CLI11 sceneseer_warnings)
+# Line editing and history for `generate edit` when GNU readline is installed.
+find_library(READLINE_LIBRARY readline)
+find_path(READLINE_INCLUDE_DIR readline/readline.h)
+if(READLINE_LIBRARY AND READLINE_INCLUDE_DIR)
+  target_compile_definitions(generate_tool PRIVATE SCENESEER_HAVE_READLINE=1)
+  target_include_directories(generate_tool PRIVATE ${READLINE_INCLUDE_DIR})
+  target_link_libraries(generate_tool PRIVATE ${READLINE_LIBRARY})
+endif()
 
 # libFuzzer target for the parser: needs clang (scripts/fuzz.sh configures a clang build).
 option(SCENESEER_BUILD_FUZZER "Build the libFuzzer target for the text parser (clang only)" OFF)

@@ -617,25 +617,56 @@ kb::Status moveToGoal(const Operation& op, OperationContext& ctx, EditState& sta
   }
   const int before_bad = collisionCount(state.scene, ctx.kb);
   std::optional<Scene> best;
-  int best_held = -1;
-  for (int attempt = 0; attempt < 4; ++attempt) {
-    auto laid = runLayout(state.scene, plan, ctx);
-    if (!laid) return laid.error();
-    if (laid->ids[i].empty()) continue;
-    Scene s = std::move(laid->scene);
-    carryChildren(s, id, old_box);
-    if (collisionCount(s, ctx.kb) > before_bad) continue;
-    int total = 0;
-    int held = goalsHeld(op, ctx, s, &total);
-    if (held > best_held) {
-      best_held = held;
-      best = std::move(s);
+  int best_held = -1, total = 0;
+  auto attempts = [&](const ScenePlan& p, const std::vector<std::string>& released) -> kb::Status {
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      auto laid = runLayout(state.scene, p, ctx);
+      if (!laid) return laid.error();
+      bool all = true;
+      for (size_t k = 0; k < p.objects.size(); ++k) {
+        if (laid->ids[k].empty()) all = false;
+      }
+      if (!all) continue;
+      Scene s = std::move(laid->scene);
+      carryChildren(s, id, old_box);
+      for (const std::string& r : released) {
+        if (const SceneObject* was = state.scene.find(r)) carryChildren(s, r, was->box());
+      }
+      if (collisionCount(s, ctx.kb) > before_bad) continue;
+      int held = goalsHeld(op, ctx, s, &total);
+      if (held > best_held) {
+        best_held = held;
+        best = std::move(s);
+      }
+      if (held == total) break;
     }
-    if (held == total) break;
+    return kb::ok();
+  };
+  if (kb::Status s = attempts(plan, {}); !s) return s;
+  // Phase: when the goal cannot hold with the references where they are, small references
+  // on the same support make room ("the lamp to the left of the vase" on a crowded table).
+  std::vector<std::string> released;
+  if (best_held < total) {
+    ScenePlan wider = plan;
+    for (const std::string& r : refs) {
+      const SceneObject* ro = state.scene.find(r);
+      if (r == o->support_parent || ro->support_parent != o->support_parent || ro->support_parent == "floor") continue;
+      if (!descendants(state.scene, r).empty()) continue;
+      wider.objects[index.at(r)].fixed.reset();
+      released.push_back(r);
+    }
+    const int held_before = best_held;
+    if (!released.empty()) {
+      if (kb::Status s = attempts(wider, released); !s) return s;
+    }
+    if (best_held <= held_before) released.clear();
   }
   if (!best) return kb::fail("could not find a place for " + id + " as asked without a collision or overhang");
   state.scene = std::move(*best);
-  step.messages.push_back("moved " + id + " (now on " + state.scene.find(id)->support_parent + ")");
+  std::string msg = "moved " + id + " (now on " + state.scene.find(id)->support_parent + ")";
+  if (!released.empty()) msg += "; moved " + joinIds(released) + " to make room";
+  if (best_held < total) msg += "; could not make every stated relation hold";
+  step.messages.push_back(msg);
   return kb::ok();
 }
 

@@ -26,8 +26,9 @@ std::string trimmedLower(const std::string& text) {
 
 bool placementChanged(const SceneObject& a, const SceneObject& b) {
   auto far = [](double x, double y) { return std::abs(x - y) > 1e-6; };
+  const double turn = std::remainder(a.yaw_rad - b.yaw_rad, 2 * 3.14159265358979323846);
   return far(a.position_m.x, b.position_m.x) || far(a.position_m.y, b.position_m.y) ||
-         far(a.position_m.z, b.position_m.z) || far(a.yaw_rad, b.yaw_rad) || far(a.size_m.x, b.size_m.x) ||
+         far(a.position_m.z, b.position_m.z) || std::abs(turn) > 1e-6 || far(a.size_m.x, b.size_m.x) ||
          far(a.size_m.y, b.size_m.y) || far(a.size_m.z, b.size_m.z) || a.support_parent != b.support_parent;
 }
 

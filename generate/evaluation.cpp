@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "generate/editor.h"
 #include "generate/generator.h"
 
 namespace generate {
@@ -39,18 +40,13 @@ kb::Result<EvalReport> evaluateCases(const std::vector<GoldCase>& cases, const T
     Mean recall, counts, attrs, relations, absent, collide, unsupported, out, overhang, ms;
     int n = 0;
     for (const GoldCase& gold : cases) {
-      if (!gold.commands.empty()) {
-        if (condition == options.conditions.front()) {
-          report.notes.push_back(gold.id + ": an edit case; skipped until the editor exists");
-        }
-        continue;
-      }
       EvalCaseResult result;
       result.id = gold.id;
       result.condition = condition;
       auto start = std::chrono::steady_clock::now();
       auto parsed = parser.parse(gold.text);
       std::optional<Scene> scene;
+      std::vector<std::string> edit_failures;
       if (!parsed) {
         result.error = parsed.error().message;
       } else {
@@ -61,11 +57,25 @@ kb::Result<EvalReport> evaluateCases(const std::vector<GoldCase>& cases, const T
         auto made = generateScene(parsed.value(), gold.text, kb, g);
         if (made) scene = std::move(made).value();
         else result.error = made.error().message;
+        // Edit cases: apply the commands in order and judge the final scene.
+        if (scene && !gold.commands.empty()) {
+          EditorOptions editing;
+          editing.seed = options.seed;
+          editing.ray_visibility = false;
+          Editor editor(kb, parser, std::move(*scene), editing);
+          for (const std::string& command : gold.commands) {
+            if (auto step = editor.apply(command); !step) {
+              edit_failures.push_back("command \"" + command + "\" not applied: " + step.error().message);
+            }
+          }
+          scene = editor.scene();
+        }
       }
       if (scene) {
         auto figures = evaluateCase(gold, *scene, kb);
         if (!figures) return figures.error();
         result.figures = std::move(figures).value();
+        for (const std::string& f : edit_failures) result.figures.failed.push_back(f);
         result.generated = true;
       } else {
         // Nothing made: every gold object and relation counts as missed.

@@ -139,12 +139,15 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
     auto done = chosen.find(key);
     if (done == chosen.end()) {
       // Phase: candidates of the category, else of the nearest ancestor with models.
+      // Only the category itself and its parent, and never a top-level group: a chair is
+      // no stand-in for a sofa just because both are furniture.
       std::vector<kb::ModelRecord> models;
       std::string used = o.category;
-      for (const std::string& c : kb.taxonomy().lineage(o.category)) {
-        if (c == kb::Taxonomy::kRoot) break;
-        models = candidates(c, o.attributes, kb);
-        used = c;
+      const std::vector<std::string> lineage = kb.taxonomy().lineage(o.category);
+      for (size_t level = 0; level < lineage.size() && level < 2; ++level) {
+        if (level > 0 && lineage.size() - level <= 2) break;  // the root and its children are too broad
+        models = candidates(lineage[level], o.attributes, kb);
+        used = lineage[level];
         if (!models.empty()) break;
       }
       if (!models.empty() && used != o.category) {

@@ -136,7 +136,9 @@ kb::Result<Resolution> resolveObject(const ObjectSpec& spec, const std::vector<C
     }
     relations.push_back({c.relation, refs});
   }
-  const bool plural = spec.count.n > 1 || spec.count.at_least;
+  // Mass nouns name every instance of their kind ("the furniture").
+  static const std::set<std::string> kMass = {"furniture", "tableware", "cutlery", "decor", "decoration", "lighting"};
+  const bool plural = spec.count.n > 1 || spec.count.at_least || kMass.count(spec.word) || kMass.count(spec.category);
   if (!relations.empty()) {
     std::vector<std::pair<double, int>> scored;
     for (int i : candidates) {

@@ -3,6 +3,7 @@
 //                             preview.png in DIR; --samples K writes K alternatives)
 //   generate parse "TEXT"     the scene template or operations the text states
 //   generate eval CASES.jsonl the metrics table of ../shared/design/metrics.md
+//   generate edit SCENE.json  edit a scene with commands (edit_command.h, docs/editing.md)
 // Exit codes: 0 done; 1 the KB or lexicon could not be loaded, or files could not be
 // written; 2 bad flags; 3 the text could not be used (the message says which words and why).
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "edit_command.h"
 #include "generate/evaluation.h"
 #include "generate/generator.h"
 #include "generate/lexicon.h"
@@ -249,6 +251,15 @@ int main(int argc, char** argv) {
   parse_command->add_option("--kb", parse.kb_path, "KB whose taxonomy names the categories (default: $SCENESEER_KB or the built KB)");
   parse_command->add_option("--taxonomy", parse.taxonomy_path, "Use a taxonomy TSV instead of a KB");
   parse_command->add_flag("--no-syntax", parse.no_syntax, "Do not use Link Grammar (lexicon and WordNet only)");
+  EditSettings edit;
+  CLI::App* edit_command = app.add_subcommand("edit", "Edit a scene with text commands (a prompt, or --script/--command)");
+  edit_command->add_option("scene", edit.scene_path, "The scene JSON to edit")->required();
+  edit_command->add_option("--kb", edit.kb_path, "KB file");
+  edit_command->add_option("--script", edit.script_path, "Apply the commands of this file, one a line");
+  edit_command->add_option("--command", edit.commands, "Apply this command (repeatable)");
+  edit_command->add_flag("--json", edit.json, "Print one JSON object per step");
+  edit_command->add_flag("--preview", edit.preview, "Rewrite the PNG preview after each command");
+  edit_command->add_option("--seed", edit.seed, "Random seed of the session")->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -256,6 +267,7 @@ int main(int argc, char** argv) {
   }
   if (*parse_command) return runParse(parse);
   if (*eval_command) return runEval(eval);
+  if (*edit_command) return runEdit(edit);
   if (gen.text.empty()) {
     std::fprintf(stderr, "generate: give a description, e.g. generate \"There is a desk with a lamp.\" -o out/\n%s",
                  app.help().c_str());

@@ -14,6 +14,7 @@ add_executable(generate_tests
   camera_test.cpp
   render_test.cpp
   model_fixture.cpp
+  generation_test.cpp
   ../kb/kb_fixture.cpp
 )
 find_package(TinyGLTF REQUIRED)
@@ -24,5 +25,5 @@ target_compile_definitions(generate_tests PRIVATE
   SCENESEER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
   SCENESEER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   SCENESEER_SHARED_DIR="${SCENESEER_SHARED_DIR}")
-add_dependencies(generate_tests generate_tool)
+add_dependencies(generate_tests generate_tool kbuild_tool)
 gtest_discover_tests(generate_tests DISCOVERY_TIMEOUT 60)

@@ -7,8 +7,8 @@
 // a plain lamp), by the word the user wrote (its label), then by attributes (colour and
 // material from the instance's attributes and its model's analysed colours and materials).
 // Constraints on the described object are judged with the metrics.md predicates (view-centric
-// for left and right). The ambiguity rule, stated once: a plural description takes every
-// match; a singular one with several matches takes the best match of its relations when it has
+// for left and right). The ambiguity rule, stated once: a plural description (or a mass noun,
+// "the furniture") takes every match; a singular one with several matches takes the best match of its relations when it has
 // some, else the one already selected when exactly one is, else it is ambiguous and the
 // candidates are named.
 #pragma once
