@@ -413,12 +413,43 @@ class Layout {
     return true;
   }
 
+  // For "chairs around the table": is there room for every chair in its slot around this
+  // placement of the table?
+  bool roomAround(const PlannedConstraint& c, const Placement& p) const {
+    const kb::OrientedBox& b = p.box;
+    const int n = static_cast<int>(c.group.size());
+    int free = 0;
+    for (int slot = 0; slot < n; ++slot) {
+      const kb::Vec3 size = plan_.objects[c.group[slot]].size_m;
+      double angle = b.yaw_rad - kPi / 2 + 2 * kPi * slot / n;
+      kb::Vec2 dir{std::cos(angle), std::sin(angle)};
+      kb::Vec2 local = rotate(dir, -b.yaw_rad);
+      double tx = std::abs(local.x) > 1e-9 ? (b.size.x / 2) / std::abs(local.x) : 1e9;
+      double ty = std::abs(local.y) > 1e-9 ? (b.size.y / 2) / std::abs(local.y) : 1e9;
+      double d = std::min(tx, ty) + size.y / 2 + 0.1;
+      kb::Vec2 q{b.bottom_centre.x + dir.x * d, b.bottom_centre.y + dir.y * d};
+      kb::OrientedBox chair{{q.x, q.y, 0}, yawFacing({-dir.x, -dir.y}), size};
+      if (!insideRoom(chair)) continue;
+      bool blocked = false;
+      for (size_t j = 0; j < placed_.size() && !blocked; ++j) {
+        blocked = placed_[j] && plan_.objects[j].support == PlannedSupport::Floor && boxesCollide(chair, placed_[j]->box);
+      }
+      free += blocked ? 0 : 1;
+    }
+    return free == n;
+  }
+
   double score(int i, const Placement& p, const Surface* surface = nullptr) {
     const PlannedObject& o = plan_.objects[i];
     // L_rel: the object's explicit constraints, and room for the objects still to come that
     // must stand beside it.
     int n = 0, met = 0;
     for (const PlannedConstraint& c : plan_.constraints) {
+      if (c.b == i && c.relation == Relation::Around && !c.group.empty() && !placed_[c.group.front()]) {
+        ++n;
+        met += roomAround(c, p) ? 1 : 0;
+        continue;
+      }
       if (c.b == i && c.a >= 0 && !placed_[c.a] && besideBox(c.relation, {0.1, 0.1, 0.1}, p.box)) {
         ++n;
         met += roomBeside(c, i, p, surface) ? 1 : 0;
