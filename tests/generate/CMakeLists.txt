@@ -13,6 +13,7 @@ add_executable(generate_tests
   metrics_test.cpp
   camera_test.cpp
   render_test.cpp
+  editor_test.cpp
   model_fixture.cpp
   generation_test.cpp
   ../kb/kb_fixture.cpp
