@@ -15,3 +15,7 @@ set_target_properties(bench_parser PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_
 add_executable(bench_generate bench_generate.cpp)
 target_link_libraries(bench_generate PRIVATE generate kb sceneseer_warnings)
 set_target_properties(bench_generate PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+add_executable(bench_edit bench_edit.cpp)
+target_link_libraries(bench_edit PRIVATE generate kb benchmark::benchmark sceneseer_warnings)
+set_target_properties(bench_edit PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

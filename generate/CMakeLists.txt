@@ -68,13 +68,12 @@ target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR embree 
 add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp)
 set_target_properties(generate_tool PROPERTIES OUTPUT_NAME generate RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 target_link_libraries(generate_tool PRIVATE generate kb CLI11::CLI11 sceneseer_warnings)
-# Line editing and history for `generate edit` when GNU readline is installed.
-find_library(READLINE_LIBRARY readline)
-find_path(READLINE_INCLUDE_DIR readline/readline.h)
-if(READLINE_LIBRARY AND READLINE_INCLUDE_DIR)
+# Line editing and history for `generate edit`: libedit (BSD licence, Debian libedit-dev,
+# installed by scripts/setup.sh) through its readline-compatible interface.
+pkg_check_modules(LIBEDIT IMPORTED_TARGET libedit)
+if(LIBEDIT_FOUND)
   target_compile_definitions(generate_tool PRIVATE SCENESEER_HAVE_READLINE=1)
-  target_include_directories(generate_tool PRIVATE ${READLINE_INCLUDE_DIR})
-  target_link_libraries(generate_tool PRIVATE ${READLINE_LIBRARY})
+  target_link_libraries(generate_tool PRIVATE PkgConfig::LIBEDIT)
 endif()
 
 # libFuzzer target for the parser: needs clang (scripts/fuzz.sh configures a clang build).

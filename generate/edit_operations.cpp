@@ -17,8 +17,9 @@
 namespace generate {
 namespace {
 
-
-bool contains(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
 
 std::string joinIds(const std::vector<std::string>& ids) {
   std::string out;
@@ -62,12 +63,15 @@ std::map<std::string, int> planIndex(const ScenePlan& plan) {
 }
 
 /// Resolves the operation's targets (without its goal constraints for insert and move).
-kb::Result<std::vector<std::string>> resolveTargets(const Operation& op, OperationContext& ctx, const EditState& state,
-                                                    const SceneGeometry& geometry, EditStep& step, bool describe) {
+kb::Result<std::vector<std::string>> resolveTargets(const Operation& op, OperationContext& ctx,
+                                                    const EditState& state,
+                                                    const SceneGeometry& geometry, EditStep& step,
+                                                    bool describe) {
   ResolutionContext rc{state.scene, geometry, ctx.kb, state.selection, ctx.bound};
   std::vector<std::string> ids;
   for (const ObjectSpec& target : op.targets) {
-    auto r = resolveObject(target, describe ? op.constraints : std::vector<Constraint>{}, ctx.parsed, rc);
+    auto r = resolveObject(target, describe ? op.constraints : std::vector<Constraint>{},
+                           ctx.parsed, rc);
     if (!r) return r.error();
     if (!r->note.empty()) step.messages.push_back(r->note);
     ctx.bound[target.id] = r->ids;
@@ -80,9 +84,10 @@ kb::Result<std::vector<std::string>> resolveTargets(const Operation& op, Operati
 }
 
 /// The scene id a parse id means (bound earlier, or resolved without constraints).
-kb::Result<std::string> resolveReference(const std::string& parse_id, OperationContext& ctx, const EditState& state,
-                                         const SceneGeometry& geometry) {
-  if (auto b = ctx.bound.find(parse_id); b != ctx.bound.end() && !b->second.empty()) return b->second.front();
+kb::Result<std::string> resolveReference(const std::string& parse_id, OperationContext& ctx,
+                                         const EditState& state, const SceneGeometry& geometry) {
+  if (auto b = ctx.bound.find(parse_id); b != ctx.bound.end() && !b->second.empty())
+    return b->second.front();
   const ObjectSpec* spec = ctx.parsed.findObject(parse_id);
   if (!spec) return kb::fail("the command refers to an object it does not name");
   ResolutionContext rc{state.scene, geometry, ctx.kb, state.selection, ctx.bound};
@@ -117,7 +122,8 @@ kb::Result<Laid> runLayout(const Scene& before, const ScenePlan& plan, Operation
   for (size_t i = 0; i < plan.objects.size() && j < out.scene.objects.size(); ++i) {
     const SceneObject& o = out.scene.objects[j];
     const PlannedObject& p = plan.objects[i];
-    bool match = p.id.empty() ? o.category == p.category && indexOf(before, o.id) < 0 : o.id == p.id;
+    bool match =
+        p.id.empty() ? o.category == p.category && indexOf(before, o.id) < 0 : o.id == p.id;
     if (p.id.empty() && o.category == p.category && !contains(out.ids, o.id)) match = true;
     if (match) {
       out.ids[i] = o.id;
@@ -147,7 +153,8 @@ void carryChildren(Scene& scene, const std::string& id, const kb::OrientedBox& o
   const double c = std::cos(dyaw), s = std::sin(dyaw);
   for (const std::string& d : descendants(scene, id)) {
     SceneObject* o = scene.find(d);
-    const double ox = o->position_m.x - old_box.bottom_centre.x, oy = o->position_m.y - old_box.bottom_centre.y;
+    const double ox = o->position_m.x - old_box.bottom_centre.x,
+                 oy = o->position_m.y - old_box.bottom_centre.y;
     o->position_m = {now.bottom_centre.x + c * ox - s * oy, now.bottom_centre.y + s * ox + c * oy,
                      o->position_m.z + now.bottom_centre.z - old_box.bottom_centre.z};
     o->yaw_rad += dyaw;
@@ -186,8 +193,8 @@ int goalsHeld(const Operation& op, OperationContext& ctx, const Scene& scene, in
 
 /// A new planned object for a spec: support by the KB's priors (a one-object inference) and a
 /// model honouring its attributes.
-kb::Result<PlannedObject> newObject(const ObjectSpec& spec, const Scene& scene, OperationContext& ctx,
-                                    std::string* inferred_parent_category) {
+kb::Result<PlannedObject> newObject(const ObjectSpec& spec, const Scene& scene,
+                                    OperationContext& ctx, std::string* inferred_parent_category) {
   SceneTemplate t;
   t.scene_type = scene.scene_type;
   ObjectSpec one = spec;
@@ -198,12 +205,14 @@ kb::Result<PlannedObject> newObject(const ObjectSpec& spec, const Scene& scene, 
   inference.condition = Condition::Full;
   auto plan = inferPlan(t, ctx.kb, inference, ctx.rng);
   if (!plan) return plan.error();
-  if (kb::Status s = selectModels(plan.value(), ctx.kb, ModelSelectionOptions{}, ctx.rng); !s) return s.error();
+  if (kb::Status s = selectModels(plan.value(), ctx.kb, ModelSelectionOptions{}, ctx.rng); !s)
+    return s.error();
   for (const PlannedObject& o : plan->objects) {
     if (o.spec_id != spec.id) continue;
     PlannedObject out = o;
     if (out.support == PlannedSupport::Object) {
-      if (inferred_parent_category && out.parent >= 0) *inferred_parent_category = plan->objects[out.parent].category;
+      if (inferred_parent_category && out.parent >= 0)
+        *inferred_parent_category = plan->objects[out.parent].category;
       out.support = PlannedSupport::Floor;
     }
     out.parent = -1;
@@ -215,7 +224,8 @@ kb::Result<PlannedObject> newObject(const ObjectSpec& spec, const Scene& scene, 
 }
 
 /// The nearest scene object of a category (for "add a lamp": on the nearest table).
-int nearestOfCategory(const Scene& scene, const kb::Taxonomy& taxonomy, const std::string& category) {
+int nearestOfCategory(const Scene& scene, const kb::Taxonomy& taxonomy,
+                      const std::string& category) {
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     if (categoryAnswers(taxonomy, scene.objects[i].category, category)) return static_cast<int>(i);
   }
@@ -232,15 +242,16 @@ void addGoal(ScenePlan& plan, Relation relation, int a, int b) {
 
 bool insideRoom(const kb::OrientedBox& box, const Room& room) {
   for (const kb::Vec2& p : box.footprint()) {
-    if (!polygonContains(room.polygon, p) && polygonBoundaryDistance(room.polygon, p) > 0.01) return false;
+    if (!polygonContains(room.polygon, p) && polygonBoundaryDistance(room.polygon, p) > 0.01)
+      return false;
   }
   return box.top() <= room.height_m + 0.01;
 }
 
 /// Objects of `scene` (other than `self`, its ancestors and what rests on it) whose boxes
 /// collide with `box`.
-std::vector<std::string> colliders(const Scene& scene, const SceneGeometry& g, const std::string& self,
-                                   const kb::OrientedBox& box) {
+std::vector<std::string> colliders(const Scene& scene, const SceneGeometry& g,
+                                   const std::string& self, const kb::OrientedBox& box) {
   std::vector<std::string> out;
   const std::vector<std::string> below = descendants(scene, self);
   for (const BoxObject& o : g.objects) {
@@ -351,8 +362,10 @@ kb::Status insertOp(const Operation& op, OperationContext& ctx, EditState& state
     for (auto& [spec_id, indices] : made) {
       std::vector<std::string> ids;
       for (int i : indices) {
-        if (laid->ids[i].empty()) all_placed = false;
-        else ids.push_back(laid->ids[i]);
+        if (laid->ids[i].empty())
+          all_placed = false;
+        else
+          ids.push_back(laid->ids[i]);
       }
       ctx.bound[spec_id] = ids;
     }
@@ -365,7 +378,8 @@ kb::Status insertOp(const Operation& op, OperationContext& ctx, EditState& state
     }
     if (held == total) break;
   }
-  if (!best) return kb::fail("could not find room for the new object without a collision or overhang");
+  if (!best)
+    return kb::fail("could not find room for the new object without a collision or overhang");
   std::vector<std::string> added;
   for (auto& [spec_id, indices] : made) {
     std::vector<std::string> ids;
@@ -399,13 +413,15 @@ kb::Status removeOp(const Operation& op, OperationContext& ctx, EditState& state
   }
   std::erase_if(state.scene.objects, [&](const SceneObject& o) { return contains(gone, o.id); });
   std::erase_if(state.selection, [&](const std::string& id) { return contains(gone, id); });
-  step.messages.push_back("removed " + joinIds(*ids) + (with.empty() ? "" : " and what rested on it: " + joinIds(with)));
+  step.messages.push_back("removed " + joinIds(*ids) +
+                          (with.empty() ? "" : " and what rested on it: " + joinIds(with)));
   return kb::ok();
 }
 
 kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
                      const SceneGeometry& g) {
-  if (!op.replacement) return kb::fail("say what to replace it with (\"replace the lamp with a floor lamp\")");
+  if (!op.replacement)
+    return kb::fail("say what to replace it with (\"replace the lamp with a floor lamp\")");
   auto ids = resolveTargets(op, ctx, state, g, step, true);
   if (!ids) return ids.error();
   std::vector<std::string> new_ids;
@@ -449,12 +465,15 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
           auto h = relationHolds(g, relationName(r), {gi}, {go});
           if (h && *h) addGoal(plan, r, k, i);
         }
-        for (const std::string& d : descendants(state.scene, c)) plan.objects[index.at(d)].fixed.reset();
+        for (const std::string& d : descendants(state.scene, c))
+          plan.objects[index.at(d)].fixed.reset();
       }
     }
     auto laid = runLayout(state.scene, plan, ctx);
     if (!laid) return laid.error();
-    if (laid->ids[i].empty()) return kb::fail("could not fit the new " + op.replacement->category + " where " + old_id + " was");
+    if (laid->ids[i].empty())
+      return kb::fail("could not fit the new " + op.replacement->category + " where " + old_id +
+                      " was");
     std::vector<std::string> lost;
     for (size_t k = 0; k < plan.objects.size(); ++k) {
       if (laid->ids[k].empty()) lost.push_back(plan.objects[k].id);
@@ -489,15 +508,18 @@ std::optional<kb::Vec2> directionVector(const std::string& direction, const Came
   if (direction == "left") return kb::Vec2{-v.right.x, -v.right.y};
   if (direction == "right") return v.right;
   if (direction == "back" || direction == "backward" || direction == "backwards") return v.forward;
-  if (direction == "forward" || direction == "front" || direction == "forwards") return kb::Vec2{-v.forward.x, -v.forward.y};
+  if (direction == "forward" || direction == "front" || direction == "forwards")
+    return kb::Vec2{-v.forward.x, -v.forward.y};
   return std::nullopt;
 }
 
 /// True when `box` is a valid place for object `id` on its current support.
-bool validPlace(const Scene& scene, const SceneGeometry& g, const std::string& id, const kb::OrientedBox& box) {
+bool validPlace(const Scene& scene, const SceneGeometry& g, const std::string& id,
+                const kb::OrientedBox& box) {
   const SceneObject* o = scene.find(id);
   if (!insideRoom(box, scene.room)) return false;
-  if (o->support_parent != "floor" && o->support_parent != "wall" && o->support_parent != "ceiling") {
+  if (o->support_parent != "floor" && o->support_parent != "wall" &&
+      o->support_parent != "ceiling") {
     const int p = g.indexOf(o->support_parent);
     if (p < 0) return false;
     const BoxObject& parent = g.objects[p];
@@ -514,15 +536,17 @@ bool validPlace(const Scene& scene, const SceneGeometry& g, const std::string& i
   return colliders(scene, g, id, box).empty();
 }
 
-kb::Status moveByDirection(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
-                           const SceneGeometry& g, const std::string& id) {
+kb::Status moveByDirection(const Operation& op, OperationContext& ctx, EditState& state,
+                           EditStep& step, const SceneGeometry& g, const std::string& id) {
   SceneObject* o = state.scene.find(id);
   if (o->support_parent == "wall" || o->support_parent == "ceiling") {
-    return kb::fail(id + " hangs on the " + o->support_parent + "; say where to put it instead of a direction");
+    return kb::fail(id + " hangs on the " + o->support_parent +
+                    "; say where to put it instead of a direction");
   }
   std::optional<kb::Vec2> dir;
   if (op.direction == "closer" || op.direction == "away") {
-    if (op.direction_reference.empty()) return kb::fail("closer to what? (\"move the chair closer to the desk\")");
+    if (op.direction_reference.empty())
+      return kb::fail("closer to what? (\"move the chair closer to the desk\")");
     auto ref = resolveReference(op.direction_reference, ctx, state, g);
     if (!ref) return ref.error();
     const SceneObject* r = state.scene.find(*ref);
@@ -534,7 +558,9 @@ kb::Status moveByDirection(const Operation& op, OperationContext& ctx, EditState
   } else {
     dir = directionVector(op.direction, state.camera);
   }
-  if (!dir) return kb::fail("cannot move " + id + " " + op.direction + ": things rest on supports; say where to put it");
+  if (!dir)
+    return kb::fail("cannot move " + id + " " + op.direction +
+                    ": things rest on supports; say where to put it");
   const kb::OrientedBox old_box = o->box();
   const bool on_floor = o->support_parent == "floor";
   const bool to_room_edge = op.text.find("of the room") != std::string::npos;
@@ -559,11 +585,13 @@ kb::Status moveByDirection(const Operation& op, OperationContext& ctx, EditState
     step.messages.push_back("moved " + id + " " + op.direction + " by " + buf);
     return kb::ok();
   }
-  return kb::fail("there is no room to move " + id + " " + op.direction + " without a collision or leaving its support");
+  return kb::fail("there is no room to move " + id + " " + op.direction +
+                  " without a collision or leaving its support");
 }
 
 kb::Status moveToGoal(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
-                      const SceneGeometry& g, const std::string& id, const std::string& target_spec) {
+                      const SceneGeometry& g, const std::string& id,
+                      const std::string& target_spec) {
   auto base = planFromScene(state.scene, ctx.kb);
   if (!base) return base.error();
   ScenePlan plan = std::move(base).value();
@@ -580,7 +608,8 @@ kb::Status moveToGoal(const Operation& op, OperationContext& ctx, EditState& sta
     if (!c.b.empty()) {
       auto r = resolveReference(c.b, ctx, state, g);
       if (!r) return r.error();
-      if (*r == id || restsOn(state.scene, *r, id)) return kb::fail("cannot put " + id + " on or by what rests on it");
+      if (*r == id || restsOn(state.scene, *r, id))
+        return kb::fail("cannot put " + id + " on or by what rests on it");
       b = index.at(*r);
       refs.push_back(*r);
     }
@@ -650,7 +679,9 @@ kb::Status moveToGoal(const Operation& op, OperationContext& ctx, EditState& sta
     ScenePlan wider = plan;
     for (const std::string& r : refs) {
       const SceneObject* ro = state.scene.find(r);
-      if (r == o->support_parent || ro->support_parent != o->support_parent || ro->support_parent == "floor") continue;
+      if (r == o->support_parent || ro->support_parent != o->support_parent ||
+          ro->support_parent == "floor")
+        continue;
       if (!descendants(state.scene, r).empty()) continue;
       wider.objects[index.at(r)].fixed.reset();
       released.push_back(r);
@@ -661,7 +692,9 @@ kb::Status moveToGoal(const Operation& op, OperationContext& ctx, EditState& sta
     }
     if (best_held <= held_before) released.clear();
   }
-  if (!best) return kb::fail("could not find a place for " + id + " as asked without a collision or overhang");
+  if (!best)
+    return kb::fail("could not find a place for " + id +
+                    " as asked without a collision or overhang");
   state.scene = std::move(*best);
   std::string msg = "moved " + id + " (now on " + state.scene.find(id)->support_parent + ")";
   if (!released.empty()) msg += "; moved " + joinIds(released) + " to make room";
@@ -692,7 +725,8 @@ kb::Status moveOp(const Operation& op, OperationContext& ctx, EditState& state, 
 
 kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
                    const SceneGeometry& g) {
-  if (!(op.factor > 0.05 && op.factor < 20)) return kb::fail("a scale factor must be between 0.05 and 20");
+  if (!(op.factor > 0.05 && op.factor < 20))
+    return kb::fail("a scale factor must be between 0.05 and 20");
   auto ids = resolveTargets(op, ctx, state, g, step, true);
   if (!ids) return ids.error();
   for (const std::string& id : *ids) {
@@ -705,6 +739,31 @@ kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state,
     for (const std::string& d : descendants(scaled, id)) {
       SceneObject* c = scaled.find(d);
       c->position_m.z = old_box.bottom() + (c->position_m.z - old_box.bottom()) * op.factor;
+    }
+    // Phase: an enlarged object that now pokes through a wall is pushed back in (with what
+    // it carries) before anything else is considered.
+    if (SceneObject* big = scaled.find(id);
+        !insideRoom(big->box(), scaled.room) && big->support_parent == "floor") {
+      const kb::OrientedBox was = big->box();
+      double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+      for (const kb::Vec2& v : scaled.room.polygon) {
+        min_x = std::min(min_x, v.x);
+        max_x = std::max(max_x, v.x);
+        min_y = std::min(min_y, v.y);
+        max_y = std::max(max_y, v.y);
+      }
+      double lo_x = 1e9, hi_x = -1e9, lo_y = 1e9, hi_y = -1e9;
+      for (const kb::Vec2& v : was.footprint()) {
+        lo_x = std::min(lo_x, v.x);
+        hi_x = std::max(hi_x, v.x);
+        lo_y = std::min(lo_y, v.y);
+        hi_y = std::max(hi_y, v.y);
+      }
+      double dx = lo_x < min_x ? min_x - lo_x + 0.005 : (hi_x > max_x ? max_x - hi_x - 0.005 : 0);
+      double dy = lo_y < min_y ? min_y - lo_y + 0.005 : (hi_y > max_y ? max_y - hi_y - 0.005 : 0);
+      big->position_m.x += dx;
+      big->position_m.y += dy;
+      carryChildren(scaled, id, was);
     }
     auto base = planFromScene(scaled, ctx.kb);
     if (!base) return base.error();
@@ -722,14 +781,18 @@ kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state,
       }
     }
     const SceneObject* so = scaled.find(id);
+    const kb::OrientedBox scaled_box = so->box();
+    bool target_released = false;
     if (!insideRoom(so->box(), scaled.room) ||
         (so->support_parent != "floor" && !validPlace(scaled, *sg, id, so->box()) &&
          colliders(scaled, *sg, id, so->box()).empty())) {
       plan.objects[index.at(id)].fixed.reset();
       replaced.push_back(id);
+      target_released = true;
     } else {
       for (const std::string& c : colliders(scaled, *sg, id, so->box())) {
         plan.objects[index.at(c)].fixed.reset();
+        addGoal(plan, Relation::NextTo, index.at(c), index.at(id));  // making room nearby
         released.push_back(c);
         for (const std::string& d : descendants(scaled, c)) plan.objects[index.at(d)].fixed.reset();
       }
@@ -737,9 +800,11 @@ kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state,
     auto laid = runLayout(scaled, plan, ctx);
     if (!laid) return laid.error();
     for (size_t k = 0; k < plan.objects.size(); ++k) {
-      if (laid->ids[k].empty()) return kb::fail("scaling " + id + " leaves no room for " + plan.objects[k].id);
+      if (laid->ids[k].empty())
+        return kb::fail("scaling " + id + " leaves no room for " + plan.objects[k].id);
     }
     state.scene = std::move(laid->scene);
+    if (target_released) carryChildren(state.scene, id, scaled_box);
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.2f", op.factor);
     std::string msg = "scaled " + id + " by " + buf;
@@ -753,18 +818,26 @@ kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state,
 
 }  // namespace
 
-kb::Status applyOperation(const Operation& operation, OperationContext& context, EditState& state, EditStep& step) {
+kb::Status applyOperation(const Operation& operation, OperationContext& context, EditState& state,
+                          EditStep& step) {
   auto geometry = sceneGeometry(state.scene, &context.kb);
   if (!geometry) return geometry.error();
   const SceneGeometry& g = *geometry;
   switch (operation.kind) {
-    case OperationKind::Select: return selectOp(operation, context, state, step, g, false);
-    case OperationKind::LookAt: return selectOp(operation, context, state, step, g, true);
-    case OperationKind::Insert: return insertOp(operation, context, state, step, g);
-    case OperationKind::Remove: return removeOp(operation, context, state, step, g);
-    case OperationKind::Replace: return replaceOp(operation, context, state, step, g);
-    case OperationKind::Move: return moveOp(operation, context, state, step, g);
-    case OperationKind::Scale: return scaleOp(operation, context, state, step, g);
+    case OperationKind::Select:
+      return selectOp(operation, context, state, step, g, false);
+    case OperationKind::LookAt:
+      return selectOp(operation, context, state, step, g, true);
+    case OperationKind::Insert:
+      return insertOp(operation, context, state, step, g);
+    case OperationKind::Remove:
+      return removeOp(operation, context, state, step, g);
+    case OperationKind::Replace:
+      return replaceOp(operation, context, state, step, g);
+    case OperationKind::Move:
+      return moveOp(operation, context, state, step, g);
+    case OperationKind::Scale:
+      return scaleOp(operation, context, state, step, g);
   }
   return kb::fail("unknown operation");
 }

@@ -5,12 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <random>
-
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "generate/edit_operations.h"
 #include "generate/layout.h"
+#include "generate/metrics.h"
+#include "generate/scene_geometry.h"
 
 namespace generate {
 namespace {
@@ -18,7 +19,9 @@ namespace {
 std::string trimmedLower(const std::string& text) {
   std::string s;
   for (char c : text) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  while (!s.empty() && (std::isspace(static_cast<unsigned char>(s.back())) || s.back() == '.' || s.back() == '!')) s.pop_back();
+  while (!s.empty() &&
+         (std::isspace(static_cast<unsigned char>(s.back())) || s.back() == '.' || s.back() == '!'))
+    s.pop_back();
   size_t b = 0;
   while (b < s.size() && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
   return s.substr(b);
@@ -28,15 +31,30 @@ bool placementChanged(const SceneObject& a, const SceneObject& b) {
   auto far = [](double x, double y) { return std::abs(x - y) > 1e-6; };
   const double turn = std::remainder(a.yaw_rad - b.yaw_rad, 2 * 3.14159265358979323846);
   return far(a.position_m.x, b.position_m.x) || far(a.position_m.y, b.position_m.y) ||
-         far(a.position_m.z, b.position_m.z) || std::abs(turn) > 1e-6 || far(a.size_m.x, b.size_m.x) ||
-         far(a.size_m.y, b.size_m.y) || far(a.size_m.z, b.size_m.z) || a.support_parent != b.support_parent;
+         far(a.position_m.z, b.position_m.z) || std::abs(turn) > 1e-6 ||
+         far(a.size_m.x, b.size_m.x) || far(a.size_m.y, b.size_m.y) ||
+         far(a.size_m.z, b.size_m.z) || a.support_parent != b.support_parent;
+}
+
+// Ids that collide, float or leave the room (metrics.md plausibility).
+kb::Result<std::vector<std::string>> implausible(const Scene& scene, const kb::KnowledgeBase& kb) {
+  auto g = sceneGeometry(scene, &kb);
+  if (!g) return g.error();
+  Plausibility p = plausibility(*g);
+  std::vector<std::string> ids;
+  for (const std::string& id : p.colliding_ids) ids.push_back(id + " (colliding)");
+  for (const std::string& id : p.unsupported_ids) ids.push_back(id + " (unsupported)");
+  for (const std::string& id : p.out_of_room_ids) ids.push_back(id + " (outside the room)");
+  return ids;
 }
 
 void diff(const Scene& before, const Scene& after, EditStep& step) {
   for (const SceneObject& o : after.objects) {
     const SceneObject* old = before.find(o.id);
-    if (!old || old->category != o.category) step.added.push_back(o.id);
-    else if (placementChanged(*old, o)) step.changed.push_back(o.id);
+    if (!old || old->category != o.category)
+      step.added.push_back(o.id);
+    else if (placementChanged(*old, o))
+      step.changed.push_back(o.id);
   }
   for (const SceneObject& o : before.objects) {
     const SceneObject* now = after.find(o.id);
@@ -46,7 +64,8 @@ void diff(const Scene& before, const Scene& after, EditStep& step) {
 
 }  // namespace
 
-Editor::Editor(const kb::KnowledgeBase& kb, const TextParser& parser, Scene scene, EditorOptions options)
+Editor::Editor(const kb::KnowledgeBase& kb, const TextParser& parser, Scene scene,
+               EditorOptions options)
     : kb_(kb), parser_(parser), options_(options) {
   if (!scene.camera) scene.camera = generationCamera(scene.room);
   state_.camera = *scene.camera;
@@ -60,7 +79,9 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
   auto parsed = parser_.parse(command);
   if (!parsed) return parsed.error();
   if (!parsed->isCommand()) {
-    return kb::fail("that reads as a description, not a command; say what to change (\"add a lamp\", \"move the chair to the left\")");
+    return kb::fail(
+        "that reads as a description, not a command; say what to change (\"add a lamp\", \"move "
+        "the chair to the left\")");
   }
   if (!parsed->unused.empty()) {
     const UnusedWord& w = parsed->unused.front();
@@ -72,7 +93,8 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
   EditState next = state_;
   EditStep step;
   step.command = command;
-  std::mt19937_64 rng(static_cast<uint64_t>(options_.seed) * 1000003ULL + static_cast<uint64_t>(steps_) + 1);
+  std::mt19937_64 rng(static_cast<uint64_t>(options_.seed) * 1000003ULL +
+                      static_cast<uint64_t>(steps_) + 1);
   std::map<std::string, std::vector<std::string>> bound;
   OperationContext context{kb_, *parsed, rng, options_.samples, options_.ray_visibility, bound};
   for (const Operation& op : parsed->operations) {
@@ -81,6 +103,15 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
       std::string what = parsed->operations.size() > 1 ? " (in \"" + op.text + "\")" : "";
       return kb::fail(s.error().message + what + "; nothing changed");
     }
+  }
+  // Phase: the safety net. No command may leave more objects colliding, floating or outside
+  // the room than there were.
+  auto before_bad = implausible(state_.scene, kb_), after_bad = implausible(next.scene, kb_);
+  if (!after_bad) return after_bad.error();
+  if (before_bad && after_bad->size() > before_bad->size()) {
+    std::string ids;
+    for (const std::string& id : *after_bad) ids += (ids.empty() ? "" : ", ") + id;
+    return kb::fail("that would leave " + ids + "; nothing changed");
   }
   diff(state_.scene, next.scene, step);
   std::erase_if(next.selection, [&](const std::string& id) { return !next.scene.find(id); });

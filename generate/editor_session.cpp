@@ -9,9 +9,11 @@
 namespace generate {
 namespace fs = std::filesystem;
 
-kb::Result<std::unique_ptr<EditSession>> EditSession::open(const std::string& scene_path, const kb::KnowledgeBase& kb,
-                                                          const TextParser& parser, const SessionOptions& options,
-                                                          std::vector<std::string>* notes) {
+kb::Result<std::unique_ptr<EditSession>> EditSession::open(const std::string& scene_path,
+                                                           const kb::KnowledgeBase& kb,
+                                                           const TextParser& parser,
+                                                           const SessionOptions& options,
+                                                           std::vector<std::string>* notes) {
   std::unique_ptr<EditSession> session(new EditSession(kb, options));
   session->scene_path_ = scene_path;
   const std::string journal = journalPath(scene_path), base = journalBasePath(scene_path);
@@ -28,11 +30,13 @@ kb::Result<std::unique_ptr<EditSession>> EditSession::open(const std::string& sc
     if (!entries) return entries.error();
     for (const JournalEntry& e : *entries) {
       auto step = session->editor_->apply(e.command);
-      if (!step) return kb::fail(journal + ": step " + std::to_string(e.step) + " (\"" + e.command +
-                                 "\") no longer applies: " + step.error().message);
+      if (!step)
+        return kb::fail(journal + ": step " + std::to_string(e.step) + " (\"" + e.command +
+                        "\") no longer applies: " + step.error().message);
     }
     session->journaled_ = static_cast<long long>(entries->size());
-    if (notes) notes->push_back("recovered " + std::to_string(entries->size()) + " journaled commands");
+    if (notes)
+      notes->push_back("recovered " + std::to_string(entries->size()) + " journaled commands");
     auto written = session->writeFiles();
     if (!written) return written.error();
   }

@@ -7,7 +7,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 namespace generate {
@@ -42,7 +41,8 @@ kb::Status appendJournal(const std::string& path, const JournalEntry& entry) {
   return kb::ok();
 }
 
-kb::Result<std::vector<JournalEntry>> readJournal(const std::string& path, std::vector<std::string>* notes) {
+kb::Result<std::vector<JournalEntry>> readJournal(const std::string& path,
+                                                  std::vector<std::string>* notes) {
   std::vector<JournalEntry> out;
   std::ifstream in(path);
   if (!in) return out;
@@ -52,10 +52,12 @@ kb::Result<std::vector<JournalEntry>> readJournal(const std::string& path, std::
   }
   for (size_t i = 0; i < lines.size(); ++i) {
     nlohmann::json j = nlohmann::json::parse(lines[i], nullptr, false);
-    bool good = !j.is_discarded() && j.is_object() && j.contains("command") && j["command"].is_string();
+    bool good =
+        !j.is_discarded() && j.is_object() && j.contains("command") && j["command"].is_string();
     if (!good) {
       if (i + 1 == lines.size()) {
-        if (notes) notes->push_back(path + ":" + std::to_string(i + 1) + ": a torn last line was ignored");
+        if (notes)
+          notes->push_back(path + ":" + std::to_string(i + 1) + ": a torn last line was ignored");
         break;
       }
       return kb::fail(path + ":" + std::to_string(i + 1) + ": not a journal line");

@@ -11,11 +11,14 @@
 namespace generate {
 namespace {
 
-bool contains(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
 
 std::string joinIds(const std::vector<std::string>& ids) {
   std::string out;
-  for (size_t i = 0; i < ids.size(); ++i) out += (i ? (i + 1 == ids.size() ? " or " : ", ") : "") + ids[i];
+  for (size_t i = 0; i < ids.size(); ++i)
+    out += (i ? (i + 1 == ids.size() ? " or " : ", ") : "") + ids[i];
   return out;
 }
 
@@ -25,7 +28,8 @@ std::vector<int> byCategory(const ObjectSpec& spec, const ResolutionContext& c) 
   std::vector<int> out;
   for (size_t i = 0; i < c.scene.objects.size(); ++i) {
     const SceneObject& o = c.scene.objects[i];
-    if (categoryAnswers(t, o.category, spec.category) || (!spec.word.empty() && o.label == spec.word)) {
+    if (categoryAnswers(t, o.category, spec.category) ||
+        (!spec.word.empty() && o.label == spec.word)) {
       out.push_back(static_cast<int>(i));
     }
   }
@@ -64,27 +68,36 @@ double relationScore(const ResolutionContext& c, Relation relation, int a, int b
   const kb::OrientedBox& A = c.geometry.objects[a].box;
   const kb::OrientedBox& B = c.geometry.objects[b].box;
   const ViewAxes view = viewAxes(c.geometry.camera);
-  const double dx = A.bottom_centre.x - B.bottom_centre.x, dy = A.bottom_centre.y - B.bottom_centre.y;
+  const double dx = A.bottom_centre.x - B.bottom_centre.x,
+               dy = A.bottom_centre.y - B.bottom_centre.y;
   const double along_right = dx * view.right.x + dy * view.right.y;
   const double along_view = dx * view.forward.x + dy * view.forward.y;
   const double dist = std::hypot(dx, dy);
   switch (relation) {
-    case Relation::LeftOf: return score - along_right;
-    case Relation::RightOf: return score + along_right;
-    case Relation::InFrontOf: return score - along_view;
-    case Relation::Behind: return score + along_view;
-    default: return score - dist;
+    case Relation::LeftOf:
+      return score - along_right;
+    case Relation::RightOf:
+      return score + along_right;
+    case Relation::InFrontOf:
+      return score - along_view;
+    case Relation::Behind:
+      return score + along_view;
+    default:
+      return score - dist;
   }
 }
 
 }  // namespace
 
-bool categoryAnswers(const kb::Taxonomy& taxonomy, const std::string& instance_category, const std::string& described) {
+bool categoryAnswers(const kb::Taxonomy& taxonomy, const std::string& instance_category,
+                     const std::string& described) {
   if (instance_category == described) return true;
-  return taxonomy.contains(instance_category) && taxonomy.contains(described) && taxonomy.isA(instance_category, described);
+  return taxonomy.contains(instance_category) && taxonomy.contains(described) &&
+         taxonomy.isA(instance_category, described);
 }
 
-kb::Result<Resolution> resolveObject(const ObjectSpec& spec, const std::vector<Constraint>& constraints,
+kb::Result<Resolution> resolveObject(const ObjectSpec& spec,
+                                     const std::vector<Constraint>& constraints,
                                      const ParsedText& parsed, const ResolutionContext& context) {
   Resolution result;
   // Phase: bound earlier in the command, or the selection for "it".
@@ -93,7 +106,8 @@ kb::Result<Resolution> resolveObject(const ObjectSpec& spec, const std::vector<C
     return result;
   }
   if (spec.category.empty()) {
-    if (context.selection.empty()) return kb::fail("nothing is selected for 'it' to mean; name the object");
+    if (context.selection.empty())
+      return kb::fail("nothing is selected for 'it' to mean; name the object");
     result.ids = context.selection;
     return result;
   }
@@ -104,13 +118,16 @@ kb::Result<Resolution> resolveObject(const ObjectSpec& spec, const std::vector<C
   if (!spec.attributes.empty()) {
     std::vector<int> matching;
     for (int i : candidates) {
-      if (hasAttributes(context.scene.objects[i], spec.attributes, context.kb)) matching.push_back(i);
+      if (hasAttributes(context.scene.objects[i], spec.attributes, context.kb))
+        matching.push_back(i);
     }
     if (matching.empty()) {
       std::vector<std::string> ids;
       for (int i : candidates) ids.push_back(context.scene.objects[i].id);
-      std::string wanted = spec.attributes.colour.empty() ? spec.attributes.material : spec.attributes.colour;
-      return kb::fail("no " + what + " in the scene is " + wanted + " (there is " + joinIds(ids) + ")");
+      std::string wanted =
+          spec.attributes.colour.empty() ? spec.attributes.material : spec.attributes.colour;
+      return kb::fail("no " + what + " in the scene is " + wanted + " (there is " + joinIds(ids) +
+                      ")");
     }
     candidates = matching;
   }
@@ -137,8 +154,10 @@ kb::Result<Resolution> resolveObject(const ObjectSpec& spec, const std::vector<C
     relations.push_back({c.relation, refs});
   }
   // Mass nouns name every instance of their kind ("the furniture").
-  static const std::set<std::string> kMass = {"furniture", "tableware", "cutlery", "decor", "decoration", "lighting"};
-  const bool plural = spec.count.n > 1 || spec.count.at_least || kMass.count(spec.word) || kMass.count(spec.category);
+  static const std::set<std::string> kMass = {"furniture", "tableware",  "cutlery",
+                                              "decor",     "decoration", "lighting"};
+  const bool plural = spec.count.n > 1 || spec.count.at_least || kMass.count(spec.word) ||
+                      kMass.count(spec.category);
   if (!relations.empty()) {
     std::vector<std::pair<double, int>> scored;
     for (int i : candidates) {
@@ -152,7 +171,8 @@ kb::Result<Resolution> resolveObject(const ObjectSpec& spec, const std::vector<C
       }
       scored.push_back({total, i});
     }
-    std::stable_sort(scored.begin(), scored.end(), [](auto& a, auto& b) { return a.first > b.first; });
+    std::stable_sort(scored.begin(), scored.end(),
+                     [](auto& a, auto& b) { return a.first > b.first; });
     const double all_hold = 100.0 * static_cast<double>(relations.size()) - 50;
     if (plural) {
       for (auto& [s, i] : scored) {
@@ -166,7 +186,8 @@ kb::Result<Resolution> resolveObject(const ObjectSpec& spec, const std::vector<C
                     std::to_string(scored.size()) + " " + what + "s";
     }
     if (scored.front().first < all_hold) {
-      result.note = "no " + what + " is exactly as described; took the closest, " + result.ids.front();
+      result.note =
+          "no " + what + " is exactly as described; took the closest, " + result.ids.front();
     }
     return result;
   }
@@ -185,8 +206,8 @@ kb::Result<Resolution> resolveObject(const ObjectSpec& spec, const std::vector<C
     result.note = "took the selected " + what + ", " + selected.front();
     return result;
   }
-  return kb::fail("'the " + what + "' could mean " + joinIds(ids) +
-                  "; say which (e.g. 'the " + what + " on the left') or select one first");
+  return kb::fail("'the " + what + "' could mean " + joinIds(ids) + "; say which (e.g. 'the " +
+                  what + " on the left') or select one first");
 }
 
 }  // namespace generate

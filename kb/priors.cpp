@@ -279,6 +279,22 @@ std::string inList(const std::vector<std::string>& names) {
 Result<RelPosAnswer> Priors::relativePositions(const std::string& obj, const std::string& ref,
                                                const std::string& relation,
                                                const std::string& scene_type) const {
+  const std::string key = obj + '\t' + ref + '\t' + relation + '\t' + scene_type;
+  {
+    std::lock_guard<std::mutex> lock(relpos_mutex_);
+    if (auto hit = relpos_cache_.find(key); hit != relpos_cache_.end()) return hit->second;
+  }
+  auto answer = queryRelativePositions(obj, ref, relation, scene_type);
+  if (answer) {
+    std::lock_guard<std::mutex> lock(relpos_mutex_);
+    relpos_cache_.emplace(key, answer.value());
+  }
+  return answer;
+}
+
+Result<RelPosAnswer> Priors::queryRelativePositions(const std::string& obj, const std::string& ref,
+                                                    const std::string& relation,
+                                                    const std::string& scene_type) const {
   std::vector<std::string> obj_chain = backoffChain(taxonomy_, obj);
   std::vector<std::string> ref_chain = backoffChain(taxonomy_, ref);
   // Try obj's chain with ref fixed, then ref's chain with obj at the root.

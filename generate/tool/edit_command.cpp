@@ -1,4 +1,4 @@
-// `generate edit SCENE.json`: a prompt (GNU readline when the build found it, else plain
+// `generate edit SCENE.json`: a prompt (libedit's line editing when the build found it, else plain
 // lines) or --script/--command; each applied command is journaled, then the scene files are
 // rewritten. Meta-commands: undo, redo, show, save AS, help, quit.
 #include "edit_command.h"
@@ -9,8 +9,7 @@
 #include <memory>
 
 #ifdef SCENESEER_HAVE_READLINE
-#include <readline/history.h>
-#include <readline/readline.h>
+#include <editline/readline.h>
 #endif
 
 #include "generate/editor_session.h"
@@ -33,8 +32,8 @@ void show(const generate::Editor& editor) {
   std::printf("\n");
   for (const generate::SceneObject& o : s.objects) {
     std::printf("  %-22s on %-18s at (%.2f, %.2f, %.2f) size %.2f x %.2f x %.2f\n", o.id.c_str(),
-                o.support_parent.c_str(), o.position_m.x, o.position_m.y, o.position_m.z, o.size_m.x, o.size_m.y,
-                o.size_m.z);
+                o.support_parent.c_str(), o.position_m.x, o.position_m.y, o.position_m.z,
+                o.size_m.x, o.size_m.y, o.size_m.z);
   }
 }
 
@@ -56,7 +55,8 @@ void printStep(const generate::EditStep& step, bool json) {
 }
 
 // One line: a meta-command or an edit. Returns false when the line was not applied.
-bool handle(generate::EditSession& session, const std::string& line, const EditSettings& settings, bool* quit) {
+bool handle(generate::EditSession& session, const std::string& line, const EditSettings& settings,
+            bool* quit) {
   std::string word = line.substr(0, line.find(' '));
   if (line.empty()) return true;
   if (word == "quit" || word == "exit") {
@@ -87,8 +87,10 @@ bool handle(generate::EditSession& session, const std::string& line, const EditS
   }
   auto step = session.apply(line);
   if (!step) {
-    if (settings.json) std::printf("%s\n", generate::editErrorJson(line, step.error().message).c_str());
-    else std::printf("not done: %s\n", step.error().message.c_str());
+    if (settings.json)
+      std::printf("%s\n", generate::editErrorJson(line, step.error().message).c_str());
+    else
+      std::printf("not done: %s\n", step.error().message.c_str());
     std::fflush(stdout);
     return false;
   }

@@ -3,9 +3,10 @@
 // and checks the postcondition with the metrics.md predicates and that objects not involved
 // did not move. The KB is $SCENESEER_EDIT_KB or the default KB; the tests are skipped without
 // it or without the Sweet Home 3D catalogs (/usr/share/sweethome3d/furniture).
-#include <gtest/gtest.h>
+#include "generate/editor.h"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,7 +19,6 @@
 #include <thread>
 
 #include "generate/camera.h"
-#include "generate/editor.h"
 #include "generate/editor_session.h"
 #include "generate/generator.h"
 #include "generate/journal.h"
@@ -29,9 +29,9 @@
 #include "kb/kb_fixture.h"
 
 namespace fs = std::filesystem;
-using generate::EditSession;
 using generate::Editor;
 using generate::EditorOptions;
+using generate::EditSession;
 using generate::Scene;
 
 namespace {
@@ -67,7 +67,8 @@ RealKb& realKb() {
       return r;
     }
     r->kb = std::move(opened).value();
-    auto lexicon = generate::makeStandardLexicon(r->kb->taxonomy(), generate::defaultLexiconPaths());
+    auto lexicon =
+        generate::makeStandardLexicon(r->kb->taxonomy(), generate::defaultLexiconPaths());
     if (!lexicon) {
       r->why_not = lexicon.error().message;
       r->kb.reset();
@@ -80,9 +81,9 @@ RealKb& realKb() {
   return *shared;
 }
 
-#define REQUIRE_REAL_KB()                                                  \
-  do {                                                                     \
-    if (!realKb().kb) GTEST_SKIP() << "SKIPPED: " << realKb().why_not;      \
+#define REQUIRE_REAL_KB()                                              \
+  do {                                                                 \
+    if (!realKb().kb) GTEST_SKIP() << "SKIPPED: " << realKb().why_not; \
   } while (0)
 
 Scene generated(const std::string& text, long long seed = 1) {
@@ -108,7 +109,8 @@ std::string idOf(const Scene& scene, const std::string& category) {
   return "";
 }
 
-bool holds(const Scene& scene, const std::string& relation, const std::string& a, const std::string& b) {
+bool holds(const Scene& scene, const std::string& relation, const std::string& a,
+           const std::string& b) {
   auto g = generate::sceneGeometry(scene, realKb().kb.get());
   if (!g) return false;
   std::vector<int> bs;
@@ -118,7 +120,8 @@ bool holds(const Scene& scene, const std::string& relation, const std::string& a
 }
 
 // Every object of `before` outside `involved` is in `after` exactly where it was.
-void expectUnmoved(const Scene& before, const Scene& after, const std::vector<std::string>& involved) {
+void expectUnmoved(const Scene& before, const Scene& after,
+                   const std::vector<std::string>& involved) {
   for (const auto& o : before.objects) {
     if (std::find(involved.begin(), involved.end(), o.id) != involved.end()) continue;
     const generate::SceneObject* now = after.find(o.id);
@@ -165,7 +168,8 @@ TEST(Editor, LookAtTheVaseSelectsItAndFramesIt) {
   EXPECT_TRUE(step->camera_changed);
   auto rays = generate::rayVisibility(editor.scene(), realKb().kb.get());
   ASSERT_TRUE(rays.ok());
-  generate::CameraScore score = generate::cameraScore(editor.scene(), {vase}, editor.state().camera, *rays);
+  generate::CameraScore score =
+      generate::cameraScore(editor.scene(), {vase}, editor.state().camera, *rays);
   EXPECT_GE(score.vis_sel, 1.0);
   expectUnmoved(start, editor.scene(), {});
 }
@@ -399,7 +403,8 @@ TEST(EditSession, RecoversEveryJournaledCommandAfterSigkill) {
   {
     std::ofstream out(script);
     out << "add a rug\n";
-    for (int i = 0; i < 40; ++i) out << (i % 2 ? "move the sofa to the right\n" : "move the sofa to the left\n");
+    for (int i = 0; i < 40; ++i)
+      out << (i % 2 ? "move the sofa to the right\n" : "move the sofa to the left\n");
   }
   const std::string tool = std::string(SCENESEER_BIN_DIR) + "/generate";
   const std::string kb_path = realKbPath();
@@ -409,8 +414,8 @@ TEST(EditSession, RecoversEveryJournaledCommandAfterSigkill) {
     int null = ::open("/dev/null", O_WRONLY);
     dup2(null, 1);
     dup2(null, 2);
-    execl(tool.c_str(), tool.c_str(), "edit", scene_path.c_str(), "--kb", kb_path.c_str(), "--script", script.c_str(),
-          static_cast<char*>(nullptr));
+    execl(tool.c_str(), tool.c_str(), "edit", scene_path.c_str(), "--kb", kb_path.c_str(),
+          "--script", script.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   const std::string journal = generate::journalPath(scene_path);
@@ -428,6 +433,7 @@ TEST(EditSession, RecoversEveryJournaledCommandAfterSigkill) {
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_GE(lines(), 4) << "the tool journaled too little before the deadline";
+  EXPECT_TRUE(WIFSIGNALED(status)) << "the tool finished its script before it could be killed";
 
   auto journaled = generate::readJournal(journal);
   ASSERT_TRUE(journaled.ok());
@@ -440,7 +446,8 @@ TEST(EditSession, RecoversEveryJournaledCommandAfterSigkill) {
   // A clean replay of the journaled commands gives the same scene.
   Editor replay = editorFor(start);
   for (const auto& e : *journaled) ASSERT_TRUE(replay.apply(e.command).ok()) << e.command;
-  EXPECT_EQ(generate::sceneToJson((*session)->editor().scene()), generate::sceneToJson(replay.scene()));
+  EXPECT_EQ(generate::sceneToJson((*session)->editor().scene()),
+            generate::sceneToJson(replay.scene()));
   // And the scene file on disk is that scene.
   auto on_disk = generate::readSceneFile(scene_path);
   ASSERT_TRUE(on_disk.ok());
@@ -456,10 +463,12 @@ TEST(EditTool, ScriptWithJsonPrintsOneObjectPerStep) {
   REQUIRE_REAL_KB();
   kbtest::TempDir dir;
   const std::string scene_path = (dir.path() / "scene.json").string();
-  ASSERT_TRUE(generate::writeSceneFile(generated("There is a living room with a sofa and a coffee table."), scene_path).ok());
+  ASSERT_TRUE(generate::writeSceneFile(
+                  generated("There is a living room with a sofa and a coffee table."), scene_path)
+                  .ok());
   const std::string script = std::string(SCENESEER_TEST_DATA_DIR) + "/edit_scripts/rug.txt";
-  const std::string cmd = std::string(SCENESEER_BIN_DIR) + "/generate edit " + scene_path + " --kb " + realKbPath() +
-                          " --script " + script + " --json";
+  const std::string cmd = std::string(SCENESEER_BIN_DIR) + "/generate edit " + scene_path +
+                          " --kb " + realKbPath() + " --script " + script + " --json";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   std::string out;

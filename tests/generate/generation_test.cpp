@@ -151,21 +151,8 @@ TEST_F(Generation, OutputsAreTheThreeFilesAndTheJsonReadsBack) {
   EXPECT_EQ(back->provenance.text, "There is a cup on a dining table.");
 }
 
-struct ToolRun {
-  int status = -1;
-  std::string output;
-};
-
-ToolRun run(const std::string& command) {
-  ToolRun r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  char buffer[4096];
-  size_t n;
-  while (pipe && (n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
-  int status = pipe ? pclose(pipe) : -1;
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using kbtest::ToolRun;
+ToolRun run(const std::string& command) { return kbtest::runTool(command); }
 
 TEST_F(Generation, ToolWritesNoFilesForUnusableText) {
   const std::string bin = std::string(SCENESEER_BIN_DIR) + "/generate";

@@ -28,6 +28,14 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+/// The exit status and combined stdout/stderr of a shell command (status -1 when it did not
+/// exit normally): how end-to-end tests run the real tools.
+struct ToolRun {
+  int status = -1;
+  std::string output;
+};
+ToolRun runTool(const std::string& command);
+
 /// Writes a KB with the given categories (name, parent; parents first) and models.
 void writeFixtureKb(const std::string& path,
                     const std::vector<std::pair<std::string, std::string>>& categories,

@@ -13,22 +13,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct ToolRun {
-  int status = -1;
-  std::string output;
-};
-
-ToolRun run(const std::string& command) {
-  ToolRun r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
-  int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using kbtest::ToolRun;
+ToolRun run(const std::string& command) { return kbtest::runTool(command); }
 
 std::string bin(const std::string& tool) { return std::string(SCENESEER_BIN_DIR) + "/" + tool; }
 

@@ -34,6 +34,7 @@ struct OperationContext {
 
 /// Applies one operation to `state`. On error `state` may be partly changed: callers apply
 /// operations to a copy. Appends what it did to step.messages.
-kb::Status applyOperation(const Operation& operation, OperationContext& context, EditState& state, EditStep& step);
+kb::Status applyOperation(const Operation& operation, OperationContext& context, EditState& state,
+                          EditStep& step);
 
 }  // namespace generate

@@ -26,16 +26,17 @@ struct EditState {
 
 struct EditorOptions {
   long long seed = 1;
-  int samples = 240;          ///< Layout proposals per object re-placed.
-  bool ray_visibility = true; ///< LookAt with Embree rays; false: every object counts as visible.
+  int samples = 240;           ///< Layout proposals per object re-placed.
+  bool ray_visibility = true;  ///< LookAt with Embree rays; false: every object counts as visible.
 };
 
 /// What one applied command did.
 struct EditStep {
   std::string command;
   std::vector<std::string> messages;  ///< One line per operation, plus notes on ambiguity.
-  std::vector<std::string> added, removed, changed;  ///< Scene ids (changed: moved, resized, re-supported).
-  std::vector<std::string> selection;                ///< After the step.
+  std::vector<std::string> added, removed,
+      changed;                         ///< Scene ids (changed: moved, resized, re-supported).
+  std::vector<std::string> selection;  ///< After the step.
   bool camera_changed = false;
 };
 
@@ -43,7 +44,8 @@ class Editor {
  public:
   /// `kb` and `parser` must outlive the editor. The camera is the scene's, or the generation
   /// camera of its room when it has none.
-  Editor(const kb::KnowledgeBase& kb, const TextParser& parser, Scene scene, EditorOptions options = {});
+  Editor(const kb::KnowledgeBase& kb, const TextParser& parser, Scene scene,
+         EditorOptions options = {});
 
   /// Parses and applies one command ("undo" and "redo" included). On error the state is
   /// unchanged and the message says why: the words not understood, the object that could not

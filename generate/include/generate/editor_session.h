@@ -18,8 +18,8 @@ namespace generate {
 
 struct SessionOptions {
   EditorOptions editor;
-  bool glb = true;      ///< Rewrite SCENE.glb beside the JSON after each command.
-  bool preview = false; ///< Rewrite the PNG preview after each command.
+  bool glb = true;       ///< Rewrite SCENE.glb beside the JSON after each command.
+  bool preview = false;  ///< Rewrite the PNG preview after each command.
 };
 
 class EditSession {
@@ -27,8 +27,10 @@ class EditSession {
   /// Opens `scene_path` (and replays its journal if there is one). `notes` receives what
   /// recovery did. Errors: unreadable scene, base or journal; a journaled command that no
   /// longer applies (the KB changed).
-  static kb::Result<std::unique_ptr<EditSession>> open(const std::string& scene_path, const kb::KnowledgeBase& kb,
-                                                       const TextParser& parser, const SessionOptions& options,
+  static kb::Result<std::unique_ptr<EditSession>> open(const std::string& scene_path,
+                                                       const kb::KnowledgeBase& kb,
+                                                       const TextParser& parser,
+                                                       const SessionOptions& options,
                                                        std::vector<std::string>* notes = nullptr);
   /// Applies a command; on success journals it, then rewrites the files. A command that fails
   /// changes nothing, on disk or in memory.

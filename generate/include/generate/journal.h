@@ -29,6 +29,7 @@ kb::Status appendJournal(const std::string& path, const JournalEntry& entry);
 /// The entries of a journal, in order; a missing file gives none. A malformed last line is
 /// skipped with a note in `notes`; a malformed line before the last is an error (named with
 /// its line number).
-kb::Result<std::vector<JournalEntry>> readJournal(const std::string& path, std::vector<std::string>* notes = nullptr);
+kb::Result<std::vector<JournalEntry>> readJournal(const std::string& path,
+                                                  std::vector<std::string>* notes = nullptr);
 
 }  // namespace generate

@@ -8,13 +8,14 @@
 // material from the instance's attributes and its model's analysed colours and materials).
 // Constraints on the described object are judged with the metrics.md predicates (view-centric
 // for left and right). The ambiguity rule, stated once: a plural description (or a mass noun,
-// "the furniture") takes every match; a singular one with several matches takes the best match of its relations when it has
-// some, else the one already selected when exactly one is, else it is ambiguous and the
-// candidates are named.
+// "the furniture") takes every match; a singular one with several matches takes the best match of
+// its relations when it has some, else the one already selected when exactly one is, else it is
+// ambiguous and the candidates are named.
 #pragma once
 #include <map>
 #include <string>
 #include <vector>
+
 #include "generate/parsed_text.h"
 #include "generate/scene.h"
 #include "generate/scene_geometry.h"
@@ -40,14 +41,16 @@ struct Resolution {
 
 /// True when an instance of `instance_category` answers to `described` ("desk lamp" answers to
 /// "lamp"; "couch" is the taxonomy's synonym and arrives here as "sofa").
-bool categoryAnswers(const kb::Taxonomy& taxonomy, const std::string& instance_category, const std::string& described);
+bool categoryAnswers(const kb::Taxonomy& taxonomy, const std::string& instance_category,
+                     const std::string& described);
 
 /// The instances `spec` means, judged with the constraints of `constraints` whose first object
 /// is spec.id (other objects of those constraints are looked up in `parsed` and resolved
 /// without constraints). An empty category means the selection. Errors, each in words: no
 /// match (naming what the scene has of that kind), ambiguity (naming the candidates), nothing
 /// selected for "it".
-kb::Result<Resolution> resolveObject(const ObjectSpec& spec, const std::vector<Constraint>& constraints,
+kb::Result<Resolution> resolveObject(const ObjectSpec& spec,
+                                     const std::vector<Constraint>& constraints,
                                      const ParsedText& parsed, const ResolutionContext& context);
 
 }  // namespace generate

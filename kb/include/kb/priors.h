@@ -10,6 +10,7 @@
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -110,7 +111,8 @@ class Priors {
   std::vector<GapPrior> relationGaps() const;
 
   /// Relative-position samples of obj about ref ("child_parent" or "sibling"), optionally in
-  /// one scene type, backing off obj then ref when there are fewer than k.
+  /// one scene type, backing off obj then ref when there are fewer than k. Answers are
+  /// remembered per process (the KB is read-only once built), so repeated layouts are cheap.
   Result<RelPosAnswer> relativePositions(const std::string& obj, const std::string& ref,
                                          const std::string& relation,
                                          const std::string& scene_type = "") const;
@@ -126,8 +128,13 @@ class Priors {
   template <typename Accept, typename Key>
   PriorAnswer supportQuery(const std::string& child, Accept accept, Key key) const;
 
+  Result<RelPosAnswer> queryRelativePositions(const std::string& obj, const std::string& ref,
+                                              const std::string& relation, const std::string& scene_type) const;
+
   Database& db_;
   const Taxonomy& taxonomy_;
+  mutable std::mutex relpos_mutex_;
+  mutable std::map<std::string, RelPosAnswer> relpos_cache_;  // obj \t ref \t relation \t scene type
   int k_;
   std::vector<SupportRow> support_;
   std::map<std::string, int> scene_types_;
