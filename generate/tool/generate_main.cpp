@@ -121,6 +121,16 @@ std::unique_ptr<kb::KnowledgeBase> openKb(std::string& kb_path) {
   return std::move(opened).value();
 }
 
+// The standard lexicon over the KB's taxonomy, or null after saying why.
+std::unique_ptr<generate::Lexicon> loadLexicon(const kb::KnowledgeBase& kb) {
+  auto lexicon = generate::makeStandardLexicon(kb.taxonomy(), generate::defaultLexiconPaths());
+  if (!lexicon) {
+    std::fprintf(stderr, "generate: %s\n", lexicon.error().message.c_str());
+    return nullptr;
+  }
+  return std::move(lexicon).value();
+}
+
 int runGenerate(GenerateSettings settings) {
   auto condition = generate::conditionFromName(settings.condition);
   if (!condition) {
@@ -130,12 +140,9 @@ int runGenerate(GenerateSettings settings) {
   }
   auto kb = openKb(settings.kb_path);
   if (!kb) return 1;
-  auto lexicon = generate::makeStandardLexicon(kb->taxonomy(), generate::defaultLexiconPaths());
-  if (!lexicon) {
-    std::fprintf(stderr, "generate: %s\n", lexicon.error().message.c_str());
-    return 1;
-  }
-  generate::TextParser parser(**lexicon);
+  auto lexicon = loadLexicon(*kb);
+  if (!lexicon) return 1;
+  generate::TextParser parser(*lexicon);
   auto parsed = parser.parse(settings.text);
   if (!parsed) {
     std::fprintf(stderr, "generate: %s\n", parsed.error().message.c_str());
@@ -194,12 +201,9 @@ int runEval(EvalSettings settings) {
   options.out_dir = settings.out_dir;
   options.kb_label = settings.kb_path;
   options.previews = settings.previews;
-  auto lexicon = generate::makeStandardLexicon(kb->taxonomy(), generate::defaultLexiconPaths());
-  if (!lexicon) {
-    std::fprintf(stderr, "generate: %s\n", lexicon.error().message.c_str());
-    return 1;
-  }
-  generate::TextParser parser(**lexicon);
+  auto lexicon = loadLexicon(*kb);
+  if (!lexicon) return 1;
+  generate::TextParser parser(*lexicon);
   auto report = generate::evaluateCases(*cases, parser, *kb, options);
   if (!report) {
     std::fprintf(stderr, "generate: %s\n", report.error().message.c_str());

@@ -40,7 +40,7 @@ TEST(KnowledgeBase, RefusesAnotherSchemaVersionWithAClearMessage) {
   EXPECT_NE(message.find("rebuild"), std::string::npos) << message;
 }
 
-TEST(KnowledgeBase, MissingFileErrorNamesThePathAndWhatToDo) {
+TEST(KnowledgeBase, MissingFileErrorNamesThePathAndTheRemedy) {
   auto opened = kb::KnowledgeBase::open("/nonexistent/dir/none.kb");
   ASSERT_FALSE(opened.ok());
   EXPECT_NE(opened.error().message.find("/nonexistent/dir/none.kb"), std::string::npos);
