@@ -64,6 +64,21 @@ bool canHold(const kb::ModelRecord& m, double a, double b, double total_area) {
   return false;
 }
 
+// A top surface whose outline has many corners and about equal width and depth: a round
+// table top. (Hulls of rectangular tops have 4 to 6 corners.)
+bool hasRoundTop(const kb::ModelRecord& m) {
+  if (m.surfaces.empty()) return false;
+  const kb::SupportSurface& top = m.surfaces.back();
+  if (top.polygon.size() < 12) return false;
+  double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+  for (const kb::Vec2& v : top.polygon) {
+    min_x = std::min(min_x, v.x); max_x = std::max(max_x, v.x);
+    min_y = std::min(min_y, v.y); max_y = std::max(max_y, v.y);
+  }
+  double w = max_x - min_x, d = max_y - min_y;
+  return w > 0 && d > 0 && std::min(w, d) / std::max(w, d) > 0.85;
+}
+
 }  // namespace
 
 double attributeScore(const kb::ModelRecord& model, const Attributes& attributes, const kb::KnowledgeBase& kb) {
@@ -89,6 +104,9 @@ double attributeScore(const kb::ModelRecord& model, const Attributes& attributes
     for (const std::string& t : model.tags) {
       if (lower(t) == m) score += 1;
     }
+    // Shape words the geometry can answer: the outline of the model's top surface.
+    if ((m == "round" || m == "circular") && hasRoundTop(model)) score += 2;
+    if ((m == "square" || m == "rectangular") && !model.surfaces.empty() && !hasRoundTop(model)) score += 1;
   }
   return score;
 }
