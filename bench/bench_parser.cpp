@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "generate/lexicon.h"
-#include "generate/taxonomy_tsv.h"
+#include "kb/taxonomy_file.h"
 #include "generate/text_parser.h"
 #include "kb/default_paths.h"
 
@@ -17,7 +17,7 @@ namespace {
 
 const generate::TextParser& parser() {
   static std::unique_ptr<generate::Lexicon> lexicon = [] {
-    auto taxonomy = generate::readTaxonomyTsv(kb::dataDir() + "/taxonomy.tsv");
+    auto taxonomy = kb::loadTaxonomyFile(kb::dataDir() + "/taxonomy.tsv");
     if (!taxonomy) {
       std::fprintf(stderr, "bench_parser: %s\n", taxonomy.error().message.c_str());
       std::exit(1);

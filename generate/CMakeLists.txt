@@ -57,7 +57,6 @@ add_library(generate
   chunker.cpp
   text_parser.cpp
   parse_output.cpp
-  taxonomy_tsv.cpp
 )
 add_library(sceneseer::generate ALIAS generate)
 target_include_directories(generate PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

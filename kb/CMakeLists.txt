@@ -11,6 +11,7 @@ add_library(kb
   model_record.cpp
   json_lists.cpp
   oriented_box.cpp
+  taxonomy_file.cpp
   sqlite_db.cpp
   knowledge_base.cpp
   model_search.cpp

@@ -38,7 +38,7 @@ set(KBUILD_ANALYSIS_SOURCES
 )
 # Categories, words and the project's procedural models.
 set(KBUILD_LEXICON_SOURCES
-  taxonomy_file.cpp
+
   category_mapper.cpp
   material_words.cpp
   procedural_models.cpp

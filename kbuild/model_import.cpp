@@ -32,7 +32,7 @@
 #include "kbuild/procedural_models.h"
 #include "kbuild/properties.h"
 #include "kbuild/support_surfaces.h"
-#include "kbuild/taxonomy_file.h"
+#include "kb/taxonomy_file.h"
 #include "kb/wordnet.h"
 #include "kbuild/zip_archive.h"
 
@@ -65,7 +65,7 @@ std::optional<std::string> readText(const fs::path& path) {
 kb::Result<Vocabularies> loadVocabularies(const std::string& data_dir) {
   Vocabularies v;
   const fs::path dir(data_dir);
-  auto taxonomy = loadTaxonomyFile((dir / "taxonomy.tsv").string());
+  auto taxonomy = kb::loadTaxonomyFile((dir / "taxonomy.tsv").string());
   if (!taxonomy) return taxonomy.error();
   v.taxonomy = std::move(taxonomy).value();
   auto overrides = loadNameOverrides((dir / "model_names.tsv").string());

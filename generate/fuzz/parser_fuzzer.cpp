@@ -12,7 +12,7 @@
 
 #include "generate/lexicon.h"
 #include "generate/parse_output.h"
-#include "generate/taxonomy_tsv.h"
+#include "kb/taxonomy_file.h"
 #include "generate/text_parser.h"
 #include "kb/default_paths.h"
 
@@ -20,7 +20,7 @@ namespace {
 
 const generate::TextParser& parser() {
   static std::unique_ptr<generate::Lexicon> lexicon = [] {
-    auto taxonomy = generate::readTaxonomyTsv(kb::dataDir() + "/taxonomy.tsv");
+    auto taxonomy = kb::loadTaxonomyFile(kb::dataDir() + "/taxonomy.tsv");
     if (!taxonomy) {
       std::fprintf(stderr, "parser_fuzzer: %s\n", taxonomy.error().message.c_str());
       std::abort();

@@ -17,7 +17,7 @@
 #include "generate/generator.h"
 #include "generate/lexicon.h"
 #include "generate/parse_output.h"
-#include "generate/taxonomy_tsv.h"
+#include "kb/taxonomy_file.h"
 #include "generate/text_parser.h"
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
@@ -38,7 +38,7 @@ int runParse(const ParseSettings& settings) {
   kb::Taxonomy taxonomy;
   std::string kb_path = settings.kb_path.empty() ? kb::defaultKbPath() : settings.kb_path;
   if (!settings.taxonomy_path.empty()) {
-    auto loaded = generate::readTaxonomyTsv(settings.taxonomy_path);
+    auto loaded = kb::loadTaxonomyFile(settings.taxonomy_path);
     if (!loaded) {
       std::fprintf(stderr, "generate: %s\n", loaded.error().message.c_str());
       return 1;
@@ -53,7 +53,7 @@ int runParse(const ParseSettings& settings) {
     taxonomy = (*opened)->taxonomy();
   } else {
     const std::string tsv = kb::dataDir() + "/taxonomy.tsv";
-    auto loaded = generate::readTaxonomyTsv(tsv);
+    auto loaded = kb::loadTaxonomyFile(tsv);
     if (!loaded) {
       std::fprintf(stderr, "generate: no KB at %s and %s\n", kb_path.c_str(), loaded.error().message.c_str());
       return 1;

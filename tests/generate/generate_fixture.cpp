@@ -6,14 +6,14 @@
 #include <memory>
 
 #include "generate/parse_output.h"
-#include "generate/taxonomy_tsv.h"
+#include "kb/taxonomy_file.h"
 
 namespace generate_test {
 
 const generate::Lexicon& lexicon() {
   static std::unique_ptr<generate::Lexicon> instance = [] {
     const std::string data = SCENESEER_DATA_DIR;
-    auto taxonomy = generate::readTaxonomyTsv(data + "/taxonomy.tsv");
+    auto taxonomy = kb::loadTaxonomyFile(data + "/taxonomy.tsv");
     if (!taxonomy) {
       std::fprintf(stderr, "fixture: %s\n", taxonomy.error().message.c_str());
       std::abort();

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "generate/lexicon.h"
-#include "generate/taxonomy_tsv.h"
+#include "kb/taxonomy_file.h"
 #include "generate_fixture.h"
 
 using generate_test::lexicon;

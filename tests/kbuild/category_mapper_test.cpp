@@ -11,7 +11,7 @@
 #include <map>
 #include <sstream>
 
-#include "kbuild/taxonomy_file.h"
+#include "kb/taxonomy_file.h"
 #include "kb/wordnet.h"
 
 namespace kbuild {
@@ -29,7 +29,7 @@ const WordNet* wordNetOrNull() {
 }
 
 kb::Taxonomy realTaxonomy() {
-  auto t = loadTaxonomyFile(kDataDir + "/taxonomy.tsv");
+  auto t = kb::loadTaxonomyFile(kDataDir + "/taxonomy.tsv");
   EXPECT_TRUE(t.ok()) << (t.ok() ? "" : t.error().message);
   return t.ok() ? std::move(t).value() : kb::Taxonomy{};
 }
@@ -42,7 +42,7 @@ std::unordered_map<std::string, std::string> realOverrides() {
 
 // A small tree written inline, for the rules themselves.
 kb::Taxonomy smallTaxonomy() {
-  auto t = parseTaxonomy(
+  auto t = kb::parseTaxonomy(
       "furniture\tobject\t\n"
       "table\tfurniture\t\n"
       "dining table\ttable\tkitchen table\n"

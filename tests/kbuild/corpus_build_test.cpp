@@ -11,7 +11,7 @@
 #include "kb/knowledge_base.h"
 #include "kb/priors.h"
 #include "kbuild/kb_writer.h"
-#include "kbuild/taxonomy_file.h"
+#include "kb/taxonomy_file.h"
 
 namespace {
 
@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 class CorpusBuild : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto t = kbuild::loadTaxonomyFile(std::string(SCENESEER_DATA_DIR) + "/taxonomy.tsv");
+    auto t = kb::loadTaxonomyFile(std::string(SCENESEER_DATA_DIR) + "/taxonomy.tsv");
     ASSERT_TRUE(t.ok()) << t.error().message;
     taxonomy_ = std::move(t).value();
     kb_path_ = (dir_.path() / "c.kb").string();

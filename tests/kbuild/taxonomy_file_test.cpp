@@ -1,6 +1,6 @@
 // Reading data/taxonomy.tsv: the real table loads and is sensible; malformed lines are
 // rejected with their file:line.
-#include "kbuild/taxonomy_file.h"
+#include "kb/taxonomy_file.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@ namespace {
 const std::string kTaxonomyPath = std::string(SCENESEER_DATA_DIR) + "/taxonomy.tsv";
 
 TEST(TaxonomyFile, ParsesCategoriesSynonymsAndWordNetSenses) {
-  auto t = parseTaxonomy(
+  auto t = kb::parseTaxonomy(
       "# comment\n"
       "\n"
       "furniture\tobject\t\tfurniture.n.01\n"
@@ -29,50 +29,50 @@ TEST(TaxonomyFile, ParsesCategoriesSynonymsAndWordNetSenses) {
 }
 
 TEST(TaxonomyFile, AcceptsAnExplicitRootLineAndWindowsLineEnds) {
-  auto t = parseTaxonomy("object\t\t\t\r\nlamp\tobject\tlamps\r\n", "inline");
+  auto t = kb::parseTaxonomy("object\t\t\t\r\nlamp\tobject\tlamps\r\n", "inline");
   ASSERT_TRUE(t.ok()) << t.error().message;
   EXPECT_EQ(t->resolve("lamps"), "lamp");
 }
 
 TEST(TaxonomyFile, RejectsUnknownParentNamingTheLine) {
-  auto t = parseTaxonomy("furniture\tobject\t\ndesk\ttable\t\n", "tax.tsv");
+  auto t = kb::parseTaxonomy("furniture\tobject\t\ndesk\ttable\t\n", "tax.tsv");
   ASSERT_FALSE(t.ok());
   EXPECT_NE(t.error().message.find("tax.tsv:2:"), std::string::npos) << t.error().message;
   EXPECT_NE(t.error().message.find("unknown parent 'table'"), std::string::npos);
 }
 
 TEST(TaxonomyFile, RejectsDuplicateCategoryNamingTheLine) {
-  auto t = parseTaxonomy("lamp\tobject\t\n# x\nlamp\tobject\tlight\n", "tax.tsv");
+  auto t = kb::parseTaxonomy("lamp\tobject\t\n# x\nlamp\tobject\tlight\n", "tax.tsv");
   ASSERT_FALSE(t.ok());
   EXPECT_NE(t.error().message.find("tax.tsv:3: duplicate category 'lamp'"), std::string::npos)
       << t.error().message;
 }
 
 TEST(TaxonomyFile, RejectsWrongColumnCountNamingTheLine) {
-  auto two = parseTaxonomy("lamp\tobject\t\nchair object\n", "tax.tsv");
+  auto two = kb::parseTaxonomy("lamp\tobject\t\nchair object\n", "tax.tsv");
   ASSERT_FALSE(two.ok());
   EXPECT_NE(two.error().message.find("tax.tsv:2:"), std::string::npos) << two.error().message;
   EXPECT_NE(two.error().message.find("found 1"), std::string::npos);
-  auto five = parseTaxonomy("lamp\tobject\t\t\t\n", "tax.tsv");
+  auto five = kb::parseTaxonomy("lamp\tobject\t\t\t\n", "tax.tsv");
   ASSERT_FALSE(five.ok());
   EXPECT_NE(five.error().message.find("tax.tsv:1:"), std::string::npos);
 }
 
 TEST(TaxonomyFile, RejectsASynonymOfTwoCategoriesNamingTheLine) {
-  auto t = parseTaxonomy("sofa\tobject\tcouch\nbench\tobject\tcouch\n", "tax.tsv");
+  auto t = kb::parseTaxonomy("sofa\tobject\tcouch\nbench\tobject\tcouch\n", "tax.tsv");
   ASSERT_FALSE(t.ok());
   EXPECT_NE(t.error().message.find("tax.tsv:2:"), std::string::npos) << t.error().message;
   EXPECT_NE(t.error().message.find("'couch'"), std::string::npos);
 }
 
 TEST(TaxonomyFile, ReportsAMissingFile) {
-  auto t = loadTaxonomyFile("/nonexistent/taxonomy.tsv");
+  auto t = kb::loadTaxonomyFile("/nonexistent/taxonomy.tsv");
   ASSERT_FALSE(t.ok());
   EXPECT_NE(t.error().message.find("/nonexistent/taxonomy.tsv"), std::string::npos);
 }
 
 TEST(TaxonomyFile, RealTableLoads) {
-  auto t = loadTaxonomyFile(kTaxonomyPath);
+  auto t = kb::loadTaxonomyFile(kTaxonomyPath);
   ASSERT_TRUE(t.ok()) << t.error().message;
   EXPECT_GE(t->size(), 250u);
   for (const kb::CategoryInfo* info : t->topologicalOrder()) {
@@ -81,7 +81,7 @@ TEST(TaxonomyFile, RealTableLoads) {
 }
 
 TEST(TaxonomyFile, RealTableHasTheEvaluationsCategories) {
-  auto t = loadTaxonomyFile(kTaxonomyPath);
+  auto t = kb::loadTaxonomyFile(kTaxonomyPath);
   ASSERT_TRUE(t.ok()) << t.error().message;
   // Every category named in ../shared/eval/dev.jsonl, and the words its texts use.
   for (const char* name : {"armchair",       "bathtub",      "bed",          "book",
@@ -117,7 +117,7 @@ TEST(TaxonomyFile, RealTableHasTheEvaluationsCategories) {
 }
 
 TEST(TaxonomyFile, RealTableKeepsExcludedGroupsApart) {
-  auto t = loadTaxonomyFile(kTaxonomyPath);
+  auto t = kb::loadTaxonomyFile(kTaxonomyPath);
   ASSERT_TRUE(t.ok()) << t.error().message;
   for (const char* group : {"person", "animal", "vehicle", "exterior"}) {
     EXPECT_EQ(t->parent(group), "object") << group;

@@ -7,7 +7,7 @@
 #include <map>
 #include <thread>
 
-#include "kbuild/taxonomy_file.h"
+#include "kb/taxonomy_file.h"
 
 namespace kbuild {
 using kb::WordNet;
@@ -106,7 +106,7 @@ TEST(WordNet, NamesSynsetsByTheirFirstWord) {
 
 TEST(WordNet, EveryCuratedSenseExistsAndNamesOneCategory) {
   REQUIRE_WORDNET(wn);
-  auto taxonomy = loadTaxonomyFile(std::string(SCENESEER_DATA_DIR) + "/taxonomy.tsv");
+  auto taxonomy = kb::loadTaxonomyFile(std::string(SCENESEER_DATA_DIR) + "/taxonomy.tsv");
   ASSERT_TRUE(taxonomy.ok()) << taxonomy.error().message;
   std::map<std::string, std::string> owner;
   int senses = 0;

@@ -1,7 +1,7 @@
 // Reading the curated taxonomy table (data/taxonomy.tsv) into a kb::Taxonomy.
 //
-// The file is the project's hand-made category tree; kbuild loads it before any import and
-// adds WordNet-derived categories below it. One category a line, so that an error can name
+// The file is the project's hand-made category tree. kbuild loads it before any import and
+// adds WordNet-derived categories below it; generate falls back on it when there is no KB. One category a line, so that an error can name
 // the line and a reviewer can read a change as a diff.
 #pragma once
 
@@ -10,7 +10,7 @@
 #include "kb/result.h"
 #include "kb/taxonomy.h"
 
-namespace kbuild {
+namespace kb {
 
 /// Parses taxonomy TSV text. Each non-empty line that does not start with '#' is
 /// `category<TAB>parent<TAB>synonyms<TAB>wordnet`: synonyms comma-separated and possibly empty,
@@ -24,4 +24,4 @@ kb::Result<kb::Taxonomy> parseTaxonomy(const std::string& text, const std::strin
 /// Reads and parses the file at `tsv_path` (see parseTaxonomy). Error when it cannot be read.
 kb::Result<kb::Taxonomy> loadTaxonomyFile(const std::string& tsv_path);
 
-}  // namespace kbuild
+}  // namespace kb

@@ -2,13 +2,13 @@
 //
 // Lines are added to the Taxonomy in file order, so "parents first" falls out of
 // Taxonomy::add, and each of its errors is reported with the line that caused it.
-#include "kbuild/taxonomy_file.h"
+#include "kb/taxonomy_file.h"
 
 #include <fstream>
 #include <sstream>
 #include <vector>
 
-namespace kbuild {
+namespace kb {
 
 namespace {
 
@@ -88,4 +88,4 @@ kb::Result<kb::Taxonomy> loadTaxonomyFile(const std::string& tsv_path) {
   return parseTaxonomy(text.str(), tsv_path);
 }
 
-}  // namespace kbuild
+}  // namespace kb
