@@ -4,6 +4,8 @@
 #include "kbuild/procthor_reader.h"
 
 #include <gtest/gtest.h>
+
+#include "kb/kb_fixture.h"
 #include <unistd.h>
 #include <zlib.h>
 
@@ -20,16 +22,7 @@ namespace fs = std::filesystem;
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct TempDir {
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("procthor_reader_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  fs::path path;
-};
+using kbtest::TempDir;
 
 void writeGzip(const fs::path& path, const std::string& text) {
   gzFile file = gzopen(path.c_str(), "wb");
@@ -83,7 +76,7 @@ class ProcthorReaderTest : public ::testing::Test {
     kb::Result<ProcthorAssets> assets = ProcthorAssets::parse(kAssets, "assets.json");
     ASSERT_TRUE(assets) << assets.error().message;
     assets_ = std::move(*assets);
-    path_ = dir_.path / "tiny.jsonl.gz";
+    path_ = dir_.path() / "tiny.jsonl.gz";
     writeGzip(path_, kHouses);
     kb::Result<std::vector<CorpusScene>> scenes =
         readProcthorHouses(path_.string(), assets_, issues_);
@@ -212,17 +205,17 @@ TEST(ProcthorReader, FailsOnAMissingOrTruncatedFile) {
   ASSERT_TRUE(assets);
   ImportIssues issues;
   kb::Result<std::vector<CorpusScene>> missing =
-      readProcthorHouses((dir.path / "none.jsonl.gz").string(), *assets, issues);
+      readProcthorHouses((dir.path() / "none.jsonl.gz").string(), *assets, issues);
   ASSERT_FALSE(missing);
   EXPECT_NE(missing.error().message.find("none.jsonl.gz"), std::string::npos);
 
-  const fs::path whole = dir.path / "whole.jsonl.gz";
+  const fs::path whole = dir.path() / "whole.jsonl.gz";
   std::string big;
   for (int i = 0; i < 200; ++i) big += kHouses;
   writeGzip(whole, big);
   std::ifstream in(whole, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const fs::path cut = dir.path / "cut.jsonl.gz";
+  const fs::path cut = dir.path() / "cut.jsonl.gz";
   std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   kb::Result<std::vector<CorpusScene>> truncated =
       readProcthorHouses(cut.string(), *assets, issues);

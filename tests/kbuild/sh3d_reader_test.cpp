@@ -3,6 +3,8 @@
 #include "kbuild/sh3d_reader.h"
 
 #include <gtest/gtest.h>
+
+#include "kb/kb_fixture.h"
 #include <unistd.h>
 #include <zip.h>
 
@@ -18,17 +20,7 @@ namespace fs = std::filesystem;
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// A temporary folder removed at the end of the test.
-struct TempDir {
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("sh3d_reader_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  fs::path path;
-};
+using kbtest::TempDir;
 
 /// Writes a zip archive holding `entries` (name, bytes).
 void writeZip(const fs::path& path,
@@ -100,7 +92,7 @@ const CorpusObject* object(const CorpusScene& scene, const std::string& label) {
 class Sh3dReaderTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    path_ = dir_.path / "Test Home.sh3d";
+    path_ = dir_.path() / "Test Home.sh3d";
     writeZip(path_, {{"Home.xml", kHomeXml}, {"0", "mesh bytes"}});
     kb::Result<std::vector<CorpusScene>> scenes = readSh3dHome(path_.string(), issues_);
     ASSERT_TRUE(scenes) << scenes.error().message;
@@ -302,19 +294,19 @@ TEST(Sh3dReader, FailsOnXmlThatDoesNotParseNamingFileAndOffset) {
 
 TEST(Sh3dReader, FailsOnABrokenZipNamingTheFile) {
   TempDir dir;
-  const fs::path path = dir.path / "Corrupt.sh3d";
+  const fs::path path = dir.path() / "Corrupt.sh3d";
   std::ofstream(path) << "PK\x03\x04 this is not really a zip archive";
   ImportIssues issues;
   kb::Result<std::vector<CorpusScene>> scenes = readSh3dHome(path.string(), issues);
   ASSERT_FALSE(scenes);
   EXPECT_NE(scenes.error().message.find("Corrupt.sh3d"), std::string::npos)
       << scenes.error().message;
-  EXPECT_FALSE(readSh3dHome((dir.path / "Missing.sh3d").string(), issues));
+  EXPECT_FALSE(readSh3dHome((dir.path() / "Missing.sh3d").string(), issues));
 }
 
 TEST(Sh3dReader, FailsOnAnArchiveWithoutHomeXml) {
   TempDir dir;
-  const fs::path path = dir.path / "Old.sh3d";
+  const fs::path path = dir.path() / "Old.sh3d";
   writeZip(path, {{"Home", "serialized java"}});
   ImportIssues issues;
   kb::Result<std::vector<CorpusScene>> scenes = readSh3dHome(path.string(), issues);

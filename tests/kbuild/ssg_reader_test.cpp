@@ -4,6 +4,8 @@
 #include "kbuild/ssg_reader.h"
 
 #include <gtest/gtest.h>
+
+#include "kb/kb_fixture.h"
 #include <unistd.h>
 
 #include <algorithm>
@@ -315,17 +317,7 @@ TEST(SsgReader, FailsForAMissingFileNamingIt) {
   EXPECT_NE(scene.error().message.find("/nonexistent/scene.ssg"), std::string::npos);
 }
 
-/// A temporary folder removed at the end of the test.
-struct TempDir {
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("ssg_reader_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  fs::path path;
-};
+using kbtest::TempDir;
 
 TEST(SsgUnitScale, IsTheRatioOfRealToMeasuredDeskTops) {
   TempDir dir;
@@ -335,7 +327,7 @@ TEST(SsgUnitScale, IsTheRatioOfRealToMeasuredDeskTops) {
     const double top = 3.25 + 48 + i;  // desk tops 48..52 units above the floor: median 50
     models[1].top = "50 100 " + std::to_string(top) + " 150 100 " + std::to_string(top) +
                     " 150 160 " + std::to_string(top) + " 50 160 " + std::to_string(top);
-    const fs::path file = dir.path / ("scene" + std::to_string(i) + ".ssg");
+    const fs::path file = dir.path() / ("scene" + std::to_string(i) + ".ssg");
     std::ofstream(file) << sceneText(models);
     paths.push_back(file);
   }
@@ -350,7 +342,7 @@ TEST(SsgUnitScale, IsTheRatioOfRealToMeasuredDeskTops) {
 
 TEST(SsgUnitScale, IsNaNWithoutEnoughReferenceFurniture) {
   TempDir dir;
-  const fs::path file = dir.path / "one.ssg";
+  const fs::path file = dir.path() / "one.ssg";
   std::ofstream(file) << sceneText(deskScene());
   EXPECT_TRUE(std::isnan(estimateSsgUnitScale({file.string()})));
   EXPECT_TRUE(std::isnan(estimateSsgUnitScale({})));
