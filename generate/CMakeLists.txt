@@ -6,9 +6,10 @@ pkg_check_modules(LINK_GRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
 
 # Scene output and judgement (scene JSON, GLB, preview, camera, metrics) and the generation
 # pipeline (inference, model selection, layout, evaluation). Embree stays inside
-# raycast_embree.cpp, tinygltf inside model_mesh.cpp and scene_glb.cpp, stb inside
+# raycast_embree.cpp, CGAL inside mesh_collision_cgal.cpp, tinygltf inside model_mesh.cpp and scene_glb.cpp, stb inside
 # render_preview.cpp.
 find_package(embree 3 REQUIRED)
+find_package(CGAL REQUIRED)
 find_package(TinyGLTF REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 set(GENERATE_SCENE_SOURCES
@@ -17,6 +18,11 @@ set(GENERATE_SCENE_SOURCES
   scene_json.cpp
   scene_geometry.cpp
   relations.cpp
+  box_tests.cpp
+  mesh_collision_cgal.cpp
+  walkable.cpp
+  plausibility.cpp
+  gold_case.cpp
   metrics.cpp
   model_mesh.cpp
   raycast_embree.cpp
@@ -33,6 +39,8 @@ set(GENERATE_PIPELINE_SOURCES
   layout.cpp
   generator.cpp
   evaluation.cpp
+  eval_report_html.cpp
+  eval_baseline.cpp
 )
 
 # Interactive editing (docs/editing.md): the editor, its operations, object resolution and
@@ -61,12 +69,12 @@ add_library(generate
 add_library(sceneseer::generate ALIAS generate)
 target_include_directories(generate PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR embree TinyGLTF::TinyGLTF PkgConfig::STB
+target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR embree CGAL::CGAL TinyGLTF::TinyGLTF PkgConfig::STB
                                                    nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
-add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp)
+add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp tool/judge_commands.cpp)
 set_target_properties(generate_tool PROPERTIES OUTPUT_NAME generate RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-target_link_libraries(generate_tool PRIVATE generate kb CLI11::CLI11 sceneseer_warnings)
+target_link_libraries(generate_tool PRIVATE generate kb CLI11::CLI11 nlohmann_json::nlohmann_json sceneseer_warnings)
 # Line editing and history for `generate edit`: libedit (BSD licence, Debian libedit-dev,
 # installed by scripts/setup.sh) through its readline-compatible interface.
 pkg_check_modules(LIBEDIT IMPORTED_TARGET libedit)

@@ -8,7 +8,8 @@
 #include "generate/camera.h"
 #include "generate/inference.h"
 #include "generate/layout.h"
-#include "generate/metrics.h"
+#include "generate/box_tests.h"
+#include "generate/plausibility.h"
 #include "generate/model_selection.h"
 #include "generate/object_resolution.h"
 #include "generate/relations.h"
@@ -164,7 +165,11 @@ void carryChildren(Scene& scene, const std::string& id, const kb::OrientedBox& o
 int collisionCount(const Scene& scene, const kb::KnowledgeBase& kb) {
   auto g = sceneGeometry(scene, &kb);
   if (!g) return 1 << 20;
-  Plausibility p = plausibility(*g);
+  PlausibilityContext context;
+  context.scene = &scene;
+  context.kb = &kb;
+  context.walkable = false;
+  Plausibility p = plausibility(*g, context);
   return p.collision.met + p.unsupported.met + p.out_of_room.met;
 }
 

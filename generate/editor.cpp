@@ -40,7 +40,11 @@ bool placementChanged(const SceneObject& a, const SceneObject& b) {
 kb::Result<std::vector<std::string>> implausible(const Scene& scene, const kb::KnowledgeBase& kb) {
   auto g = sceneGeometry(scene, &kb);
   if (!g) return g.error();
-  Plausibility p = plausibility(*g);
+  PlausibilityContext context;
+  context.scene = &scene;
+  context.kb = &kb;
+  context.walkable = false;
+  Plausibility p = plausibility(*g, context);
   std::vector<std::string> ids;
   for (const std::string& id : p.colliding_ids) ids.push_back(id + " (colliding)");
   for (const std::string& id : p.unsupported_ids) ids.push_back(id + " (unsupported)");

@@ -1,9 +1,12 @@
-// The evaluation runner: generate, judge, average, print.
+// The evaluation runner: generate, apply the case's commands, judge, average per gold file and
+// in total, print. One case at a time; the judge builds mesh trees only for touching pairs.
 #include "generate/evaluation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "generate/editor.h"
@@ -19,168 +22,270 @@ struct Mean {
   double sum = 0;
   int n = 0;
   void add(const Figure& f) {
-    if (f.total > 0) {
-      sum += f.rate();
-      ++n;
-    }
+    if (f.total > 0) sum += f.rate(), ++n;
   }
-  void add(double v) {
-    sum += v;
-    ++n;
-  }
+  void add(double v) { sum += v, ++n; }
   double value() const { return n ? sum / n : 0; }
 };
 
+/// Generates the case's scene and applies its commands; fills result.error on failure.
+std::optional<Scene> makeScene(const GoldCase& gold, const ParsedText& parsed, const TextParser& parser,
+                               const kb::KnowledgeBase& kb, const EvalOptions& options, Condition condition,
+                               EvalCaseResult& result, CaseInputs& inputs) {
+  GenerateOptions g;
+  g.condition = condition;
+  g.seed = options.seed;
+  g.kb_label = options.kb_label;
+  kb::Result<Scene> made = generateScene(parsed, gold.text, kb, g);
+  if (!made) {
+    result.error = made.error().message;
+    return std::nullopt;
+  }
+  if (gold.commands.empty()) return std::move(made).value();
+  EditorOptions editing;
+  editing.seed = options.seed;
+  editing.ray_visibility = false;
+  Editor editor(kb, parser, std::move(made).value(), editing);
+  for (const std::string& command : gold.commands) {
+    kb::Result<EditStep> step = editor.apply(command);
+    if (step) ++inputs.commands_applied;
+    else inputs.command_failures.push_back("command \"" + command + "\" not applied: " + step.error().message);
+  }
+  return editor.scene();
+}
+
+kb::Result<EvalCaseResult> runCase(const GoldCase& gold, const TextParser& parser, const kb::KnowledgeBase& kb,
+                                   const EvalOptions& options, Condition condition) {
+  EvalCaseResult result;
+  result.id = gold.id;
+  result.file = gold.file;
+  result.text = gold.text;
+  result.condition = condition;
+  const auto start = std::chrono::steady_clock::now();
+  kb::Result<ParsedText> parsed = parser.parse(gold.text);
+  CaseInputs inputs;
+  inputs.walkable = options.walkable;
+  std::optional<Scene> scene;
+  if (!parsed) result.error = parsed.error().message;
+  else scene = makeScene(gold, *parsed, parser, kb, options, condition, result, inputs);
+  const SceneTemplate* parse = parsed ? &parsed->scene : nullptr;
+  if (scene) {
+    inputs.parsed = parse;
+    kb::Result<CaseFigures> figures = evaluateCase(gold, *scene, kb, inputs);
+    if (!figures) return figures.error();
+    result.figures = std::move(figures).value();
+    result.generated = true;
+  } else {
+    result.figures = noSceneFigures(gold, parse, result.error);
+  }
+  result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (scene && !options.out_dir.empty()) {
+    const fs::path dir = fs::path(options.out_dir) / conditionName(condition) / gold.id;
+    OutputOptions out;
+    out.png = options.previews;
+    kb::Result<std::vector<std::string>> written = writeSceneOutputs(*scene, kb, dir.string(), out);
+    if (written) {
+      for (const std::string& path : *written) {
+        if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0) result.scene_path = path;
+        if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".png") == 0) result.preview_path = path;
+      }
+    }
+  }
+  return result;
+}
+
 }  // namespace
+
+ConditionSummary summarise(const std::vector<const EvalCaseResult*>& cases, Condition condition) {
+  Mean recall, counts, attrs, relations, absent, commands, noscene, placed, collide, overlap, unsupported, out,
+      overhang, wall, oddsup, size, standin, nav, access, ms;
+  int n = 0;
+  for (const EvalCaseResult* c : cases) {
+    if (c->condition != condition) continue;
+    ++n;
+    const CaseFigures& f = c->figures;
+    recall.add(f.object_recall);
+    counts.add(f.count_accuracy);
+    attrs.add(f.attribute_accuracy);
+    relations.add(f.relation_satisfaction);
+    absent.add(f.absent_accuracy);
+    commands.add(f.command_rate);
+    placed.add(f.placed);
+    noscene.add(f.no_scene ? 1.0 : 0.0);
+    ms.add(c->ms);
+    if (!c->generated) continue;
+    const Plausibility& p = f.plausibility;
+    collide.add(p.collision);
+    overlap.add(p.box_overlap);
+    unsupported.add(p.unsupported);
+    out.add(p.out_of_room);
+    overhang.add(p.overhang);
+    wall.add(p.wall_misuse);
+    oddsup.add(p.odd_support);
+    size.add(p.size_outlier);
+    standin.add(p.stand_in);
+    nav.add(p.navigability);
+    access.add(p.accessibility);
+  }
+  ConditionSummary s;
+  s.condition = condition;
+  s.cases = n;
+  s.object_recall = recall.value(), s.count_accuracy = counts.value(), s.attribute_accuracy = attrs.value();
+  s.relation_satisfaction = relations.value(), s.absent_accuracy = absent.value();
+  s.command_rate = commands.value(), s.no_scene_rate = noscene.value(), s.placed_rate = placed.value();
+  s.collision_rate = collide.value(), s.box_overlap_rate = overlap.value();
+  s.unsupported_rate = unsupported.value(), s.out_of_room_rate = out.value(), s.overhang_rate = overhang.value();
+  s.wall_misuse_rate = wall.value(), s.odd_support_rate = oddsup.value(), s.size_outlier_rate = size.value();
+  s.stand_in_rate = standin.value(), s.navigability = nav.value(), s.accessibility_rate = access.value();
+  s.ms_per_scene = ms.value();
+  return s;
+}
 
 kb::Result<EvalReport> evaluateCases(const std::vector<GoldCase>& cases, const TextParser& parser,
                                      const kb::KnowledgeBase& kb, const EvalOptions& options) {
   EvalReport report;
   for (Condition condition : options.conditions) {
-    Mean recall, counts, attrs, relations, absent, collide, unsupported, out, overhang, ms;
-    int n = 0;
     for (const GoldCase& gold : cases) {
-      EvalCaseResult result;
-      result.id = gold.id;
-      result.condition = condition;
-      auto start = std::chrono::steady_clock::now();
-      auto parsed = parser.parse(gold.text);
-      std::optional<Scene> scene;
-      std::vector<std::string> edit_failures;
-      if (!parsed) {
-        result.error = parsed.error().message;
-      } else {
-        GenerateOptions g;
-        g.condition = condition;
-        g.seed = options.seed;
-        g.kb_label = options.kb_label;
-        auto made = generateScene(parsed.value(), gold.text, kb, g);
-        if (made) scene = std::move(made).value();
-        else result.error = made.error().message;
-        // Edit cases: apply the commands in order and judge the final scene.
-        if (scene && !gold.commands.empty()) {
-          EditorOptions editing;
-          editing.seed = options.seed;
-          editing.ray_visibility = false;
-          Editor editor(kb, parser, std::move(*scene), editing);
-          for (const std::string& command : gold.commands) {
-            if (auto step = editor.apply(command); !step) {
-              edit_failures.push_back("command \"" + command + "\" not applied: " + step.error().message);
-            }
-          }
-          scene = editor.scene();
-        }
-      }
-      if (scene) {
-        auto figures = evaluateCase(gold, *scene, kb);
-        if (!figures) return figures.error();
-        result.figures = std::move(figures).value();
-        for (const std::string& f : edit_failures) result.figures.failed.push_back(f);
-        result.generated = true;
-      } else {
-        // Nothing made: every gold object and relation counts as missed.
-        result.figures.object_recall = {0, static_cast<int>(gold.objects.size())};
-        result.figures.count_accuracy = {0, static_cast<int>(gold.objects.size())};
-        result.figures.relation_satisfaction = {0, static_cast<int>(gold.relations.size())};
-        result.figures.failed.push_back("no scene: " + result.error);
-      }
-      result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      if (scene && !options.out_dir.empty()) {
-        const fs::path dir = fs::path(options.out_dir) / conditionName(condition) / gold.id;
-        OutputOptions out;
-        out.png = options.previews;
-        auto written = writeSceneOutputs(*scene, kb, dir.string(), out);
-        if (written && !written->empty()) result.scene_path = written->front();
-      }
-      const CaseFigures& f = result.figures;
-      recall.add(f.object_recall);
-      counts.add(f.count_accuracy);
-      attrs.add(f.attribute_accuracy);
-      relations.add(f.relation_satisfaction);
-      absent.add(f.absent_accuracy);
-      if (result.generated) {
-        collide.add(f.plausibility.collision);
-        unsupported.add(f.plausibility.unsupported);
-        out.add(f.plausibility.out_of_room);
-        overhang.add(f.plausibility.overhang);
-      }
-      ms.add(result.ms);
-      ++n;
-      report.cases.push_back(std::move(result));
+      kb::Result<EvalCaseResult> result = runCase(gold, parser, kb, options, condition);
+      if (!result) return result.error();
+      report.cases.push_back(std::move(result).value());
     }
-    ConditionSummary s;
-    s.condition = condition;
-    s.cases = n;
-    s.object_recall = recall.value();
-    s.count_accuracy = counts.value();
-    s.attribute_accuracy = attrs.value();
-    s.relation_satisfaction = relations.value();
-    s.absent_accuracy = absent.value();
-    s.collision_rate = collide.value();
-    s.unsupported_rate = unsupported.value();
-    s.out_of_room_rate = out.value();
-    s.overhang_rate = overhang.value();
-    s.ms_per_scene = ms.value();
-    report.conditions.push_back(s);
   }
+  std::vector<std::string> files;
+  for (const GoldCase& gold : cases)
+    if (std::find(files.begin(), files.end(), gold.file) == files.end()) files.push_back(gold.file);
+  std::vector<const EvalCaseResult*> all;
+  for (const EvalCaseResult& c : report.cases) all.push_back(&c);
+  for (const std::string& file : files) {
+    EvalTable table{file, {}};
+    std::vector<const EvalCaseResult*> mine;
+    for (const EvalCaseResult* c : all)
+      if (c->file == file) mine.push_back(c);
+    for (Condition condition : options.conditions) table.conditions.push_back(summarise(mine, condition));
+    report.files.push_back(std::move(table));
+  }
+  for (Condition condition : options.conditions) report.conditions.push_back(summarise(all, condition));
   return report;
 }
 
-std::string formatEvalTable(const EvalReport& report) {
+namespace {
+
+std::string tableText(const std::vector<ConditionSummary>& rows) {
   std::string text;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-11s %5s %8s %7s %6s %10s %8s %12s %6s %9s %9s\n", "condition", "cases",
-                "objects", "counts", "attrs", "relations", "collide", "unsupported", "out", "overhang", "ms/scene");
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%-11s %5s %7s %6s %5s %9s %6s %8s %7s %6s %7s %7s %11s %5s %8s %5s %6s %5s %7s %5s %6s %9s\n",
+                "condition", "cases", "objects", "counts", "attrs", "relations", "absent", "commands", "noscene",
+                "placed", "collide", "overlap", "unsupported", "out", "overhang", "wall", "oddsup", "size",
+                "standin", "nav", "access", "ms/scene");
   text += line;
-  for (const ConditionSummary& s : report.conditions) {
-    std::snprintf(line, sizeof line, "%-11s %5d %8.3f %7.3f %6.3f %10.3f %8.3f %12.3f %6.3f %9.3f %9.1f\n",
+  for (const ConditionSummary& s : rows) {
+    std::snprintf(line, sizeof line,
+                  "%-11s %5d %7.3f %6.3f %5.3f %9.3f %6.3f %8.3f %7.3f %6.3f %7.3f %7.3f %11.3f %5.3f %8.3f "
+                  "%5.3f %6.3f %5.3f %7.3f %5.3f %6.3f %9.1f\n",
                   conditionName(s.condition), s.cases, s.object_recall, s.count_accuracy, s.attribute_accuracy,
-                  s.relation_satisfaction, s.collision_rate, s.unsupported_rate, s.out_of_room_rate,
-                  s.overhang_rate, s.ms_per_scene);
+                  s.relation_satisfaction, s.absent_accuracy, s.command_rate, s.no_scene_rate, s.placed_rate,
+                  s.collision_rate, s.box_overlap_rate, s.unsupported_rate, s.out_of_room_rate, s.overhang_rate,
+                  s.wall_misuse_rate, s.odd_support_rate, s.size_outlier_rate, s.stand_in_rate, s.navigability,
+                  s.accessibility_rate, s.ms_per_scene);
     text += line;
   }
   return text;
 }
 
+nlohmann::json summaryObject(const ConditionSummary& s) {
+  return {{"cases", s.cases},
+          {"object_recall", s.object_recall},
+          {"count_accuracy", s.count_accuracy},
+          {"attribute_accuracy", s.attribute_accuracy},
+          {"relation_satisfaction", s.relation_satisfaction},
+          {"absent_accuracy", s.absent_accuracy},
+          {"command_rate", s.command_rate},
+          {"no_scene_rate", s.no_scene_rate},
+          {"placed_rate", s.placed_rate},
+          {"collision_rate", s.collision_rate},
+          {"box_overlap_rate", s.box_overlap_rate},
+          {"unsupported_rate", s.unsupported_rate},
+          {"out_of_room_rate", s.out_of_room_rate},
+          {"overhang_rate", s.overhang_rate},
+          {"wall_misuse_rate", s.wall_misuse_rate},
+          {"odd_support_rate", s.odd_support_rate},
+          {"size_outlier_rate", s.size_outlier_rate},
+          {"stand_in_rate", s.stand_in_rate},
+          {"navigability", s.navigability},
+          {"accessibility_rate", s.accessibility_rate},
+          {"ms_per_scene", s.ms_per_scene}};
+}
+
+nlohmann::json conditionsObject(const std::vector<ConditionSummary>& rows) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const ConditionSummary& s : rows) out[conditionName(s.condition)] = summaryObject(s);
+  return out;
+}
+
+nlohmann::json caseObject(const EvalCaseResult& c) {
+  using nlohmann::json;
+  const CaseFigures& f = c.figures;
+  const Plausibility& p = f.plausibility;
+  auto figure = [](const Figure& x) { return x.total > 0 ? json(x.rate()) : json(nullptr); };
+  auto judged = [&](const Figure& x) { return c.generated ? figure(x) : json(nullptr); };
+  json figures = {{"object_recall", figure(f.object_recall)},
+                  {"count_accuracy", figure(f.count_accuracy)},
+                  {"attribute_accuracy", figure(f.attribute_accuracy)},
+                  {"relation_satisfaction", figure(f.relation_satisfaction)},
+                  {"absent_accuracy", figure(f.absent_accuracy)},
+                  {"command_rate", figure(f.command_rate)},
+                  {"no_scene_rate", f.no_scene ? 1.0 : 0.0},
+                  {"placed_rate", figure(f.placed)},
+                  {"collision_rate", judged(p.collision)},
+                  {"box_overlap_rate", judged(p.box_overlap)},
+                  {"unsupported_rate", judged(p.unsupported)},
+                  {"out_of_room_rate", judged(p.out_of_room)},
+                  {"overhang_rate", judged(p.overhang)},
+                  {"wall_misuse_rate", judged(p.wall_misuse)},
+                  {"odd_support_rate", judged(p.odd_support)},
+                  {"size_outlier_rate", judged(p.size_outlier)},
+                  {"stand_in_rate", judged(p.stand_in)},
+                  {"navigability", c.generated ? json(p.navigability) : json(nullptr)},
+                  {"accessibility_rate", judged(p.accessibility)},
+                  {"ms_per_scene", c.ms}};
+  std::vector<std::string> failed = f.failed;
+  failed.insert(failed.end(), p.findings.begin(), p.findings.end());
+  return {{"id", c.id},
+          {"file", c.file},
+          {"text", c.text},
+          {"condition", conditionName(c.condition)},
+          {"scene", c.scene_path.empty() ? json(nullptr) : json(c.scene_path)},
+          {"preview", c.preview_path.empty() ? json(nullptr) : json(c.preview_path)},
+          {"error", c.error},
+          {"figures", figures},
+          {"failed", failed}};
+}
+
+}  // namespace
+
+std::string formatEvalTable(const EvalReport& report) {
+  std::string text;
+  if (report.files.size() > 1) {
+    for (const EvalTable& t : report.files) text += t.name + "\n" + tableText(t.conditions) + "\n";
+    text += "total\n";
+  }
+  return text + tableText(report.conditions);
+}
+
 std::string evalReportJson(const EvalReport& report) {
   using nlohmann::json;
-  json conditions = json::object();
-  for (const ConditionSummary& s : report.conditions) {
-    conditions[conditionName(s.condition)] = {
-        {"cases", s.cases},
-        {"object_recall", s.object_recall},
-        {"count_accuracy", s.count_accuracy},
-        {"attribute_accuracy", s.attribute_accuracy},
-        {"relation_satisfaction", s.relation_satisfaction},
-        {"absent_accuracy", s.absent_accuracy},
-        {"collision_rate", s.collision_rate},
-        {"unsupported_rate", s.unsupported_rate},
-        {"out_of_room_rate", s.out_of_room_rate},
-        {"overhang_rate", s.overhang_rate},
-        {"ms_per_scene", s.ms_per_scene}};
-  }
+  json files = json::object();
+  for (const EvalTable& t : report.files) files[t.name] = {{"conditions", conditionsObject(t.conditions)}};
   json cases = json::array();
-  for (const EvalCaseResult& c : report.cases) {
-    const CaseFigures& f = c.figures;
-    auto figure = [](const Figure& x) { return x.total > 0 ? json(x.rate()) : json(nullptr); };
-    cases.push_back({{"id", c.id},
-                     {"condition", conditionName(c.condition)},
-                     {"scene", c.scene_path.empty() ? json(nullptr) : json(c.scene_path)},
-                     {"figures",
-                      {{"object_recall", figure(f.object_recall)},
-                       {"count_accuracy", figure(f.count_accuracy)},
-                       {"attribute_accuracy", figure(f.attribute_accuracy)},
-                       {"relation_satisfaction", figure(f.relation_satisfaction)},
-                       {"absent_accuracy", figure(f.absent_accuracy)},
-                       {"collision_rate", figure(f.plausibility.collision)},
-                       {"unsupported_rate", figure(f.plausibility.unsupported)},
-                       {"out_of_room_rate", figure(f.plausibility.out_of_room)},
-                       {"overhang_rate", figure(f.plausibility.overhang)},
-                       {"ms", c.ms}}},
-                     {"failed", f.failed}});
-  }
-  json out = {{"conditions", conditions}, {"cases", cases}, {"notes", report.notes}};
-  return out.dump(2);
+  for (const EvalCaseResult& c : report.cases) cases.push_back(caseObject(c));
+  json out = {{"conditions", conditionsObject(report.conditions)},
+              {"files", files},
+              {"cases", cases},
+              {"notes", report.notes}};
+  return out.dump(2, ' ', false, json::error_handler_t::replace);
 }
+
+std::string summaryJson(const ConditionSummary& summary) { return summaryObject(summary).dump(2); }
 
 }  // namespace generate

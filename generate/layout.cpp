@@ -6,7 +6,8 @@
 #include <map>
 #include <set>
 
-#include "generate/metrics.h"
+#include "generate/box_tests.h"
+#include "generate/plausibility.h"
 #include "generate/relations.h"
 #include "generate/scene_geometry.h"
 #include "kb/priors.h"

@@ -145,23 +145,16 @@ bool aroundBoxes(const std::vector<kb::OrientedBox>& a, const kb::OrientedBox& b
   }
   if (angles.size() < 2) return false;
 
-  // Three or more: no half-plane holds them all (largest circular gap below 180 degrees).
+  // Two: opposite within 45 degrees.
+  if (angles.size() == 2) {
+    return std::abs(kb::wrapAngle(angles[1] - angles[0])) >= kPi - Tol::kFrontAngleDeg * kPi / 180;
+  }
+  // Three or more: they surround B, every gap between consecutive directions below 180
+  // degrees (no fallback to a pair: six chairs bunched on two sides are not around).
   std::sort(angles.begin(), angles.end());
-  if (angles.size() >= 3) {
-    double largest = angles.front() + 2 * kPi - angles.back();
-    for (size_t i = 1; i < angles.size(); ++i)
-      largest = std::max(largest, angles[i] - angles[i - 1]);
-    if (largest < kPi) return true;
-  }
-  // Two (or any pair): opposite within 45 degrees.
-  for (size_t i = 0; i < angles.size(); ++i) {
-    for (size_t j = i + 1; j < angles.size(); ++j) {
-      if (std::abs(kb::wrapAngle(angles[j] - angles[i])) >= kPi - Tol::kFrontAngleDeg * kPi / 180) {
-        return true;
-      }
-    }
-  }
-  return false;
+  double largest = angles.front() + 2 * kPi - angles.back();
+  for (size_t i = 1; i < angles.size(); ++i) largest = std::max(largest, angles[i] - angles[i - 1]);
+  return largest < kPi;
 }
 
 int againstWallIndex(const kb::OrientedBox& a, bool a_has_front, const kb::Polygon2& room) {

@@ -45,6 +45,8 @@ kb::Result<SceneGeometry> sceneGeometry(const Scene& scene, const kb::KnowledgeB
     b.id = o.id;
     b.category = o.category;
     b.model_id = o.model_id;
+    b.model_category = o.category;
+    b.stand_in = o.model_id.empty() || kb != nullptr;  // settled below once the record is read
     b.box = o.box();
     b.has_front = o.has_front;
     b.support_parent = o.support_parent;
@@ -60,6 +62,8 @@ kb::Result<SceneGeometry> sceneGeometry(const Scene& scene, const kb::KnowledgeB
       }
       if (it->second) {
         const kb::ModelRecord& m = *it->second;
+        b.model_category = m.category;
+        b.stand_in = m.source == kb::ModelSource::Procedural;
         const double sx = m.size_m.x > 0 ? o.size_m.x / m.size_m.x : 1;
         const double sy = m.size_m.y > 0 ? o.size_m.y / m.size_m.y : 1;
         const double sz = m.size_m.z > 0 ? o.size_m.z / m.size_m.z : 1;

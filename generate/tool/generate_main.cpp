@@ -2,10 +2,12 @@
 //   generate "TEXT" -o DIR    the main job: a scene from a description (scene.json, scene.glb,
 //                             preview.png in DIR; --samples K writes K alternatives)
 //   generate parse "TEXT"     the scene template or operations the text states
-//   generate eval CASES.jsonl the metrics table of ../shared/design/metrics.md
+//   generate eval CASES.jsonl... the metrics tables of ../shared/design/metrics.md
+//   generate check SCENE.json the plausibility figures of one scene, every offence in words
 //   generate edit SCENE.json  edit a scene with commands (edit_command.h, docs/editing.md)
-// Exit codes: 0 done; 1 the KB or lexicon could not be loaded, or files could not be
-// written; 2 bad flags; 3 the text could not be used (the message says which words and why).
+// Exit codes: 0 done (check: no defect); 1 the KB or lexicon could not be loaded, or files could not be
+// written; 2 bad flags; 3 the text could not be used (the message says which words and why);
+// 4 check found defects.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include <iostream>
 
 #include "edit_command.h"
+#include "judge_commands.h"
 #include "generate/evaluation.h"
 #include "generate/generator.h"
 #include "generate/lexicon.h"
@@ -100,16 +103,6 @@ struct GenerateSettings {
   bool quiet = false;
 };
 
-struct EvalSettings {
-  std::string cases;
-  std::string kb_path;
-  std::string condition = "full";
-  std::string out_dir;
-  long long seed = 1;
-  bool json = false;
-  bool previews = false;
-};
-
 // The KB the user chose (or the default), with a message saying how to build one.
 std::unique_ptr<kb::KnowledgeBase> openKb(std::string& kb_path) {
   if (kb_path.empty()) kb_path = kb::defaultKbPath();
@@ -180,49 +173,6 @@ int runGenerate(GenerateSettings settings) {
   return 0;
 }
 
-int runEval(EvalSettings settings) {
-  auto kb = openKb(settings.kb_path);
-  if (!kb) return 1;
-  auto cases = generate::readGoldCases(settings.cases);
-  if (!cases) {
-    std::fprintf(stderr, "generate: %s\n", cases.error().message.c_str());
-    return 1;
-  }
-  generate::EvalOptions options;
-  if (settings.condition == "all") {
-    options.conditions = generate::allConditions();
-  } else if (auto c = generate::conditionFromName(settings.condition)) {
-    options.conditions = {*c};
-  } else {
-    std::fprintf(stderr, "generate: unknown condition '%s'\n", settings.condition.c_str());
-    return 2;
-  }
-  options.seed = settings.seed;
-  options.out_dir = settings.out_dir;
-  options.kb_label = settings.kb_path;
-  options.previews = settings.previews;
-  auto lexicon = loadLexicon(*kb);
-  if (!lexicon) return 1;
-  generate::TextParser parser(*lexicon);
-  auto report = generate::evaluateCases(*cases, parser, *kb, options);
-  if (!report) {
-    std::fprintf(stderr, "generate: %s\n", report.error().message.c_str());
-    return 1;
-  }
-  if (settings.json) {
-    std::cout << generate::evalReportJson(*report) << "\n";
-    return 0;
-  }
-  std::cout << generate::formatEvalTable(*report);
-  for (const auto& c : report->cases) {
-    for (const std::string& f : c.figures.failed) {
-      std::printf("  %s [%s]: %s\n", c.id.c_str(), generate::conditionName(c.condition), f.c_str());
-    }
-  }
-  for (const std::string& note : report->notes) std::printf("  note: %s\n", note.c_str());
-  return 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -240,13 +190,22 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet,-q", gen.quiet, "Print nothing on success");
   EvalSettings eval;
   CLI::App* eval_command = app.add_subcommand("eval", "Run gold cases and print the metrics table");
-  eval_command->add_option("cases", eval.cases, "Cases in JSON Lines (../shared/eval/dev.jsonl)")->required();
+  eval_command->add_option("cases", eval.cases, "Gold files in JSON Lines (../shared/eval/dev.jsonl ...)")->required();
   eval_command->add_option("--kb", eval.kb_path, "KB file");
   eval_command->add_option("--condition", eval.condition, "A condition or 'all'")->capture_default_str();
   eval_command->add_option("--out", eval.out_dir, "Keep every case's scene files here");
   eval_command->add_option("--seed", eval.seed, "Random seed")->capture_default_str();
   eval_command->add_flag("--json", eval.json, "Print the JSON report");
   eval_command->add_flag("--previews", eval.previews, "Render previews of kept scenes");
+  eval_command->add_option("--report", eval.report_dir, "Write an HTML report (index.html, previews) into this folder");
+  eval_command->add_option("--baseline", eval.baseline, "Fail (exit 5) when a figure is worse than this baseline");
+  eval_command->add_option("--tolerance", eval.tolerance, "Allowed drop below the baseline")->capture_default_str();
+  eval_command->add_option("--write-baseline", eval.write_baseline, "Record this run's figures as a baseline");
+  CheckSettings check;
+  CLI::App* check_command = app.add_subcommand("check", "Judge one scene: collisions, support, walls, sizes, floor");
+  check_command->add_option("scene", check.scene_path, "The scene JSON")->required();
+  check_command->add_option("--kb", check.kb_path, "KB file");
+  check_command->add_flag("--json", check.json, "Print JSON");
   ParseSettings parse;
   CLI::App* parse_command = app.add_subcommand("parse", "Parse a description or edit command and print what it states");
   parse_command->add_option("text", parse.text, "The text (quote it)")->required();
@@ -271,6 +230,7 @@ int main(int argc, char** argv) {
   }
   if (*parse_command) return runParse(parse);
   if (*eval_command) return runEval(eval);
+  if (*check_command) return runCheck(check);
   if (*edit_command) return runEdit(edit);
   if (gen.text.empty()) {
     std::fprintf(stderr, "generate: give a description, e.g. generate \"There is a desk with a lamp.\" -o out/\n%s",

@@ -11,6 +11,8 @@ add_executable(generate_tests
   regression_test.cpp
   scene_output_test.cpp
   metrics_test.cpp
+  plausibility_test.cpp
+  judge_tool_test.cpp
   camera_test.cpp
   render_test.cpp
   editor_test.cpp

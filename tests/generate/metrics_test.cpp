@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "generate/model_fixture.h"
+#include "generate/box_tests.h"
 #include "generate/relations.h"
 
 namespace generate {
@@ -220,11 +221,12 @@ TEST(Plausibility, OverlappingBoxesCollideButAChildOnItsParentDoesNot) {
   EXPECT_EQ(p.collision.met, 0);
   EXPECT_EQ(p.unsupported.met, 0);
 
-  // Books inside their bookcase are not a collision with it.
+  // Without a mesh, a bookcase is a solid box: a book inside it is a collision (the mesh
+  // test with a real bookcase finds the shelf space free; plausibility_test.cpp).
   const Scene shelf =
       room({object("bookcase", "bookcase", {1, 2.8, 0}, {0.8, 0.3, 1.8}),
             object("book", "book", {1, 2.8, 0.4}, {0.2, 0.15, 0.25}, 0, "bookcase")});
-  EXPECT_EQ(plausibility(geometryOf(shelf)).collision.met, 0);
+  EXPECT_EQ(plausibility(geometryOf(shelf)).collision.met, 2);
 
   // Touching is not interpenetrating.
   EXPECT_FALSE(boxesCollide({{1, 1, 0}, 0, {1, 1, 1}}, {{2, 1, 0}, 0, {1, 1, 1}}));
@@ -291,6 +293,17 @@ TEST(GoldCase, ReadsTheSharedDevCases) {
   kb::Result<std::vector<GoldCase>> cases = readGoldCases(path);
   ASSERT_TRUE(cases.ok()) << cases.error().message;
   EXPECT_GT(cases->size(), 10u);
+}
+
+TEST(GoldCase, ReadsTheProjectsOwnSetOfMoreThan150Cases) {
+  size_t total = 0;
+  for (const char* name : {"descriptions.jsonl", "edits.jsonl"}) {
+    const std::string path = std::string(SCENESEER_TEST_DATA_DIR) + "/eval/" + name;
+    kb::Result<std::vector<GoldCase>> cases = readGoldCases(path);
+    ASSERT_TRUE(cases.ok()) << cases.error().message;
+    total += cases->size();
+  }
+  EXPECT_GE(total, 150u);
 }
 
 Scene goldScene() {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 
@@ -12,16 +13,30 @@
 namespace gentest {
 
 void writeBoxGlb(const std::string& path, kb::Vec3 size, std::array<double, 3> colour) {
-  // 8 corners in glTF coordinates (x, z, -y), 12 triangles.
-  const float w = static_cast<float>(size.x / 2), d = static_cast<float>(size.y / 2),
-              h = static_cast<float>(size.z);
+  writePartsGlb(path, {{{0, 0, 0}, size}}, colour);
+}
+
+void writePartsGlb(const std::string& path, const std::vector<BoxPart>& parts,
+                   std::array<double, 3> colour) {
+  // 8 corners a part in glTF coordinates (x, z, -y), 12 triangles.
   std::vector<float> p;
-  for (int i = 0; i < 8; ++i) {
-    const float x = (i & 1) ? w : -w, y = (i & 2) ? d : -d, z = (i & 4) ? h : 0;
-    p.insert(p.end(), {x, z, -y});
+  std::vector<uint16_t> idx;
+  float lo[3] = {1e9f, 1e9f, 1e9f}, hi[3] = {-1e9f, -1e9f, -1e9f};
+  const uint16_t box[36] = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                            2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
+  for (const BoxPart& part : parts) {
+    const uint16_t base = static_cast<uint16_t>(p.size() / 3);
+    const double w = part.size.x / 2, d = part.size.y / 2, h = part.size.z;
+    for (int i = 0; i < 8; ++i) {
+      const float x = static_cast<float>(part.bottom_centre.x + ((i & 1) ? w : -w));
+      const float y = static_cast<float>(part.bottom_centre.y + ((i & 2) ? d : -d));
+      const float z = static_cast<float>(part.bottom_centre.z + ((i & 4) ? h : 0));
+      const float g[3] = {x, z, -y};
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], g[k]), hi[k] = std::max(hi[k], g[k]);
+      p.insert(p.end(), {g[0], g[1], g[2]});
+    }
+    for (uint16_t v : box) idx.push_back(static_cast<uint16_t>(base + v));
   }
-  const std::vector<uint16_t> idx = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
-                                     2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
   tinygltf::Model m;
   tinygltf::Buffer buffer;
   buffer.data.resize(p.size() * 4 + idx.size() * 2);
@@ -35,9 +50,9 @@ void writeBoxGlb(const std::string& path, kb::Vec3 size, std::array<double, 3> c
   vi.target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
   m.bufferViews = {vp, vi};
   tinygltf::Accessor ap, ai;
-  ap.bufferView = 0, ap.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT, ap.count = 8,
+  ap.bufferView = 0, ap.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT, ap.count = p.size() / 3,
   ap.type = TINYGLTF_TYPE_VEC3;
-  ap.minValues = {-w, 0, -d}, ap.maxValues = {w, h, d};
+  ap.minValues = {lo[0], lo[1], lo[2]}, ap.maxValues = {hi[0], hi[1], hi[2]};
   ai.bufferView = 1, ai.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
   ai.count = idx.size(), ai.type = TINYGLTF_TYPE_SCALAR;
   m.accessors = {ap, ai};

@@ -7,6 +7,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "kb/geometry.h"
 #include "kb/kb_fixture.h"
@@ -17,6 +18,15 @@ namespace gentest {
 /// Writes a GLB holding one box of the given canonical size (width, depth, height) with its
 /// bottom centre at the origin, in the given base colour (+Y up, as the model store).
 void writeBoxGlb(const std::string& path, kb::Vec3 size, std::array<double, 3> colour);
+
+/// One box of a multi-part model: its bottom centre and size in the canonical frame. [m]
+struct BoxPart {
+  kb::Vec3 bottom_centre;
+  kb::Vec3 size;
+};
+/// Writes a GLB of several boxes (a desk: a top and four legs), one material.
+void writePartsGlb(const std::string& path, const std::vector<BoxPart>& parts,
+                   std::array<double, 3> colour);
 
 /// Model ids of the fixture KB.
 inline constexpr const char* kTable = "test:table";  ///< dining table 1.2 x 0.8 x 0.75, brown

@@ -63,8 +63,8 @@ bool behindBox(const kb::OrientedBox& a, const kb::OrientedBox& b, bool b_has_fr
                const ViewAxes& view);
 /// A's front axis points at B's centre within 30 degrees (false when A has no front).
 bool facingBox(const kb::OrientedBox& a, bool a_has_front, const kb::OrientedBox& b);
-/// Two or more of `a` next_to B, spanning more than 180 degrees around B's centre (three or
-/// more) or opposite within 45 degrees (two).
+/// At least two of `a` next_to B: with two, opposite within 45 degrees; with three or more,
+/// every gap between consecutive directions around B's centre below 180 degrees.
 bool aroundBoxes(const std::vector<kb::OrientedBox>& a, const kb::OrientedBox& b);
 /// A's back face (any side face when it has no front) within 0.05 of a wall of the
 /// counter-clockwise room polygon and parallel to it within 10 degrees. Returns the wall

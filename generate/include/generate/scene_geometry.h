@@ -29,6 +29,11 @@ struct BoxObject {
   std::string id;
   std::string category;
   std::string model_id;
+  /// The KB's category of the model instanced (what the evaluator matches), or `category`
+  /// when there is no model or no KB.
+  std::string model_category;
+  /// No real model: no model id, a model the KB does not have, or a procedural stand-in.
+  bool stand_in = true;
   kb::OrientedBox box;
   bool has_front = true;
   std::string support_parent = "floor";  ///< "floor", "wall", "ceiling" or an object id.
