@@ -7,11 +7,14 @@ pkg_check_modules(LINK_GRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
 # Scene output and judgement (scene JSON, GLB, preview, camera, metrics) and the generation
 # pipeline (inference, model selection, layout, evaluation). Embree stays inside
 # raycast_embree.cpp, CGAL inside mesh_collision_cgal.cpp, tinygltf inside model_mesh.cpp and scene_glb.cpp, stb inside
-# render_preview.cpp.
+# render_preview.cpp, FLANN inside relpos_index_flann.cpp.
 find_package(embree 3 REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(TinyGLTF REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# FLANN's single k-d tree is header-only; its headers need lz4's (serialisation), linked to be safe.
+find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 set(GENERATE_SCENE_SOURCES
   scene.cpp
   atomic_file.cpp
@@ -22,6 +25,8 @@ set(GENERATE_SCENE_SOURCES
   mesh_collision_cgal.cpp
   walkable.cpp
   plausibility.cpp
+  furniture_roles.cpp
+  functional_checks.cpp
   gold_case.cpp
   metrics.cpp
   model_mesh.cpp
@@ -36,7 +41,14 @@ set(GENERATE_PIPELINE_SOURCES
   scene_plan.cpp
   inference.cpp
   model_selection.cpp
+  room_elements.cpp
   layout.cpp
+  layout_room.cpp
+  layout_zones.cpp
+  layout_proposals.cpp
+  layout_score.cpp
+  layout_world.cpp
+  relpos_index_flann.cpp
   generator.cpp
   evaluation.cpp
   eval_report_html.cpp
@@ -69,7 +81,8 @@ add_library(generate
 add_library(sceneseer::generate ALIAS generate)
 target_include_directories(generate PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR embree CGAL::CGAL TinyGLTF::TinyGLTF PkgConfig::STB
+target_include_directories(generate SYSTEM PRIVATE ${FLANN_INCLUDE_DIR})
+target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR embree CGAL::CGAL TinyGLTF::TinyGLTF PkgConfig::STB PkgConfig::LZ4
                                                    nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
 add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp tool/judge_commands.cpp)

@@ -8,6 +8,7 @@
 #include "generate/layout.h"
 #include "generate/model_selection.h"
 #include "generate/render_preview.h"
+#include "generate/room_elements.h"
 #include "generate/scene_glb.h"
 #include "generate/scene_json.h"
 #include "kb/default_paths.h"
@@ -29,6 +30,7 @@ kb::Result<Scene> generateScene(const ParsedText& parsed, const std::string& tex
   if (!plan) return plan.error();
 
   if (kb::Status s = selectModels(plan.value(), kb, ModelSelectionOptions{}, rng); !s) return s.error();
+  addRoomElements(plan.value(), kb, rng);
 
   LayoutOptions layout;
   layout.condition = options.condition;

@@ -15,6 +15,19 @@ namespace {
 
 bool isPlacementSupport(Relation r) { return r == Relation::On || r == Relation::Inside; }
 
+/// Parents the support prior gives a child less often than this are not drawn.
+constexpr double kMinParentShare = 0.05;
+
+bool isA(const kb::KnowledgeBase& kb, const std::string& category, const char* group) {
+  return kb.taxonomy().contains(group) && kb.taxonomy().isA(category, group);
+}
+
+/// Rugs lie on the floor and fireplaces stand on it, whatever the priors' noise says.
+bool floorOnly(const kb::KnowledgeBase& kb, const std::string& category) {
+  return isA(kb, category, "rug") || isA(kb, category, "fireplace") || isA(kb, category, "door");
+}
+
+
 // The scene type under which the objects are most likely, from P_occ; "unknown" without data.
 std::string likeliestSceneType(const std::vector<PlannedObject>& objects, const kb::Priors& priors) {
   std::map<std::string, double> score;
@@ -67,7 +80,7 @@ class Inferrer {
       self.support_stated = true;
       return;
     }
-    if (!priors_ || !usesSupportPriors(options_.condition)) {
+    if (!priors_ || !usesSupportPriors(options_.condition) || floorOnly(kb_, o.category)) {
       o.support = PlannedSupport::Floor;
       return;
     }
@@ -92,6 +105,9 @@ class Inferrer {
           kb_.taxonomy().isA(o.category, item.name)) {
         continue;
       }
+      // Corpus noise (an armchair once seen on a tv stand) and parents smaller than the child
+      // make odd supports: leave them out.
+      if (item.probability < kMinParentShare || smallerThan(item.name, o.category)) continue;
       if (presentInstance(item.name, i) >= 0) {
         w *= 1.5;
       } else if (depth >= options_.max_chain) {
@@ -140,6 +156,14 @@ class Inferrer {
       if (kb_.taxonomy().isA(plan_.objects[j].category, category)) return static_cast<int>(j);
     }
     return -1;
+  }
+
+  /// The parent's typical footprint is smaller than the child's (by the size priors).
+  bool smallerThan(const std::string& parent, const std::string& child) const {
+    if (!priors_) return false;
+    const std::optional<kb::SizePrior> p = priors_->size(parent), c = priors_->size(child);
+    if (!p || !c || p->n == 0 || c->n == 0) return false;
+    return p->width_m * p->depth_m < 0.8 * c->width_m * c->depth_m;
   }
 
   bool plausibleInScene(const std::string& category) const {
@@ -211,7 +235,7 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
     auto b = instances.find(c.b);
     if (c.relation == Relation::OnWall || c.relation == Relation::AgainstWall) {
       for (int i : a->second) {
-        if (c.relation == Relation::OnWall) {
+        if (c.relation == Relation::OnWall && !floorOnly(kb, plan.objects[i].category)) {
           plan.objects[i].support = PlannedSupport::Wall;
           plan.objects[i].support_stated = true;
         }

@@ -94,7 +94,33 @@ Result<std::unique_ptr<Priors>> Priors::load(Database& db, const Taxonomy& taxon
              p->gaps_.push_back({r.text(0), static_cast<int>(r.integer(1)), r.real(2), r.real(3), r.real(4)});
            });
   if (!s) return s.error();
+  // Room statistics are optional: KBs built before the table have none.
+  bool has_rooms = false;
+  s = each("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'room_stats'",
+           [&](Statement&) { has_rooms = true; });
+  if (!s) return s.error();
+  if (has_rooms) {
+    s = each("SELECT scene_type, rooms, area_p10_m2, area_p50_m2, area_p90_m2, coverage_p50, objects_per_m2_p50 "
+             "FROM room_stats",
+             [&](Statement& r) {
+               RoomPrior room;
+               room.rooms = static_cast<int>(r.integer(1));
+               room.area_p10_m2 = r.real(2);
+               room.area_p50_m2 = r.real(3);
+               room.area_p90_m2 = r.real(4);
+               room.coverage_p50 = r.real(5);
+               room.objects_per_m2_p50 = r.real(6);
+               p->rooms_[r.text(0)] = room;
+             });
+    if (!s) return s.error();
+  }
   return p;
+}
+
+std::optional<RoomPrior> Priors::room(const std::string& scene_type) const {
+  auto it = rooms_.find(scene_type);
+  if (it == rooms_.end()) return std::nullopt;
+  return it->second;
 }
 
 bool Priors::empty() const { return support_.empty() && scene_types_.empty(); }

@@ -281,6 +281,16 @@ kb::Status writePriors(kb::Database& db, const MinedPriors& p, const std::vector
     }
   }
   {
+    auto st = prepare("INSERT INTO room_stats(scene_type, rooms, area_p10_m2, area_p50_m2, area_p90_m2, coverage_p50, "
+                      "objects_per_m2_p50) VALUES (?, ?, ?, ?, ?, ?, ?)");
+    if (!st) return st.error();
+    for (const auto& [type, r] : p.rooms) {
+      st->bind(1, type).bind(2, r.rooms).bind(3, r.area_p10).bind(4, r.area_p50).bind(5, r.area_p90);
+      st->bind(6, r.coverage_p50).bind(7, r.objects_per_m2_p50);
+      if (kb::Status s = st->run(); !s) return s;
+    }
+  }
+  {
     auto st = prepare("INSERT INTO relation_stats(relation, pairs, gap_p10_m, gap_p50_m, gap_p90_m) VALUES (?, ?, ?, ?, ?)");
     if (!st) return st.error();
     for (const auto& [relation, g] : p.relation_gaps) {
@@ -327,6 +337,16 @@ kb::Status carryTables(kb::Database& db, const std::string& from, bool models) {
           "INSERT INTO relation_stats SELECT * FROM old.relation_stats;"
           "INSERT INTO import_issues SELECT * FROM old.import_issues WHERE stage = 'corpus';"
           "INSERT OR IGNORE INTO meta SELECT * FROM old.meta WHERE key LIKE 'corpus_%';";
+    // Room statistics came later: a KB built before them has none to carry.
+    bool has_rooms = false;
+    {
+      auto st = db.prepare("SELECT 1 FROM old.sqlite_master WHERE type = 'table' AND name = 'room_stats'");
+      if (!st) return st.error();
+      auto row = st->step();
+      if (!row) return row.error();
+      has_rooms = row.value();
+    }
+    if (has_rooms) sql += "INSERT INTO room_stats SELECT * FROM old.room_stats;";
   }
   return db.exec(sql);
 }

@@ -117,6 +117,7 @@ MinedPriors minePriors(const std::vector<CorpusScene>& scenes, const MiningOptio
   MinedPriors p;
   std::map<std::string, std::vector<kb::Vec3>> extents;
   std::map<std::string, std::vector<double>> gaps;
+  std::map<std::string, std::vector<double>> room_areas, room_coverage, room_density;
   // Parent categories and the child categories ever seen on them.
   std::map<std::string, std::set<std::string>> children_seen;
   for (const CorpusScene& scene : scenes) {
@@ -130,6 +131,28 @@ MinedPriors minePriors(const std::vector<CorpusScene>& scenes, const MiningOptio
   for (const CorpusScene& scene : scenes) {
     const std::string& type = scene.scene_type.empty() ? std::string("unknown") : scene.scene_type;
     ++p.scene_types[type];
+
+    // Room size and how much of it the furniture takes.
+    if (scene.room_polygon.size() >= 3) {
+      double area = 0;
+      for (size_t k = 0; k < scene.room_polygon.size(); ++k) {
+        const kb::Vec2 a = scene.room_polygon[k], b = scene.room_polygon[(k + 1) % scene.room_polygon.size()];
+        area += a.x * b.y - b.x * a.y;
+      }
+      area = std::abs(area) / 2;
+      if (area >= 2 && area <= 200) {
+        double footprint = 0;
+        int standing = 0;
+        for (const CorpusObject& o : scene.objects) {
+          if (o.support != SupportKind::Floor || o.size_m.z <= 0.03) continue;
+          footprint += o.size_m.x * o.size_m.y;
+          ++standing;
+        }
+        room_areas[type].push_back(area);
+        room_coverage[type].push_back(footprint / area);
+        room_density[type].push_back(standing / area);
+      }
+    }
 
     // Occurrence, counts, co-occurrence.
     std::map<std::string, int> instances;
@@ -201,6 +224,15 @@ MinedPriors minePriors(const std::vector<CorpusScene>& scenes, const MiningOptio
   for (const auto& [key, samples] : grouped) p.bandwidths[key] = bandwidth(samples);
 
   for (const auto& [category, list] : extents) p.sizes[category] = sizeStats(list);
+  for (const auto& [type, areas] : room_areas) {
+    RoomStats& r = p.rooms[type];
+    r.rooms = static_cast<int>(areas.size());
+    r.area_p10 = percentile(areas, 0.1);
+    r.area_p50 = percentile(areas, 0.5);
+    r.area_p90 = percentile(areas, 0.9);
+    r.coverage_p50 = percentile(room_coverage[type], 0.5);
+    r.objects_per_m2_p50 = percentile(room_density[type], 0.5);
+  }
   for (const auto& [relation, list] : gaps) {
     p.relation_gaps[relation] = {static_cast<int>(list.size()), percentile(list, 0.1),
                                  percentile(list, 0.5), percentile(list, 0.9)};

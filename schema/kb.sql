@@ -224,3 +224,18 @@ CREATE TABLE relation_stats (
   gap_p50_m  REAL NOT NULL,
   gap_p90_m  REAL NOT NULL
 );
+
+-- Rooms per scene type, over corpus scenes with a floor outline (2 to 200 m2): the floor
+-- area's 10th, 50th and 90th percentiles, the median share of the floor under floor-standing
+-- objects (flat coverings left out) and the median number of them per m2. Layout sizes rooms
+-- from it. Added without a schema version change: readers treat a KB without it as having
+-- no room statistics.
+CREATE TABLE room_stats (
+  scene_type          TEXT PRIMARY KEY,
+  rooms               INTEGER NOT NULL,
+  area_p10_m2         REAL NOT NULL,
+  area_p50_m2         REAL NOT NULL,
+  area_p90_m2         REAL NOT NULL,
+  coverage_p50        REAL NOT NULL,
+  objects_per_m2_p50  REAL NOT NULL
+);

@@ -18,6 +18,7 @@ add_executable(generate_tests
   editor_test.cpp
   model_fixture.cpp
   generation_test.cpp
+  layout_test.cpp
   ../kb/kb_fixture.cpp
 )
 find_package(TinyGLTF REQUIRED)

@@ -3,7 +3,9 @@
 // (stated, else the type under which the objects are most likely), gives every object without
 // a stated support a supporting parent sampled from P_support among categories that make
 // sense in the scene, adding the parent when it is missing (cake -> plate -> table), and, with
-// the infer condition, adds the objects the scene type implies (a bedroom gets a bed).
+// the infer condition, adds the objects the scene type implies (a bedroom gets a bed). Rugs,
+// doors and fireplaces always stand on the floor; parents the prior gives a child under 5%,
+// or smaller than it, are never drawn.
 #pragma once
 
 #include <random>

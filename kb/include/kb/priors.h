@@ -67,6 +67,14 @@ struct CountPrior {
   Backoff backoff;
 };
 
+/// Rooms of one scene type in the corpora (room_stats).
+struct RoomPrior {
+  int rooms = 0;
+  double area_p10_m2 = 0, area_p50_m2 = 0, area_p90_m2 = 0;
+  double coverage_p50 = 0;        ///< Share of the floor under floor-standing objects.
+  double objects_per_m2_p50 = 0;  ///< Floor-standing objects per m2.
+};
+
 struct SceneTypeCount {
   std::string name;
   int scenes = 0;
@@ -108,6 +116,9 @@ class Priors {
   /// Categories that occur in the same scenes, most often first.
   PriorAnswer cooccurring(const std::string& category, int limit = 10) const;
   std::vector<SceneTypeCount> sceneTypes() const;
+  /// Room statistics of a scene type; nullopt when the corpora had no room of that type with
+  /// an outline (or the KB predates the table).
+  std::optional<RoomPrior> room(const std::string& scene_type) const;
   std::vector<GapPrior> relationGaps() const;
 
   /// Relative-position samples of obj about ref ("child_parent" or "sibling"), optionally in
@@ -144,6 +155,7 @@ class Priors {
   std::map<std::pair<std::string, std::string>, SizePrior> sizes_;  // (cat, source)
   std::map<std::pair<std::string, std::string>, int> cooccurrence_;
   std::vector<GapPrior> gaps_;
+  std::map<std::string, RoomPrior> rooms_;
 };
 
 }  // namespace kb

@@ -32,6 +32,13 @@ struct GapStats {
   double p10 = 0, p50 = 0, p90 = 0;
 };
 
+struct RoomStats {
+  int rooms = 0;
+  double area_p10 = 0, area_p50 = 0, area_p90 = 0;  ///< [m2]
+  double coverage_p50 = 0;        ///< share of the floor under floor-standing objects
+  double objects_per_m2_p50 = 0;  ///< floor-standing objects per m2
+};
+
 struct MinedPriors {
   std::map<std::string, int> scene_types;  ///< scene type -> scenes
   /// (scene type, category) -> (scenes with it, instances)
@@ -48,6 +55,7 @@ struct MinedPriors {
   std::map<std::string, SizeStats> sizes;  ///< from corpus objects
   std::map<std::pair<std::string, std::string>, int> cooccurrence;  ///< a < b
   std::map<std::string, GapStats> relation_gaps;  ///< relation word -> gaps where it holds
+  std::map<std::string, RoomStats> rooms;  ///< scene type -> rooms with an outline
   int support_relations = 0;
 };
 
