@@ -19,3 +19,7 @@ set_target_properties(bench_generate PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAK
 add_executable(bench_edit bench_edit.cpp)
 target_link_libraries(bench_edit PRIVATE generate kb benchmark::benchmark sceneseer_warnings)
 set_target_properties(bench_edit PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+add_executable(bench_relpos bench_relpos.cpp)
+target_link_libraries(bench_relpos PRIVATE generate kb sceneseer_warnings)
+set_target_properties(bench_relpos PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -1,11 +1,12 @@
 // The layout sampler's driver: the room, the zones, the placement order, the bounded search
 // per object, and the scene it returns with warnings naming what it could not meet.
 //
-// Budget: LayoutOptions gives proposals per object, a total of proposals and a time budget for
-// the whole layout. Each object gets its share of what is left (never fewer than a floor of
-// proposals); past the time budget objects get that floor only, and past three times it they
-// are left out, each with a warning. Validations (mesh test and walkable floor, best candidate
-// first) are capped per object as well.
+// Budget: LayoutOptions gives proposals per object, a total of proposals (a validation, the mesh
+// and floor tests of one candidate, counts as kValidationCost) and a time budget in this
+// thread's CPU time for the whole layout. Each object gets its share of what is left (never
+// fewer than kMinProposals); past the total or the time budget objects get that floor only,
+// and past three times the time budget they are left out, each with a warning. The total is
+// what normally binds, so a seed gives the same scene on a busy machine as on an idle one.
 #include "generate/layout.h"
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <set>
+#include <ctime>
 
 #include "generate/box_tests.h"
 #include "layout_internal.h"
@@ -23,11 +25,15 @@ namespace layout_detail {
 
 namespace {
 constexpr int kMinProposals = 16;
-constexpr double kGridCell = 0.03;
+constexpr int kValidationCost = 4;  ///< A mesh and floor test counts as this many proposals.
+constexpr double kGridCell = 0.04;
 constexpr double kWalkerRadius = 0.1;
 
-double elapsedMs(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+/// This thread's CPU time: the budget is not eaten by other processes on a busy machine. [ms]
+double cpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
 }
 
 /// "the lamp" or "the lamp (lamp-2)".
@@ -40,14 +46,17 @@ Layout::Layout(const ScenePlan& plan, const kb::KnowledgeBase& kb, const LayoutO
     : plan_(plan), kb_(kb), options_(options), rng_(rng), placed_(plan.objects.size()) {
   if (auto p = kb.priors(); p && !p.value()->empty()) priors_ = p.value();
   functional_ = usesPlacementPriors(options.condition);
+  debug_ = std::getenv("SCENESEER_LAYOUT_DEBUG") != nullptr;
 }
 
+double Layout::spentMs() const { return cpuMs() - start_ms_; }
+
 bool Layout::overBudget() const {
-  return elapsedMs(start_) > options_.time_budget_ms || proposals_used_ >= options_.max_proposals;
+  return cpuMs() - start_ms_ > options_.time_budget_ms || proposals_used_ >= options_.max_proposals;
 }
 
 Scene Layout::run() {
-  start_ = std::chrono::steady_clock::now();
+  start_ms_ = cpuMs();
   // Phase: roles, zones and the room.
   classify();
   if (functional_) planZones();
@@ -57,7 +66,10 @@ Scene Layout::run() {
   view_ = viewAxes(camera_);
   floor_.build(room_.polygon, kGridCell, kWalkerRadius);
   floor_access_.assign(plan_.objects.size(), -1);
+  p_interior_.assign(plan_.objects.size(), -1);
+  double t0 = cpuMs();
   loadShapes();
+  time_shapes_ += cpuMs() - t0;
 
   children_.assign(plan_.objects.size(), {});
   for (size_t i = 0; i < plan_.objects.size(); ++i) {
@@ -88,6 +100,10 @@ Scene Layout::run() {
   std::vector<std::string> warnings = plan_.warnings;
   for (int r : rootOrder()) placeTree(r, warnings);
   unmetWarnings(warnings);
+  if (debug_) {
+    std::fprintf(stderr, "layout time: %.0f ms: shapes %.0f, proposals and scores %.0f, mesh %.0f, floor %.0f\n", spentMs(),
+                 time_shapes_, time_propose_, time_mesh_, time_floor_);
+  }
   return output(std::move(warnings));
 }
 
@@ -103,7 +119,8 @@ void Layout::placeTree(int i, std::vector<std::string>& warnings) {
       --objects_left_;
       for (int g : children_[static_cast<size_t>(c)]) stack.push_back(g);
     }
-    const bool timed_out = elapsedMs(start_) > 3 * options_.time_budget_ms;
+    const bool timed_out = cpuMs() - start_ms_ > 3 * options_.time_budget_ms;
+    if (!timed_out && plan_.objects[static_cast<size_t>(i)].support == PlannedSupport::Floor) ++left_out_;
     warnings.push_back("could not place " + named(o) +
                        (timed_out ? " within the layout's time budget" : " without a collision or overhang") +
                        "; left it out" + (lost ? " (and the " + std::to_string(lost) + " objects on it)" : ""));
@@ -145,8 +162,7 @@ void Layout::commit(int i, const Placement& p) {
 bool Layout::place(int i) {
   const PlannedObject& o = plan_.objects[static_cast<size_t>(i)];
   --objects_left_;
-  const double elapsed = elapsedMs(start_);
-  if (elapsed > 3 * options_.time_budget_ms) return false;
+  if (cpuMs() - start_ms_ > 3 * options_.time_budget_ms) return false;
   // Phase: this object's share of the budget.
   int proposals = options_.samples;
   if (overBudget()) {
@@ -163,6 +179,7 @@ bool Layout::place(int i) {
   // Phase: proposals that pass the cheap tests, scored.
   std::vector<Candidate> candidates;
   int why[4] = {0, 0, 0, 0};
+  double t0 = cpuMs();
   for (int attempt = 0; attempt < proposals; ++attempt) {
     ++proposals_used_;
     std::optional<Placement> p = propose(i, surfaces);
@@ -179,7 +196,9 @@ bool Layout::place(int i) {
       if (footprintShareOutside(p->box, on->world) > 0.05) continue;
       if (p->box.size.z > on->clearance + 1e-6) continue;
     }
-    if (!insideRoom(p->box) || inReserve(i, p->box)) continue;
+    if (!insideRoom(p->box)) continue;
+    // What stands on a placed object is kept clear of doors and windows by its parent.
+    if (o.support != PlannedSupport::Object && inReserve(i, p->box)) continue;
     if (functional_ && items_[static_cast<size_t>(i)].wall_strict && o.support == PlannedSupport::Floor &&
         againstWallIndex(p->box, true, room_.polygon) < 0 && attempt < proposals / 2) {
       continue;  // backs to walls first; free-standing only as a last resort
@@ -188,18 +207,34 @@ bool Layout::place(int i) {
   }
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  time_propose_ += cpuMs() - t0;
   // Phase: the best first through the mesh test and the walkable floor.
   const bool floor_check = o.support == PlannedSupport::Floor;
   const int max_tests = overBudget() ? 8 : options_.max_validations;
   std::optional<Placement> fallback;
+  std::vector<kb::OrientedBox> failed;  // near repeats of a failed candidate are not retried
   int tests = 0;
   for (const Candidate& c : candidates) {
+    const kb::OrientedBox& b = c.placement.box;
+    const bool repeat = std::any_of(failed.begin(), failed.end(), [&](const kb::OrientedBox& f) {
+      return std::hypot(f.bottom_centre.x - b.bottom_centre.x, f.bottom_centre.y - b.bottom_centre.y) < 0.04 &&
+             std::abs(f.bottom_centre.z - b.bottom_centre.z) < 0.02 && std::abs(kb::wrapAngle(f.yaw_rad - b.yaw_rad)) < 0.15;
+    });
+    if (repeat) continue;
     if (tests++ >= max_tests) break;
-    if (!meshFree(i, c.placement.box)) continue;
-    if (floor_check && !floorAccepts(i, c.placement.box, true)) {
-      if (!fallback && floorAccepts(i, c.placement.box, false)) fallback = c.placement;
+    proposals_used_ += kValidationCost;
+    t0 = cpuMs();
+    const bool free = meshFree(i, c.placement.box);
+    time_mesh_ += cpuMs() - t0;
+    if (!free) {
+      failed.push_back(b);
       continue;
     }
+    t0 = cpuMs();
+    const int verdict = floor_check ? floorVerdict(i, c.placement.box) : 2;
+    time_floor_ += cpuMs() - t0;
+    if (verdict == 1 && !fallback) fallback = c.placement;
+    if (verdict < 2) continue;
     commit(i, c.placement);
     return true;
   }
@@ -207,11 +242,11 @@ bool Layout::place(int i) {
     commit(i, *fallback);
     return true;
   }
-  if (std::getenv("SCENESEER_LAYOUT_DEBUG")) {
+  if (debug_) {
     int mesh_fail = 0, floor_fail = 0;
     for (size_t k = 0; k < candidates.size() && k < static_cast<size_t>(max_tests); ++k) {
       if (!meshFree(i, candidates[k].placement.box)) ++mesh_fail;
-      else if (!floorAccepts(i, candidates[k].placement.box, false)) ++floor_fail;
+      else if (floorVerdict(i, candidates[k].placement.box) == 0) ++floor_fail;
     }
     std::fprintf(stderr, "layout: %s: %d proposals (%d none, %d out, %d reserve), %zu candidates, %d mesh, %d floor\n",
                  o.category.c_str(), proposals, why[0], why[1], why[2], candidates.size(), mesh_fail, floor_fail);
@@ -306,8 +341,24 @@ Scene Layout::output(std::vector<std::string> warnings) const {
 
 kb::Result<Scene> layoutScene(const ScenePlan& plan, const kb::KnowledgeBase& kb, const LayoutOptions& options,
                               std::mt19937_64& rng) {
-  layout_detail::Layout layout(plan, kb, options, rng);
-  return layout.run();
+  // A fitted room that turns out too small is grown (by a third of its area) and the layout
+  // run again, at most twice and only while the first run left time in its budget.
+  std::optional<Scene> best;
+  int best_left_out = 0;
+  double scale = 1, spent_ms = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    layout_detail::Layout layout(plan, kb, options, rng);
+    layout.room_scale_ = scale;
+    Scene scene = layout.run();
+    spent_ms += layout.spentMs();
+    if (!best || layout.left_out_ < best_left_out) {
+      best = std::move(scene);
+      best_left_out = layout.left_out_;
+    }
+    if (plan.room || best_left_out == 0 || spent_ms > 0.5 * options.time_budget_ms) break;
+    scale *= 1.33;
+  }
+  return std::move(*best);
 }
 
 }  // namespace generate

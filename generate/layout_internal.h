@@ -41,6 +41,9 @@ constexpr double kMeshTolerance = 0.008;
 /// Floor coverings are flattened to at most this, so nothing standing on the floor can reach
 /// into one by more than the evaluator's tolerance. [m]
 constexpr double kCoveringThickness = 0.008;
+/// Footprints reaching into each other further than this are not tested mesh by mesh unless one
+/// fits under the other's raised surface: no tuck goes this deep. [m]
+constexpr double kDeepOverlap = 0.35;
 
 struct Wall {
   kb::Vec2 a, b, inward, along;
@@ -160,6 +163,7 @@ class Layout {
   void placeTree(int i, std::vector<std::string>& warnings);
   bool place(int i);
   bool overBudget() const;
+  double spentMs() const;
   void commit(int i, const Placement& p);
   Scene output(std::vector<std::string> warnings) const;
   void unmetWarnings(std::vector<std::string>& warnings) const;
@@ -225,9 +229,13 @@ class Layout {
   // --- layout_world.cpp -----------------------------------------------------------------------
   void loadShapes();
   bool meshFree(int i, const kb::OrientedBox& box);
+  /// a's box fits below b's lowest support surface more than 0.3 m up (a bin under a desk).
+  bool fitsUnderRaised(int a, const kb::OrientedBox& a_box, int b, const kb::OrientedBox& b_box) const;
   std::optional<IgnoredLayer> contactLayer(int child, const kb::OrientedBox& child_box) const;
   bool floorObstacle(int i, const kb::OrientedBox& box) const;
-  bool floorAccepts(int i, const kb::OrientedBox& box, bool strict);
+  /// 2 when the walkable floor takes the candidate as it is, 1 when only by the relaxed rule
+  /// (navigability may drop to 0.85, access strips to half free), 0 when not at all.
+  int floorVerdict(int i, const kb::OrientedBox& box);
   FloorUse floorUse(FurnitureRole role) const;
   bool mayStandAt(int a, const kb::OrientedBox& a_box, int b, const kb::OrientedBox& b_box) const;
 
@@ -237,7 +245,8 @@ class Layout {
   const LayoutOptions& options_;
   std::mt19937_64& rng_;
   const kb::Priors* priors_ = nullptr;
-  bool functional_ = false;  ///< Zones and functional rules (placement-prior conditions).
+  bool functional_ = false;
+  bool debug_ = false;  ///< SCENESEER_LAYOUT_DEBUG: say on stderr why candidates fail.  ///< Zones and functional rules (placement-prior conditions).
   Room room_;
   std::vector<Wall> walls_;
   Camera camera_;
@@ -247,15 +256,19 @@ class Layout {
   std::vector<std::optional<Placement>> placed_;
   std::vector<std::vector<int>> children_;
   std::vector<Reserve> reserves_;
+  std::vector<double> p_interior_;  ///< Per object: P_surf_sup(up-interior), -1 until read.
   std::map<std::string, RelPosPrior> relpos_;
   PosedMeshCollider collider_;
   FloorGrid floor_;
+  double room_scale_ = 1;  ///< Growth of the fitted room's area on a retry.
   double floor_nav_ = 1;  ///< Navigability of the floor as placed so far.
   std::vector<double> floor_access_;  ///< Per object: access share as placed so far (-1 none).
   // Budget.
-  std::chrono::steady_clock::time_point start_;
+  double start_ms_ = 0;  ///< CPU time at the start. [ms]
   long proposals_used_ = 0;
   int objects_left_ = 0;
+  int left_out_ = 0;
+  double time_shapes_ = 0, time_propose_ = 0, time_mesh_ = 0, time_floor_ = 0;  ///< [ms] for debugging  ///< Floor objects that found no room (not for lack of time).
 };
 
 }  // namespace generate::layout_detail

@@ -133,11 +133,15 @@ std::vector<Surface> Layout::surfacesOf(int p) const {
 const Surface* Layout::drawSurface(int i, const std::vector<Surface>& surfaces) {
   const PlannedObject& o = plan_.objects[static_cast<size_t>(i)];
   const kb::Vec3 size = items_[static_cast<size_t>(i)].size;
-  double p_interior = 0.3;
-  if (priors_ && usesSupportPriors(options_.condition)) {
-    p_interior = 0;
-    for (const auto& item : priors_->supportSurfaces(o.category).items) {
-      if (item.name == "up-interior") p_interior = item.probability;
+  // P_surf_sup(up-interior | category), read once per object.
+  double& p_interior = p_interior_[static_cast<size_t>(i)];
+  if (p_interior < 0) {
+    p_interior = 0.3;
+    if (priors_ && usesSupportPriors(options_.condition)) {
+      p_interior = 0;
+      for (const auto& item : priors_->supportSurfaces(o.category).items) {
+        if (item.name == "up-interior") p_interior = item.probability;
+      }
     }
   }
   std::vector<double> weights;
@@ -548,23 +552,44 @@ std::optional<kb::OrientedBox> Layout::seatingBox(int i, const Zone& z) {
     return kb::OrientedBox{{p.x, p.y, 0}, yawFacing({-f.x, -f.y}), s};
   }
   if (is_seat) {
-    // Round the coffee table: its two ends first, then across from the main seat when nothing
-    // is watched, then further round; facing the table.
+    // Round the coffee table, facing it: its two ends first, then the corners on the focus
+    // side and the main seat's side; across from the main seat only when nothing is watched.
+    // A seat is slid along itself towards the focus, clear of the main seat.
     if (centre) {
       const kb::Vec2 cc{centre->bottom_centre.x, centre->bottom_centre.y};
-      const kb::OrientedBox& frame = seat ? *seat : *centre;
-      std::vector<kb::Vec2> dirs = {rotate({-1, 0}, frame.yaw_rad), rotate({1, 0}, frame.yaw_rad)};
-      if (!focus) dirs.push_back(rotate({0, -1}, frame.yaw_rad));
-      const int slot = (it.slot - (seat ? 1 : 0) + static_cast<int>(dirs.size()) * 4) % static_cast<int>(dirs.size());
-      kb::Vec2 dir = dirs[static_cast<size_t>(uniform(0, 1) < 0.75 ? slot : static_cast<int>(uniform(0, dirs.size() - 0.01)))];
-      // Turned a little towards the focus side.
-      const double turn = uniform(-0.35, 0.35);
-      dir = rotate(dir, turn);
+      // From the main seat towards the table and the focus.
+      kb::Vec2 ahead = frontDirection(*centre);
+      if (seat) {
+        ahead = frontDirection(*seat);
+      } else if (focus) {
+        const kb::Vec2 f = frontDirection(*focus);
+        ahead = {-f.x, -f.y};
+      }
+      // Ends of the table, then its corners on the focus side; a fifth and sixth seat pair up
+      // at the ends, further towards the focus. Never between the main seat and the table.
+      std::vector<double> angles = {kPi / 2, -kPi / 2, 0.9, -0.9};
+      if (!focus) angles.insert(angles.begin() + 2, 0.0);
+      const int n_angles = static_cast<int>(angles.size());
+      const int first = seat ? 1 : 0;  // the main seat is slot 0 of the seats
+      const int slot = std::max(0, it.slot - first);
+      int pick = uniform(0, 1) < 0.7 ? slot : static_cast<int>(uniform(0, n_angles + 1.99));
+      const bool second_row = pick >= n_angles;
+      if (second_row) pick = pick % 2;
+      const kb::Vec2 dir = rotate(ahead, angles[static_cast<size_t>(pick % n_angles)] + uniform(-0.15, 0.15));
       const double d = reachAlong(*centre, dir) + s.y / 2 + uniform(0.3, 0.6);
-      const kb::Vec2 p{cc.x + dir.x * d, cc.y + dir.y * d};
-      kb::Vec2 target = cc;
-      if (focus && uniform(0, 1) < 0.4) target = {focus->bottom_centre.x, focus->bottom_centre.y};
-      return kb::OrientedBox{{p.x, p.y, 0}, facing_point(p, target), s};
+      kb::Vec2 p{cc.x + dir.x * d, cc.y + dir.y * d};
+      if (second_row) {
+        const double shift = s.x + uniform(0.1, 0.3);
+        p = {p.x + ahead.x * shift, p.y + ahead.y * shift};
+      }
+      double yaw = facing_point(p, cc);
+      if (focus && uniform(0, 1) < 0.3) yaw = facing_point(p, {focus->bottom_centre.x, focus->bottom_centre.y});
+      // Slide a long seat along itself towards the focus side.
+      const kb::Vec2 along = rotate({1, 0}, yaw);
+      const double sign = along.x * ahead.x + along.y * ahead.y >= 0 ? 1 : -1;
+      const double slide = sign * uniform(0, std::max(0.0, s.x / 2 - 0.3));
+      p = {p.x + along.x * slide, p.y + along.y * slide};
+      return kb::OrientedBox{{p.x, p.y, 0}, yaw, s};
     }
     if (focus) {
       const kb::Vec2 f = frontDirection(*focus);

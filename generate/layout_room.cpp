@@ -1,10 +1,12 @@
 // The room: its outline fitted to the scene type and the floor its objects need, its walls,
 // and the floor kept free in front of doors and windows.
 //
-// Size: the floor area of rooms of this type in the corpora (KB room statistics, else a
-// table), grown so that floor furniture covers at most its corpus share of the floor, never
-// less than the largest object plus a way round it. A living room holding both a seating and
-// a dining group, and any room above 28 m2, is an L: the classic living-dining room.
+// Size: floor furniture covers about a third of the floor (plus room for a door), at least the
+// corpora's 10th percentile of rooms of the type (KB room statistics, else a table) and beyond
+// their 90th only when the furniture needs it; every side holds the largest object and a way
+// round it. A room holding both a seating and a dining group, and any room above 30 m2, is an
+// L: the classic living-dining room. When layout cannot fit everything it grows the room and
+// tries again (layout.cpp).
 #include <algorithm>
 #include <cmath>
 
@@ -22,13 +24,13 @@ struct TypeDefaults {
 /// Used when the KB has no room statistics for the type. Areas in m2, coverage the share of
 /// the floor under floor furniture.
 TypeDefaults defaultsFor(const std::string& scene_type) {
-  if (scene_type == "office") return {8, 12, 0.28};
-  if (scene_type == "bedroom") return {9, 13, 0.32};
-  if (scene_type == "living room") return {12, 20, 0.28};
-  if (scene_type == "dining room") return {10, 15, 0.30};
-  if (scene_type == "kitchen") return {8, 11, 0.33};
-  if (scene_type == "bathroom") return {4.5, 6, 0.35};
-  return {8, 13, 0.30};
+  if (scene_type == "office") return {8, 12, 0.32};
+  if (scene_type == "bedroom") return {9, 13, 0.34};
+  if (scene_type == "living room") return {12, 20, 0.33};
+  if (scene_type == "dining room") return {10, 15, 0.33};
+  if (scene_type == "kitchen") return {8, 11, 0.36};
+  if (scene_type == "bathroom") return {4.5, 6, 0.38};
+  return {8, 13, 0.33};
 }
 
 Room rectangle(const std::string& name, double w, double d) {
@@ -64,45 +66,46 @@ namespace layout_detail {
 
 Room Layout::fitRoom() const {
   TypeDefaults t = defaultsFor(plan_.scene_type);
+  double max_area = 1e9;
   if (priors_) {
+    // The corpora's rooms of the type bound the size: at least their 10th percentile, and
+    // beyond their 90th only when the furniture needs it.
     if (std::optional<kb::RoomPrior> r = priors_->room(plan_.scene_type); r && r->rooms >= 3) {
-      t.min_area_m2 = std::max(4.0, r->area_p10_m2);
-      t.typical_area_m2 = r->area_p50_m2;
-      if (r->coverage_p50 > 0.05) t.coverage = std::clamp(r->coverage_p50, 0.15, 0.4);
+      t.min_area_m2 = std::clamp(r->area_p10_m2, 4.0, 14.0);
+      max_area = std::max(r->area_p90_m2, t.min_area_m2);
     }
   }
   // Phase: the floor the objects need.
   double footprint = 0, longest = 0;
-  int floor_objects = 0;
   for (size_t i = 0; i < plan_.objects.size(); ++i) {
     const PlannedObject& o = plan_.objects[i];
     if (o.support != PlannedSupport::Floor || items_[i].role == FurnitureRole::FloorCovering) continue;
     footprint += o.size_m.x * o.size_m.y;
     longest = std::max({longest, o.size_m.x, o.size_m.y});
-    ++floor_objects;
   }
-  // A few objects want a small room; the corpora's typical room when the content is typical.
-  double area = footprint / t.coverage + 1.5;
-  area = std::max(area, t.min_area_m2);
-  if (floor_objects >= 6) area = std::max(area, 0.8 * t.typical_area_m2);
+  // Furniture covers about a third of a furnished room's floor (the corpora's rooms are
+  // emptier: a fifth to a quarter); a door's swing and a way in come on top.
+  double area = std::max(t.min_area_m2, footprint / t.coverage + 1.5);
+  if (area > max_area) area = std::max(max_area, footprint / 0.42 + 1.5);
+  area *= room_scale_;
   // Phase: the shape.
   bool seating = false, dining = false;
   for (const Zone& z : zones_) {
     seating = seating || z.kind == ZoneKind::Seating;
     dining = dining || z.kind == ZoneKind::Dining;
   }
-  const double aspect = std::uniform_real_distribution<double>(1.05, 1.4)(rng_);
+  const double aspect = std::uniform_real_distribution<double>(1.05, 1.35)(rng_);
   const double min_side = longest + 1.2;
-  if ((seating && dining && area >= 20) || area > 28) {
+  if ((seating && dining && area >= 20) || area > 30) {
     // Notch of a quarter to a third of each side; area = w d - nx ny.
-    const double fx = std::uniform_real_distribution<double>(0.32, 0.42)(rng_);
-    const double fy = std::uniform_real_distribution<double>(0.32, 0.42)(rng_);
+    const double fx = std::uniform_real_distribution<double>(0.3, 0.4)(rng_);
+    const double fy = std::uniform_real_distribution<double>(0.3, 0.4)(rng_);
     const double d = std::max(std::sqrt(area / (aspect * (1 - fx * fy))), min_side / (1 - fy));
     const double w = std::max(d * aspect, min_side / (1 - fx));
     return lShape(plan_.scene_type, w, d, fx * w, fy * d);
   }
-  double d = std::max(std::sqrt(area / aspect), min_side);
-  double w = std::max(area / d, min_side);
+  const double d = std::max(std::sqrt(area / aspect), min_side);
+  const double w = std::max(area / d, min_side);
   return rectangle(plan_.scene_type, w, d);
 }
 

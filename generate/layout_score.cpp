@@ -347,7 +347,9 @@ double Layout::functionalScore(int i, const Placement& p) {
         const kb::OrientedBox* seat = placed_box(z.main_seat);
         if (it.role == FurnitureRole::Sofa || it.role == FurnitureRole::Armchair) {
           double aim = 0;
-          if (focus) aim = std::max(aim, aims(box, *focus, 30) ? 1.0 : 0.0);
+          // Facing the focus counts in full when the focus faces back (a television seen
+          // from the front), a little when it is seen from the side.
+          if (focus) aim = std::max(aim, aims(box, *focus, 30) ? (aims(*focus, box, 45) ? 1.0 : 0.4) : 0.0);
           if (centre) aim = std::max(aim, aims(box, *centre, 40) ? 1.0 : 0.0);
           if (!focus && !centre && seat && i != z.main_seat) aim = aims(box, *seat, 40) ? 1.0 : 0.0;
           s += 0.35 * aim;
@@ -376,15 +378,20 @@ double Layout::functionalScore(int i, const Placement& p) {
     }
   }
   if (it.role == FurnitureRole::FloorCovering && floor) {
-    // A rug lies under something: the more of the zone's furniture stands on it, the better.
+    // A rug lies under the middle of its group (the coffee table, the dining table, the
+    // bed's foot), the more of the group on it the better, and not under wall furniture.
+    const Zone* z = it.zone >= 0 ? &zones_[static_cast<size_t>(it.zone)] : nullptr;
+    const int middle = !z ? -1 : z->kind == ZoneKind::Seating ? (z->centre >= 0 ? z->centre : z->main_seat) : z->anchor;
     int on = 0;
     for (size_t j = 0; j < placed_.size(); ++j) {
       if (!placed_[j] || plan_.objects[j].support != PlannedSupport::Floor || static_cast<int>(j) == i) continue;
-      if (items_[j].zone == it.zone && it.zone >= 0 && box.footprintContains({placed_[j]->box.bottom_centre.x,
-                                                                              placed_[j]->box.bottom_centre.y}))
-        ++on;
+      const kb::OrientedBox& b = placed_[j]->box;
+      if (!box.footprintContains({b.bottom_centre.x, b.bottom_centre.y})) continue;
+      if (static_cast<int>(j) == middle) s += 0.4;
+      else if (items_[j].wall_strict && items_[j].role != FurnitureRole::Bed) s -= 0.2;
+      else if (z && items_[j].zone == it.zone) ++on;
     }
-    s += 0.1 * std::min(3, on);
+    s += 0.05 * std::min(4, on);
   }
   return s;
 }

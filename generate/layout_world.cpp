@@ -1,6 +1,6 @@
 // What a candidate may not do: go through a placed object's mesh (the evaluator's test, on the
 // same placed meshes sceneInstances gives it), cut the walkable floor into pieces, shut the
-// door off, or block an access strip (walkable.h's rules on a 3 cm raster).
+// door off, or block an access strip (walkable.h's rules on a 4 cm raster).
 //
 // The mesh test runs only for pairs whose boxes overlap by more than the tolerance (the mesh
 // fills its box, so boxes apart by that much cannot hold a point deeper than it), with the
@@ -9,6 +9,7 @@
 // floor by more than that, so rugs and what stands on them are not tested against each other.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "generate/box_tests.h"
 #include "generate/model_mesh.h"
@@ -28,6 +29,24 @@ bool boxesOverlapBy(const kb::OrientedBox& a, const kb::OrientedBox& b, double m
   const kb::OrientedBox sa = shrink(a), sb = shrink(b);
   if (sa.bottom() >= sb.top() || sb.bottom() >= sa.top()) return false;
   return kb::footprintGap(sa, sb) <= 0;
+}
+
+/// How far two footprints reach into each other: the least overlap along the four axes of
+/// their sides (0 when they are apart). [m]
+double footprintOverlapDepth(const kb::OrientedBox& a, const kb::OrientedBox& b) {
+  const auto ca = a.footprint(), cb = b.footprint();
+  double depth = 1e18;
+  for (const kb::OrientedBox* box : {&a, &b}) {
+    for (int k = 0; k < 2; ++k) {
+      const double ang = box->yaw_rad + k * 1.5707963267948966;
+      const double ux = std::cos(ang), uy = std::sin(ang);
+      double a0 = 1e18, a1 = -1e18, b0 = 1e18, b1 = -1e18;
+      for (const kb::Vec2& p : ca) a0 = std::min(a0, p.x * ux + p.y * uy), a1 = std::max(a1, p.x * ux + p.y * uy);
+      for (const kb::Vec2& p : cb) b0 = std::min(b0, p.x * ux + p.y * uy), b1 = std::max(b1, p.x * ux + p.y * uy);
+      depth = std::min(depth, std::min(a1, b1) - std::max(a0, b0));
+    }
+  }
+  return std::max(0.0, depth);
 }
 
 std::shared_ptr<const ModelMesh> unitBox() {
@@ -96,14 +115,40 @@ bool Layout::meshFree(int i, const kb::OrientedBox& box) {
     if (covering || other_covering) continue;  // a thin layer: see the file comment
     if (!boxesOverlapBy(box, other, kMeshTolerance)) continue;
     std::optional<IgnoredLayer> layer;
-    if (plan_.objects[static_cast<size_t>(i)].parent == static_cast<int>(j)) layer = contactLayer(i, box);
-    if (plan_.objects[j].parent == i) layer = contactLayer(static_cast<int>(j), other);
+    const bool on_other = plan_.objects[static_cast<size_t>(i)].parent == static_cast<int>(j);
+    const bool other_on = plan_.objects[j].parent == i;
+    if (on_other) layer = contactLayer(i, box);
+    if (other_on) layer = contactLayer(static_cast<int>(j), other);
+    // Not worth the mesh test: footprints deep in each other where neither fits under the
+    // other's raised surface (a sofa half inside an armchair). Tucks go less deep than this.
+    if (!on_other && !other_on && footprintOverlapDepth(box, other) > kDeepOverlap &&
+        !fitsUnderRaised(i, box, static_cast<int>(j), other) && !fitsUnderRaised(static_cast<int>(j), other, i, box)) {
+      if (debug_) std::fprintf(stderr, "  deep: %s through %s\n", plan_.objects[static_cast<size_t>(i)].category.c_str(), plan_.objects[j].category.c_str());
+      return false;
+    }
     if (collider_.penetrates(static_cast<size_t>(it.shape), pose, static_cast<size_t>(items_[j].shape),
                              {other.bottom_centre, other.yaw_rad}, kMeshTolerance, layer)) {
+      if (debug_) {
+        std::fprintf(stderr, "  mesh: %s at (%.2f %.2f %.2f yaw %.2f) through %s\n", plan_.objects[static_cast<size_t>(i)].category.c_str(),
+                     box.bottom_centre.x, box.bottom_centre.y, box.bottom_centre.z, box.yaw_rad, plan_.objects[j].category.c_str());
+      }
       return false;
     }
   }
   return true;
+}
+
+bool Layout::fitsUnderRaised(int a, const kb::OrientedBox& a_box, int b, const kb::OrientedBox& b_box) const {
+  // b's lowest support surface more than 0.3 m up, as in box_tests.h.
+  const PlannedObject& o = plan_.objects[static_cast<size_t>(b)];
+  const double sz = o.model.size_m.z > 0 ? items_[static_cast<size_t>(b)].size.z / o.model.size_m.z : 1;
+  std::optional<double> lowest;
+  for (const kb::SupportSurface& s : o.model.surfaces) {
+    const double h = s.height_m * sz;
+    if (h > 0.3 && (!lowest || h < *lowest)) lowest = h;
+  }
+  (void)a;
+  return lowest && fitsBeneath(a_box, b_box, *lowest);
 }
 
 // --- Walkable floor ------------------------------------------------------------------------------
@@ -130,10 +175,10 @@ bool Layout::mayStandAt(int a, const kb::OrientedBox& ab, int b, const kb::Orien
   return false;
 }
 
-bool Layout::floorAccepts(int i, const kb::OrientedBox& box, bool strict) {
+int Layout::floorVerdict(int i, const kb::OrientedBox& box) {
   const bool obstacle = floorObstacle(i, box);
   const Item& it = items_[static_cast<size_t>(i)];
-  if (!obstacle && it.use == FloorUse::None) return true;
+  if (!obstacle && it.use == FloorUse::None) return 2;
   // The walkable test judges objects used from the floor: bottom at most 0.1 m up.
   std::vector<FloorGrid::User> users;
   std::vector<kb::OrientedBox> doors;
@@ -164,22 +209,25 @@ bool Layout::floorAccepts(int i, const kb::OrientedBox& box, bool strict) {
   if (obstacle) floor_.cover(box, +1);
   const FloorGrid::Judgement j = floor_.judge(users, doors, obstacles, exempt);
   if (obstacle) floor_.cover(box, -1);
-  // Phase: compare with the floor as it was.
-  const double nav_floor = strict ? 0.97 : 0.85;
-  if (j.navigability < std::min(nav_floor, floor_nav_ - 1e-9)) return false;
-  if (!j.door_reached) return false;
-  const double margin = strict ? 0.6 : 0.5;
-  for (size_t k = 0; k < users.size(); ++k) {
-    const int o = users[k].id;
-    if (o == i) {
-      if (j.access[k] < margin) return false;
-      continue;
+  // Phase: compare with the floor as it was, by the strict rule and the relaxed one.
+  if (!j.door_reached) return 0;
+  auto passes = [&](bool strict) {
+    const double nav_floor = strict ? 0.97 : 0.85;
+    if (j.navigability < std::min(nav_floor, floor_nav_ - 1e-9)) return false;
+    const double margin = strict ? 0.6 : 0.5;
+    for (size_t k = 0; k < users.size(); ++k) {
+      const int o = users[k].id;
+      if (o == i) {
+        if (j.access[k] < margin) return false;
+        continue;
+      }
+      const double before = floor_access_[static_cast<size_t>(o)];
+      if (before >= 0.5 && j.access[k] < 0.5) return false;
+      if (strict && before >= margin && j.access[k] < margin) return false;
     }
-    const double before = floor_access_[static_cast<size_t>(o)];
-    if (before >= 0.5 && j.access[k] < 0.5) return false;
-    if (strict && before >= margin && j.access[k] < margin) return false;
-  }
-  return true;
+    return true;
+  };
+  return passes(true) ? 2 : passes(false) ? 1 : 0;
 }
 
 void FloorGrid::build(const kb::Polygon2& room, double cell_m, double walker_radius_m) {

@@ -13,9 +13,12 @@
 #include <algorithm>
 #include <cmath>
 #include <list>
+#include <numeric>
 #include <map>
 #include <mutex>
 #include <tuple>
+#include <cstdio>
+#include <cstdlib>
 #include <unordered_map>
 
 namespace generate {
@@ -166,7 +169,7 @@ double MeshCollider::penetration(size_t a, size_t b, std::optional<IgnoredLayer>
 
 namespace {
 
-constexpr double kCell = 0.05;      // [m] edge of a cached inside/outside cell
+constexpr double kCell = 0.05;      // [m] edge of a coarse cached cell (fine ones are a third)
 constexpr size_t kShapeCacheSize = 256;
 
 /// A cell no surface crosses: all of it is inside (or outside) the closed volume.
@@ -174,10 +177,49 @@ struct ClearCell {
   bool clear = false;
   bool inside = false;
   double centre_distance = 0;  // [m] from the cell's centre to the surface
+  double half_diagonal = 0;    // [m]
 };
+
+/// The surface points of a shape bucketed on a coarse grid over its bounds, so that a query
+/// visits only the points near the other shape.
+struct Buckets {
+  double cell = 0.1;
+  int nx = 0, ny = 0, nz = 0;
+  kb::Vec3 origin;
+  std::vector<uint32_t> start;  // nx * ny * nz + 1 offsets into items
+  std::vector<uint32_t> items;  // sample indices
+};
+
+Buckets bucketSamples(const std::vector<Point>& samples, const kb::Box3& bounds) {
+  Buckets b;
+  if (samples.empty() || bounds.empty()) return b;
+  const kb::Vec3 size = bounds.size();
+  b.cell = std::max({0.05, size.x / 48, size.y / 48, size.z / 48});
+  b.origin = bounds.min;
+  b.nx = std::max(1, static_cast<int>(std::ceil(size.x / b.cell + 1e-9)));
+  b.ny = std::max(1, static_cast<int>(std::ceil(size.y / b.cell + 1e-9)));
+  b.nz = std::max(1, static_cast<int>(std::ceil(size.z / b.cell + 1e-9)));
+  const size_t cells = static_cast<size_t>(b.nx) * b.ny * b.nz;
+  auto index = [&](const Point& p) {
+    const int i = std::clamp(static_cast<int>((p.x() - b.origin.x) / b.cell), 0, b.nx - 1);
+    const int j = std::clamp(static_cast<int>((p.y() - b.origin.y) / b.cell), 0, b.ny - 1);
+    const int k = std::clamp(static_cast<int>((p.z() - b.origin.z) / b.cell), 0, b.nz - 1);
+    return (static_cast<size_t>(k) * b.ny + j) * b.nx + i;
+  };
+  b.start.assign(cells + 1, 0);
+  for (const Point& p : samples) ++b.start[index(p) + 1];
+  for (size_t c = 0; c < cells; ++c) b.start[c + 1] += b.start[c];
+  b.items.resize(samples.size());
+  std::vector<uint32_t> fill(b.start.begin(), b.start.end() - 1);
+  for (size_t k = 0; k < samples.size(); ++k) b.items[fill[index(samples[k])]++] = static_cast<uint32_t>(k);
+  return b;
+}
 
 struct Shape {
   Body body;  // in the shape's own frame
+  Buckets buckets;
+  std::optional<RayCrossingCounter> counter;  // Embree parity, built with the tree
+  bool counter_tried = false;
   std::mutex mutex;  // guards the tree and the cells
   std::unordered_map<uint64_t, ClearCell> cells;
 };
@@ -208,6 +250,7 @@ class ShapeCache {
     local.yaw_rad = 0;
     auto shape = std::make_shared<Shape>();
     shape->body = makeBody(local);
+    shape->buckets = bucketSamples(shape->body.samples, shape->body.bounds);
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = index_.find(key);
     if (it != index_.end()) return it->second->shape;
@@ -252,28 +295,77 @@ bool insideAlong(Tree& t, const Point& p, const K::Vector_3 (&dirs)[3]) {
   return odd >= 2;
 }
 
-uint64_t cellKey(const Point& q) {
-  auto part = [](double v) {
-    return static_cast<uint64_t>(static_cast<int64_t>(std::floor(v / kCell)) + (1 << 20)) & 0x1fffff;
-  };
-  return part(q.x()) | (part(q.y()) << 21) | (part(q.z()) << 42);
+/// The shape's parity test: Embree's crossing counts where it could be built, else the tree's.
+/// Caller holds s.mutex.
+bool insideShape(Shape& s, Tree& t, const Point& p, const K::Vector_3 (&dirs)[3]) {
+  if (!s.counter_tried) {
+    s.counter_tried = true;
+    std::vector<float> xyz;
+    xyz.reserve(9 * s.body.triangles.size());
+    for (const Triangle& tri : s.body.triangles) {
+      for (int k = 0; k < 3; ++k) {
+        xyz.push_back(static_cast<float>(tri.vertex(k).x()));
+        xyz.push_back(static_cast<float>(tri.vertex(k).y()));
+        xyz.push_back(static_cast<float>(tri.vertex(k).z()));
+      }
+    }
+    if (auto built = RayCrossingCounter::build(xyz)) s.counter.emplace(std::move(built).value());
+  }
+  if (!s.counter) return insideAlong(t, p, dirs);
+  int odd = 0;
+  for (const K::Vector_3& d : dirs) {
+    if (s.counter->crossings({p.x(), p.y(), p.z()}, {d.x(), d.y(), d.z()}) % 2 == 1) ++odd;
+  }
+  return odd >= 2;
 }
 
-/// The cell of q in shape s (classified on first use). Caller holds s.mutex.
-const ClearCell& cellOf(Shape& s, Tree& tree, const Point& q) {
-  const uint64_t key = cellKey(q);
+/// A stride coprime with n, about n / phi, so that k -> (k + stride) mod n visits every index.
+size_t strideFor(size_t n) {
+  size_t stride = static_cast<size_t>(static_cast<double>(n) * 0.618034) | 1;
+  while (std::gcd(stride, n) != 1) stride += 2;
+  return stride % n == 0 ? 1 : stride;
+}
+
+uint64_t cellKey(const Point& q, double size, uint64_t level) {
+  auto part = [size](double v) {
+    return static_cast<uint64_t>(static_cast<int64_t>(std::floor(v / size)) + (1 << 19)) & 0xfffff;
+  };
+  return part(q.x()) | (part(q.y()) << 20) | (part(q.z()) << 40) | (level << 60);
+}
+
+long g_cells = 0, g_points = 0, g_rays = 0;
+struct Report {
+  ~Report() {
+    if (std::getenv("SCENESEER_LAYOUT_DEBUG"))
+      std::fprintf(stderr, "posed: %ld cells, %ld points, %ld ray tests\n", g_cells, g_points, g_rays);
+  }
+} g_report;
+
+/// The cell of q at one level (classified on first use). Caller holds s.mutex.
+const ClearCell& cellAt(Shape& s, Tree& tree, const Point& q, int level) {
+  const double size = level == 0 ? kCell : kCell / 3;
+  const uint64_t key = cellKey(q, size, static_cast<uint64_t>(level));
   auto it = s.cells.find(key);
   if (it != s.cells.end()) return it->second;
-  const Point centre((std::floor(q.x() / kCell) + 0.5) * kCell, (std::floor(q.y() / kCell) + 0.5) * kCell,
-                     (std::floor(q.z() / kCell) + 0.5) * kCell);
+  const Point centre((std::floor(q.x() / size) + 0.5) * size, (std::floor(q.y() / size) + 0.5) * size,
+                     (std::floor(q.z() / size) + 0.5) * size);
   ClearCell c;
+  ++g_cells;
   c.centre_distance = std::sqrt(CGAL::to_double(tree.squared_distance(centre)));
-  const double half_diagonal = kCell * std::sqrt(3.0) / 2;
-  if (c.centre_distance > half_diagonal + 1e-4) {
+  c.half_diagonal = size * std::sqrt(3.0) / 2;
+  if (c.centre_distance > c.half_diagonal + 1e-4) {
     c.clear = true;
-    c.inside = insideAlong(tree, centre, kRayDirections);
+    c.inside = insideShape(s, tree, centre, kRayDirections);
   }
   return s.cells.emplace(key, c).first->second;
+}
+
+/// The finest classified cell of q: a 5 cm cell, or when a surface crosses it, the 1.7 cm
+/// cell inside it.
+const ClearCell& cellOf(Shape& s, Tree& tree, const Point& q) {
+  const ClearCell& coarse = cellAt(s, tree, q, 0);
+  if (coarse.clear) return coarse;
+  return cellAt(s, tree, q, 1);
 }
 
 }  // namespace
@@ -322,10 +414,44 @@ double PosedMeshCollider::depthInside(size_t a, const MeshPose& pa, size_t b, co
     const K::Vector_3& d = kRayDirections[k];
     dirs[k] = K::Vector_3(cb * d.x() - sb * d.y(), sb * d.x() + cb * d.y(), d.z());
   }
-  const double half_diagonal = kCell * std::sqrt(3.0) / 2;
+  const bool bounded = std::isfinite(stop_above_m);
   const kb::Box3& bb = B.body.bounds;
   double depth = 0;
-  for (const Point& p : A.body.samples) {
+  // Phase: a's points near b: the buckets of a's grid that b's bounds (in a's frame) meet.
+  std::vector<uint32_t> near;
+  {
+    const Buckets& g = A.buckets;
+    // b's frame to a's frame: the inverse rotation of (c, s) and the offset.
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (int corner = 0; corner < 8; ++corner) {
+      const double bx = (corner & 1) ? bb.max.x : bb.min.x, by = (corner & 2) ? bb.max.y : bb.min.y;
+      const double bz = (corner & 4) ? bb.max.z : bb.min.z;
+      const double ux = bx - ox, uy = by - oy;
+      const double ax = c * ux + s * uy, ay = -s * ux + c * uy, az = bz - oz;
+      lo[0] = std::min(lo[0], ax), hi[0] = std::max(hi[0], ax);
+      lo[1] = std::min(lo[1], ay), hi[1] = std::max(hi[1], ay);
+      lo[2] = std::min(lo[2], az), hi[2] = std::max(hi[2], az);
+    }
+    if (g.nx == 0) return 0;
+    const int i0 = std::max(0, static_cast<int>(std::floor((lo[0] - g.origin.x) / g.cell)));
+    const int j0 = std::max(0, static_cast<int>(std::floor((lo[1] - g.origin.y) / g.cell)));
+    const int k0 = std::max(0, static_cast<int>(std::floor((lo[2] - g.origin.z) / g.cell)));
+    const int i1 = std::min(g.nx - 1, static_cast<int>(std::floor((hi[0] - g.origin.x) / g.cell)));
+    const int j1 = std::min(g.ny - 1, static_cast<int>(std::floor((hi[1] - g.origin.y) / g.cell)));
+    const int k1 = std::min(g.nz - 1, static_cast<int>(std::floor((hi[2] - g.origin.z) / g.cell)));
+    for (int k = k0; k <= k1; ++k)
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          const size_t cell = (static_cast<size_t>(k) * g.ny + j) * g.nx + i;
+          near.insert(near.end(), g.items.begin() + g.start[cell], g.items.begin() + g.start[cell + 1]);
+        }
+  }
+  // With a stop, visit the points in a strided order: a deep point, if there is one, turns up
+  // early instead of after every point of the triangles before it.
+  const size_t n = near.size();
+  const size_t stride = bounded && n > 64 ? strideFor(n) : 1;
+  for (size_t visit = 0, k = 0; visit < n; ++visit, k = (k + stride) % n) {
+    const Point& p = A.body.samples[near[k]];
     if (ignore) {
       const double wz = p.z() + pa.position.z;
       if (wz >= ignore->min_z && wz <= ignore->max_z) continue;
@@ -334,13 +460,16 @@ double PosedMeshCollider::depthInside(size_t a, const MeshPose& pa, size_t b, co
     if (!inBox(bb, q)) continue;
     const ClearCell& cell = cellOf(B, tree, q);
     if (cell.clear && !cell.inside) continue;
-    if (cell.clear && cell.centre_distance - half_diagonal > stop_above_m) {
-      return cell.centre_distance - half_diagonal;
+    if (cell.clear && cell.centre_distance - cell.half_diagonal > stop_above_m) {
+      return cell.centre_distance - cell.half_diagonal;
     }
+    ++g_points;
     const double d = std::sqrt(CGAL::to_double(tree.squared_distance(q)));
-    if (d <= depth) continue;
-    if (cell.clear || insideAlong(tree, q, dirs)) {
-      depth = d;
+    // With a stop, only a point deeper than it matters; without one, only a deeper one.
+    if (d <= (bounded ? stop_above_m : depth)) continue;
+    if (!cell.clear) ++g_rays;
+    if (cell.clear || insideShape(B, tree, q, dirs)) {
+      depth = std::max(depth, d);
       if (depth > stop_above_m) return depth;
     }
   }

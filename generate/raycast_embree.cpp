@@ -10,6 +10,7 @@
 #include <embree3/rtcore.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <string>
@@ -234,6 +235,91 @@ void SceneRayCaster::firstHits(kb::Vec3 origin, const std::vector<float>& dirs,
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
     hits[i] = impl_->toHit(rh, length);
   }
+}
+
+// --- RayCrossingCounter --------------------------------------------------------------------------
+
+namespace {
+
+/// The intersect context carries the count; the filter counts each hit and rejects it, so that
+/// traversal goes on to every triangle along the ray.
+struct CountingContext {
+  RTCIntersectContext context;
+  int count = 0;
+};
+
+void countHit(const RTCFilterFunctionNArguments* args) {
+  auto* c = reinterpret_cast<CountingContext*>(const_cast<RTCIntersectContext*>(args->context));
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    ++c->count;
+    args->valid[i] = 0;
+  }
+}
+
+}  // namespace
+
+struct RayCrossingCounter::Impl {
+  RTCScene scene = nullptr;
+  ~Impl() {
+    if (scene != nullptr) rtcReleaseScene(scene);
+  }
+};
+
+RayCrossingCounter::RayCrossingCounter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+RayCrossingCounter::RayCrossingCounter(RayCrossingCounter&&) noexcept = default;
+RayCrossingCounter& RayCrossingCounter::operator=(RayCrossingCounter&&) noexcept = default;
+RayCrossingCounter::~RayCrossingCounter() = default;
+
+kb::Result<RayCrossingCounter> RayCrossingCounter::build(const std::vector<float>& xyz) {
+  RTCDevice dev = device();
+  if (dev == nullptr) return kb::fail("could not create the Embree device");
+  auto impl = std::make_unique<Impl>();
+  impl->scene = rtcNewScene(dev);
+  if (impl->scene == nullptr) return kb::fail(lastError("creating a scene"));
+  rtcSetSceneFlags(impl->scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(impl->scene, RTC_BUILD_QUALITY_MEDIUM);
+  const size_t triangles = xyz.size() / 9;
+  RTCGeometry geometry = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
+  if (geometry == nullptr) return kb::fail(lastError("creating a geometry"));
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), 3 * triangles));
+  auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(uint32_t), triangles));
+  if (vertices == nullptr || indices == nullptr) {
+    rtcReleaseGeometry(geometry);
+    return kb::fail(lastError("allocating mesh buffers"));
+  }
+  std::copy(xyz.begin(), xyz.begin() + static_cast<std::ptrdiff_t>(9 * triangles), vertices);
+  for (uint32_t k = 0; k < 3 * triangles; ++k) indices[k] = k;
+  rtcSetGeometryIntersectFilterFunction(geometry, countHit);
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(impl->scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(impl->scene);
+  if (rtcGetDeviceError(dev) != RTC_ERROR_NONE) return kb::fail(lastError("building a crossing counter"));
+  return RayCrossingCounter(std::move(impl));
+}
+
+int RayCrossingCounter::crossings(kb::Vec3 origin, kb::Vec3 dir) const {
+  const double length = kb::length(dir);
+  if (length <= 0) return 0;
+  CountingContext c;
+  rtcInitIntersectContext(&c.context);
+  RTCRayHit rh{};
+  rh.ray.org_x = static_cast<float>(origin.x);
+  rh.ray.org_y = static_cast<float>(origin.y);
+  rh.ray.org_z = static_cast<float>(origin.z);
+  rh.ray.dir_x = static_cast<float>(dir.x / length);
+  rh.ray.dir_y = static_cast<float>(dir.y / length);
+  rh.ray.dir_z = static_cast<float>(dir.z / length);
+  rh.ray.tnear = 0;
+  rh.ray.tfar = std::numeric_limits<float>::infinity();
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &c.context, &rh);
+  return c.count;
 }
 
 }  // namespace generate

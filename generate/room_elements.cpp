@@ -2,6 +2,9 @@
 #include "generate/room_elements.h"
 
 #include <algorithm>
+#include <map>
+#include <mutex>
+#include <tuple>
 
 namespace generate {
 
@@ -11,9 +14,17 @@ bool isA(const kb::KnowledgeBase& kb, const std::string& category, const char* g
   return kb.taxonomy().contains(group) && kb.taxonomy().contains(category) && kb.taxonomy().isA(category, group);
 }
 
-/// The models of `category` (and below) whose size fits, exact-category ones first.
+/// The models of `category` (and below) whose size fits, exact-category ones first; kept per
+/// KB file (a KB is read-only once built).
 std::vector<kb::ModelRecord> fitting(const kb::KnowledgeBase& kb, const char* category, double min_w, double max_w,
                                      double min_h, double max_h) {
+  static std::mutex mutex;
+  static std::map<std::tuple<const kb::KnowledgeBase*, std::string, std::string>, std::vector<kb::ModelRecord>> cache;
+  const auto key = std::make_tuple(&kb, kb.path(), std::string(category));
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+  }
   std::vector<kb::ModelRecord> out, exact;
   auto models = kb.modelsOfCategory(category);
   if (!models) return out;
@@ -22,7 +33,10 @@ std::vector<kb::ModelRecord> fitting(const kb::KnowledgeBase& kb, const char* ca
     if (s.x < min_w || s.x > max_w || s.z < min_h || s.z > max_h) continue;
     (m.category == category ? exact : out).push_back(std::move(m));
   }
-  return exact.empty() ? out : exact;
+  std::vector<kb::ModelRecord> chosen = exact.empty() ? out : exact;
+  std::lock_guard<std::mutex> lock(mutex);
+  cache[key] = chosen;
+  return chosen;
 }
 
 void add(ScenePlan& plan, const kb::ModelRecord& m, PlannedSupport support, std::mt19937_64& rng) {

@@ -30,8 +30,8 @@ namespace generate {
 struct LayoutOptions {
   Condition condition = Condition::Full;
   int samples = 240;            ///< Proposals per object, at most. [Limit: > 0]
-  long max_proposals = 12000;   ///< Proposals for the whole layout, shared out per object.
-  double time_budget_ms = 1500; ///< Past it each object gets a few proposals; past 3x, none.
+  long max_proposals = 12000;   ///< Proposals (and validations) for the whole layout, shared out.
+  double time_budget_ms = 4000; ///< CPU time; past it each object gets a few proposals, past 3x none.
   int max_validations = 40;     ///< Best candidates per object put through the mesh and floor tests.
 };
 

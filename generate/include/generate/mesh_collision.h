@@ -89,8 +89,9 @@ class PosedMeshCollider {
   size_t triangleCount(size_t shape) const;
   /// How deep the surface of shape a at pose pa reaches inside shape b at pose pb, in metres
   /// (0 when no point of a is inside b). Points of a whose world z lies in `ignore` are skipped.
-  /// The search stops as soon as some point is deeper than `stop_above_m`, and returns that
-  /// point's depth (not necessarily the largest).
+  /// With a finite `stop_above_m` the search stops as soon as some point is deeper than it and
+  /// returns that point's depth (not necessarily the largest); when none is, it returns some
+  /// depth at most `stop_above_m` (points no deeper than it are not examined).
   double depthInside(size_t a, const MeshPose& pa, size_t b, const MeshPose& pb,
                      std::optional<IgnoredLayer> ignore = std::nullopt,
                      double stop_above_m = std::numeric_limits<double>::infinity());

@@ -58,4 +58,26 @@ class SceneRayCaster {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Counts how many triangles of one triangle soup a ray crosses: the parity behind the inside
+/// tests of layout's mesh test (mesh_collision.h), on Embree instead of an AABB tree's exact
+/// predicates. Every triangle met past the origin counts once (a ray through a shared edge may
+/// count it twice, as any parity count does). Queries are const and thread-safe.
+class RayCrossingCounter {
+ public:
+  /// Builds over `xyz`: 9 floats per triangle, in the frame queries use. Errors: Embree failed.
+  static kb::Result<RayCrossingCounter> build(const std::vector<float>& xyz);
+
+  RayCrossingCounter(RayCrossingCounter&&) noexcept;
+  RayCrossingCounter& operator=(RayCrossingCounter&&) noexcept;
+  ~RayCrossingCounter();
+
+  /// Triangles the ray from `origin` along `dir` (any non-zero length) crosses.
+  int crossings(kb::Vec3 origin, kb::Vec3 dir) const;
+
+ private:
+  struct Impl;
+  explicit RayCrossingCounter(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
 }  // namespace generate
