@@ -54,7 +54,10 @@ std::string baselineJson(const EvalReport& report) {
     Json conditions = Json::object();
     for (const ConditionSummary& s : *rows) {
       Json figures = {{"cases", s.cases}};
-      for (const Key& k : kKeys) figures[k.name] = std::round(s.*k.field * 10000) / 10000;
+      for (const Key& k : kKeys) {
+        const double v = s.*k.field;
+        figures[k.name] = std::isnan(v) ? Json(nullptr) : Json(std::round(v * 10000) / 10000);
+      }
       conditions[conditionName(s.condition)] = figures;
     }
     files[name] = conditions;
@@ -83,6 +86,7 @@ kb::Result<std::vector<Regression>> regressionsAgainst(const EvalReport& report,
       for (const Key& k : kKeys) {
         if (k.better == 0 || !figures.contains(k.name) || !figures[k.name].is_number()) continue;
         const double was = figures[k.name].get<double>(), now = s.*k.field;
+        if (std::isnan(now)) continue;
         if ((now - was) * k.better < -tolerance) out.push_back({name, condition, k.name, was, now});
       }
     }

@@ -2,6 +2,7 @@
 #include "generate/eval_report_html.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -24,6 +25,7 @@ std::string escape(const std::string& s) {
 }
 
 std::string number(double v) {
+  if (std::isnan(v)) return "&ndash;";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f", v);
   return buf;

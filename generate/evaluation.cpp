@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <iterator>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -25,7 +28,8 @@ struct Mean {
     if (f.total > 0) sum += f.rate(), ++n;
   }
   void add(double v) { sum += v, ++n; }
-  double value() const { return n ? sum / n : 0; }
+  /// NaN when no case had anything to count (printed "-", null in JSON).
+  double value() const { return n ? sum / n : std::nan(""); }
 };
 
 /// Generates the case's scene and applies its commands; fills result.error on failure.
@@ -170,51 +174,62 @@ kb::Result<EvalReport> evaluateCases(const std::vector<GoldCase>& cases, const T
 
 namespace {
 
+std::string cell(double v, int width) {
+  char buf[32];
+  if (std::isnan(v)) std::snprintf(buf, sizeof buf, "%*s", width, "-");
+  else std::snprintf(buf, sizeof buf, "%*.3f", width, v);
+  return buf;
+}
+
 std::string tableText(const std::vector<ConditionSummary>& rows) {
-  std::string text;
-  char line[512];
-  std::snprintf(line, sizeof line,
-                "%-11s %5s %7s %6s %5s %9s %6s %8s %7s %6s %7s %7s %11s %5s %8s %5s %6s %5s %7s %5s %6s %9s\n",
-                "condition", "cases", "objects", "counts", "attrs", "relations", "absent", "commands", "noscene",
-                "placed", "collide", "overlap", "unsupported", "out", "overhang", "wall", "oddsup", "size",
-                "standin", "nav", "access", "ms/scene");
-  text += line;
+  static const char* kHeads[] = {"objects", "counts", "attrs", "relations", "absent", "commands", "noscene",
+                                 "placed", "collide", "overlap", "unsupported", "out", "overhang", "wall",
+                                 "oddsup", "size", "standin", "nav", "access"};
+  char line[64];
+  std::snprintf(line, sizeof line, "%-11s %5s", "condition", "cases");
+  std::string text = line;
+  for (const char* h : kHeads) text += std::string(" ") + h;
+  text += " ms/scene\n";
   for (const ConditionSummary& s : rows) {
-    std::snprintf(line, sizeof line,
-                  "%-11s %5d %7.3f %6.3f %5.3f %9.3f %6.3f %8.3f %7.3f %6.3f %7.3f %7.3f %11.3f %5.3f %8.3f "
-                  "%5.3f %6.3f %5.3f %7.3f %5.3f %6.3f %9.1f\n",
-                  conditionName(s.condition), s.cases, s.object_recall, s.count_accuracy, s.attribute_accuracy,
-                  s.relation_satisfaction, s.absent_accuracy, s.command_rate, s.no_scene_rate, s.placed_rate,
-                  s.collision_rate, s.box_overlap_rate, s.unsupported_rate, s.out_of_room_rate, s.overhang_rate,
-                  s.wall_misuse_rate, s.odd_support_rate, s.size_outlier_rate, s.stand_in_rate, s.navigability,
-                  s.accessibility_rate, s.ms_per_scene);
+    std::snprintf(line, sizeof line, "%-11s %5d", conditionName(s.condition), s.cases);
+    text += line;
+    const double values[] = {s.object_recall, s.count_accuracy, s.attribute_accuracy, s.relation_satisfaction,
+                             s.absent_accuracy, s.command_rate, s.no_scene_rate, s.placed_rate, s.collision_rate,
+                             s.box_overlap_rate, s.unsupported_rate, s.out_of_room_rate, s.overhang_rate,
+                             s.wall_misuse_rate, s.odd_support_rate, s.size_outlier_rate, s.stand_in_rate,
+                             s.navigability, s.accessibility_rate};
+    for (size_t k = 0; k < std::size(values); ++k)
+      text += " " + cell(values[k], std::max(5, static_cast<int>(std::strlen(kHeads[k]))));
+    std::snprintf(line, sizeof line, " %8.1f\n", s.ms_per_scene);
     text += line;
   }
   return text;
 }
 
+nlohmann::json number(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+
 nlohmann::json summaryObject(const ConditionSummary& s) {
   return {{"cases", s.cases},
-          {"object_recall", s.object_recall},
-          {"count_accuracy", s.count_accuracy},
-          {"attribute_accuracy", s.attribute_accuracy},
-          {"relation_satisfaction", s.relation_satisfaction},
-          {"absent_accuracy", s.absent_accuracy},
-          {"command_rate", s.command_rate},
-          {"no_scene_rate", s.no_scene_rate},
-          {"placed_rate", s.placed_rate},
-          {"collision_rate", s.collision_rate},
-          {"box_overlap_rate", s.box_overlap_rate},
-          {"unsupported_rate", s.unsupported_rate},
-          {"out_of_room_rate", s.out_of_room_rate},
-          {"overhang_rate", s.overhang_rate},
-          {"wall_misuse_rate", s.wall_misuse_rate},
-          {"odd_support_rate", s.odd_support_rate},
-          {"size_outlier_rate", s.size_outlier_rate},
-          {"stand_in_rate", s.stand_in_rate},
-          {"navigability", s.navigability},
-          {"accessibility_rate", s.accessibility_rate},
-          {"ms_per_scene", s.ms_per_scene}};
+          {"object_recall", number(s.object_recall)},
+          {"count_accuracy", number(s.count_accuracy)},
+          {"attribute_accuracy", number(s.attribute_accuracy)},
+          {"relation_satisfaction", number(s.relation_satisfaction)},
+          {"absent_accuracy", number(s.absent_accuracy)},
+          {"command_rate", number(s.command_rate)},
+          {"no_scene_rate", number(s.no_scene_rate)},
+          {"placed_rate", number(s.placed_rate)},
+          {"collision_rate", number(s.collision_rate)},
+          {"box_overlap_rate", number(s.box_overlap_rate)},
+          {"unsupported_rate", number(s.unsupported_rate)},
+          {"out_of_room_rate", number(s.out_of_room_rate)},
+          {"overhang_rate", number(s.overhang_rate)},
+          {"wall_misuse_rate", number(s.wall_misuse_rate)},
+          {"odd_support_rate", number(s.odd_support_rate)},
+          {"size_outlier_rate", number(s.size_outlier_rate)},
+          {"stand_in_rate", number(s.stand_in_rate)},
+          {"navigability", number(s.navigability)},
+          {"accessibility_rate", number(s.accessibility_rate)},
+          {"ms_per_scene", number(s.ms_per_scene)}};
 }
 
 nlohmann::json conditionsObject(const std::vector<ConditionSummary>& rows) {

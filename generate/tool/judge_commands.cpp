@@ -138,6 +138,8 @@ int runEval(EvalSettings settings) {
     for (const auto& c : report->cases) {
       for (const std::string& f : c.figures.failed)
         std::printf("  %s [%s]: %s\n", c.id.c_str(), generate::conditionName(c.condition), f.c_str());
+      for (const std::string& f : c.figures.plausibility.findings)
+        std::printf("  %s [%s]: %s\n", c.id.c_str(), generate::conditionName(c.condition), f.c_str());
     }
     for (const std::string& note : report->notes) std::printf("  note: %s\n", note.c_str());
   }

@@ -47,7 +47,11 @@ const std::vector<Part>& parts() {
 /// paintings on walls by their backs, mice and keyboards and monitors on desks.
 class StrictKb {
  public:
-  StrictKb() {
+  StrictKb() { make(); }
+  const kb::KnowledgeBase& kb() const { return *kb_; }
+
+ private:
+  void make() {
     const std::string dir = dir_.path().string(), path = dir + "/strict.kb";
     std::filesystem::create_directories(dir + "/models");
     std::vector<kbtest::FixtureModel> models;
@@ -98,9 +102,7 @@ class StrictKb {
     ASSERT_TRUE(opened.ok()) << opened.error().message;
     kb_ = std::move(*opened);
   }
-  const kb::KnowledgeBase& kb() const { return *kb_; }
 
- private:
   kbtest::TempDir dir_;
   std::unique_ptr<kb::KnowledgeBase> kb_;
 };
