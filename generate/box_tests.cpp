@@ -6,16 +6,12 @@
 
 namespace generate {
 
-namespace {
-constexpr double kShrink = 0.01;  // [m] each side
-}  // namespace
-
-bool boxesCollide(const kb::OrientedBox& a, const kb::OrientedBox& b) {
-  auto shrink = [](kb::OrientedBox x) {
-    const double d = 2 * kShrink;
+bool boxesCollide(const kb::OrientedBox& a, const kb::OrientedBox& b, double shrink_m) {
+  auto shrink = [shrink_m](kb::OrientedBox x) {
+    const double d = 2 * shrink_m;
     x.size = {std::max(x.size.x - d, 1e-6), std::max(x.size.y - d, 1e-6),
               std::max(x.size.z - d, 1e-6)};
-    x.bottom_centre.z += kShrink;
+    x.bottom_centre.z += shrink_m;
     return x;
   };
   const kb::OrientedBox sa = shrink(a), sb = shrink(b);

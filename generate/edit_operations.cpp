@@ -261,7 +261,7 @@ std::vector<std::string> colliders(const Scene& scene, const SceneGeometry& g,
   const std::vector<std::string> below = descendants(scene, self);
   for (const BoxObject& o : g.objects) {
     if (o.id == self || contains(below, o.id) || restsOn(scene, self, o.id)) continue;
-    if (!boxesCollide(box, o.box)) continue;
+    if (!boxesCollide(box, o.box, kPlacementShrink_m)) continue;
     if (auto low = lowestRaisedSurface(o); low && fitsBeneath(box, o.box, *low)) continue;
     out.push_back(o.id);
   }

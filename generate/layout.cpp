@@ -281,7 +281,7 @@ class Layout {
     for (size_t j = 0; j < placed_.size(); ++j) {
       if (!placed_[j] || static_cast<int>(j) == i) continue;
       if (ancestorOf(static_cast<int>(j), i)) continue;
-      if (!boxesCollide(box, placed_[j]->box)) continue;
+      if (!boxesCollide(box, placed_[j]->box, kPlacementShrink_m)) continue;
       if (fitsUnder(box, static_cast<int>(j), placed_[j]->box) || fitsUnder(placed_[j]->box, i, box)) continue;
       return true;
     }

@@ -122,7 +122,7 @@ TEST_F(Generation, TooManyObjectsForASurfaceAreListedAndNothingOverlaps) {
   for (const auto& w : s.warnings) not_placed += w.find("could not place the plate") != std::string::npos ? 1 : 0;
   EXPECT_EQ(static_cast<size_t>(not_placed), 20u - placed);
   auto p = physics(s);
-  EXPECT_EQ(p.collision.met, 0);
+  EXPECT_EQ(p.collision.met, 0) << (p.findings.empty() ? "" : p.findings[0]);
   EXPECT_EQ(p.overhang.met, 0);
 }
 

@@ -13,8 +13,12 @@
 
 namespace generate {
 
-/// The boxes of a and b, each shrunk by 0.01 on every side, interpenetrate. Ignores support.
-bool boxesCollide(const kb::OrientedBox& a, const kb::OrientedBox& b);
+/// How far apart placements keep boxes: each shrunk by this before the test, so two boxes may
+/// overlap by twice it, which stays within the evaluator's 0.01 m penetration tolerance. [m]
+inline constexpr double kPlacementShrink_m = 0.004;
+/// The boxes of a and b, each shrunk by `shrink_m` on every side (0.01 for the box overlap
+/// figure of metrics.md), interpenetrate. Ignores support.
+bool boxesCollide(const kb::OrientedBox& a, const kb::OrientedBox& b, double shrink_m = 0.01);
 /// True when a's top is at least 0.03 below `lowest_raised_m` above b's bottom: a may stand
 /// under b's raised surface if b's geometry leaves room (the mesh test decides that).
 bool fitsBeneath(const kb::OrientedBox& a, const kb::OrientedBox& b, double lowest_raised_m);
