@@ -9,8 +9,8 @@
 # ../shared/eval/peer-dev.jsonl and tests/data/eval/*.jsonl, and the
 # baseline is tests/data/eval/baseline.json. Without ../shared, the project's own set runs on
 # the default KB against tests/data/eval/baseline-default.json.
-# Run after scripts/test.sh (it needs build/ and the default KB). The report of the run is
-# left in build/eval/ (index.html with previews, eval.json).
+# Run after scripts/test.sh (it needs build/ and the default KB). The tables and every failed
+# check are left in build/eval/table.txt; for pictures, run generate eval with --report.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=build/bin
@@ -36,9 +36,11 @@ baseline=tests/data/eval/baseline.json
 [ "$which" = default ] && baseline=tests/data/eval/baseline-default.json
 if [ "$mode" = "--write" ]; then
   $B/generate eval "${sets[@]}" --kb "$kb" --condition all --write-baseline "$baseline" > build/eval/table.txt
-  cat build/eval/table.txt | sed -n '/^total/,$p' | head -8
+  sed -n '/^total/,/^  /p' build/eval/table.txt | head -8
   echo "eval_gate: wrote $baseline"
   exit 0
 fi
-$B/generate eval "${sets[@]}" --kb "$kb" --condition all --baseline "$baseline" > build/eval/table.txt
+rc=0
+$B/generate eval "${sets[@]}" --kb "$kb" --condition all --baseline "$baseline" > build/eval/table.txt || rc=$?
 sed -n '/^total/,/^  /p' build/eval/table.txt | head -8
+exit $rc
