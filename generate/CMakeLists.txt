@@ -28,6 +28,7 @@ set(GENERATE_SCENE_SOURCES
 set(GENERATE_PIPELINE_SOURCES
   conditions.cpp
   scene_plan.cpp
+  count_limits.cpp
   inference.cpp
   model_selection.cpp
   layout.cpp

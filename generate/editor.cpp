@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "generate/count_limits.h"
 #include "generate/edit_operations.h"
 #include "generate/layout.h"
 #include "generate/metrics.h"
@@ -89,6 +90,9 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
     if (!w.suggestions.empty()) message += "; did you mean " + w.suggestions.front() + "?";
     return kb::fail(message + "; nothing changed");
   }
+  if (kb::Status s = checkCounts(*parsed, command, static_cast<int>(state_.scene.objects.size())); !s) {
+    return kb::fail(s.error().message + "; nothing changed");
+  }
   // Phase: operations in order on a copy; the first failure discards the copy.
   EditState next = state_;
   EditStep step;
@@ -118,10 +122,37 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
   next.scene.provenance.commands.push_back(command);
   step.selection = next.selection;
   undo_.push_back(std::move(state_));
+  rolled_redo_ = std::move(redo_);
   redo_.clear();
   state_ = std::move(next);
   ++steps_;
+  last_ = LastChange::Command;
   return step;
+}
+
+void Editor::rollback() {
+  switch (last_) {
+    case LastChange::None:
+      return;
+    case LastChange::Command:
+      state_ = std::move(undo_.back());
+      undo_.pop_back();
+      redo_ = std::move(rolled_redo_);
+      break;
+    case LastChange::Undo:
+      undo_.push_back(std::move(state_));
+      state_ = std::move(redo_.back());
+      redo_.pop_back();
+      break;
+    case LastChange::Redo:
+      redo_.push_back(std::move(state_));
+      state_ = std::move(undo_.back());
+      undo_.pop_back();
+      break;
+  }
+  rolled_redo_.clear();
+  --steps_;
+  last_ = LastChange::None;
 }
 
 kb::Result<EditStep> Editor::undo() {
@@ -135,6 +166,7 @@ kb::Result<EditStep> Editor::undo() {
   undo_.pop_back();
   step.selection = state_.selection;
   ++steps_;
+  last_ = LastChange::Undo;
   return step;
 }
 
@@ -149,6 +181,7 @@ kb::Result<EditStep> Editor::redo() {
   step.messages.push_back("redid \"" + state_.scene.provenance.commands.back() + "\"");
   step.selection = state_.selection;
   ++steps_;
+  last_ = LastChange::Redo;
   return step;
 }
 
@@ -162,7 +195,7 @@ std::string editStepJson(const EditStep& step) {
   j["changed"] = step.changed;
   j["selection"] = step.selection;
   j["camera_changed"] = step.camera_changed;
-  return j.dump();
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string editErrorJson(const std::string& command, const std::string& error) {
@@ -170,7 +203,7 @@ std::string editErrorJson(const std::string& command, const std::string& error) 
   j["ok"] = false;
   j["command"] = command;
   j["error"] = error;
-  return j.dump();
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace generate

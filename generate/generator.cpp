@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <random>
 
+#include "generate/count_limits.h"
 #include "generate/inference.h"
 #include "generate/layout.h"
 #include "generate/model_selection.h"
@@ -21,6 +22,7 @@ kb::Result<Scene> generateScene(const ParsedText& parsed, const std::string& tex
   if (parsed.scene.objects.empty()) {
     return kb::fail("the text names no object to put in a scene (try e.g. \"There is a desk with a lamp.\")");
   }
+  if (kb::Status s = checkCounts(parsed, text); !s) return s.error();
   std::mt19937_64 rng(static_cast<uint64_t>(options.seed));
 
   InferenceOptions inference;
@@ -52,31 +54,44 @@ kb::Result<Scene> generateScene(const ParsedText& parsed, const std::string& tex
   return scene;
 }
 
-kb::Result<std::vector<std::string>> writeSceneOutputs(const Scene& scene, const kb::KnowledgeBase& kb,
-                                                       const std::string& dir, const OutputOptions& options) {
+kb::Result<std::vector<std::string>> stageSceneOutputs(const Scene& scene, const kb::KnowledgeBase& kb,
+                                                       const std::string& dir, const OutputOptions& options,
+                                                       StagedFiles& staged) {
   std::error_code ec;
+  if (!options.create_dir && !fs::is_directory(dir, ec)) {
+    return kb::fail(dir + ": no such folder (create it first, or save into an existing one)");
+  }
   fs::create_directories(dir, ec);
   if (ec) return kb::fail(dir + ": cannot create the output folder: " + ec.message());
-  std::vector<std::string> written;
   const fs::path base(dir);
   if (options.json) {
-    const std::string path = (base / (options.stem + ".json")).string();
-    if (kb::Status s = writeSceneFile(scene, path); !s) return s.error();
-    written.push_back(path);
+    if (kb::Status s = staged.stage((base / (options.stem + ".json")).string(), sceneToJson(scene)); !s) return s.error();
   }
   if (options.glb) {
-    const std::string path = (base / (options.stem + ".glb")).string();
-    if (kb::Status s = writeSceneGlb(scene, kb, path); !s) return s.error();
-    written.push_back(path);
+    GlbOptions glb;
+    glb.warnings = options.warnings;
+    auto bytes = sceneGlbBytes(scene, &kb, glb);
+    if (!bytes) return bytes.error();
+    if (kb::Status s = staged.stage((base / (options.stem + ".glb")).string(), *bytes); !s) return s.error();
   }
   if (options.png) {
     const std::string name = options.stem == "scene" ? "preview.png" : options.stem + "-preview.png";
-    const std::string path = (base / name).string();
-    Camera camera = scene.camera.value_or(Camera{});
-    if (kb::Status s = renderPreview(scene, kb, camera, options.width, options.height, path); !s) return s.error();
-    written.push_back(path);
+    auto rgb = renderToRgb(scene, &kb, scene.camera.value_or(Camera{}), options.width, options.height);
+    if (!rgb) return rgb.error();
+    auto png = encodePng(*rgb, options.width, options.height);
+    if (!png) return png.error();
+    if (kb::Status s = staged.stage((base / name).string(), *png); !s) return s.error();
   }
-  return written;
+  return staged.targets();
+}
+
+kb::Result<std::vector<std::string>> writeSceneOutputs(const Scene& scene, const kb::KnowledgeBase& kb,
+                                                       const std::string& dir, const OutputOptions& options) {
+  StagedFiles staged;
+  auto targets = stageSceneOutputs(scene, kb, dir, options, staged);
+  if (!targets) return targets.error();
+  if (kb::Status s = staged.commit(); !s) return s.error();
+  return targets;
 }
 
 }  // namespace generate

@@ -23,22 +23,25 @@ std::string lower(std::string s) {
 double largestExtent(const kb::Vec3& s) { return std::max({s.x, s.y, s.z}); }
 
 // Models of a category and below, best keyword matches first; falls back to a scan of the
-// whole library when the keyword query finds none of them.
-std::vector<kb::ModelRecord> candidates(const std::string& category, const Attributes& attributes,
-                                        const kb::KnowledgeBase& kb) {
+// whole library when the keyword query finds none of them. Errors: the KB cannot be read (a
+// corrupted file is an error, never an empty library).
+kb::Result<std::vector<kb::ModelRecord>> candidates(const std::string& category, const Attributes& attributes,
+                                                    const kb::KnowledgeBase& kb) {
   std::string query = category;
   for (const std::string& w : {attributes.colour, attributes.material}) {
     if (!w.empty()) query = w + " " + query;
   }
   for (const std::string& m : attributes.modifiers) query = m + " " + query;
   std::vector<kb::ModelRecord> out;
-  if (auto hits = kb.searchModels(query, 200)) {
-    for (auto& h : hits.value()) {
-      if (kb.taxonomy().isA(h.model.category, category)) out.push_back(std::move(h.model));
-    }
+  auto hits = kb.searchModels(query, 200);
+  if (!hits) return hits.error();
+  for (auto& h : hits.value()) {
+    if (kb.taxonomy().isA(h.model.category, category)) out.push_back(std::move(h.model));
   }
   if (out.empty()) {
-    if (auto all = kb.modelsOfCategory(category)) out = std::move(all).value();
+    auto all = kb.modelsOfCategory(category);
+    if (!all) return all.error();
+    out = std::move(all).value();
   }
   return out;
 }
@@ -113,8 +116,9 @@ double attributeScore(const kb::ModelRecord& model, const Attributes& attributes
 
 kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const ModelSelectionOptions& options,
                         std::mt19937_64& rng) {
-  const kb::Priors* priors = nullptr;
-  if (auto loaded = kb.priors(); loaded) priors = loaded.value();
+  auto loaded = kb.priors();
+  if (!loaded) return loaded.error();
+  const kb::Priors* priors = loaded.value();
 
   // Children are chosen before their parents so that a parent can be asked to hold them.
   std::vector<int> order;
@@ -164,7 +168,9 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
       const std::vector<std::string> lineage = kb.taxonomy().lineage(o.category);
       for (size_t level = 0; level < lineage.size() && level < 2; ++level) {
         if (level > 0 && lineage.size() - level <= 2) break;  // the root and its children are too broad
-        models = candidates(lineage[level], o.attributes, kb);
+        auto found = candidates(lineage[level], o.attributes, kb);
+        if (!found) return found.error();
+        models = std::move(found).value();
         used = lineage[level];
         if (!models.empty()) break;
       }

@@ -19,6 +19,7 @@ add_library(kb
   taxonomy.cpp
   default_paths.cpp
   wordnet.cpp
+  utf8.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cpp"
 )
 add_library(sceneseer::kb ALIAS kb)

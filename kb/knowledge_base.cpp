@@ -1,6 +1,7 @@
 // KnowledgeBase: opening, the schema check, the taxonomy, and model records read from SQLite.
 #include "kb/knowledge_base.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 
@@ -57,6 +58,44 @@ ModelRecord modelFromRow(const Statement& s) {
   m.triangle_count = static_cast<int>(s.integer(c++));
   return m;
 }
+// The rows of a PRAGMA or query whose first column is text, at most `limit` of them.
+Result<std::vector<std::string>> textRows(Database& db, const std::string& sql, size_t limit) {
+  auto stmt = db.prepare(sql);
+  if (!stmt) return stmt.error();
+  std::vector<std::string> rows;
+  for (auto row = stmt->step(); rows.size() < limit; row = stmt->step()) {
+    if (!row) return row.error();
+    if (!row.value()) break;
+    rows.push_back(stmt->text(0));
+  }
+  return rows;
+}
+
+// SQLite's quick_check: b-tree structure, page and record formats (not index contents).
+Status quickCheck(Database& db, const std::string& path) {
+  auto rows = textRows(db, "PRAGMA quick_check(5)", 5);
+  std::string problems;
+  if (!rows) {
+    problems = rows.error().message;
+  } else if (rows->size() != 1 || rows->front() != "ok") {
+    for (const std::string& r : *rows) problems += (problems.empty() ? "" : "; ") + r;
+  }
+  if (problems.empty()) return ok();
+  return fail(path + ": the KB file is corrupted (SQLite: " + problems +
+              "); rebuild it with `kbuild models --kb " + path + "` and `kbuild build --kb " + path +
+              "`, or restore a copy (`kb check` lists every problem)");
+}
+
+// The KB's own rules, as queries that return one problem a row.
+constexpr const char* kRuleQueries[] = {
+    "SELECT 'model ' || id || ': category ''' || category || ''' is not in the taxonomy' FROM models "
+    "WHERE category NOT IN (SELECT name FROM categories)",
+    "SELECT 'surface ' || surface_order || ' of model ' || model_id || ': no such model' FROM model_surfaces "
+    "WHERE model_id NOT IN (SELECT id FROM models)",
+    "SELECT 'search row ' || id || ': no such model' FROM model_search WHERE id NOT IN (SELECT id FROM models)",
+    "SELECT 'model ' || id || ': not in the search index' FROM models WHERE id NOT IN (SELECT id FROM model_search)",
+};
+
 }  // namespace
 
 KnowledgeBase::KnowledgeBase(std::string path, std::unique_ptr<Database> db)
@@ -74,6 +113,7 @@ Result<std::unique_ptr<KnowledgeBase>> KnowledgeBase::open(const std::string& pa
                 " but this program reads version " + std::to_string(kSchemaVersion) +
                 "; rebuild the KB with `kbuild models --kb " + path + "`");
   }
+  if (Status s = quickCheck(**db, path); !s) return s.error();
   std::unique_ptr<KnowledgeBase> kb(new KnowledgeBase(path, std::move(db).value()));
   if (Status s = kb->loadTaxonomy(); !s) return s.error();
   return kb;
@@ -182,6 +222,54 @@ Result<std::vector<ModelRecord>> KnowledgeBase::modelsOfCategory(const std::stri
     if (taxonomy_.isA(m.category, category)) out.push_back(std::move(m));
   }
   return out;
+}
+
+Result<int> KnowledgeBase::modelCount() const {
+  auto stmt = db_->prepare("SELECT COUNT(*) FROM models");
+  if (!stmt) return stmt.error();
+  auto row = stmt->step();
+  if (!row) return row.error();
+  return row.value() ? static_cast<int>(stmt->integer(0)) : 0;
+}
+
+Result<std::vector<std::string>> KnowledgeBase::checkFile(const std::string& path) {
+  std::vector<std::string> problems;
+  {
+    auto db = Database::open(path, Database::Mode::ReadOnly);
+    if (!db) return db.error();
+    auto integrity = textRows(**db, "PRAGMA integrity_check(100)", 100);
+    if (!integrity) return std::vector<std::string>{"SQLite: " + integrity.error().message};
+    if (!(integrity->size() == 1 && integrity->front() == "ok")) {
+      for (const std::string& r : *integrity) problems.push_back("SQLite: " + r);
+      return problems;  // the rules would read broken pages
+    }
+  }
+  auto kb = open(path);
+  if (!kb) return kb.error();
+  return (*kb)->checkRules();
+}
+
+Result<std::vector<std::string>> KnowledgeBase::checkRules() const {
+  constexpr size_t kLimit = 100;
+  std::vector<std::string> problems;
+  for (const char* sql : kRuleQueries) {
+    auto rows = textRows(*db_, sql, kLimit);
+    if (!rows) return rows.error();
+    problems.insert(problems.end(), rows->begin(), rows->end());
+  }
+  auto meshes = textRows(*db_, "SELECT id || char(9) || mesh_path FROM models WHERE mesh_path != ''", SIZE_MAX);
+  if (!meshes) return meshes.error();
+  const std::filesystem::path here = folder();
+  for (const std::string& row : *meshes) {
+    const size_t tab = row.find('\t');
+    const std::filesystem::path mesh = row.substr(tab + 1);
+    std::error_code ec;
+    if (!std::filesystem::exists(mesh.is_absolute() ? mesh : here / mesh, ec) && problems.size() < kLimit) {
+      problems.push_back("model " + row.substr(0, tab) + ": mesh file " + mesh.string() +
+                         " is missing (the model store beside the KB; rerun `kbuild models`)");
+    }
+  }
+  return problems;
 }
 
 Result<std::vector<CategoryCount>> KnowledgeBase::categoryCounts() const {

@@ -58,6 +58,7 @@ set(KBUILD_CORE_SOURCES
   import_issue.cpp
   content_hash.cpp
   progress.cpp
+  kb_lock.cpp
   kb_writer.cpp
   model_import.cpp
   corpus_build.cpp

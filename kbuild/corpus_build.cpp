@@ -11,8 +11,10 @@
 
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
+#include "kb/utf8.h"
 #include "kbuild/category_mapper.h"
 #include "kbuild/content_hash.h"
+#include "kbuild/kb_lock.h"
 #include "kbuild/kb_writer.h"
 #include "kbuild/prior_miner.h"
 #include "kbuild/procthor_reader.h"
@@ -146,109 +148,121 @@ kb::Result<ReadInput> classify(const std::string& input) {
   return kb::fail(input + ": no .ssg, .sh3d, scene .json or ProcTHOR files in this folder");
 }
 
-}  // namespace
-
-kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
+// Everything the phases share.
+struct BuildState {
   CorpusBuildSummary summary;
-  if (options.kb_path.empty()) return kb::fail("no KB path given (--kb)");
-  auto opened = kb::KnowledgeBase::open(options.kb_path);
-  if (!opened) {
-    return kb::fail(opened.error().message + " (run `kbuild models` first: priors are added to a KB that holds the model library)");
-  }
-  kb::Taxonomy taxonomy = (*opened)->taxonomy();
-  opened.value().reset();
-
-  const fs::path data_dir = options.data_dir.empty() ? fs::path(kb::dataDir()) : fs::path(options.data_dir);
-  auto labels = loadLabelTable(data_dir / "corpus_labels.tsv");
-  if (!labels) return labels.error();
-  auto overrides = loadNameOverrides((data_dir / "model_names.tsv").string());
-  if (!overrides) return overrides.error();
-  const WordNet* wordnet = nullptr;
-  if (auto wn = WordNet::instance()) wordnet = wn.value();
-  CategoryMapper mapper(taxonomy, overrides.value(), wordnet);
-  LabelMapper label_mapper(std::move(labels).value(), mapper);
-
-  // Phase: read.
-  const auto read_start = Clock::now();
-  std::vector<std::string> inputs = options.inputs;
-  if (inputs.empty()) inputs.push_back((data_dir / "scenes").string());
   std::vector<CorpusScene> scenes;
   std::vector<CorpusInputRecord> provenance;
   std::map<std::string, ReaderCounts> counts;
-  for (const std::string& input : inputs) {
-    auto classified = classify(input);
-    if (!classified) {
-      summary.issues.push_back({input, "", 0, classified.error().message, true});
-      continue;
-    }
-    const ReadInput& in = classified.value();
-    ReaderCounts& rc = counts[in.reader];
-    rc.reader = in.reader;
-    double scale = options.ssg_metres_per_unit;
-    if (in.reader == "stanford-ssg" && !(scale > 0)) {
-      std::vector<std::string> paths;
-      for (const auto& f : in.files) paths.push_back(f.string());
-      scale = estimateSsgUnitScale(paths);
-      summary.ssg_metres_per_unit = scale;
-    }
-    std::optional<ProcthorAssets> assets;
-    if (in.reader == "procthor") {
-      auto loaded = ProcthorAssets::load(in.procthor_assets.string());
-      if (!loaded) {
-        summary.issues.push_back({in.procthor_assets.string(), "", 0, loaded.error().message, true});
-        continue;
-      }
-      assets = std::move(loaded).value();
-    }
-    for (const fs::path& file : in.files) {
-      const size_t issues_before = summary.issues.size();
-      std::vector<CorpusScene> read;
-      if (in.reader == "stanford-ssg") {
-        auto scene = readSsgFile(file.string(), scale, summary.issues);
-        if (scene) read.push_back(std::move(scene).value());
-        else summary.issues.push_back({file.string(), "", 0, scene.error().message, true});
-      } else if (in.reader == "sh3d") {
-        auto home = readSh3dHome(file.string(), summary.issues);
-        if (home) read = std::move(home).value();
-        else summary.issues.push_back({file.string(), "", 0, home.error().message, true});
-      } else if (in.reader == "procthor") {
-        auto houses = readProcthorHouses(file.string(), *assets, summary.issues);
-        if (houses) read = std::move(houses).value();
-        else summary.issues.push_back({file.string(), "", 0, houses.error().message, true});
-      } else {
-        std::ifstream stream(file, std::ios::binary);
-        std::ostringstream text;
-        text << stream.rdbuf();
-        auto scene = readSceneJson(text.str(), file.string(), summary.issues);
-        if (scene) read.push_back(std::move(scene).value());
-        else summary.issues.push_back({file.string(), "", 0, scene.error().message, true});
-      }
-      int skipped = 0;
-      for (size_t i = issues_before; i < summary.issues.size(); ++i) skipped += summary.issues[i].skipped ? 1 : 0;
-      CorpusInputRecord record{file.string(), in.reader, fileHash(file), 0, 0, 0, skipped};
-      ++rc.files;
-      rc.skipped += skipped;
-      for (CorpusScene& scene : read) {
-        ++record.scenes;
-        record.objects += static_cast<int>(scene.objects.size());
-        for (const CorpusObject& o : scene.objects) record.support_relations += o.support == SupportKind::Object ? 1 : 0;
-        scenes.push_back(std::move(scene));
-      }
-      rc.scenes += record.scenes;
-      rc.objects += record.objects;
-      rc.support_relations += record.support_relations;
-      provenance.push_back(record);
-    }
-  }
-  if (scenes.empty()) return kb::fail("no scene could be read from the corpus inputs (see the problems listed)");
+};
 
-  // Phase: categories, then what the corpora leave out (support, scene type).
+void failInput(BuildState& state, const std::string& path, const std::string& reason) {
+  state.summary.issues.push_back({path, "", 0, reason, true});
+  state.summary.failed_inputs.push_back({path, reason});
+}
+
+// The Stanford unit for one input: the option, else the estimate; NaN (input failed) when
+// neither gives one.
+double ssgUnit(const ReadInput& in, const std::string& input, const CorpusBuildOptions& options,
+               BuildState& state) {
+  if (options.ssg_metres_per_unit > 0) return options.ssg_metres_per_unit;
+  std::vector<std::string> paths;
+  for (const auto& f : in.files) paths.push_back(f.string());
+  const double scale = estimateSsgUnitScale(paths);
+  if (!(scale > 0)) {
+    failInput(state, input,
+              "cannot estimate the Stanford SSG unit: it needs 5 or more desks, dining tables or "
+              "kitchen counters standing on the floor in these " + std::to_string(paths.size()) +
+              " files; pass the unit with --ssg-unit M (metres per unit; the Stanford corpus uses about 0.0173)");
+    return scale;
+  }
+  state.summary.ssg_metres_per_unit = scale;
+  return scale;
+}
+
+// Reads one corpus file with its reader; problems go to the summary's issues.
+std::vector<CorpusScene> readCorpusFile(const ReadInput& in, const fs::path& file, double scale,
+                                        const std::optional<ProcthorAssets>& assets, ImportIssues& issues) {
+  std::vector<CorpusScene> read;
+  auto failed = [&](const kb::Error& e) { issues.push_back({file.string(), "", 0, e.message, true}); };
+  if (in.reader == "stanford-ssg") {
+    auto scene = readSsgFile(file.string(), scale, issues);
+    if (scene) read.push_back(std::move(scene).value()); else failed(scene.error());
+  } else if (in.reader == "sh3d") {
+    auto home = readSh3dHome(file.string(), issues);
+    if (home) read = std::move(home).value(); else failed(home.error());
+  } else if (in.reader == "procthor") {
+    auto houses = readProcthorHouses(file.string(), *assets, issues);
+    if (houses) read = std::move(houses).value(); else failed(houses.error());
+  } else {
+    std::ifstream stream(file, std::ios::binary);
+    std::ostringstream text;
+    text << stream.rdbuf();
+    auto scene = readSceneJson(text.str(), file.string(), issues);
+    if (scene) read.push_back(std::move(scene).value()); else failed(scene.error());
+  }
+  return read;
+}
+
+// Phase: read one input (a file or a folder of one reader's files).
+void readInput(const std::string& input, const CorpusBuildOptions& options, BuildState& state) {
+  if (kb::Status s = kb::checkUtf8(input, "the corpus path"); !s) {
+    failInput(state, kb::printableUtf8(input), s.error().message + " (rename it)");
+    return;
+  }
+  auto classified = classify(input);
+  if (!classified) {
+    failInput(state, input, classified.error().message);
+    return;
+  }
+  const ReadInput& in = classified.value();
+  ReaderCounts& rc = state.counts[in.reader];
+  rc.reader = in.reader;
+  const double scale = in.reader == "stanford-ssg" ? ssgUnit(in, input, options, state) : 1.0;
+  if (!(scale > 0)) return;
+  std::optional<ProcthorAssets> assets;
+  if (in.reader == "procthor") {
+    auto loaded = ProcthorAssets::load(in.procthor_assets.string());
+    if (!loaded) {
+      failInput(state, in.procthor_assets.string(), loaded.error().message);
+      return;
+    }
+    assets = std::move(loaded).value();
+  }
+  int scenes_read = 0;
+  for (const fs::path& file : in.files) {
+    ImportIssues& issues = state.summary.issues;
+    const size_t issues_before = issues.size();
+    std::vector<CorpusScene> read = readCorpusFile(in, file, scale, assets, issues);
+    int skipped = 0;
+    for (size_t i = issues_before; i < issues.size(); ++i) skipped += issues[i].skipped ? 1 : 0;
+    CorpusInputRecord record{file.string(), in.reader, fileHash(file), 0, 0, 0, skipped};
+    ++rc.files;
+    rc.skipped += skipped;
+    for (CorpusScene& scene : read) {
+      ++record.scenes;
+      record.objects += static_cast<int>(scene.objects.size());
+      for (const CorpusObject& o : scene.objects) record.support_relations += o.support == SupportKind::Object ? 1 : 0;
+      state.scenes.push_back(std::move(scene));
+    }
+    scenes_read += record.scenes;
+    rc.scenes += record.scenes;
+    rc.objects += record.objects;
+    rc.support_relations += record.support_relations;
+    state.provenance.push_back(record);
+  }
+  if (scenes_read == 0) failInput(state, input, "no scene could be read from it");
+}
+
+// Phase: categories, then what the corpora leave out (support, scene type).
+void completeScenes(std::vector<CorpusScene>& scenes, const kb::Taxonomy& taxonomy, LabelMapper& label_mapper,
+                    std::map<std::string, int>& unmapped) {
   for (CorpusScene& scene : scenes) {
     std::vector<std::string> categories;
     for (CorpusObject& o : scene.objects) {
       // A category the corpus already gives in the taxonomy's words (scene JSON) is kept.
       auto given = o.category.empty() ? std::nullopt : taxonomy.resolve(o.category);
-      o.category = given ? *given : label_mapper.map(o.label, summary.unmapped_labels);
+      o.category = given ? *given : label_mapper.map(o.label, unmapped);
       if (!o.category.empty()) categories.push_back(o.category);
     }
     inferSupport(scene);
@@ -262,6 +276,69 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
       }
     }
   }
+}
+
+// The rule that nothing is lost: a failed input, or fewer scenes than the priors being
+// replaced were mined from, stops the build unless allow_shrink.
+kb::Status checkNothingLost(const CorpusBuildSummary& summary, const CorpusBuildOptions& options,
+                            int scenes) {
+  if (scenes == 0) {
+    return kb::fail("no scene could be read from the corpus inputs; the problems:" +
+                    listIssues(summary.issues, 20));
+  }
+  if (options.allow_shrink) return kb::ok();
+  std::string why;
+  for (const FailedInput& f : summary.failed_inputs) why += "\n  " + f.path + ": " + f.reason;
+  const bool shrinks = summary.previous_scenes > 0 && scenes < summary.previous_scenes;
+  if (why.empty() && !shrinks) return kb::ok();
+  std::string message = "not written: ";
+  if (shrinks) {
+    message += "the new priors would come from " + std::to_string(scenes) + " scenes, those in " +
+               options.kb_path + " from " + std::to_string(summary.previous_scenes);
+  } else {
+    message += "an input failed, so the priors would miss its scenes";
+  }
+  if (!why.empty()) message += "; inputs that failed:" + why;
+  return kb::fail(message + "\nFix the inputs, or pass --allow-shrink to replace the priors anyway.");
+}
+
+}  // namespace
+
+kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
+  if (options.kb_path.empty()) return kb::fail("no KB path given (--kb)");
+  auto lock = KbLock::acquire(options.kb_path);
+  if (!lock) return lock.error();
+  BuildState state;
+  CorpusBuildSummary& summary = state.summary;
+  auto opened = kb::KnowledgeBase::open(options.kb_path);
+  if (!opened) {
+    return kb::fail(opened.error().message + " (run `kbuild models` first: priors are added to a KB that holds the model library)");
+  }
+  kb::Taxonomy taxonomy = (*opened)->taxonomy();
+  std::string built_from = (*opened)->meta("corpus_scenes_read");
+  if (built_from.empty()) built_from = (*opened)->meta("corpus_built_at_scenes");
+  summary.previous_scenes = built_from.empty() ? 0 : std::atoi(built_from.c_str());
+  opened.value().reset();
+
+  const fs::path data_dir = options.data_dir.empty() ? fs::path(kb::dataDir()) : fs::path(options.data_dir);
+  auto labels = loadLabelTable(data_dir / "corpus_labels.tsv");
+  if (!labels) return labels.error();
+  auto overrides = loadNameOverrides((data_dir / "model_names.tsv").string());
+  if (!overrides) return overrides.error();
+  const WordNet* wordnet = nullptr;
+  if (auto wn = WordNet::instance()) wordnet = wn.value();
+  CategoryMapper mapper(taxonomy, overrides.value(), wordnet);
+  LabelMapper label_mapper(std::move(labels).value(), mapper);
+
+  // Phase: read, then complete.
+  const auto read_start = Clock::now();
+  std::vector<std::string> inputs = options.inputs;
+  if (inputs.empty()) inputs.push_back((data_dir / "scenes").string());
+  for (const std::string& input : inputs) readInput(input, options, state);
+  std::vector<CorpusScene>& scenes = state.scenes;
+  const int scenes_read = static_cast<int>(scenes.size());
+  if (kb::Status s = checkNothingLost(summary, options, scenes_read); !s) return s.error();
+  completeScenes(scenes, taxonomy, label_mapper, summary.unmapped_labels);
   if (options.replicate > 1) {
     const size_t original = scenes.size();
     scenes.reserve(original * options.replicate);
@@ -279,14 +356,14 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
   for (const CorpusScene& s : scenes) summary.objects += static_cast<int>(s.objects.size());
   summary.support_relations = priors.support_relations;
   summary.relpos_samples = static_cast<int>(priors.relpos.size());
-  for (auto& [name, rc] : counts) summary.readers.push_back(rc);
+  for (auto& [name, rc] : state.counts) summary.readers.push_back(rc);
 
   // Phase: write, carrying the model library over.
   const auto write_start = Clock::now();
   KbContents contents;
   contents.taxonomy = &taxonomy;
   contents.priors = &priors;
-  contents.corpus_inputs = provenance;
+  contents.corpus_inputs = state.provenance;
   contents.carry_models = true;
   contents.carry_from = options.kb_path;
   contents.issues = summary.issues;
@@ -295,7 +372,8 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
   std::snprintf(scale_text, sizeof scale_text, "%.6f", summary.ssg_metres_per_unit);
   contents.meta = {{"corpus_ssg_metres_per_unit", scale_text},
                    {"corpus_backoff_k", "5"},
-                   {"corpus_built_at_scenes", std::to_string(summary.scenes)}};
+                   {"corpus_built_at_scenes", std::to_string(summary.scenes)},
+                   {"corpus_scenes_read", std::to_string(scenes_read)}};
   if (kb::Status s = writeKb(options.kb_path, contents); !s) return s.error();
   summary.write_seconds = secondsSince(write_start);
   return summary;

@@ -12,4 +12,12 @@ std::string formatIssue(const ImportIssue& issue) {
   return text;
 }
 
+std::string listIssues(const ImportIssues& issues, size_t limit) {
+  if (issues.empty()) return "\n  (none)";
+  std::string text;
+  for (size_t i = 0; i < issues.size() && i < limit; ++i) text += "\n  " + formatIssue(issues[i]);
+  if (issues.size() > limit) text += "\n  ... and " + std::to_string(issues.size() - limit) + " more";
+  return text;
+}
+
 }  // namespace kbuild

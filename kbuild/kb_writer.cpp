@@ -14,6 +14,7 @@
 #include "kb/schema.h"
 #include "kb/sqlite_db.h"
 #include "kb/json_lists.h"
+#include "kbuild/kb_lock.h"
 
 namespace kbuild {
 
@@ -312,7 +313,9 @@ kb::Status carryTables(kb::Database& db, const std::string& from, bool models) {
           "SELECT id, name, category, lineage, tags, colours, materials FROM old.model_search;"
           "INSERT INTO inputs SELECT * FROM old.inputs;"
           "INSERT INTO import_issues SELECT * FROM old.import_issues WHERE stage = 'models';"
-          "INSERT INTO sizes SELECT * FROM old.sizes WHERE source = 'models';";
+          "INSERT INTO sizes SELECT * FROM old.sizes WHERE source = 'models';"
+          "INSERT OR IGNORE INTO meta SELECT * FROM old.meta "
+          "WHERE key IN ('model_store', 'data_dir', 'options');";
   } else {
     sql = "INSERT INTO corpus_inputs SELECT * FROM old.corpus_inputs;"
           "INSERT INTO scene_types SELECT * FROM old.scene_types;"
@@ -356,11 +359,19 @@ kb::Status writeAll(const std::string& path, const KbContents& contents) {
   return kb::ok();
 }
 
+// The permission bits the new file takes: those of the KB it replaces, else the default.
+void keepPermissions(const fs::path& target, const fs::path& temporary) {
+  std::error_code ec;
+  const fs::file_status old = fs::status(target, ec);
+  if (ec || !fs::exists(old)) return;
+  fs::permissions(temporary, old.permissions(), fs::perm_options::replace, ec);
+}
+
 }  // namespace
 
 kb::Status writeKb(const std::string& kb_path, const KbContents& contents) {
   if (kb::Status s = validate(contents); !s) return kb::fail(kb_path + ": not written: " + s.error().message);
-  const fs::path target = fs::absolute(kb_path);
+  const fs::path target = kbFileTarget(kb_path);  // a symlink is replaced where it points
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
   if (ec) return kb::fail(target.parent_path().string() + ": cannot create folder: " + ec.message());
@@ -378,6 +389,7 @@ kb::Status writeKb(const std::string& kb_path, const KbContents& contents) {
     fsync(fileno(f));
     std::fclose(f);
   }
+  keepPermissions(target, temporary);
   fs::rename(temporary, target, ec);
   if (ec) {
     fs::remove(temporary, ec);

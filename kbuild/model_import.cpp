@@ -15,6 +15,7 @@
 
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
+#include "kb/utf8.h"
 #include "kbuild/attachment.h"
 #include "kbuild/canonical_frame.h"
 #include "kbuild/catalog_entry.h"
@@ -25,6 +26,7 @@
 #include "kbuild/folder_manifest.h"
 #include "kbuild/folder_source.h"
 #include "kbuild/glb_writer.h"
+#include "kbuild/kb_lock.h"
 #include "kbuild/gltf_loader.h"
 #include "kbuild/kb_writer.h"
 #include "kbuild/material_words.h"
@@ -258,9 +260,26 @@ struct ResolvedInput {
   bool is_folder = false;  // a models.json folder
 };
 
-std::vector<ResolvedInput> resolveInputs(const std::vector<std::string>& given, ImportIssues& issues) {
+// Everything the phases share: the summary being filled, the work list, provenance.
+struct ImportState {
+  ModelImportSummary summary;
+  std::vector<WorkItem> work;
+  std::vector<InputRecord> provenance;
+};
+
+void failInput(ImportState& state, const std::string& path, const std::string& entry,
+               const std::string& reason) {
+  state.summary.issues.push_back({path, entry, 0, reason, false});
+  state.summary.failed_inputs.push_back({path, reason});
+}
+
+std::vector<ResolvedInput> resolveInputs(const std::vector<std::string>& given, ImportState& state) {
   std::vector<ResolvedInput> out;
   for (const std::string& path : given) {
+    if (kb::Status s = kb::checkUtf8(path, "the input path"); !s) {
+      failInput(state, kb::printableUtf8(path), "", s.error().message + " (rename it)");
+      continue;
+    }
     std::error_code ec;
     if (fs::is_directory(path, ec)) {
       if (fs::exists(fs::path(path) / "models.json")) {
@@ -269,20 +288,162 @@ std::vector<ResolvedInput> resolveInputs(const std::vector<std::string>& given, 
       }
       std::vector<std::string> catalogs;
       for (const auto& f : fs::directory_iterator(path, ec)) {
-        if (f.path().extension() == ".sh3f") catalogs.push_back(f.path().string());
+        if (f.path().extension() != ".sh3f") continue;
+        const std::string name = f.path().string();
+        if (kb::Status s = kb::checkUtf8(name, "the catalog file name"); !s) {
+          failInput(state, kb::printableUtf8(name), "", s.error().message + " (rename it)");
+          continue;
+        }
+        catalogs.push_back(name);
       }
       std::sort(catalogs.begin(), catalogs.end());
-      if (catalogs.empty()) {
-        issues.push_back({path, "", 0, "no .sh3f catalogs and no models.json in this folder", false});
-      }
+      if (catalogs.empty()) failInput(state, path, "", "no .sh3f catalogs and no models.json in this folder");
       for (const std::string& c : catalogs) out.push_back({c, false});
     } else if (fs::exists(path, ec)) {
       out.push_back({path, false});
     } else {
-      issues.push_back({path, "", 0, "no such file or folder", false});
+      failInput(state, path, "", "no such file or folder");
     }
   }
   return out;
+}
+
+// Reads a models.json folder's entries; false (with the input failed) when it has none.
+bool readFolderInput(const ResolvedInput& input, ImportState& state, std::vector<CatalogEntry>& entries,
+                     std::shared_ptr<FileSource>& files, ContentHash& input_hash) {
+  auto parsed = readFolderManifest(input.path, state.summary.issues);
+  if (!parsed) {
+    failInput(state, input.path, "models.json", parsed.error().message);
+    return false;
+  }
+  entries = std::move(parsed).value();
+  files = std::make_shared<FolderSource>(input.path);
+  input_hash.add(std::string_view(readText(fs::path(input.path) / "models.json").value_or("")));
+  return true;
+}
+
+// Reads a .sh3f catalog's entries; false (with the input failed) when it cannot be read.
+bool readCatalogInput(const ResolvedInput& input, ImportState& state, std::vector<CatalogEntry>& entries,
+                      std::shared_ptr<FileSource>& files, ContentHash& input_hash, MemberCrcs& members) {
+  auto archive = ZipArchive::open(input.path);
+  if (!archive) {
+    failInput(state, input.path, "", archive.error().message + "; catalog skipped");
+    return false;
+  }
+  std::shared_ptr<ZipArchive> shared = std::move(archive).value();
+  members = memberCrcs(*shared);
+  auto properties = shared->read("PluginFurnitureCatalog.properties");
+  if (!properties) {
+    failInput(state, input.path, "PluginFurnitureCatalog.properties",
+              properties.error().message + "; catalog skipped");
+    return false;
+  }
+  std::string_view text(reinterpret_cast<const char*>(properties->data()), properties->size());
+  input_hash.add(text);
+  for (const auto& [name, crc] : members) input_hash.add(std::string_view(name)).add(uint64_t{crc});
+  auto parsed = parseCatalogProperties(text, input.path, state.summary.issues);
+  if (!parsed) {
+    failInput(state, input.path, "PluginFurnitureCatalog.properties",
+              parsed.error().message + "; catalog skipped");
+    return false;
+  }
+  entries = std::move(parsed).value();
+  files = shared;
+  return true;
+}
+
+// The category of an entry. A manifest's own category word comes first when the taxonomy
+// knows it (or its words name a category); else the name is mapped like a catalog name.
+CategoryMatch categorise(const CatalogEntry& e, CategoryMapper& mapper, const kb::Taxonomy& taxonomy) {
+  if (e.source == kb::ModelSource::Folder && !e.category.empty()) {
+    if (auto known = taxonomy.resolve(e.category)) {
+      return {*known, CategoryMatch::How::Curated, "manifest category '" + e.category + "'"};
+    }
+    CategoryMatch by_category = mapper.map(e.category, e.tags, "");
+    if (by_category.how != CategoryMatch::How::Unknown) {
+      by_category.note = "manifest category '" + e.category + "': " + by_category.note;
+      return by_category;
+    }
+  }
+  return mapper.map(e.name, e.tags, e.category);
+}
+
+// Turns one input's entries into work items (category, exclusion, content hash).
+void addEntries(std::vector<CatalogEntry>& entries, const ResolvedInput& input, InputSummary& in,
+                const std::shared_ptr<FileSource>& files, const MemberCrcs& members,
+                const ModelImportOptions& options, const Vocabularies& vocab, CategoryMapper& mapper,
+                ImportState& state) {
+  in.entries = static_cast<int>(entries.size());
+  for (CatalogEntry& e : entries) {
+    e.source_path = input.path;
+    CategoryMatch match = categorise(e, mapper, vocab.taxonomy);
+    if (!options.keep_excluded && isExcludedByDefault(match, e.category, vocab.taxonomy)) {
+      ++in.excluded;
+      continue;
+    }
+    if (match.how != CategoryMatch::How::Override && match.how != CategoryMatch::How::Curated) {
+      state.summary.notes.push_back({input.path, e.id + " (" + e.name + ")", e.line,
+                                     "category '" + match.category + "': " + match.note, false});
+    }
+    WorkItem item;
+    item.category = match.category;
+    item.category_how = howName(match.how);
+    item.content_hash = entryHash(e, vocab.analysis_key, files.get(), input.is_folder ? nullptr : &members);
+    item.entry = std::move(e);
+    item.files = files;
+    item.input_index = state.summary.inputs.size();
+    state.work.push_back(std::move(item));
+  }
+}
+
+// Phase: read every input's entries and decide what to import.
+void readInputs(const std::vector<ResolvedInput>& inputs, const ModelImportOptions& options,
+                const Vocabularies& vocab, CategoryMapper& mapper, ImportState& state) {
+  for (const ResolvedInput& input : inputs) {
+    InputSummary in{input.path};
+    InputRecord record{input.path, input.is_folder ? "folder" : "sh3f", "", 0, 0};
+    std::shared_ptr<FileSource> files;
+    std::vector<CatalogEntry> entries;
+    ContentHash input_hash;
+    MemberCrcs members;
+    const bool read = input.is_folder ? readFolderInput(input, state, entries, files, input_hash)
+                                      : readCatalogInput(input, state, entries, files, input_hash, members);
+    if (read) {
+      record.content_hash = input_hash.hex();
+      addEntries(entries, input, in, files, members, options, vocab, mapper, state);
+      state.provenance.push_back(record);
+    }
+    state.summary.inputs.push_back(in);
+  }
+}
+
+// Phase: the project's procedural models, as one more input.
+void addProcedural(Vocabularies& vocab, ImportState& state) {
+  InputSummary in{"procedural"};
+  for (ProceduralModel& p : proceduralModels()) {
+    WorkItem item;
+    item.category = vocab.taxonomy.resolve(p.category).value_or(p.category);
+    if (!vocab.taxonomy.contains(item.category)) {
+      state.summary.issues.push_back({"procedural", p.entry.id, 0,
+                                      "category '" + p.category + "' is not in data/taxonomy.tsv", true});
+      ++in.skipped;
+      continue;
+    }
+    item.category_how = "curated";
+    ContentHash h;
+    h.add(std::string_view(vocab.analysis_key)).add(std::string_view(p.entry.id));
+    for (float f : p.mesh.positions) h.add(static_cast<double>(f));
+    for (const Material& m : p.mesh.materials) for (float c : m.base_colour) h.add(static_cast<double>(c));
+    item.content_hash = h.hex();
+    p.entry.source_path = "procedural";
+    item.entry = p.entry;
+    item.procedural_mesh = std::move(p.mesh);
+    item.input_index = state.summary.inputs.size();
+    state.work.push_back(std::move(item));
+    ++in.entries;
+  }
+  state.summary.inputs.push_back(in);
+  state.provenance.push_back({"procedural", "procedural", kAnalysisVersion, 0, 0});
 }
 
 // Previous analyses by content hash, from the KB being replaced.
@@ -302,147 +463,11 @@ std::unordered_map<std::string, kb::ModelRecord> previousAnalyses(const std::str
   return by_hash;
 }
 
-}  // namespace
-
-kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
-  if (options.kb_path.empty()) return kb::fail("no KB path given (--kb)");
-  ModelImportSummary summary;
-
-  // Phase: curated data and WordNet.
-  const std::string data_dir = options.data_dir.empty() ? kb::dataDir() : options.data_dir;
-  auto loaded_vocab = loadVocabularies(data_dir);
-  if (!loaded_vocab) return kb::fail(loaded_vocab.error().message + " (is --data the project's data/ folder?)");
-  Vocabularies vocab = std::move(loaded_vocab).value();
-  const WordNet* wordnet = nullptr;
-  if (auto wn = WordNet::instance()) {
-    wordnet = wn.value();
-  } else {
-    summary.notes.push_back({"WordNet", "", 0, wn.error().message + "; categories come from the curated table only", false});
-  }
-  CategoryMapper mapper(vocab.taxonomy, vocab.name_overrides, wordnet);
-
-  const fs::path kb_folder = fs::absolute(options.kb_path).parent_path();
-  const fs::path store_dir = options.store_dir.empty() ? kb_folder / "models" : fs::absolute(options.store_dir);
-  std::error_code ec;
-  fs::create_directories(store_dir, ec);
-  if (ec) return kb::fail(store_dir.string() + ": cannot create the model store: " + ec.message());
-
-  // Phase: read every input's entries and decide what to import.
-  std::vector<std::string> given = options.inputs;
-  if (given.empty()) given.push_back(kb::defaultCatalogDir());
-  std::vector<ResolvedInput> inputs = resolveInputs(given, summary.issues);
-  std::vector<WorkItem> work;
-  std::vector<InputRecord> provenance;
-  for (const ResolvedInput& input : inputs) {
-    InputSummary in{input.path};
-    InputRecord record{input.path, input.is_folder ? "folder" : "sh3f", "", 0, 0};
-    std::shared_ptr<FileSource> files;
-    std::vector<CatalogEntry> entries;
-    ContentHash input_hash;
-    MemberCrcs members;
-    if (input.is_folder) {
-      auto parsed = readFolderManifest(input.path, summary.issues);
-      if (!parsed) {
-        summary.issues.push_back({input.path, "models.json", 0, parsed.error().message, false});
-        summary.inputs.push_back(in);
-        continue;
-      }
-      entries = std::move(parsed).value();
-      files = std::make_shared<FolderSource>(input.path);
-      input_hash.add(std::string_view(readText(fs::path(input.path) / "models.json").value_or("")));
-    } else {
-      auto archive = ZipArchive::open(input.path);
-      if (!archive) {
-        summary.issues.push_back({input.path, "", 0, archive.error().message + "; catalog skipped", false});
-        summary.inputs.push_back(in);
-        continue;
-      }
-      std::shared_ptr<ZipArchive> shared = std::move(archive).value();
-      members = memberCrcs(*shared);
-      auto properties = shared->read("PluginFurnitureCatalog.properties");
-      if (!properties) {
-        summary.issues.push_back({input.path, "PluginFurnitureCatalog.properties", 0,
-                                  properties.error().message + "; catalog skipped", false});
-        summary.inputs.push_back(in);
-        continue;
-      }
-      std::string_view text(reinterpret_cast<const char*>(properties->data()), properties->size());
-      input_hash.add(text);
-      for (const auto& [name, crc] : members) input_hash.add(std::string_view(name)).add(uint64_t{crc});
-      auto parsed = parseCatalogProperties(text, input.path, summary.issues);
-      if (!parsed) {
-        summary.issues.push_back({input.path, "PluginFurnitureCatalog.properties", 0,
-                                  parsed.error().message + "; catalog skipped", false});
-        summary.inputs.push_back(in);
-        continue;
-      }
-      entries = std::move(parsed).value();
-      files = shared;
-    }
-    record.content_hash = input_hash.hex();
-    in.entries = static_cast<int>(entries.size());
-    for (CatalogEntry& e : entries) {
-      e.source_path = input.path;
-      CategoryMatch match = mapper.map(e.name, e.tags, e.category);
-      if (!options.keep_excluded && isExcludedByDefault(match, e.category, vocab.taxonomy)) {
-        ++in.excluded;
-        continue;
-      }
-      if (match.how != CategoryMatch::How::Override && match.how != CategoryMatch::How::Curated) {
-        summary.notes.push_back({input.path, e.id + " (" + e.name + ")", e.line,
-                                 "category '" + match.category + "': " + match.note, false});
-      }
-      WorkItem item;
-      item.category = match.category;
-      switch (match.how) {
-        case CategoryMatch::How::Override: item.category_how = "override"; break;
-        case CategoryMatch::How::Curated: item.category_how = "curated"; break;
-        case CategoryMatch::How::WordNet: item.category_how = "wordnet"; break;
-        case CategoryMatch::How::CatalogFallback: item.category_how = "catalog"; break;
-        case CategoryMatch::How::Unknown: item.category_how = "unknown"; break;
-      }
-      item.content_hash = entryHash(e, vocab.analysis_key, files.get(), input.is_folder ? nullptr : &members);
-      item.entry = std::move(e);
-      item.files = files;
-      item.input_index = summary.inputs.size();
-      work.push_back(std::move(item));
-    }
-    summary.inputs.push_back(in);
-    provenance.push_back(record);
-  }
-  if (options.procedural) {
-    InputSummary in{"procedural"};
-    for (ProceduralModel& p : proceduralModels()) {
-      WorkItem item;
-      item.category = vocab.taxonomy.resolve(p.category).value_or(p.category);
-      if (!vocab.taxonomy.contains(item.category)) {
-        summary.issues.push_back({"procedural", p.entry.id, 0,
-                                  "category '" + p.category + "' is not in data/taxonomy.tsv", true});
-        ++in.skipped;
-        continue;
-      }
-      item.category_how = "curated";
-      ContentHash h;
-      h.add(std::string_view(vocab.analysis_key)).add(std::string_view(p.entry.id));
-      for (float f : p.mesh.positions) h.add(static_cast<double>(f));
-      for (const Material& m : p.mesh.materials) for (float c : m.base_colour) h.add(static_cast<double>(c));
-      item.content_hash = h.hex();
-      p.entry.source_path = "procedural";
-      item.entry = p.entry;
-      item.procedural_mesh = std::move(p.mesh);
-      item.input_index = summary.inputs.size();
-      work.push_back(std::move(item));
-      ++in.entries;
-    }
-    summary.inputs.push_back(in);
-    provenance.push_back({"procedural", "procedural", kAnalysisVersion, 0, 0});
-  }
-  if (work.empty()) {
-    return kb::fail("nothing to import: no model could be read from the inputs (see the issues above)");
-  }
-
-  // Phase: reuse or analyse, in parallel.
+// Phase: reuse or analyse every work item, in parallel.
+std::vector<WorkResult> analyseAll(const ImportState& state, const ModelImportOptions& options,
+                                   const Vocabularies& vocab, const fs::path& store_dir,
+                                   const fs::path& kb_folder) {
+  const std::vector<WorkItem>& work = state.work;
   std::unordered_map<std::string, kb::ModelRecord> previous;
   if (options.reuse) previous = previousAnalyses(options.kb_path, kb_folder);
   std::vector<WorkResult> results(work.size());
@@ -474,13 +499,16 @@ kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
+  return results;
+}
 
-  // Phase: gather in input order and write the KB.
-  KbContents contents;
-  contents.taxonomy = &vocab.taxonomy;
-  for (size_t i = 0; i < work.size(); ++i) {
+// Phase: gather the results in input order; an input that gave entries but no model fails.
+std::vector<kb::ModelRecord> gatherResults(std::vector<WorkResult>& results, ImportState& state) {
+  ModelImportSummary& summary = state.summary;
+  std::vector<kb::ModelRecord> models;
+  for (size_t i = 0; i < state.work.size(); ++i) {
     WorkResult& r = results[i];
-    InputSummary& in = summary.inputs[work[i].input_index];
+    InputSummary& in = summary.inputs[state.work[i].input_index];
     for (ImportIssue& issue : r.issues) summary.issues.push_back(std::move(issue));
     if (!r.record) {
       ++summary.skipped;
@@ -490,20 +518,67 @@ kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
     if (r.reused) { ++summary.reused; ++in.reused; } else { ++summary.analysed; }
     if (r.record->source == kb::ModelSource::Procedural) ++summary.procedural;
     ++in.imported;
-    contents.models.push_back(std::move(*r.record));
+    models.push_back(std::move(*r.record));
   }
-  for (const InputSummary& in : summary.inputs) summary.excluded += in.excluded;
-  std::sort(contents.models.begin(), contents.models.end(),
+  for (const InputSummary& in : summary.inputs) {
+    summary.excluded += in.excluded;
+    if (in.entries > 0 && in.imported == 0 && in.excluded < in.entries) {
+      summary.failed_inputs.push_back({in.path, "all " + std::to_string(in.entries - in.excluded) +
+                                                    " of its models were skipped"});
+    }
+  }
+  std::sort(models.begin(), models.end(),
             [](const kb::ModelRecord& a, const kb::ModelRecord& b) { return a.id < b.id; });
-  for (InputRecord& p : provenance) {
+  for (InputRecord& p : state.provenance) {
     for (const InputSummary& in : summary.inputs) {
       if (in.path == p.path) { p.models = in.imported; p.skipped = in.skipped; }
     }
   }
-  summary.imported = static_cast<int>(contents.models.size());
-  contents.inputs = provenance;
-  contents.issues = summary.issues;
-  contents.issues.insert(contents.issues.end(), summary.notes.begin(), summary.notes.end());
+  summary.imported = static_cast<int>(models.size());
+  return models;
+}
+
+// How many models the KB being replaced holds, or -1 when there is no readable KB there.
+int previousModelCount(const std::string& kb_path) {
+  std::error_code ec;
+  if (!fs::exists(kb_path, ec)) return -1;
+  auto old = kb::KnowledgeBase::open(kb_path);
+  if (!old) return -1;
+  auto counts = (*old)->modelCount();
+  return counts ? *counts : -1;
+}
+
+// The rule that nothing is lost: a failed input, or a library smaller than the one it
+// replaces, stops the import unless allow_shrink. The message names every failed input.
+kb::Status checkNothingLost(const ModelImportSummary& summary, const ModelImportOptions& options) {
+  if (summary.imported == 0) {
+    return kb::fail("nothing to import: no model could be read from the inputs; the problems:" +
+                    listIssues(summary.issues, 20));
+  }
+  if (options.allow_shrink) return kb::ok();
+  std::string why;
+  for (const FailedInput& f : summary.failed_inputs) why += "\n  " + f.path + ": " + f.reason;
+  const bool shrinks = summary.previous_models >= 0 && summary.imported < summary.previous_models;
+  if (why.empty() && !shrinks) return kb::ok();
+  std::string message = "not written: ";
+  if (shrinks) {
+    message += "the new library would hold " + std::to_string(summary.imported) + " models, the KB " +
+               options.kb_path + " holds " + std::to_string(summary.previous_models);
+  } else {
+    message += "an input failed, so its models would be missing";
+  }
+  if (!why.empty()) message += "; inputs that failed:" + why;
+  return kb::fail(message + "\nFix the inputs, or pass --allow-shrink to replace the library anyway.");
+}
+
+KbContents kbContents(std::vector<kb::ModelRecord> models, const ImportState& state, Vocabularies& vocab,
+                      const ModelImportOptions& options, const fs::path& store_dir, const std::string& data_dir) {
+  KbContents contents;
+  contents.taxonomy = &vocab.taxonomy;
+  contents.models = std::move(models);
+  contents.inputs = state.provenance;
+  contents.issues = state.summary.issues;
+  contents.issues.insert(contents.issues.end(), state.summary.notes.begin(), state.summary.notes.end());
   contents.meta.push_back({"model_store", store_dir.string()});
   contents.meta.push_back({"data_dir", fs::absolute(data_dir).string()});
   contents.meta.push_back({"options", std::string("{\"keep_excluded\": ") +
@@ -519,9 +594,52 @@ kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
     }
     contents.carry_from = options.kb_path;
   }
+  return contents;
+}
+
+}  // namespace
+
+kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  if (options.kb_path.empty()) return kb::fail("no KB path given (--kb)");
+  auto lock = KbLock::acquire(options.kb_path);
+  if (!lock) return lock.error();
+  ImportState state;
+
+  // Phase: curated data and WordNet.
+  const std::string data_dir = options.data_dir.empty() ? kb::dataDir() : options.data_dir;
+  auto loaded_vocab = loadVocabularies(data_dir);
+  if (!loaded_vocab) return kb::fail(loaded_vocab.error().message + " (is --data the project's data/ folder?)");
+  Vocabularies vocab = std::move(loaded_vocab).value();
+  const WordNet* wordnet = nullptr;
+  if (auto wn = WordNet::instance()) {
+    wordnet = wn.value();
+  } else {
+    state.summary.notes.push_back({"WordNet", "", 0, wn.error().message + "; categories come from the curated table only", false});
+  }
+  CategoryMapper mapper(vocab.taxonomy, vocab.name_overrides, wordnet);
+
+  const fs::path kb_folder = fs::absolute(options.kb_path).parent_path();
+  const fs::path store_dir = options.store_dir.empty() ? kb_folder / "models" : fs::absolute(options.store_dir);
+  std::error_code ec;
+  fs::create_directories(store_dir, ec);
+  if (ec) return kb::fail(store_dir.string() + ": cannot create the model store: " + ec.message());
+
+  // Phase: inputs, then the models.
+  std::vector<std::string> given = options.inputs;
+  if (given.empty()) given.push_back(kb::defaultCatalogDir());
+  readInputs(resolveInputs(given, state), options, vocab, mapper, state);
+  if (options.procedural) addProcedural(vocab, state);
+  std::vector<WorkResult> results = analyseAll(state, options, vocab, store_dir, kb_folder);
+  std::vector<kb::ModelRecord> models = gatherResults(results, state);
+
+  // Phase: the nothing-lost rule, then the write.
+  state.summary.previous_models = previousModelCount(options.kb_path);
+  if (kb::Status s = checkNothingLost(state.summary, options); !s) return s.error();
+  KbContents contents = kbContents(std::move(models), state, vocab, options, store_dir, data_dir);
   if (kb::Status s = writeKb(options.kb_path, contents); !s) return s.error();
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return summary;
+  state.summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return std::move(state.summary);
 }
 
 }  // namespace kbuild

@@ -1,7 +1,11 @@
-// `generate edit SCENE.json`: a prompt (libedit's line editing when the build found it, else plain
-// lines) or --script/--command; each applied command is journaled, then the scene files are
-// rewritten. Meta-commands: undo, redo, show, save AS, help, quit.
+// `generate edit SCENE.json`: a prompt (libedit's line editing when the build found it and stdin
+// is a terminal, else plain lines) or --script/--command; each applied command is journaled,
+// then the scene files are rewritten. Meta-commands: undo, redo, show, save AS, help, quit.
+// Every line is checked as UTF-8 before it is used: a bad byte is reported with its position
+// and the line is not applied.
 #include "edit_command.h"
+
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -17,6 +21,7 @@
 #include "generate/text_parser.h"
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
+#include "kb/utf8.h"
 
 namespace {
 
@@ -57,6 +62,14 @@ void printStep(const generate::EditStep& step, bool json) {
 // One line: a meta-command or an edit. Returns false when the line was not applied.
 bool handle(generate::EditSession& session, const std::string& line, const EditSettings& settings,
             bool* quit) {
+  if (kb::Status s = kb::checkUtf8(line, "the line"); !s) {
+    if (settings.json)
+      std::printf("%s\n", generate::editErrorJson(kb::printableUtf8(line), s.error().message).c_str());
+    else
+      std::printf("not done: %s\n", s.error().message.c_str());
+    std::fflush(stdout);
+    return false;
+  }
   std::string word = line.substr(0, line.find(' '));
   if (line.empty()) return true;
   if (word == "quit" || word == "exit") {
@@ -99,6 +112,28 @@ bool handle(generate::EditSession& session, const std::string& line, const EditS
   return true;
 }
 
+// The prompt with libedit's line editing, for a terminal. Lines that are not UTF-8 are
+// refused by handle(); a pipe never comes here (libedit aborts on some invalid input bytes).
+// Returns false when the build has no line editing.
+bool readPrompted(generate::EditSession& session, const EditSettings& settings) {
+#ifdef SCENESEER_HAVE_READLINE
+  bool quit = false;
+  while (!quit) {
+    char* raw = readline("edit> ");
+    if (!raw) break;
+    std::string line(raw);
+    std::free(raw);
+    if (!line.empty() && !kb::firstInvalidUtf8(line)) add_history(line.c_str());
+    handle(session, line, settings, &quit);
+  }
+  return true;
+#else
+  (void)session;
+  (void)settings;
+  return false;
+#endif
+}
+
 }  // namespace
 
 int runEdit(EditSettings settings) {
@@ -137,10 +172,10 @@ int runEdit(EditSettings settings) {
       if (!line.empty() && line[0] != '#') lines.push_back(line);
     }
   }
-  bool all = true, quit = false;
   if (!settings.commands.empty() || !settings.script_path.empty()) {
+    bool all = true, quit = false;
     for (const std::string& line : lines) {
-      if (!settings.json) std::printf("> %s\n", line.c_str());
+      if (!settings.json) std::printf("> %s\n", kb::printableUtf8(line).c_str());
       all = handle(**session, line, settings, &quit) && all;
       if (quit) break;
     }
@@ -149,24 +184,16 @@ int runEdit(EditSettings settings) {
   // Interactive.
   std::printf("editing %s (%zu objects); type help for commands\n", settings.scene_path.c_str(),
               (*session)->editor().scene().objects.size());
-#ifdef SCENESEER_HAVE_READLINE
-  while (!quit) {
-    char* raw = readline("edit> ");
-    if (!raw) break;
-    std::string line(raw);
-    std::free(raw);
-    if (!line.empty()) add_history(line.c_str());
-    handle(**session, line, settings, &quit);
-  }
-#else
-  std::printf("(no line editing: built without readline)\n");
+  const bool terminal = ::isatty(STDIN_FILENO) != 0;
+  if (terminal && readPrompted(**session, settings)) return 0;
+  if (terminal) std::printf("(no line editing: built without readline)\n");
   std::string line;
+  bool quit = false;
   while (!quit) {
-    std::printf("edit> ");
+    if (terminal) std::printf("edit> ");
     std::fflush(stdout);
     if (!std::getline(std::cin, line)) break;
     handle(**session, line, settings, &quit);
   }
-#endif
   return 0;
 }

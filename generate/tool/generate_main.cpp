@@ -21,6 +21,7 @@
 #include "generate/text_parser.h"
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
+#include "kb/utf8.h"
 
 namespace {
 
@@ -160,6 +161,8 @@ int runGenerate(GenerateSettings settings) {
     }
     generate::OutputOptions out;
     out.png = !settings.no_preview;
+    std::vector<std::string> box_warnings;
+    out.warnings = &box_warnings;
     if (settings.samples > 1) out.stem = "scene-" + std::to_string(k + 1);
     auto written = generate::writeSceneOutputs(*scene, *kb, settings.out_dir, out);
     if (!written) {
@@ -174,6 +177,7 @@ int runGenerate(GenerateSettings settings) {
                     o.support_parent.c_str());
       }
       for (const std::string& w : scene->warnings) std::printf("  warning: %s\n", w.c_str());
+      for (const std::string& w : box_warnings) std::printf("  warning: %s\n", w.c_str());
       for (const std::string& path : *written) std::printf("  wrote %s\n", path.c_str());
     }
   }
@@ -264,6 +268,10 @@ int main(int argc, char** argv) {
   edit_command->add_flag("--json", edit.json, "Print one JSON object per step");
   edit_command->add_flag("--preview", edit.preview, "Rewrite the PNG preview after each command");
   edit_command->add_option("--seed", edit.seed, "Random seed of the session")->capture_default_str();
+  if (kb::Status s = kb::checkArgumentsUtf8(argc, argv); !s) {
+    std::fprintf(stderr, "generate: %s\n", s.error().message.c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

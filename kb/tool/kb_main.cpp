@@ -1,6 +1,7 @@
 // kb: queries a knowledge base. Flags become a query, the kb library answers, this file
-// prints a table (or JSON with --json). Exit codes: 0 answered; 1 the KB could not be read or
-// the query failed; 2 bad flags; 4 nothing found (an unknown model id).
+// prints a table (or JSON with --json). Exit codes: 0 answered; 1 the KB could not be read,
+// is corrupted (`kb check` found problems) or the query failed; 2 bad flags (arguments that
+// are not UTF-8 among them); 4 nothing found (an unknown model id).
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -11,10 +12,34 @@
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
 #include "kb/priors.h"
+#include "kb/utf8.h"
 
 namespace {
 
 using nlohmann::json;
+
+// JSON output. Strings come from the KB; one written by an older kbuild may hold bytes that
+// are not UTF-8, which are shown as U+FFFD rather than aborting the dump.
+std::string dumped(const json& j) { return j.dump(2, ' ', false, json::error_handler_t::replace); }
+
+// `kb check`: the full integrity check. 0 when sound, 1 with the problems listed.
+int runCheck(const std::string& kb_path, bool as_json) {
+  auto problems = kb::KnowledgeBase::checkFile(kb_path);
+  if (!problems) {
+    std::fprintf(stderr, "kb: %s\n", problems.error().message.c_str());
+    return 1;
+  }
+  if (as_json) {
+    std::cout << dumped({{"ok", problems->empty()}, {"problems", *problems}}) << "\n";
+  } else if (problems->empty()) {
+    std::printf("%s: ok\n", kb_path.c_str());
+  } else {
+    for (const std::string& p : *problems) std::printf("%s\n", p.c_str());
+    std::fprintf(stderr, "kb: %s: %zu problems; rebuild it with `kbuild models` and `kbuild build`, "
+                 "or restore a copy\n", kb_path.c_str(), problems->size());
+  }
+  return problems->empty() ? 0 : 1;
+}
 
 std::string joined(const std::vector<std::string>& words, const char* separator = ", ") {
   std::string text;
@@ -165,17 +190,23 @@ int main(int argc, char** argv) {
   relpos->add_option("--scene-type", scene_type, "Only scenes of this type");
   relpos->add_option("--relation", relation, "child_parent or sibling (default: both)");
   CLI::App* scene_types = app.add_subcommand("scene-types", "Scene types and how many scenes of each");
-  for (CLI::App* sub : {models, model, categories, stats, support, relpos, scene_types}) {
+  CLI::App* check = app.add_subcommand("check", "Full integrity check of the KB file (exit 1 when corrupted)");
+  for (CLI::App* sub : {models, model, categories, stats, support, relpos, scene_types, check}) {
     sub->add_option("--kb", kb_path, "KB file");
     sub->add_flag("--json", as_json, "Print JSON for scripts");
   }
 
+  if (kb::Status s = kb::checkArgumentsUtf8(argc, argv); !s) {
+    std::fprintf(stderr, "kb: %s\n", s.error().message.c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
+  if (*check) return runCheck(kb_path, as_json);
   auto opened = kb::KnowledgeBase::open(kb_path);
   if (!opened) {
     std::fprintf(stderr, "kb: %s\n", opened.error().message.c_str());
@@ -196,7 +227,7 @@ int main(int argc, char** argv) {
         j["score"] = h.score;
         out.push_back(j);
       }
-      std::cout << out.dump(2) << "\n";
+      std::cout << dumped(out) << "\n";
       return 0;
     }
     if (hits->empty()) std::printf("no model matches \"%s\"\n", query.c_str());
@@ -220,7 +251,7 @@ int main(int argc, char** argv) {
                    id.c_str(), kb_path.c_str());
       return 4;
     }
-    if (as_json) std::cout << modelJson(*m.value(), kb).dump(2) << "\n";
+    if (as_json) std::cout << dumped(modelJson(*m.value(), kb)) << "\n";
     else printModel(*m.value(), kb);
     return 0;
   }
@@ -246,7 +277,7 @@ int main(int argc, char** argv) {
       if (as_json) {
         json out = json::array();
         for (const auto& t : types) out.push_back({{"name", t.name}, {"scenes", t.scenes}});
-        std::cout << out.dump(2) << "\n";
+        std::cout << dumped(out) << "\n";
       } else {
         std::printf("%-20s %s\n", "scene type", "scenes");
         for (const auto& t : types) std::printf("%-20s %d\n", t.name.c_str(), t.scenes);
@@ -256,7 +287,7 @@ int main(int argc, char** argv) {
     if (*support) {
       std::string c = resolve(category);
       auto a = p.supportParents(c, scene_type);
-      if (as_json) std::cout << answerJson(a).dump(2) << "\n";
+      if (as_json) std::cout << dumped(answerJson(a)) << "\n";
       else printAnswer(("P_support(parent | " + c + ")").c_str(), a, 20);
       return 0;
     }
@@ -286,7 +317,7 @@ int main(int argc, char** argv) {
         }
         if (a->samples.size() > 8) std::printf("    ...\n");
       }
-      if (as_json) std::cout << out.dump(2) << "\n";
+      if (as_json) std::cout << dumped(out) << "\n";
       return 0;
     }
     // stats
@@ -331,7 +362,7 @@ int main(int argc, char** argv) {
       json pj = json::object();
       for (const auto& [parent, cp] : child_counts) pj[parent] = countJson(cp);
       out["counts_per_parent"] = pj;
-      std::cout << out.dump(2) << "\n";
+      std::cout << dumped(out) << "\n";
       return 0;
     }
     std::printf("%s  (%s)\n", c.c_str(), joined(kb.taxonomy().lineage(c), " > ").c_str());
@@ -377,7 +408,7 @@ int main(int argc, char** argv) {
                        {"synonyms", info ? info->synonyms : std::vector<std::string>()},
                        {"origin", info ? info->origin : ""}});
       }
-      std::cout << out.dump(2) << "\n";
+      std::cout << dumped(out) << "\n";
       return 0;
     }
     // Depth-first order so that the indentation reads as a tree.

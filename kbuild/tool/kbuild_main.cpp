@@ -1,16 +1,25 @@
 // kbuild: the offline KB builder. This file only parses flags into an options struct, calls
-// the library, and prints the summary. Exit codes: 0 success; 1 the KB could not be built;
-// 2 bad flags; 3 built, but --strict and some model was skipped.
+// the library, and prints the summary. Exit codes: 0 success; 1 the KB was not written (the
+// message says why: nothing usable, an input failed or the library would shrink without
+// --allow-shrink, another kbuild on the same KB, an unwritable KB); 2 bad flags; 3 written,
+// but --strict and some model or input was skipped.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <iostream>
 
 #include "kb/default_paths.h"
+#include "kb/utf8.h"
 #include "kbuild/corpus_build.h"
 #include "kbuild/model_import.h"
 
 namespace {
+
+void printFailedInputs(const std::vector<kbuild::FailedInput>& failed) {
+  if (failed.empty()) return;
+  std::printf("inputs that failed (%zu):\n", failed.size());
+  for (const kbuild::FailedInput& f : failed) std::printf("  %s: %s\n", f.path.c_str(), f.reason.c_str());
+}
 
 void printSummary(const kbuild::ModelImportSummary& s, const std::string& kb_path, bool verbose) {
   std::printf("kbuild models: %d models in %s (%d analysed, %d reused, %d procedural), "
@@ -21,6 +30,7 @@ void printSummary(const kbuild::ModelImportSummary& s, const std::string& kb_pat
     std::printf("  %-60s %4d entries, %4d imported, %4d reused, %3d excluded, %3d skipped\n",
                 in.path.c_str(), in.entries, in.imported, in.reused, in.excluded, in.skipped);
   }
+  printFailedInputs(s.failed_inputs);
   size_t skipped = 0, warnings = 0;
   for (const kbuild::ImportIssue& issue : s.issues) (issue.skipped ? skipped : warnings)++;
   if (skipped > 0) {
@@ -57,6 +67,7 @@ void printBuildSummary(const kbuild::CorpusBuildSummary& s, const std::string& k
   }
   if (s.ssg_metres_per_unit > 0) std::printf("  Stanford SSG unit: %.5f m\n", s.ssg_metres_per_unit);
   std::printf("  time: read %.2f s, mine %.2f s, write %.2f s\n", s.read_seconds, s.mine_seconds, s.write_seconds);
+  printFailedInputs(s.failed_inputs);
   if (!s.issues.empty()) {
     std::printf("problems (%zu%s):\n", s.issues.size(), verbose ? "" : "; --verbose lists them all");
     size_t shown = 0;
@@ -98,7 +109,9 @@ int main(int argc, char** argv) {
   models->add_flag("--keep-excluded", options.keep_excluded, "Keep people, vehicles and exterior pieces");
   models->add_flag("--no-procedural", no_procedural, "Leave out the project's procedural models");
   models->add_flag("--no-reuse", no_reuse, "Analyse every model again even when unchanged");
-  models->add_flag("--strict", strict, "Exit with status 3 when any model was skipped");
+  models->add_flag("--strict", strict, "Exit with status 3 when any model or input was skipped");
+  models->add_flag("--allow-shrink", options.allow_shrink,
+                   "Write the KB even when an input failed or it would hold fewer models than before");
   models->add_flag("--quiet,-q", quiet, "No progress meter");
   models->add_flag("--verbose,-v", verbose, "List every category note");
 
@@ -116,8 +129,14 @@ int main(int argc, char** argv) {
                     "Metres per Stanford SSG unit (default: estimated from the scenes)");
   build->add_option("--replicate", build_options.replicate, "Repeat every scene N times (benchmarks)");
   build->add_flag("--strict", build_strict, "Exit with status 3 when anything was skipped");
+  build->add_flag("--allow-shrink", build_options.allow_shrink,
+                  "Write the KB even when an input failed or fewer scenes were read than before");
   build->add_flag("--verbose,-v", build_verbose, "List every problem and unmapped label");
 
+  if (kb::Status s = kb::checkArgumentsUtf8(argc, argv); !s) {
+    std::fprintf(stderr, "kbuild: %s\n", s.error().message.c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -151,8 +170,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   printSummary(summary.value(), options.kb_path, verbose);
-  if (strict && summary->skipped > 0) {
-    std::fprintf(stderr, "kbuild: --strict: %d models were skipped\n", summary->skipped);
+  if (strict && (summary->skipped > 0 || !summary->failed_inputs.empty())) {
+    std::fprintf(stderr, "kbuild: --strict: %d models and %zu inputs were skipped\n", summary->skipped,
+                 summary->failed_inputs.size());
     return 3;
   }
   return 0;

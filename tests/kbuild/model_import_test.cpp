@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -11,6 +13,7 @@
 #include "kb/knowledge_base.h"
 #include "kb/priors.h"
 #include "kbuild/corpus_build.h"
+#include "kbuild/kb_lock.h"
 #include "kbuild/sh3f_fixture.h"
 
 namespace {
@@ -43,7 +46,7 @@ class ModelImport : public ::testing::Test {
                                 {"flat/model.mtl", kMtl}});
     corrupt_ = (dir_.path() / "corrupt.sh3f").string();
     std::ofstream(corrupt_) << "PK\x03\x04 this is not really a zip archive";
-    options_.inputs = {catalog_, corrupt_};
+    options_.inputs = {catalog_};
     options_.kb_path = (dir_.path() / "kb" / "test.kb").string();
     options_.data_dir = SCENESEER_DATA_DIR;
     options_.procedural = false;
@@ -62,6 +65,8 @@ class ModelImport : public ::testing::Test {
 };
 
 TEST_F(ModelImport, ImportsGoodModelsAndNamesEveryBrokenOne) {
+  options_.inputs = {catalog_, corrupt_};
+  options_.allow_shrink = true;  // the corrupt catalog gives nothing
   auto summary = kbuild::importModels(options_);
   ASSERT_TRUE(summary.ok()) << summary.error().message;
   EXPECT_EQ(summary->imported, 1);
@@ -119,6 +124,104 @@ TEST_F(ModelImport, StrictCountsAreAvailableAndNothingUsableIsAnError) {
   ASSERT_FALSE(summary.ok());
   EXPECT_NE(summary.error().message.find("nothing to import"), std::string::npos);
   EXPECT_FALSE(fs::exists(options_.kb_path));
+}
+
+int modelCount(const std::string& kb_path) {
+  auto kb = kb::KnowledgeBase::open(kb_path);
+  if (!kb) return -1;
+  auto n = (*kb)->modelCount();
+  return n ? *n : -1;
+}
+
+TEST_F(ModelImport, AMissingInputLeavesTheLibraryAsItWasAndIsNamed) {
+  options_.procedural = true;
+  ASSERT_TRUE(kbuild::importModels(options_).ok());
+  const int before = modelCount(options_.kb_path);
+  ASSERT_GT(before, 1);
+  const std::string nope = (dir_.path() / "nope.sh3f").string();
+  options_.inputs = {nope};
+  auto summary = kbuild::importModels(options_);
+  ASSERT_FALSE(summary.ok());
+  EXPECT_NE(summary.error().message.find(nope), std::string::npos) << summary.error().message;
+  EXPECT_NE(summary.error().message.find("--allow-shrink"), std::string::npos) << summary.error().message;
+  EXPECT_EQ(modelCount(options_.kb_path), before);
+}
+
+TEST_F(ModelImport, AnyFailedInputRefusesTheImportEvenWhenOthersAreGood) {
+  options_.inputs = {catalog_, corrupt_};
+  auto summary = kbuild::importModels(options_);
+  ASSERT_FALSE(summary.ok());
+  EXPECT_NE(summary.error().message.find("corrupt.sh3f"), std::string::npos) << summary.error().message;
+  EXPECT_FALSE(fs::exists(options_.kb_path));
+}
+
+TEST_F(ModelImport, AMalformedManifestRefusesTheImport) {
+  ASSERT_TRUE(kbuild::importModels(options_).ok());
+  const fs::path folder = dir_.path() / "mine";
+  fs::create_directories(folder);
+  std::ofstream(folder / "models.json") << "{\"models\": [ {\"id\": \"x\", ";
+  options_.inputs = {folder.string()};
+  auto summary = kbuild::importModels(options_);
+  ASSERT_FALSE(summary.ok());
+  EXPECT_NE(summary.error().message.find("models.json"), std::string::npos) << summary.error().message;
+  EXPECT_EQ(modelCount(options_.kb_path), 1);
+}
+
+TEST_F(ModelImport, ASmallerLibraryIsRefusedUnlessShrinkingIsAllowed) {
+  options_.procedural = true;
+  ASSERT_TRUE(kbuild::importModels(options_).ok());
+  const int before = modelCount(options_.kb_path);
+  options_.procedural = false;
+  auto refused = kbuild::importModels(options_);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("would hold 1 models"), std::string::npos) << refused.error().message;
+  EXPECT_EQ(modelCount(options_.kb_path), before);
+  options_.allow_shrink = true;
+  auto allowed = kbuild::importModels(options_);
+  ASSERT_TRUE(allowed.ok()) << allowed.error().message;
+  EXPECT_EQ(modelCount(options_.kb_path), 1);
+}
+
+TEST_F(ModelImport, AFolderWhoseModelsAreAllSkippedIsAnErrorThatListsThem) {
+  const fs::path folder = dir_.path() / "mine";
+  fs::create_directories(folder);
+  std::ofstream(folder / "models.json") << "{\"models\": [{\"id\": \"a\", \"file\": \"a.obj\"}]}";
+  std::ofstream(folder / "a.obj") << "v 0 0 0\nv 0 0 0\nv 0 0 0\nf 1 2 3\n";  // degenerate
+  options_.inputs = {folder.string()};
+  auto summary = kbuild::importModels(options_);
+  ASSERT_FALSE(summary.ok());
+  EXPECT_NE(summary.error().message.find("nothing to import"), std::string::npos) << summary.error().message;
+  EXPECT_NE(summary.error().message.find("a.obj"), std::string::npos) << "the problems are listed: "
+                                                                         << summary.error().message;
+}
+
+TEST_F(ModelImport, AManifestCategoryTheTaxonomyKnowsIsUsed) {
+  const fs::path folder = dir_.path() / "mine";
+  fs::create_directories(folder);
+  std::ofstream(folder / "models.json")
+      << "{\"models\": [{\"id\": \"x1\", \"file\": \"t.obj\", \"category\": \"lamp\"},"
+         " {\"id\": \"nan1\", \"file\": \"t.obj\", \"category\": \"table\"}]}";
+  std::ofstream(folder / "t.obj") << kbtest::tableObj();
+  options_.inputs = {folder.string()};
+  auto summary = kbuild::importModels(options_);
+  ASSERT_TRUE(summary.ok()) << summary.error().message;
+  auto kb = kb::KnowledgeBase::open(options_.kb_path);
+  ASSERT_TRUE(kb.ok());
+  auto lamp = (*kb)->model("folder:x1");
+  ASSERT_TRUE(lamp.ok() && lamp->has_value());
+  EXPECT_EQ(lamp->value().category, "lamp");
+  auto table = (*kb)->model("folder:nan1");
+  ASSERT_TRUE(table.ok() && table->has_value()) << "an id that WordNet reads as a person is not excluded";
+  EXPECT_EQ(table->value().category, "table");
+}
+
+TEST_F(ModelImport, ASecondImportOfTheSameKbIsRefusedWhileTheFirstRuns) {
+  auto lock = kbuild::KbLock::acquire(options_.kb_path);
+  ASSERT_TRUE(lock.ok()) << lock.error().message;
+  auto summary = kbuild::importModels(options_);
+  ASSERT_FALSE(summary.ok());
+  EXPECT_NE(summary.error().message.find("another kbuild"), std::string::npos) << summary.error().message;
+  EXPECT_NE(summary.error().message.find(std::to_string(getpid())), std::string::npos) << summary.error().message;
 }
 
 TEST_F(ModelImport, MissingDataFolderIsAClearError) {

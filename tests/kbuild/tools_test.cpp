@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "kb/kb_fixture.h"
@@ -49,6 +50,73 @@ TEST(Tools, StrictImportExitsThreeWhenAModelIsSkipped) {
   EXPECT_EQ(strict.status, 3) << strict.output;
   ToolRun missing = run(bin("kb") + " --kb " + kb + " model no-such-id");
   EXPECT_EQ(missing.status, 4) << missing.output;
+}
+
+// A KB of one catalog model plus the procedural ones, built by the real tool.
+std::string smallKb(const kbtest::TempDir& dir) {
+  const std::string catalog = (dir.path() / "c.sh3f").string();
+  std::string p = kbtest::propertiesEntry(1, "T#table", "Table", "Living room", "/t/model.obj", 100, 100, 75);
+  kbtest::writeZip(catalog, {{"PluginFurnitureCatalog.properties", p},
+                             {"t/model.obj", kbtest::tableObj()},
+                             {"t/model.mtl", "newmtl oak\nKd 0.5 0.3 0.1\n"}});
+  const std::string kb = (dir.path() / "s.kb").string();
+  ToolRun built = run(bin("kbuild") + " models " + catalog + " --kb " + kb + " --quiet");
+  EXPECT_EQ(built.status, 0) << built.output;
+  return kb;
+}
+
+std::string modelsLine(const std::string& kb) {
+  ToolRun stats = run(bin("kb") + " --kb " + kb + " categories --json");
+  return std::to_string(stats.status) + ":" + std::to_string(stats.output.size());
+}
+
+TEST(Tools, ModelsWithAMissingInputExitsOneEvenWithStrictAndKeepsTheLibrary) {
+  kbtest::TempDir dir;
+  const std::string kb = smallKb(dir);
+  const std::string before = modelsLine(kb);
+  for (const char* flags : {"", " --strict"}) {
+    ToolRun r = run(bin("kbuild") + " models " + (dir.path() / "nope.sh3f").string() + " --kb " + kb +
+                    " --quiet" + flags);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("nope.sh3f"), std::string::npos) << r.output;
+    EXPECT_EQ(modelsLine(kb), before) << "the library changed";
+  }
+  ToolRun allowed = run(bin("kbuild") + " models " + (dir.path() / "nope.sh3f").string() + " --kb " + kb +
+                        " --quiet --allow-shrink --strict");
+  EXPECT_EQ(allowed.status, 3) << "written, but --strict reports the failed input: " << allowed.output;
+}
+
+TEST(Tools, ArgumentsThatAreNotUtf8AreRefusedWithTheirBytePosition) {
+  kbtest::TempDir dir;
+  const std::string kb = smallKb(dir);
+  for (const std::string& query : {std::string(" --json stats $'caf\\xe9'"), std::string(" --json relpos $'caf\\xe9' table")}) {
+    ToolRun r = run("bash -c \"" + bin("kb") + " --kb " + kb + query + "\"");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("byte 4 (0xE9)"), std::string::npos) << r.output;
+  }
+  ToolRun models = run("bash -c \"" + bin("kbuild") + " models $'caf\\xe9.sh3f' --kb " + kb + "\"");
+  EXPECT_EQ(models.status, 2) << models.output;
+}
+
+TEST(Tools, ACorruptedKbIsAnErrorAndKbCheckListsTheProblems) {
+  kbtest::TempDir dir;
+  const std::string kb = smallKb(dir);
+  ToolRun sound = run(bin("kb") + " --kb " + kb + " check");
+  EXPECT_EQ(sound.status, 0) << sound.output;
+  EXPECT_NE(sound.output.find("ok"), std::string::npos) << sound.output;
+  // Overwrite 4 KB in the middle of the file with garbage.
+  const auto size = fs::file_size(kb);
+  {
+    std::fstream f(kb, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(size / 2 / 4096 * 4096));
+    std::string garbage(4096, '\xA5');
+    f.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+  }
+  ToolRun check = run(bin("kb") + " --kb " + kb + " check");
+  EXPECT_EQ(check.status, 1) << check.output;
+  ToolRun models = run(bin("kb") + " --kb " + kb + " models table");
+  EXPECT_EQ(models.status, 1) << models.output;
+  EXPECT_NE(models.output.find("corrupted"), std::string::npos) << models.output;
 }
 
 TEST(Tools, ImportOfARealCatalogAnswersModelQueries) {

@@ -54,6 +54,10 @@ class Editor {
   /// Steps back (forward) one applied command. Errors: nothing to undo (redo).
   kb::Result<EditStep> undo();
   kb::Result<EditStep> redo();
+  /// Takes back the last successful apply(), undo() or redo() exactly, its step number
+  /// included, as if it had never been called: for a caller that could not make the step
+  /// durable. Does nothing when there is nothing to take back (at most one step is kept).
+  void rollback();
 
   const EditState& state() const { return state_; }
   const Scene& scene() const { return state_.scene; }
@@ -69,6 +73,8 @@ class Editor {
   EditState state_;
   std::vector<EditState> undo_, redo_;
   long long steps_ = 0;  ///< Applied commands so far (seeds the next one).
+  enum class LastChange { None, Command, Undo, Redo } last_ = LastChange::None;
+  std::vector<EditState> rolled_redo_;  ///< The redo list the last command cleared.
 };
 
 /// One JSON object for a step: {"ok":true,"command":...,"messages":[...],"added":[...],...}.

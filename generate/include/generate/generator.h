@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "generate/atomic_file.h"
 #include "generate/conditions.h"
 #include "generate/parsed_text.h"
 #include "generate/scene.h"
@@ -31,11 +32,22 @@ struct OutputOptions {
   bool json = true, glb = true, png = true;
   int width = 800, height = 600;
   std::string stem = "scene";  ///< Files are <stem>.json, <stem>.glb and preview.png (or <stem>-preview.png).
+  bool create_dir = true;      ///< Create `dir` when missing; false: a missing folder is an error.
+  /// Receives one line per object written as a stand-in box because its model's mesh could
+  /// not be loaded (a missing model store, say); may be null.
+  std::vector<std::string>* warnings = nullptr;
 };
 
-/// Writes the scene's files into `dir` (created if needed), each atomically. Returns the
-/// paths written.
+/// Writes the scene's files into `dir`, each atomically. Returns the paths written. Errors:
+/// a missing folder when !create_dir, an unwritable folder or a full disk, a scene with no
+/// usable room.
 kb::Result<std::vector<std::string>> writeSceneOutputs(const Scene& scene, const kb::KnowledgeBase& kb,
                                                        const std::string& dir, const OutputOptions& options);
+
+/// The first half of writeSceneOutputs: every file written and flushed beside its target in
+/// `staged`, nothing replaced until staged.commit(). Returns the target paths.
+kb::Result<std::vector<std::string>> stageSceneOutputs(const Scene& scene, const kb::KnowledgeBase& kb,
+                                                       const std::string& dir, const OutputOptions& options,
+                                                       StagedFiles& staged);
 
 }  // namespace generate

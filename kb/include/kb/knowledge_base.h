@@ -43,8 +43,10 @@ struct RecordedIssue {
 
 class KnowledgeBase {
  public:
-  /// Opens a KB read-only. Errors: missing file, not a KB, or a schema version other than
-  /// kSchemaVersion (the message says which versions and to rebuild with kbuild).
+  /// Opens a KB read-only and runs SQLite's quick_check over it. Errors: missing file, not a
+  /// KB, a corrupted file (the message quotes SQLite and says to rebuild or restore it), or a
+  /// schema version other than kSchemaVersion (the message says which versions and to rebuild
+  /// with kbuild).
   static Result<std::unique_ptr<KnowledgeBase>> open(const std::string& path);
   ~KnowledgeBase();
 
@@ -69,6 +71,15 @@ class KnowledgeBase {
   /// matches. Errors only for database failures.
   Result<std::vector<ModelHit>> searchModels(const std::string& query, int limit = 10) const;
 
+  /// How many models the library holds.
+  Result<int> modelCount() const;
+
+  /// The full check behind `kb check`: SQLite's integrity_check of the file, then (when the
+  /// file is sound) the KB's own rules: every model's category in the taxonomy, no surface or
+  /// search row without its model, every mesh file present. Returns the problems found, one a
+  /// line; empty when the KB is sound. Errors: no such file, not a KB of this schema.
+  static Result<std::vector<std::string>> checkFile(const std::string& path);
+
   /// Every category in taxonomy order with its model counts.
   Result<std::vector<CategoryCount>> categoryCounts() const;
   /// Everything the import recorded.
@@ -82,6 +93,7 @@ class KnowledgeBase {
   KnowledgeBase(std::string path, std::unique_ptr<Database> db);
   Status loadTaxonomy();
   Result<ModelRecord> readModel(const std::string& id) const;
+  Result<std::vector<std::string>> checkRules() const;
 
   std::string path_;
   std::unique_ptr<Database> db_;

@@ -27,10 +27,15 @@ struct CorpusBuildOptions {
   double ssg_metres_per_unit = 0;
   /// Repeat every scene this many times (scale benchmarks only).
   int replicate = 1;
+  /// Write the KB even when an input failed or fewer scenes were read than the priors being
+  /// replaced were mined from.
+  bool allow_shrink = false;
 };
 
 struct CorpusBuildSummary {
   std::vector<ReaderCounts> readers;
+  std::vector<FailedInput> failed_inputs;
+  int previous_scenes = 0;  ///< Scenes the replaced priors were mined from (0: none).
   ImportIssues issues;  ///< Problems, with file and line.
   std::map<std::string, int> unmapped_labels;  ///< Corpus labels no rule mapped, with counts.
   int scenes = 0, objects = 0, support_relations = 0, relpos_samples = 0;
@@ -38,8 +43,12 @@ struct CorpusBuildSummary {
   double read_seconds = 0, mine_seconds = 0, write_seconds = 0;
 };
 
-/// Runs the build. Errors: no KB at kb_path (or another schema version), no readable input,
-/// unreadable curated data, or a KB that cannot be written; the previous KB stays as it was.
+/// Runs the build. Errors: no KB at kb_path (or another schema version, or a corrupted one);
+/// no scene at all; unless allow_shrink, an input that failed (missing, unreadable, a Stanford
+/// folder whose unit cannot be estimated) or fewer scenes than the priors being replaced came
+/// from (the message names each failed input and the problems); unreadable curated data;
+/// another kbuild writing the same KB; a KB that cannot be written. The previous KB stays as
+/// it was in every error case.
 kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options);
 
 }  // namespace kbuild

@@ -19,7 +19,17 @@ struct ImportIssue {
 
 using ImportIssues = std::vector<ImportIssue>;
 
+/// An input that gave nothing at all: missing, unreadable, malformed, or every entry skipped.
+struct FailedInput {
+  std::string path;
+  std::string reason;
+};
+
 /// "file:line: entry: message" with the parts that are present.
 std::string formatIssue(const ImportIssue& issue);
+
+/// The issues as lines ("\n  file:line: ..."), at most `limit` of them and then "... and N
+/// more"; "\n  (none)" when there are none. For error messages that must show the problems.
+std::string listIssues(const ImportIssues& issues, size_t limit);
 
 }  // namespace kbuild

@@ -5,7 +5,9 @@
 // Work is spread over threads, one model at a time. A model whose inputs (catalog entry, mesh,
 // material and texture bytes, analysis vocabularies and version) hash as before reuses the
 // previous KB's analysis and GLB instead of being loaded again. Problems with one model are
-// recorded and the import goes on; only failures that leave nothing to write are errors.
+// recorded and the import goes on. Nothing is lost silently: an input that cannot be read at
+// all, or a library smaller than the one it replaces, stops the import with the KB untouched
+// unless allow_shrink says to go ahead.
 #pragma once
 
 #include <string>
@@ -28,6 +30,9 @@ struct ModelImportOptions {
   bool procedural = true;    ///< Add the project's procedural models.
   bool reuse = true;         ///< Reuse the previous KB's analysis when inputs are unchanged.
   int threads = 0;           ///< 0: one per core.
+  /// Write the KB even when an input failed or the library would hold fewer models than the
+  /// KB it replaces.
+  bool allow_shrink = false;
   ProgressFn on_progress;    ///< Optional.
 };
 
@@ -43,14 +48,18 @@ struct ModelImportSummary {
   int excluded = 0;    ///< People, vehicles and exterior pieces left out by default.
   int skipped = 0;     ///< Left out because of a problem (see issues).
   int procedural = 0;
+  int previous_models = -1;  ///< Models in the KB replaced; -1 when there was none.
   std::vector<InputSummary> inputs;
+  std::vector<FailedInput> failed_inputs;
   ImportIssues issues;  ///< Problems (skipped = true when a model was left out).
   ImportIssues notes;   ///< Category reports: names the curated table does not know.
   double seconds = 0;
 };
 
-/// Runs the import. Errors: no usable input at all, unreadable curated data, or a KB that
-/// cannot be written; in every error case the previous KB is left as it was.
+/// Runs the import. Errors: no model at all; unless allow_shrink, an input that failed or a
+/// library with fewer models than the KB at kb_path (the message names each failed input and
+/// both counts); unreadable curated data; another kbuild writing the same KB; a KB that cannot
+/// be written. In every error case the previous KB is left as it was.
 kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options);
 
 }  // namespace kbuild
