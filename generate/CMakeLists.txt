@@ -65,7 +65,7 @@ target_include_directories(generate PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR embree TinyGLTF::TinyGLTF PkgConfig::STB
                                                    nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
-add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp)
+add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp tool/line_reader.cpp)
 set_target_properties(generate_tool PROPERTIES OUTPUT_NAME generate RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 target_link_libraries(generate_tool PRIVATE generate kb CLI11::CLI11 sceneseer_warnings)
 # Line editing and history for `generate edit`: libedit (BSD licence, Debian libedit-dev,

@@ -109,7 +109,10 @@ kb::Result<std::unique_ptr<EditSession>> EditSession::open(const std::string& sc
   // No command journaled: the scene file is the truth, whatever base there was.
   auto scene = readSceneFile(scene_path);
   if (!scene) return scene.error();
-  if (has_journal && has_base && notes) notes->push_back(journal_path + " holds no command; editing " + scene_path + " as it is");
+  if (has_journal && journal->has_header && notes && digestOf(*scene) != journal->base_digest) {
+    notes->push_back(journal_path + " holds no command and " + scene_path + " changed since it was started; editing " +
+                     scene_path + " as it is");
+  }
   if (kb::Status s = session->startFresh(std::move(scene).value()); !s) return s.error();
   return session;
 }

@@ -1,6 +1,5 @@
-// `generate edit SCENE.json`: a prompt (libedit's line editing when the build found it and stdin
-// is a terminal, else plain lines) or --script/--command; each applied command is journaled,
-// then the scene files are rewritten. Meta-commands: undo, redo, show, save AS, help, quit.
+// `generate edit SCENE.json`: a prompt on a terminal (line_reader.h), plain lines from a pipe,
+// or --script/--command; each applied command is journaled, then the scene files are rewritten. Meta-commands: undo, redo, show, save AS, help, quit.
 // Every line is checked as UTF-8 before it is used: a bad byte is reported with its position
 // and the line is not applied.
 #include "edit_command.h"
@@ -12,16 +11,13 @@
 #include <iostream>
 #include <memory>
 
-#ifdef SCENESEER_HAVE_READLINE
-#include <editline/readline.h>
-#endif
-
 #include "generate/editor_session.h"
 #include "generate/lexicon.h"
 #include "generate/text_parser.h"
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
 #include "kb/utf8.h"
+#include "line_reader.h"
 
 namespace {
 
@@ -112,26 +108,23 @@ bool handle(generate::EditSession& session, const std::string& line, const EditS
   return true;
 }
 
-// The prompt with libedit's line editing, for a terminal. Lines that are not UTF-8 are
-// refused by handle(); a pipe never comes here (libedit aborts on some invalid input bytes).
-// Returns false when the build has no line editing.
-bool readPrompted(generate::EditSession& session, const EditSettings& settings) {
-#ifdef SCENESEER_HAVE_READLINE
+// The prompt on a terminal (line_reader.h). A line with bytes that are not UTF-8 is refused
+// with the position of the first one.
+void readPrompted(generate::EditSession& session, const EditSettings& settings) {
+  if (!lineEditing()) std::printf("(no line editing: built without readline)\n");
   bool quit = false;
   while (!quit) {
-    char* raw = readline("edit> ");
-    if (!raw) break;
-    std::string line(raw);
-    std::free(raw);
-    if (!line.empty() && !kb::firstInvalidUtf8(line)) add_history(line.c_str());
-    handle(session, line, settings, &quit);
+    std::optional<PromptLine> line = readPromptLine("edit> ");
+    if (!line) break;
+    if (line->bad_byte >= 0) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", line->bad_value);
+      std::printf("not done: the line is not valid UTF-8: byte %ld (%s) starts no UTF-8 character; use UTF-8 text\n",
+                  line->bad_byte + 1, hex);
+      continue;
+    }
+    handle(session, line->text, settings, &quit);
   }
-  return true;
-#else
-  (void)session;
-  (void)settings;
-  return false;
-#endif
 }
 
 }  // namespace
@@ -184,16 +177,13 @@ int runEdit(EditSettings settings) {
   // Interactive.
   std::printf("editing %s (%zu objects); type help for commands\n", settings.scene_path.c_str(),
               (*session)->editor().scene().objects.size());
-  const bool terminal = ::isatty(STDIN_FILENO) != 0;
-  if (terminal && readPrompted(**session, settings)) return 0;
-  if (terminal) std::printf("(no line editing: built without readline)\n");
+  if (::isatty(STDIN_FILENO)) {
+    readPrompted(**session, settings);
+    return 0;
+  }
+  // A pipe: plain lines, no prompt.
   std::string line;
   bool quit = false;
-  while (!quit) {
-    if (terminal) std::printf("edit> ");
-    std::fflush(stdout);
-    if (!std::getline(std::cin, line)) break;
-    handle(**session, line, settings, &quit);
-  }
+  while (!quit && std::getline(std::cin, line)) handle(**session, line, settings, &quit);
   return 0;
 }
