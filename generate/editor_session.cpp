@@ -24,6 +24,20 @@ std::string startAfresh(const std::string& scene_path) {
          journalBasePath(scene_path);
 }
 
+// A note for each model the scene names that this KB does not hold: they are drawn and laid
+// out as boxes, and their ids are kept in the file.
+void noteUnknownModels(const Scene& scene, const kb::KnowledgeBase& kb, std::vector<std::string>* notes) {
+  if (!notes) return;
+  for (const SceneObject& o : scene.objects) {
+    if (o.model_id.empty()) continue;
+    auto m = kb.model(o.model_id);
+    if (m && !m->has_value()) {
+      notes->push_back("note: " + o.id + ": model '" + o.model_id + "' is not in " + kb.path() +
+                       "; it is kept in the scene and drawn as a box");
+    }
+  }
+}
+
 }  // namespace
 
 kb::Status EditSession::startFresh(Scene scene) {
@@ -104,6 +118,7 @@ kb::Result<std::unique_ptr<EditSession>> EditSession::open(const std::string& sc
   }
   if (!journal->entries.empty()) {
     if (kb::Status s = session->recover(*journal, notes); !s) return s.error();
+    noteUnknownModels(session->editor_->scene(), kb, notes);
     return session;
   }
   // No command journaled: the scene file is the truth, whatever base there was.
@@ -114,6 +129,7 @@ kb::Result<std::unique_ptr<EditSession>> EditSession::open(const std::string& sc
                      scene_path + " as it is");
   }
   if (kb::Status s = session->startFresh(std::move(scene).value()); !s) return s.error();
+  noteUnknownModels(session->editor_->scene(), kb, notes);
   return session;
 }
 

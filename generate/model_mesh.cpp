@@ -458,6 +458,11 @@ kb::Result<std::shared_ptr<const ModelMesh>> ModelMeshCache::get(const kb::Knowl
   if (!*record) return kb::fail("model '" + model_id + "' is not in the KB");
   if ((*record)->mesh_path.empty()) return kb::fail("model '" + model_id + "' has no mesh");
   const std::string path = (std::filesystem::path(kb.folder()) / (*record)->mesh_path).string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    return kb::fail("its mesh " + path + " is missing: the model store beside the KB is gone or moved; "
+                    "rerun `kbuild models --kb " + kb.path() + "` (`kb check` lists every missing mesh)");
+  }
   kb::Result<ModelMesh> mesh = loadModelGlb(path);
   if (!mesh) return mesh.error();
   auto shared = std::make_shared<const ModelMesh>(std::move(*mesh));

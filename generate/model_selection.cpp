@@ -22,6 +22,13 @@ std::string lower(std::string s) {
 
 double largestExtent(const kb::Vec3& s) { return std::max({s.x, s.y, s.z}); }
 
+// No extent below 5 mm: a flat model of an older KB would otherwise give a scene the scene
+// format refuses (sizes must be > 0). kbuild gives flat meshes this thickness too.
+kb::Vec3 withThickness(kb::Vec3 s) {
+  constexpr double kMinExtentM = 0.005;
+  return {std::max(s.x, kMinExtentM), std::max(s.y, kMinExtentM), std::max(s.z, kMinExtentM)};
+}
+
 // Models of a category and below, best keyword matches first; falls back to a scan of the
 // whole library when the keyword query finds none of them. Errors: the KB cannot be read (a
 // corrupted file is an error, never an empty library).
@@ -227,6 +234,7 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
         o.size_m = m.size_m * o.scale;
       }
     }
+    o.size_m = withThickness(o.size_m);
   }
   return kb::ok();
 }

@@ -29,10 +29,10 @@ kb::Result<ScenePlan> planFromScene(const Scene& scene, const kb::KnowledgeBase&
       if (m->has_value()) o.model = m->value();
     }
     if (o.model.id.empty()) {
-      // A stand-in, or a model this KB lacks: its box is all there is.
+      // A stand-in, or a model this KB lacks: its box is all there is. The id stays, so that
+      // the scene keeps naming its model when it is saved again.
       o.model.category = s.category;
       o.model.size_m = s.size_m;
-      o.model_id.clear();
     }
     if (s.support_parent == "floor") {
       o.support = PlannedSupport::Floor;

@@ -183,6 +183,27 @@ std::string entryHash(const CatalogEntry& e, const std::string& analysis_key, co
   return h.hex();
 }
 
+// A flat mesh (a picture, a rug given without size_m) is given this thickness, so that no
+// extent of a model is 0: the scene format requires sizes > 0. [Units: m]
+constexpr double kMinExtentM = 0.005;
+
+void giveThickness(kb::ModelRecord& r) {
+  double* lows[3] = {&r.bbox.min.x, &r.bbox.min.y, &r.bbox.min.z};
+  double* highs[3] = {&r.bbox.max.x, &r.bbox.max.y, &r.bbox.max.z};
+  for (int axis = 0; axis < 3; ++axis) {
+    const double extent = *highs[axis] - *lows[axis];
+    if (!(extent < kMinExtentM)) continue;
+    const double grow = (kMinExtentM - std::max(0.0, extent)) / 2;
+    if (axis == 2) {
+      *highs[axis] += 2 * grow;  // the bottom stays where it rests
+    } else {
+      *lows[axis] -= grow;
+      *highs[axis] += grow;
+    }
+  }
+  r.size_m = r.bbox.size();
+}
+
 kb::ModelRecord recordFromEntry(const WorkItem& item) {
   const CatalogEntry& e = item.entry;
   kb::ModelRecord r;
@@ -232,7 +253,7 @@ WorkResult analyse(const WorkItem& item, const Vocabularies& vocab, const kb::Ta
 
   kb::ModelRecord r = recordFromEntry(item);
   r.bbox = mesh.bounds();
-  r.size_m = r.bbox.size();
+  giveThickness(r);
   r.triangle_count = static_cast<int>(mesh.triangleCount());
   auto surfaces = findSupportSurfaces(mesh);
   if (!surfaces) return issue("geometry analysis failed: " + surfaces.error().message);
@@ -483,6 +504,7 @@ std::vector<WorkResult> analyseAll(const ImportState& state, const ModelImportOp
         r.category_how = fresh.category_how;
         r.source_path = fresh.source_path;
         r.wall_piece = isWallPiece(item.entry, item.category, vocab.taxonomy);
+        giveThickness(r);
         r.attachment = guessAttachment(r.size_m, r.wall_piece);
         results[i].record = std::move(r);
         results[i].reused = true;

@@ -9,11 +9,13 @@
 
 #include <tiny_obj_loader.h>
 
+#include <cctype>
 #include <cmath>
 #include <istream>
 #include <map>
 #include <set>
 #include <streambuf>
+#include <string_view>
 #include <unordered_map>
 
 #include "kbuild/texture_colour.h"
@@ -105,6 +107,39 @@ struct LoadedTexture {
   std::optional<std::array<float, 3>> mean;
 };
 
+// The OBJ parser keeps indices in an int and would wrap one that does not fit
+// (99999999999 becomes 1215752191): face, line and point indices are checked here first, on
+// the text, with their line numbers. Only the magnitude is checked; what they refer to is
+// checked after parsing.
+kb::Status checkIndexRange(std::string_view text, const std::string& where) {
+  int line = 0;
+  for (size_t begin = 0; begin < text.size();) {
+    size_t end = text.find('\n', begin);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view row = text.substr(begin, end - begin);
+    begin = end + 1;
+    ++line;
+    if (row.size() < 2 || (row[0] != 'f' && row[0] != 'l' && row[0] != 'p') || (row[1] != ' ' && row[1] != '\t')) {
+      continue;
+    }
+    for (size_t i = 2; i < row.size();) {
+      if (!std::isdigit(static_cast<unsigned char>(row[i]))) {
+        ++i;
+        continue;
+      }
+      size_t j = i;
+      while (j < row.size() && std::isdigit(static_cast<unsigned char>(row[j]))) ++j;
+      const std::string_view digits = row.substr(i, j - i);
+      if (digits.size() > 10 || (digits.size() == 10 && digits > "2147483647")) {
+        return kb::fail("cannot load " + where + ": line " + std::to_string(line) + ": index " +
+                        std::string(digits) + " is far beyond any vertex of the file");
+      }
+      i = j;
+    }
+  }
+  return kb::ok();
+}
+
 }  // namespace
 
 kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
@@ -121,6 +156,8 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
   {
     kb::Result<std::vector<unsigned char>> obj_bytes = files.read(obj_path);
     if (!obj_bytes) return kb::fail("cannot load " + where + ": " + obj_bytes.error().message);
+    const std::string_view text(reinterpret_cast<const char*>(obj_bytes->data()), obj_bytes->size());
+    if (kb::Status s = checkIndexRange(text, where); !s) return s.error();
     MemoryBuffer buffer(obj_bytes->data(), obj_bytes->size());
     std::istream stream(&buffer);
     SourceMaterialReader reader(files, folder, where, messages);
@@ -168,8 +205,9 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
         for (size_t k = 0; k < 3; ++k) {
           const tinyobj::index_t& index = shape.mesh.indices[offset + k];
           if (index.vertex_index < 0 || index.vertex_index >= position_count) {
-            return kb::fail("cannot load " + where + ": a face in '" + shape.name +
-                            "' refers to vertex " + std::to_string(index.vertex_index + 1) +
+            const std::string in_shape = shape.name.empty() ? "" : " in '" + shape.name + "'";
+            return kb::fail("cannot load " + where + ": a face" + in_shape +
+                            " refers to vertex " + std::to_string(index.vertex_index + 1) +
                             " but the file has " + std::to_string(position_count));
           }
           if (index.normal_index >= normal_count)

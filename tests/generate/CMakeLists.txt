@@ -14,13 +14,15 @@ add_executable(generate_tests
   camera_test.cpp
   render_test.cpp
   editor_test.cpp
+  edit_session_test.cpp
+  real_kb.cpp
   model_fixture.cpp
   generation_test.cpp
   ../kb/kb_fixture.cpp
 )
 find_package(TinyGLTF REQUIRED)
 target_include_directories(generate_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(generate_tests PRIVATE generate kb GTest::gtest_main TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json sceneseer_warnings)
+target_link_libraries(generate_tests PRIVATE generate kb util GTest::gtest_main TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json sceneseer_warnings)
 target_compile_definitions(generate_tests PRIVATE
   SCENESEER_DATA_DIR="${SCENESEER_DATA_DIR}"
   SCENESEER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"

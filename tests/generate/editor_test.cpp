@@ -1,8 +1,8 @@
 // The editor's behaviour on the paper's examples: each test builds its starting scene with
 // generateScene from a description over a KB built from the real catalogs, applies commands,
 // and checks the postcondition with the metrics.md predicates and that objects not involved
-// did not move. The KB is $SCENESEER_EDIT_KB or the default KB; the tests are skipped without
-// it or without the Sweet Home 3D catalogs (/usr/share/sweethome3d/furniture).
+// did not move. The KB is $SCENESEER_EDIT_KB or the default KB (real_kb.h); the tests are
+// skipped without it or without the Sweet Home 3D catalogs (/usr/share/sweethome3d/furniture).
 #include "generate/editor.h"
 
 #include <fcntl.h>
@@ -27,6 +27,7 @@
 #include "generate/scene_json.h"
 #include "kb/default_paths.h"
 #include "kb/kb_fixture.h"
+#include "generate/real_kb.h"
 
 namespace fs = std::filesystem;
 using generate::Editor;
@@ -36,65 +37,9 @@ using generate::Scene;
 
 namespace {
 
-std::string realKbPath() {
-  const char* env = std::getenv("SCENESEER_EDIT_KB");
-  return env && *env ? env : kb::defaultKbPath();
-}
-
-// One KB, lexicon and parser for every test here (opened read-only use; never written).
-struct RealKb {
-  std::unique_ptr<kb::KnowledgeBase> kb;
-  std::unique_ptr<generate::Lexicon> lexicon;
-  std::unique_ptr<generate::TextParser> parser;
-  std::string why_not;
-};
-
-RealKb& realKb() {
-  static RealKb* shared = [] {
-    auto* r = new RealKb;
-    if (!fs::exists("/usr/share/sweethome3d/furniture")) {
-      r->why_not = "/usr/share/sweethome3d/furniture is absent";
-      return r;
-    }
-    const std::string path = realKbPath();
-    if (!fs::exists(path)) {
-      r->why_not = "no KB at " + path + " (set SCENESEER_EDIT_KB)";
-      return r;
-    }
-    auto opened = kb::KnowledgeBase::open(path);
-    if (!opened) {
-      r->why_not = opened.error().message;
-      return r;
-    }
-    r->kb = std::move(opened).value();
-    auto lexicon =
-        generate::makeStandardLexicon(r->kb->taxonomy(), generate::defaultLexiconPaths());
-    if (!lexicon) {
-      r->why_not = lexicon.error().message;
-      r->kb.reset();
-      return r;
-    }
-    r->lexicon = std::move(lexicon).value();
-    r->parser = std::make_unique<generate::TextParser>(*r->lexicon);
-    return r;
-  }();
-  return *shared;
-}
-
-#define REQUIRE_REAL_KB()                                              \
-  do {                                                                 \
-    if (!realKb().kb) GTEST_SKIP() << "SKIPPED: " << realKb().why_not; \
-  } while (0)
-
-Scene generated(const std::string& text, long long seed = 1) {
-  auto parsed = realKb().parser->parse(text);
-  EXPECT_TRUE(parsed.ok()) << text;
-  generate::GenerateOptions options;
-  options.seed = seed;
-  auto scene = generate::generateScene(*parsed, text, *realKb().kb, options);
-  EXPECT_TRUE(scene.ok()) << (scene ? "" : scene.error().message);
-  return scene ? *scene : Scene{};
-}
+using kbtest::generated;
+using kbtest::realKb;
+using kbtest::realKbPath;
 
 Editor editorFor(const Scene& scene) {
   EditorOptions options;
@@ -375,14 +320,15 @@ TEST(Editor, MultiOperationCommandAppliesInOrder) {
 TEST(Journal, SkipsATornLastLineAndRejectsABadMiddleOne) {
   kbtest::TempDir dir;
   const std::string path = (dir.path() / "s.json.journal").string();
-  ASSERT_TRUE(generate::appendJournal(path, {1, "add a rug"}).ok());
-  ASSERT_TRUE(generate::appendJournal(path, {2, "undo"}).ok());
+  ASSERT_TRUE(generate::appendJournal(path, {1, "add a rug", ""}).ok());
+  ASSERT_TRUE(generate::appendJournal(path, {2, "undo", ""}).ok());
   { std::ofstream(path, std::ios::app) << "{\"step\":3,\"comm"; }
   std::vector<std::string> notes;
-  auto entries = generate::readJournal(path, &notes);
-  ASSERT_TRUE(entries.ok());
-  ASSERT_EQ(entries->size(), 2u);
-  EXPECT_EQ((*entries)[1].command, "undo");
+  auto journal = generate::readJournal(path, &notes);
+  ASSERT_TRUE(journal.ok());
+  const auto& entries = journal->entries;
+  ASSERT_EQ(entries.size(), 2u);
+  EXPECT_EQ(entries[1].command, "undo");
   EXPECT_EQ(notes.size(), 1u);
   { std::ofstream(path, std::ios::app) << "\n{\"step\":4,\"command\":\"redo\"}\n"; }
   auto bad = generate::readJournal(path);
@@ -435,8 +381,9 @@ TEST(EditSession, RecoversEveryJournaledCommandAfterSigkill) {
   ASSERT_GE(lines(), 4) << "the tool journaled too little before the deadline";
   EXPECT_TRUE(WIFSIGNALED(status)) << "the tool finished its script before it could be killed";
 
-  auto journaled = generate::readJournal(journal);
-  ASSERT_TRUE(journaled.ok());
+  auto journal_read = generate::readJournal(journal);
+  ASSERT_TRUE(journal_read.ok());
+  const auto journaled = &journal_read->entries;
   generate::SessionOptions options;
   options.glb = false;
   std::vector<std::string> notes;
@@ -455,8 +402,8 @@ TEST(EditSession, RecoversEveryJournaledCommandAfterSigkill) {
   // The session goes on journaling after recovery.
   ASSERT_TRUE((*session)->apply("remove the rug").ok());
   auto after = generate::readJournal(journal);
-  ASSERT_TRUE(after.ok());
-  EXPECT_EQ(after->size(), journaled->size() + 1);
+  ASSERT_TRUE(after.ok()) << after.error().message;
+  EXPECT_EQ(after->entries.size(), journaled->size() + 1);
 }
 
 TEST(EditTool, ScriptWithJsonPrintsOneObjectPerStep) {

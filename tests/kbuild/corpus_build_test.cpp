@@ -10,6 +10,7 @@
 #include "kb/kb_fixture.h"
 #include "kb/knowledge_base.h"
 #include "kb/priors.h"
+#include "kbuild/kb_lock.h"
 #include "kbuild/kb_writer.h"
 #include "kb/taxonomy_file.h"
 
@@ -101,6 +102,7 @@ TEST_F(CorpusBuild, BrokenSceneFileIsNamedAndTheRestIsBuilt) {
   }
   std::ofstream(corpus / "zz-broken.json") << "{\"format\": \"sceneseer-scene\", \"version\": 1, \"objects\": [";
   options_.inputs = {corpus.string(), (dir_.path() / "missing-folder").string()};
+  options_.allow_shrink = true;  // the missing folder gives nothing
   auto summary = kbuild::buildPriors(options_);
   ASSERT_TRUE(summary.ok()) << summary.error().message;
   bool named_file = false, named_folder = false;
@@ -119,6 +121,91 @@ TEST_F(CorpusBuild, NoReadableSceneIsAnErrorAndTheKbIsUntouched) {
   auto summary = kbuild::buildPriors(options_);
   ASSERT_FALSE(summary.ok());
   EXPECT_EQ(fs::last_write_time(kb_path_), before);
+}
+
+TEST_F(CorpusBuild, AMissingCorpusInputRefusesTheBuildNamingIt) {
+  ASSERT_TRUE(kbuild::buildPriors(options_).ok());
+  auto before = fs::last_write_time(kb_path_);
+  const std::string missing = (dir_.path() / "missing-folder").string();
+  options_.inputs = {std::string(SCENESEER_DATA_DIR) + "/scenes", missing};
+  auto summary = kbuild::buildPriors(options_);
+  ASSERT_FALSE(summary.ok());
+  EXPECT_NE(summary.error().message.find(missing), std::string::npos) << summary.error().message;
+  EXPECT_NE(summary.error().message.find("--allow-shrink"), std::string::npos) << summary.error().message;
+  EXPECT_EQ(fs::last_write_time(kb_path_), before);
+}
+
+TEST_F(CorpusBuild, FewerScenesThanThePriorsCameFromAreRefusedUnlessShrinkingIsAllowed) {
+  ASSERT_TRUE(kbuild::buildPriors(options_).ok());
+  const fs::path corpus = dir_.path() / "corpus";
+  fs::create_directories(corpus);
+  for (const auto& f : fs::directory_iterator(std::string(SCENESEER_DATA_DIR) + "/scenes")) {
+    if (f.path().filename().string().rfind("office", 0) == 0) fs::copy_file(f.path(), corpus / f.path().filename());
+  }
+  options_.inputs = {corpus.string()};
+  auto refused = kbuild::buildPriors(options_);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("scenes"), std::string::npos) << refused.error().message;
+  options_.allow_shrink = true;
+  EXPECT_TRUE(kbuild::buildPriors(options_).ok());
+}
+
+TEST_F(CorpusBuild, AFailedBuildListsTheProblems) {
+  const fs::path corpus = dir_.path() / "corpus";
+  fs::create_directories(corpus);
+  std::ofstream(corpus / "broken.json") << "{\"format\": \"sceneseer-scene\", ";
+  options_.inputs = {corpus.string()};
+  auto summary = kbuild::buildPriors(options_);
+  ASSERT_FALSE(summary.ok());
+  EXPECT_NE(summary.error().message.find("broken.json"), std::string::npos) << summary.error().message;
+}
+
+TEST_F(CorpusBuild, TheModelLibrarysMetaKeysAreCarriedOver) {
+  // A KB as kbuild models writes it, with its meta keys.
+  kbuild::KbContents contents;
+  contents.taxonomy = &taxonomy_;
+  kb::ModelRecord lamp;
+  lamp.id = "proc:test-lamp";
+  lamp.name = "Lamp";
+  lamp.category = "lamp";
+  contents.models = {lamp};
+  contents.meta = {{"model_store", "/somewhere/models"}, {"data_dir", "/somewhere/data"}, {"options", "{}"}};
+  ASSERT_TRUE(kbuild::writeKb(kb_path_, contents).ok());
+  ASSERT_TRUE(kbuild::buildPriors(options_).ok());
+  auto kb = open();
+  ASSERT_TRUE(kb);
+  EXPECT_EQ(kb->meta("model_store"), "/somewhere/models");
+  EXPECT_EQ(kb->meta("data_dir"), "/somewhere/data");
+  EXPECT_EQ(kb->meta("options"), "{}");
+}
+
+TEST_F(CorpusBuild, AStanfordFileWhoseUnitCannotBeEstimatedSaysToPassTheUnit) {
+  const fs::path ssg = dir_.path() / "one.ssg";
+  std::ofstream(ssg) << "StanfordSceneDatabase\nmodelCount 2\n"
+                        "newModel 0 room01\ntransform 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nposition 100 150 0\n"
+                        "frontDir 0 -1 0\nupDir 0 0 1\nbbTopPlane 0 0 135 200 0 135 200 300 135 0 300 135\n"
+                        "parentId -1\nparentPlaneUVH 0.5 0.5 0\n"
+                        "newModel 1 deskmodel\ntransform 1 0 0 0 0 1 0 0 0 0 1 0 50 100 0 1\nposition 100 130 0\n"
+                        "frontDir 0 -1 0\nupDir 0 0 1\nbbTopPlane 50 100 43 150 100 43 150 160 43 50 160 43\n"
+                        "parentId 0\nparentPlaneUVH 0.5 0.5 0\n"
+                        "nodeNum 3\n0,object,room,,\n1,object,desk,,\n2,pair_relation,vertsupport,1,0\n"
+                        "edgeNum 0\n";
+  options_.inputs = {ssg.string()};
+  auto refused = kbuild::buildPriors(options_);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("--ssg-unit"), std::string::npos) << refused.error().message;
+  options_.ssg_metres_per_unit = 0.0173;
+  auto built = kbuild::buildPriors(options_);
+  ASSERT_TRUE(built.ok()) << built.error().message;
+  EXPECT_EQ(built->scenes, 1);
+}
+
+TEST_F(CorpusBuild, ASecondBuildOfTheSameKbIsRefusedWhileTheFirstRuns) {
+  auto lock = kbuild::KbLock::acquire(kb_path_);
+  ASSERT_TRUE(lock.ok()) << lock.error().message;
+  auto summary = kbuild::buildPriors(options_);
+  ASSERT_FALSE(summary.ok());
+  EXPECT_NE(summary.error().message.find("another kbuild"), std::string::npos) << summary.error().message;
 }
 
 TEST_F(CorpusBuild, KbWithoutModelLibrarySaysToRunKbuildModels) {

@@ -164,4 +164,38 @@ TEST(KbWriter, KilledWriteLeavesAReadableKbAndNextWriteCleansUp) {
   EXPECT_FALSE(hasTemporaries(dir.path()));
 }
 
+TEST(KbWriter, ASymlinkedKbIsReplacedWhereTheLinkPoints) {
+  kbtest::TempDir dir;
+  kb::Taxonomy taxonomy = smallTaxonomy();
+  kbuild::KbContents one;
+  one.taxonomy = &taxonomy;
+  one.models = {bookcase("b1")};
+  fs::create_directories(dir.path() / "real");
+  const fs::path target = dir.path() / "real" / "x.kb", link = dir.path() / "link.kb";
+  ASSERT_TRUE(kbuild::writeKb(target.string(), one).ok());
+  fs::create_symlink("real/x.kb", link);
+  kbuild::KbContents two = one;
+  two.models.push_back(bookcase("b2"));
+  ASSERT_TRUE(kbuild::writeKb(link.string(), two).ok());
+  EXPECT_TRUE(fs::is_symlink(link)) << "the link was replaced by a regular file";
+  auto opened = kb::KnowledgeBase::open(target.string());
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  EXPECT_EQ(*(*opened)->modelCount(), 2) << "the target is stale";
+}
+
+TEST(KbWriter, TheNewKbKeepsThePermissionsOfTheOneItReplaces) {
+  kbtest::TempDir dir;
+  kb::Taxonomy taxonomy = smallTaxonomy();
+  kbuild::KbContents one;
+  one.taxonomy = &taxonomy;
+  one.models = {bookcase("b1")};
+  const fs::path path = dir.path() / "x.kb";
+  ASSERT_TRUE(kbuild::writeKb(path.string(), one).ok());
+  for (fs::perms mode : {fs::perms(0600), fs::perms(0444)}) {
+    fs::permissions(path, mode, fs::perm_options::replace);
+    ASSERT_TRUE(kbuild::writeKb(path.string(), one).ok());
+    EXPECT_EQ(fs::status(path).permissions() & fs::perms::mask, mode);
+  }
+}
+
 }  // namespace

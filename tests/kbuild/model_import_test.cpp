@@ -215,6 +215,24 @@ TEST_F(ModelImport, AManifestCategoryTheTaxonomyKnowsIsUsed) {
   EXPECT_EQ(table->value().category, "table");
 }
 
+TEST_F(ModelImport, AFlatMeshWithoutASizeGetsAThicknessSoNoExtentIsZero) {
+  const fs::path folder = dir_.path() / "mine";
+  fs::create_directories(folder);
+  std::ofstream(folder / "models.json") << "{\"models\": [{\"id\": \"rug\", \"file\": \"rug.obj\", \"category\": \"rug\"}]}";
+  std::ofstream(folder / "rug.obj") << "v 0 0 0\nv 2 0 0\nv 2 0 1.5\nv 0 0 1.5\nf 1 2 3 4\n";  // flat, y up
+  options_.inputs = {folder.string()};
+  auto summary = kbuild::importModels(options_);
+  ASSERT_TRUE(summary.ok()) << summary.error().message;
+  auto kb = kb::KnowledgeBase::open(options_.kb_path);
+  ASSERT_TRUE(kb.ok());
+  auto rug = (*kb)->model("folder:rug");
+  ASSERT_TRUE(rug.ok() && rug->has_value()) << kbuild::listIssues(summary->issues, 5);
+  const kb::Vec3 size = rug->value().size_m;
+  EXPECT_GT(size.x, 0);
+  EXPECT_GT(size.y, 0);
+  EXPECT_GT(size.z, 0) << "a zero extent gives scenes that the scene reader refuses";
+}
+
 TEST_F(ModelImport, ASecondImportOfTheSameKbIsRefusedWhileTheFirstRuns) {
   auto lock = kbuild::KbLock::acquire(options_.kb_path);
   ASSERT_TRUE(lock.ok()) << lock.error().message;

@@ -197,6 +197,17 @@ TEST(ObjLoader, RejectsFaceReferringToMissingVertex) {
   EXPECT_NE(mesh.error().message.find("vertex 7"), std::string::npos) << mesh.error().message;
 }
 
+TEST(ObjLoader, RejectsAnIndexTooLargeForAnIntNamingItsLineAndTheFile) {
+  TempDir dir;
+  dir.write("huge.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999\n");
+  auto mesh = loadObj(FolderSource(dir.path()), "huge.obj");
+  ASSERT_FALSE(mesh.ok());
+  EXPECT_NE(mesh.error().message.find("99999999999"), std::string::npos) << mesh.error().message;
+  EXPECT_NE(mesh.error().message.find("line 4"), std::string::npos) << mesh.error().message;
+  EXPECT_NE(mesh.error().message.find("huge.obj"), std::string::npos) << mesh.error().message;
+  EXPECT_EQ(mesh.error().message.find("''"), std::string::npos) << "an empty name: " << mesh.error().message;
+}
+
 TEST(ObjLoader, RejectsMeshWhoseVerticesCoincide) {
   TempDir dir;
   dir.write("point.obj", "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n");
