@@ -13,6 +13,7 @@ endif()
 
 option(SCENESEER_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SCENESEER_BUILD_BENCH "Build the benchmarks" ON)
+option(SCENESEER_BUILD_FUZZER "Build the libFuzzer targets of the parser and the readers (clang only; scripts/fuzz.sh)" OFF)
 
 # Where the tools look for the KB when neither --kb nor SCENESEER_KB is given.
 set(SCENESEER_DEFAULT_KB "${CMAKE_BINARY_DIR}/kb/default.kb" CACHE FILEPATH "Default KB path")

@@ -76,15 +76,18 @@ if(LIBEDIT_FOUND)
   target_link_libraries(generate_tool PRIVATE PkgConfig::LIBEDIT)
 endif()
 
-# libFuzzer target for the parser: needs clang (scripts/fuzz.sh configures a clang build).
-option(SCENESEER_BUILD_FUZZER "Build the libFuzzer target for the text parser (clang only)" OFF)
+# libFuzzer targets: need clang (scripts/fuzz.sh configures a clang build).
 if(SCENESEER_BUILD_FUZZER)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "SCENESEER_BUILD_FUZZER needs clang++ (-fsanitize=fuzzer); configure with CMAKE_CXX_COMPILER=clang++")
   endif()
-  add_executable(parser_fuzzer fuzz/parser_fuzzer.cpp)
-  target_compile_options(parser_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(parser_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(parser_fuzzer PRIVATE generate kb)
-  set_target_properties(parser_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+  # One target per reader: the text parser, the scene file, the edit journal (the kbuild
+  # readers' targets are in kbuild/CMakeLists.txt).
+  foreach(fuzzer parser_fuzzer scene_file_fuzzer journal_fuzzer)
+    add_executable(${fuzzer} fuzz/${fuzzer}.cpp)
+    target_compile_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${fuzzer} PRIVATE generate kb)
+    set_target_properties(${fuzzer} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+  endforeach()
 endif()

@@ -81,3 +81,14 @@ target_link_libraries(kbuild
 add_executable(kbuild_tool tool/kbuild_main.cpp)
 set_target_properties(kbuild_tool PROPERTIES OUTPUT_NAME kbuild RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 target_link_libraries(kbuild_tool PRIVATE kbuild kb CLI11::CLI11 sceneseer_warnings)
+
+# libFuzzer targets of the corpus and catalog readers (scripts/fuzz.sh; clang only).
+if(SCENESEER_BUILD_FUZZER)
+  foreach(fuzzer ssg_fuzzer sh3d_fuzzer procthor_fuzzer scene_json_fuzzer manifest_fuzzer obj_fuzzer)
+    add_executable(${fuzzer} fuzz/${fuzzer}.cpp)
+    target_compile_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${fuzzer} PRIVATE kbuild kb)
+    set_target_properties(${fuzzer} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+  endforeach()
+endif()

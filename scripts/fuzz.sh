@@ -1,15 +1,22 @@
 #!/usr/bin/env bash
-# Builds the text parser's libFuzzer target with clang and runs it for a fixed time.
+# Builds the libFuzzer targets with clang (address and undefined-behaviour sanitizers) and runs
+# each for a fixed time: the text parser and every reader of outside files.
 #
-#   scripts/fuzz.sh [seconds]        (default 30; or FUZZ_SECONDS)
+#   scripts/fuzz.sh [seconds-per-target] [target...]   (default 15; or FUZZ_SECONDS)
 #
+# Targets: parser (texts), ssg, sh3d (Home.xml), procthor, scene_json (kbuild's corpus reader),
+# scene_file (generate's scene reader), manifest (models.json), obj, journal (the edit journal).
 # Environment: BUILD_DIR (default build-fuzz), JOBS (default 2), CXX (default clang++).
-# Seeds are the texts of tests/data/parser_regression.jsonl. Exit status: 0 when the run
-# ends without a crash, leak, timeout or sanitizer report; libFuzzer's status otherwise
-# (the crashing input is left in $BUILD_DIR/fuzz-artifacts/).
+# Seeds: tests/data/fuzz/<target>/, data/scenes/*.json for the scene readers, the texts of
+# tests/data/parser_regression.jsonl for the parser. Exit status: 0 when every run ends without
+# a crash, leak, timeout or sanitizer report; else 1 after all have run (each crashing input
+# is left in $BUILD_DIR/fuzz-artifacts/<target>/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-SECONDS_TO_RUN="${1:-${FUZZ_SECONDS:-30}}"
+SECONDS_TO_RUN="${1:-${FUZZ_SECONDS:-15}}"
+shift || true
+ALL_TARGETS=(parser ssg sh3d procthor scene_json scene_file manifest obj journal)
+TARGETS=("${@:-${ALL_TARGETS[@]}}")
 BUILD_DIR="${BUILD_DIR:-build-fuzz}"
 JOBS="${JOBS:-2}"
 CXX_COMPILER="${CXX:-clang++}"
@@ -18,25 +25,57 @@ if ! command -v "$CXX_COMPILER" >/dev/null; then
   echo "fuzz.sh: $CXX_COMPILER not found (apt-get install clang)" >&2
   exit 2
 fi
+
+# Phase: build.
 SANITIZE="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER="$CXX_COMPILER" -DCMAKE_C_COMPILER="$C_COMPILER" \
   -DCMAKE_CXX_FLAGS="$SANITIZE" -DCMAKE_C_FLAGS="$SANITIZE" \
   -DSCENESEER_BUILD_FUZZER=ON -DSCENESEER_BUILD_TESTS=OFF -DSCENESEER_BUILD_BENCH=OFF >/dev/null
-cmake --build "$BUILD_DIR" --target parser_fuzzer -j "$JOBS"
+BINARIES=()
+for t in "${TARGETS[@]}"; do BINARIES+=("${t}_fuzzer"); done
+cmake --build "$BUILD_DIR" --target "${BINARIES[@]}" -j "$JOBS"
 
-SEEDS="$BUILD_DIR/fuzz-seeds"
-CORPUS="$BUILD_DIR/fuzz-corpus"
-ARTIFACTS="$BUILD_DIR/fuzz-artifacts/"
-mkdir -p "$SEEDS" "$CORPUS" "$ARTIFACTS"
-n=0
-grep -o '"text": "[^"]*"' tests/data/parser_regression.jsonl | sed 's/^"text": "//; s/"$//' |
-  while IFS= read -r text; do
-    printf '%s' "$text" > "$SEEDS/seed$(printf '%03d' "$n")"
-    n=$((n + 1))
-  done
-# -max_len bounds one input; -timeout catches hangs; leaks of the process-wide dictionaries
-# are reachable, not lost, so leak detection stays on.
-exec "$BUILD_DIR/bin/parser_fuzzer" "$CORPUS" "$SEEDS" \
-  -max_total_time="$SECONDS_TO_RUN" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
-  -artifact_prefix="$ARTIFACTS" -print_final_stats=1
+# Phase: seeds, one folder per target.
+seeds_of() {
+  local target="$1" dir="$BUILD_DIR/fuzz-seeds/$1"
+  rm -rf "$dir"
+  mkdir -p "$dir"
+  case "$target" in
+    parser)
+      local n=0
+      grep -o '"text": "[^"]*"' tests/data/parser_regression.jsonl | sed 's/^"text": "//; s/"$//' |
+        while IFS= read -r text; do
+          printf '%s' "$text" > "$dir/seed$(printf '%03d' "$n")"
+          n=$((n + 1))
+        done ;;
+    scene_json|scene_file) cp data/scenes/*.json "$dir/" ;;
+    *) cp tests/data/fuzz/"$target"/* "$dir/" ;;
+  esac
+  echo "$dir"
+}
+
+# Phase: run each for the same fixed time. -max_len bounds one input; -timeout catches hangs;
+# leaks of the process-wide dictionaries are reachable, not lost, so leak detection stays on.
+failed=()
+for t in "${TARGETS[@]}"; do
+  seeds="$(seeds_of "$t")"
+  corpus="$BUILD_DIR/fuzz-corpus/$t"
+  artifacts="$BUILD_DIR/fuzz-artifacts/$t/"
+  mkdir -p "$corpus" "$artifacts"
+  echo "== $t: ${SECONDS_TO_RUN} s"
+  start=$(date +%s)
+  if ! "$BUILD_DIR/bin/${t}_fuzzer" "$corpus" "$seeds" \
+      -max_total_time="$SECONDS_TO_RUN" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+      -artifact_prefix="$artifacts" -print_final_stats=1 2> "$BUILD_DIR/fuzz-$t.log"; then
+    failed+=("$t")
+    tail -40 "$BUILD_DIR/fuzz-$t.log" >&2
+  fi
+  grep -E "stat::number_of_executed_units|Done [0-9]+ runs" "$BUILD_DIR/fuzz-$t.log" | tail -1 || true
+  echo "   took $(( $(date +%s) - start )) s"
+done
+if ((${#failed[@]})); then
+  echo "fuzz.sh: failed: ${failed[*]} (inputs in $BUILD_DIR/fuzz-artifacts/)" >&2
+  exit 1
+fi
+echo "fuzz.sh: ${#TARGETS[@]} targets, ${SECONDS_TO_RUN} s each, no failure"
