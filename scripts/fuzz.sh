@@ -14,9 +14,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_TO_RUN="${1:-${FUZZ_SECONDS:-15}}"
-shift || true
-ALL_TARGETS=(parser ssg sh3d procthor scene_json scene_file manifest obj journal)
-TARGETS=("${@:-${ALL_TARGETS[@]}}")
+(($#)) && shift
+TARGETS=(parser ssg sh3d procthor scene_json scene_file manifest obj journal)
+(($#)) && TARGETS=("$@")
 BUILD_DIR="${BUILD_DIR:-build-fuzz}"
 JOBS="${JOBS:-2}"
 CXX_COMPILER="${CXX:-clang++}"
