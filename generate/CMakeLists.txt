@@ -34,6 +34,7 @@ set(GENERATE_SCENE_SOURCES
 set(GENERATE_PIPELINE_SOURCES
   conditions.cpp
   scene_plan.cpp
+  count_limits.cpp
   inference.cpp
   model_selection.cpp
   layout.cpp
@@ -72,7 +73,8 @@ target_include_directories(generate PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR embree CGAL::CGAL TinyGLTF::TinyGLTF PkgConfig::STB
                                                    nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
-add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp tool/judge_commands.cpp)
+add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp tool/line_reader.cpp
+  tool/judge_commands.cpp)
 set_target_properties(generate_tool PROPERTIES OUTPUT_NAME generate RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 target_link_libraries(generate_tool PRIVATE generate kb CLI11::CLI11 nlohmann_json::nlohmann_json sceneseer_warnings)
 # Line editing and history for `generate edit`: libedit (BSD licence, Debian libedit-dev,
@@ -83,15 +85,18 @@ if(LIBEDIT_FOUND)
   target_link_libraries(generate_tool PRIVATE PkgConfig::LIBEDIT)
 endif()
 
-# libFuzzer target for the parser: needs clang (scripts/fuzz.sh configures a clang build).
-option(SCENESEER_BUILD_FUZZER "Build the libFuzzer target for the text parser (clang only)" OFF)
+# libFuzzer targets: need clang (scripts/fuzz.sh configures a clang build).
 if(SCENESEER_BUILD_FUZZER)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "SCENESEER_BUILD_FUZZER needs clang++ (-fsanitize=fuzzer); configure with CMAKE_CXX_COMPILER=clang++")
   endif()
-  add_executable(parser_fuzzer fuzz/parser_fuzzer.cpp)
-  target_compile_options(parser_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(parser_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(parser_fuzzer PRIVATE generate kb)
-  set_target_properties(parser_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+  # One target per reader: the text parser, the scene file, the edit journal (the kbuild
+  # readers' targets are in kbuild/CMakeLists.txt).
+  foreach(fuzzer parser_fuzzer scene_file_fuzzer journal_fuzzer)
+    add_executable(${fuzzer} fuzz/${fuzzer}.cpp)
+    target_compile_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${fuzzer} PRIVATE generate kb)
+    set_target_properties(${fuzzer} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+  endforeach()
 endif()
