@@ -257,8 +257,10 @@ class Layout {
     return box.top() <= room_.height_m + 1e-6 && box.bottom() >= -1e-6;
   }
 
+  // Both walks are bounded by the object count, so a support cycle cannot hang them.
   bool ancestorOf(int maybe, int i) const {
-    for (int p = plan_.objects[i].parent; p >= 0; p = plan_.objects[p].parent) {
+    size_t steps = 0;
+    for (int p = plan_.objects[i].parent; p >= 0 && steps++ <= plan_.objects.size(); p = plan_.objects[p].parent) {
       if (p == maybe) return true;
       if (plan_.objects[p].support != PlannedSupport::Object) break;
     }
@@ -292,7 +294,8 @@ class Layout {
 
   // True when d rests (through any chain) on i.
   bool descendantOf(int d, int i) const {
-    for (int p = d; p >= 0 && plan_.objects[p].support == PlannedSupport::Object;) {
+    size_t steps = 0;
+    for (int p = d; p >= 0 && plan_.objects[p].support == PlannedSupport::Object && steps++ <= plan_.objects.size();) {
       p = plan_.objects[p].parent;
       if (p == i) return true;
     }

@@ -116,3 +116,17 @@ TEST(CheckTool, RefusesAFileThatIsNotAScene) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(GenerateTool, ElevenDesksAndChairsFacingAWhiteboardFinish) {
+  REQUIRE_DEFAULT_KB();
+  kbtest::TempDir dir;
+  // This text once hung the layout in a support-chain walk; `timeout` turns a hang into 124.
+  kbtest::ToolRun run = kbtest::runTool("timeout 300 " + tool() +
+                                        " \"A classroom with eleven desks and eleven chairs facing a whiteboard.\" "
+                                        "--no-preview -q --kb " + kbPath() + " -o " + (dir.path() / "c").string());
+  EXPECT_EQ(run.status, 0) << run.output;
+}
+
+}  // namespace
