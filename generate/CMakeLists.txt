@@ -55,6 +55,13 @@ add_library(generate
   tokenizer.cpp
   link_grammar_parser.cpp
   chunker.cpp
+  extract_clauses.cpp
+  extract_mentions.cpp
+  extract_discourse.cpp
+  extract_relations.cpp
+  extract_description.cpp
+  extract_command.cpp
+  extract_report.cpp
   text_parser.cpp
   parse_output.cpp
 )

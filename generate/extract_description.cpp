@@ -1,0 +1,195 @@
+// Reading a description clause: [fronted phrases ,] [there is] LIST [copula PREDICATE], each
+// mention with its phrases and its "with" list, into template objects and constraints.
+#include <algorithm>
+#include <set>
+
+#include "extractor.h"
+
+namespace generate {
+
+// Reads a mention of a description: its object, its phrases, its "with" list, its "of".
+std::string Extractor::readMention(Mention& m, const Context& context,
+                                   std::vector<Constraint>& out) {
+  const std::string id = resolve(m, context, true);
+  if (!m.np.scene_type.empty() && !m.pronoun) {
+    // "a kitchen with a fridge": the list is the room's content.
+    for (auto& item : m.with_items) readMention(item, Context{}, out);
+    return "";
+  }
+  if (id.empty()) {
+    // Its head is no known object (reported): the objects its phrases name still count.
+    for (auto& attach : m.attaches) {
+      for (auto& object : attach.objects) readMention(object, Context{}, out);
+      if (attach.entry.special == "unsupported") {
+        addUnused(attach.token, attach.token_end,
+                  "a spatial relation outside the relation vocabulary", {});
+      } else if (attach.entry.needs_object && !attach.objects.empty()) {
+        addUnused(attach.token, attach.token_end, "a relation to an object it could not use", {});
+      }
+    }
+    for (auto& item : m.with_items) readMention(item, Context{}, out);
+    return id;
+  }
+  for (auto& attach : m.attaches) applyDescription(id, attach, context, out);
+  readOf(m, out, true);
+  if (!id.empty()) readWith(id, m.with_items, out);
+  return id;
+}
+
+void Extractor::applyDescription(const std::string& id, Attach& attach, const Context& context,
+                                 std::vector<Constraint>& out) {
+  // "in the kitchen", "in the living room": the scene type.
+  if (attach.entry.needs_object && attach.objects.size() == 1 && !attach.objects[0].pronoun &&
+      !attach.objects[0].np.scene_type.empty()) {
+    resolve(attach.objects[0], context, true);
+    return;
+  }
+  Context c = context;
+  if (c.subject.empty()) c.subject = id;
+  apply(id, attach, c, out, true);
+}
+
+void Extractor::readWith(const std::string& head, std::vector<Mention>& items,
+                         std::vector<Constraint>& out) {
+  for (auto& item : items) {
+    const size_t before = objects_.size();
+    const std::string id = resolve(item, Context{head, ""}, true);
+    if (id.empty()) continue;
+    bool support = false;
+    for (auto& attach : item.attaches) {
+      support = apply(id, attach, Context{head, id}, out, true) || support;
+    }
+    readOf(item, out, true);
+    if (!support && id != head) {
+      if (auto r = withRelation(head, id)) addConstraint(out, *r, id, head);
+    }
+    // Objects first named inside this item ("a lamp to the left of a vase") share its support.
+    for (size_t k = before; k < objects_.size(); ++k) {
+      const std::string& other = objects_[k].id;
+      if (other == id) continue;
+      if (std::find(pending_of_.begin(), pending_of_.end(), other) != pending_of_.end()) continue;
+      const bool has_support = std::any_of(out.begin(), out.end(), [&](const Constraint& c) {
+        return c.a == other && isSupportRelation(c.relation);
+      });
+      if (!has_support) {
+        if (auto r = withRelation(head, other)) addConstraint(out, *r, other, head);
+      }
+    }
+    for (auto& nested : item.with_items) (void)nested;
+  }
+}
+
+void Extractor::description(int p, int e) {
+  auto& out = out_.scene.constraints;
+  std::vector<Attach> fronted;
+  while (p < e && items_[p].kind == ItemKind::Spatial) {
+    Attach attach;
+    if (!spatial(p, e, attach)) break;
+    fronted.push_back(std::move(attach));
+    while (p < e && items_[p].kind == ItemKind::Comma) consumed_[p++] = true;
+  }
+  bool there = false;
+  if (p < e && items_[p].kind == ItemKind::There) {
+    consumed_[p++] = true;
+    there = true;
+  }
+  std::vector<Mention> subjects = list(p, e, true, true);
+  // "This is a bedroom with...": a pronoun with nothing before it introduces the scene.
+  if (!there && subjects.size() == 1 && subjects[0].pronoun && recent_.empty() && p < e &&
+      items_[p].kind == ItemKind::Copula) {
+    consumed_[p++] = true;
+    subjects = list(p, e, true, true);
+  }
+  // Fronted phrases may come after "there is" too: "There is, under the desk, a bin".
+  std::vector<std::string> ids;
+  Context context;
+  for (auto& s : subjects) {
+    const std::string id = readMention(s, context, out);
+    if (!id.empty()) {
+      ids.push_back(id);
+      if (context.subject.empty()) context.subject = id;
+    }
+  }
+  for (auto& attach : fronted) {
+    for (const auto& id : ids) {
+      Attach copy = attach;
+      applyDescription(id, copy, Context{"", id}, out);
+      attach.objects = copy.objects;  // keep resolved ids
+    }
+    if (ids.empty()) {
+      // "In the kitchen, ..." with no subject still names the scene.
+      for (auto& m : attach.objects) {
+        if (!m.pronoun && !m.np.scene_type.empty()) resolve(m, Context{}, true);
+      }
+    }
+  }
+  // Predicate: "X is on Y next to Z", "X is red", "X stands against the wall with Y".
+  if (p < e && (items_[p].kind == ItemKind::Copula || items_[p].kind == ItemKind::Pose)) {
+    consumed_[p++] = true;
+    while (p < e) {
+      const ItemKind kind = items_[p].kind;
+      if (kind == ItemKind::Spatial) {
+        Attach attach;
+        if (!spatial(p, e, attach)) break;
+        for (const auto& id : ids) {
+          Attach copy = attach;
+          applyDescription(id, copy, Context{"", id}, out);
+          attach.objects = copy.objects;
+        }
+        continue;
+      }
+      if (kind == ItemKind::With && !ids.empty() && isMentionStart(p + 1, e)) {
+        consumed_[p++] = true;
+        auto items = list(p, e, false, true);
+        readWith(ids.front(), items, out);
+        continue;
+      }
+      if (kind == ItemKind::NounPhrase && items_[p].np.attributes_only) {
+        for (const auto& id : ids) {
+          if (ObjectSpec* o = object(id)) mergeAttributes(o->attributes, items_[p].np.attributes);
+        }
+        consumed_[p++] = true;
+        continue;
+      }
+      if (kind == ItemKind::NounPhrase && !items_[p].np.scene_type.empty()) {
+        Mention m;
+        m.np = items_[p].np;
+        resolve(m, Context{}, true);
+        consumed_[p++] = true;
+        continue;
+      }
+      if ((kind == ItemKind::And || kind == ItemKind::Comma) && p + 1 < e &&
+          (items_[p + 1].kind == ItemKind::Spatial || items_[p + 1].kind == ItemKind::With)) {
+        consumed_[p++] = true;
+        continue;
+      }
+      break;
+    }
+  }
+  // Objects left over (after words it could not read) still belong to the scene.
+  for (int k = p; k < e; ++k) {
+    if (items_[k].kind != ItemKind::NounPhrase || consumed_[k] || items_[k].np.category.empty())
+      continue;
+    int q = k;
+    auto m = mention(q, e, true, true);
+    if (!m) continue;
+    const std::string id = readMention(*m, Context{}, out);
+    out_.notes.push_back("'" + items_[k].text +
+                         "' is in the scene, but the sentence does not say where");
+    if (ids.empty() && !id.empty()) ids.push_back(id);
+    k = q - 1;
+  }
+  if (!ids.empty()) previous_subject_ = ids.front();
+}
+
+void Extractor::mergeAttributes(Attributes& into, const Attributes& from) {
+  if (!from.colour.empty()) into.colour = from.colour;
+  if (!from.material.empty()) into.material = from.material;
+  if (!from.size.empty()) into.size = from.size;
+  for (const auto& m : from.modifiers) {
+    if (std::find(into.modifiers.begin(), into.modifiers.end(), m) == into.modifiers.end())
+      into.modifiers.push_back(m);
+  }
+}
+
+}  // namespace generate

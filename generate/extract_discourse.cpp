@@ -1,0 +1,143 @@
+// The discourse registry of the extractor: one list of objects for the whole text, in order of
+// first mention, and the order in which they were last named. Definite phrases and pronouns
+// find earlier objects here (see docs/parser.md, "Discourse"); indefinite phrases add new
+// ones. Only objects a description names go into the template; command objects stay out.
+#include <algorithm>
+#include <set>
+
+#include "extractor.h"
+
+namespace generate {
+
+// Writes the registry's template objects into the result, in order of first mention.
+void Extractor::finish() {
+  for (size_t k = 0; k < objects_.size(); ++k) {
+    if (in_template_[k]) out_.scene.objects.push_back(objects_[k]);
+  }
+  for (auto& op : out_.operations) {
+    for (auto& target : op.targets) refresh(target);
+    for (auto& reference : op.references) refresh(reference);
+  }
+}
+
+ObjectSpec* Extractor::object(const std::string& id) {
+  for (auto& o : objects_) {
+    if (o.id == id) return &o;
+  }
+  return nullptr;
+}
+
+void Extractor::refresh(ObjectSpec& spec) {
+  if (const ObjectSpec* current = object(spec.id)) spec = *current;
+}
+
+void Extractor::touch(const std::string& id) {
+  recent_.erase(std::remove(recent_.begin(), recent_.end(), id), recent_.end());
+  recent_.push_back(id);
+}
+
+bool Extractor::compatible(const ObjectSpec& existing, const NounPhrase& np) const {
+  if (!(existing.category == np.category || lexicon_.isA(existing.category, np.category) ||
+        lexicon_.isA(np.category, existing.category)))
+    return false;
+  const Attributes& a = np.attributes;
+  const Attributes& b = existing.attributes;
+  if (!a.colour.empty() && !b.colour.empty() && a.colour != b.colour) return false;
+  if (!a.material.empty() && !b.material.empty() && a.material != b.material) return false;
+  if (!a.size.empty() && !b.size.empty() && a.size != b.size) return false;
+  return true;
+}
+
+// The object a noun phrase denotes: an earlier one for definite phrases that match one,
+// else a new one. `in_template`: a new object belongs to the description.
+std::string Extractor::materialise(const NounPhrase& np, bool definite, bool in_template) {
+  if (definite) {
+    for (auto it = recent_.rbegin(); it != recent_.rend(); ++it) {
+      ObjectSpec* existing = object(*it);
+      if (existing && compatible(*existing, np)) {
+        // A more specific name refines the object ("a table ... the dining table").
+        if (lexicon_.isA(np.category, existing->category) && np.category != existing->category)
+          existing->category = np.category;
+        Attributes& a = existing->attributes;
+        if (a.colour.empty()) a.colour = np.attributes.colour;
+        if (a.material.empty()) a.material = np.attributes.material;
+        if (a.size.empty()) a.size = np.attributes.size;
+        for (const auto& m : np.attributes.modifiers) {
+          if (std::find(a.modifiers.begin(), a.modifiers.end(), m) == a.modifiers.end())
+            a.modifiers.push_back(m);
+        }
+        if (in_template) markTemplate(existing->id);
+        touch(existing->id);
+        return existing->id;
+      }
+    }
+  }
+  ObjectSpec spec;
+  spec.id = "o" + std::to_string(objects_.size() + 1);
+  spec.category = np.category;
+  spec.word = np.word;
+  spec.count = np.count;
+  if (!np.explicit_count && !np.plural) spec.count = Count{1, false};
+  spec.attributes = np.attributes;
+  spec.definite = definite;
+  spec.sentence = sentence_;
+  objects_.push_back(spec);
+  in_template_.push_back(in_template);
+  touch(spec.id);
+  return spec.id;
+}
+
+void Extractor::markTemplate(const std::string& id) {
+  for (size_t k = 0; k < objects_.size(); ++k) {
+    if (objects_[k].id == id) in_template_[k] = true;
+  }
+}
+
+std::string Extractor::lastObject(bool plural, const std::string& exclude) {
+  for (auto it = recent_.rbegin(); it != recent_.rend(); ++it) {
+    if (*it == exclude) continue;
+    const ObjectSpec* o = object(*it);
+    if (o && (!plural || o->count.n > 1 || o->count.at_least)) return *it;
+  }
+  return recent_.empty() ? "" : recent_.back();
+}
+
+// The object of a mention, or "" when it names none (unknown head, scene, wall...).
+std::string Extractor::resolve(Mention& m, const Context& context, bool in_template,
+                               bool force_definite) {
+  if (!m.id.empty()) return m.id;
+  if (m.pronoun) {
+    const bool plural =
+        m.pronoun_word == "them" || m.pronoun_word == "they" || m.pronoun_word == "themselves";
+    // "it" is never a group ("five chairs around the table and a lamp above it").
+    const auto fits = [&](const std::string& id) {
+      const ObjectSpec* o = object(id);
+      return o && id != context.exclude && (plural || (o->count.n == 1 && !o->count.at_least));
+    };
+    if (!context.with_head.empty() && fits(context.with_head)) {
+      m.id = context.with_head;
+    } else if (!context.subject.empty() && fits(context.subject)) {
+      m.id = context.subject;
+    } else if (!previous_subject_.empty() && !plural && fits(previous_subject_)) {
+      m.id = previous_subject_;
+    } else {
+      m.id = "";
+      for (auto it = recent_.rbegin(); it != recent_.rend() && m.id.empty(); ++it) {
+        if (fits(*it)) m.id = *it;
+      }
+      if (m.id.empty()) m.id = lastObject(plural, context.exclude);
+    }
+    if (!m.id.empty()) touch(m.id);
+    return m.id;
+  }
+  if (!m.np.scene_type.empty()) {
+    if (out_.scene.scene_type.empty() || out_.scene.scene_type == "room")
+      out_.scene.scene_type = m.np.scene_type;
+    return "";
+  }
+  if (m.np.category.empty()) return "";
+  m.id = materialise(m.np, m.np.definite || force_definite, in_template);
+  return m.id;
+}
+
+}  // namespace generate

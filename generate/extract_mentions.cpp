@@ -1,0 +1,127 @@
+// Reading mentions: a noun phrase or pronoun plus what follows it (spatial phrases with their
+// objects, "with" lists, "of Y"), as a small recursive descent over the items. Nothing here
+// creates objects; the readers of descriptions and commands do.
+#include <algorithm>
+#include <set>
+
+#include "extractor.h"
+
+namespace generate {
+
+bool Extractor::isMentionStart(int p, int e) const {
+  return p < e && (items_[p].kind == ItemKind::NounPhrase || items_[p].kind == ItemKind::Pronoun);
+}
+
+std::optional<Mention> Extractor::mention(int& p, int e, bool allow_with, bool allow_spatial) {
+  if (!isMentionStart(p, e)) return std::nullopt;
+  Mention m;
+  m.item = p;
+  if (items_[p].kind == ItemKind::Pronoun) {
+    m.pronoun = true;
+    m.pronoun_word = items_[p].text;
+  } else {
+    m.np = items_[p].np;
+  }
+  consumed_[p] = true;
+  ++p;
+  while (p < e) {
+    const ItemKind kind = items_[p].kind;
+    if (kind == ItemKind::Of && isMentionStart(p + 1, e) && !m.pronoun) {
+      int q = p + 1;
+      auto of = mention(q, e, false, false);
+      consumed_[p] = true;
+      m.of_items.push_back(std::move(*of));
+      p = q;
+      continue;
+    }
+    if (kind == ItemKind::Spatial && allow_spatial) {
+      Attach attach;
+      if (!spatial(p, e, attach)) break;
+      m.attaches.push_back(std::move(attach));
+      continue;
+    }
+    if (kind == ItemKind::With && allow_with && isMentionStart(p + 1, e)) {
+      consumed_[p] = true;
+      ++p;
+      m.with_items = list(p, e, false, true);
+      continue;
+    }
+    break;
+  }
+  return m;
+}
+
+std::vector<Mention> Extractor::list(int& p, int e, bool allow_with, bool allow_spatial) {
+  std::vector<Mention> out;
+  auto first = mention(p, e, allow_with, allow_spatial);
+  if (!first) return out;
+  out.push_back(std::move(*first));
+  while (p < e) {
+    int q = p;
+    while (q < e && (items_[q].kind == ItemKind::Comma || items_[q].kind == ItemKind::And)) ++q;
+    if (q == p || !isMentionStart(q, e)) break;
+    for (int j = p; j < q; ++j) consumed_[j] = true;
+    p = q;
+    auto next = mention(p, e, allow_with, allow_spatial);
+    out.push_back(std::move(*next));
+  }
+  return out;
+}
+
+// A spatial phrase at p and its objects. False (p unchanged) when it needs an object and
+// none follows.
+bool Extractor::spatial(int& p, int e, Attach& attach) {
+  int q = p;
+  attach.entry = items_[q].entry;
+  attach.words = items_[q].text;
+  attach.direction = items_[q].np.word;
+  attach.token = items_[q].begin;
+  attach.token_end = items_[q].end;
+  ++q;
+  // "to face X", "to the left of X" after "to": the second phrase is the relation.
+  if (attach.entry.special == "to" && q < e && items_[q].kind == ItemKind::Spatial) {
+    attach.entry = items_[q].entry;
+    attach.words += " " + items_[q].text;
+    consumed_[q - 1] = true;
+    ++q;
+  }
+  if (!attach.entry.needs_object) {
+    consumed_[p] = true;
+    for (int j = p; j < q; ++j) consumed_[j] = true;
+    p = q;
+    return true;
+  }
+  if (!isMentionStart(q, e)) return false;
+  for (int j = p; j < q; ++j) consumed_[j] = true;
+  auto object = mention(q, e, false, true);
+  // "the second shelf of the bookcase": the object is the bookcase, the shelf its part.
+  if (object && object->np.part && !object->of_items.empty()) {
+    Mention whole = std::move(object->of_items.front());
+    attach.part =
+        (object->np.ordinal.empty() ? "" : ordinalWord(object->np.ordinal) + " ") + object->np.word;
+    for (auto& a : object->attaches) whole.attaches.push_back(std::move(a));
+    object = std::move(whole);
+  }
+  attach.objects.push_back(std::move(*object));
+  if (attach.entry.special == "between") {
+    int r = q;
+    while (r < e && (items_[r].kind == ItemKind::And || items_[r].kind == ItemKind::Comma)) ++r;
+    if (r > q && isMentionStart(r, e)) {
+      for (int j = q; j < r; ++j) consumed_[j] = true;
+      auto second = mention(r, e, false, false);
+      attach.objects.push_back(std::move(*second));
+      q = r;
+    }
+  }
+  p = q;
+  return true;
+}
+
+std::string Extractor::ordinalWord(const std::string& ordinal) {
+  static const char* kWords[] = {"", "first", "second", "third", "fourth", "fifth"};
+  const int n = std::atoi(ordinal.c_str());
+  if (n >= 1 && n <= 5) return kWords[n];
+  return ordinal;
+}
+
+}  // namespace generate

@@ -1,0 +1,61 @@
+// Reporting what a sentence's reading did not use: unknown words with near-miss suggestions,
+// unknown heads, phrases with no usable object. Every item not consumed is either grammar or
+// reported here.
+#include <algorithm>
+#include <set>
+
+#include "extractor.h"
+
+namespace generate {
+
+void Extractor::addUnused(int begin, int end, const std::string& reason,
+                          std::vector<std::string> suggestions) {
+  std::string word;
+  for (int k = begin; k < end; ++k) word += (k > begin ? " " : "") + (*tokens_)[k].original;
+  UnusedWord u{word, sentence_, begin, reason, std::move(suggestions)};
+  out_.unused.push_back(std::move(u));
+}
+
+void Extractor::reportUnconsumed() {
+  for (size_t k = 0; k < items_.size(); ++k) {
+    const Item& item = items_[k];
+    if (item.kind == ItemKind::NounPhrase) {
+      for (int t : item.np.unknown_modifiers)
+        addUnused(t, t + 1, "not understood", lexicon_.suggestions((*tokens_)[t].text));
+      if (!item.np.unknown_head.empty() &&
+          !contents_items_.count({sentence_, static_cast<int>(k)})) {
+        // Name the whole phrase after its determiners ("flower garden"), suggest for the head.
+        int first = item.begin;
+        while (first < item.end - 1 && isFunctionWord((*tokens_)[first].text)) ++first;
+        addUnused(first, item.end, "not a known object",
+                  lexicon_.suggestions(item.np.unknown_head));
+        continue;
+      }
+      if (!consumed_[k] && !item.np.category.empty()) {
+        addUnused(item.begin, item.end, "an object the parser could not place in the sentence", {});
+      } else if (!consumed_[k] && item.np.attributes_only) {
+        addUnused(item.begin, item.end, "a description with no object", {});
+      } else if (consumed_[k] && item.np.part && item.np.category.empty()) {
+        // a part noun used in "the X of the Y"
+      }
+      continue;
+    }
+    if (consumed_[k]) continue;
+    switch (item.kind) {
+      case ItemKind::Unknown:
+        addUnused(item.begin, item.end, "not understood", lexicon_.suggestions(item.text));
+        break;
+      case ItemKind::Spatial:
+      case ItemKind::Direction:
+      case ItemKind::Comparative:
+      case ItemKind::Verb:
+      case ItemKind::With:
+        addUnused(item.begin, item.end, "not understood here", {});
+        break;
+      default:
+        break;  // grammar words
+    }
+  }
+}
+
+}  // namespace generate
