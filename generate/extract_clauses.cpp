@@ -15,11 +15,14 @@ std::string Extractor::sentence(const std::vector<Token>& tokens, std::vector<It
   items_ = std::move(items);
   sentence_ = index;
   consumed_.assign(items_.size(), false);
+  item_object_.assign(items_.size(), "");
+  description_clause_ = false;
   std::string error;
   for (auto [b, e] : clauses()) {
     std::string message = clause(b, e);
     if (!message.empty() && error.empty()) error = message;
   }
+  accountForMentions();
   reportUnconsumed();
   return error;
 }
@@ -87,6 +90,7 @@ std::string Extractor::clause(int b, int e) {
     consumed_[p++] = true;
   if (p >= e) return "";
   if (items_[p].kind == ItemKind::Verb) return command(p, e);
+  description_clause_ = true;
   description(p, e);
   return "";
 }

@@ -24,10 +24,12 @@ std::string Extractor::commandObject(Mention& m, bool definite, bool allow_selec
     }
     m.id = id;
     if (!id.empty()) touch(id);
+    recordItem(m);
     return id;
   }
   if (m.np.category.empty()) return "";
   m.id = materialise(m.np, definite, false);
+  recordItem(m);
   return m.id;
 }
 

@@ -32,7 +32,7 @@ std::string Extractor::readMention(Mention& m, const Context& context,
   }
   for (auto& attach : m.attaches) applyDescription(id, attach, context, out);
   readOf(m, out, true);
-  if (!id.empty()) readWith(id, m.with_items, out);
+  if (!id.empty()) readWith(id, m.with_items, out, m.with_each);
   return id;
 }
 
@@ -50,11 +50,16 @@ void Extractor::applyDescription(const std::string& id, Attach& attach, const Co
 }
 
 void Extractor::readWith(const std::string& head, std::vector<Mention>& items,
-                         std::vector<Constraint>& out) {
+                         std::vector<Constraint>& out, bool each) {
   for (auto& item : items) {
     const size_t before = objects_.size();
     const std::string id = resolve(item, Context{head, ""}, true);
-    if (id.empty()) continue;
+    if (id.empty()) {
+      // An unknown head (reported): what its own "with" list names still counts.
+      for (auto& nested : item.with_items) readMention(nested, Context{}, out);
+      continue;
+    }
+    if (each && objects_.size() > before) distribute(id, head);
     bool support = false;
     for (auto& attach : item.attaches) {
       support = apply(id, attach, Context{head, id}, out, true) || support;
@@ -75,8 +80,18 @@ void Extractor::readWith(const std::string& head, std::vector<Mention>& items,
         if (auto r = withRelation(head, other)) addConstraint(out, *r, other, head);
       }
     }
-    for (auto& nested : item.with_items) (void)nested;
+    if (id != head) readWith(id, item.with_items, out, item.with_each);
   }
+}
+
+// "two desks, each with a monitor": as many monitors as desks (times the count given).
+void Extractor::distribute(const std::string& id, const std::string& over) {
+  ObjectSpec* o = object(id);
+  const ObjectSpec* group = object(over);
+  if (!o || !group || o->id == group->id || !o->each_of.empty()) return;
+  o->count.n *= std::max(1, group->count.n);
+  o->count.at_least = o->count.at_least || group->count.at_least;
+  o->each_of = group->id;
 }
 
 void Extractor::description(int p, int e) {
@@ -174,8 +189,9 @@ void Extractor::description(int p, int e) {
     auto m = mention(q, e, true, true);
     if (!m) continue;
     const std::string id = readMention(*m, Context{}, out);
-    out_.notes.push_back("'" + items_[k].text +
-                         "' is in the scene, but the sentence does not say where");
+    out_.notes.push_back(
+        "'" + items_[k].text +
+        "' is in the scene, but the parser could not tell where the sentence puts it");
     if (ids.empty() && !id.empty()) ids.push_back(id);
     k = q - 1;
   }

@@ -102,6 +102,11 @@ std::string Extractor::lastObject(bool plural, const std::string& exclude) {
   return recent_.empty() ? "" : recent_.back();
 }
 
+void Extractor::recordItem(const Mention& m) {
+  if (m.item >= 0 && m.item < static_cast<int>(item_object_.size()) && !m.id.empty())
+    item_object_[m.item] = m.id;
+}
+
 // The object of a mention, or "" when it names none (unknown head, scene, wall...).
 std::string Extractor::resolve(Mention& m, const Context& context, bool in_template,
                                bool force_definite) {
@@ -128,6 +133,7 @@ std::string Extractor::resolve(Mention& m, const Context& context, bool in_templ
       if (m.id.empty()) m.id = lastObject(plural, context.exclude);
     }
     if (!m.id.empty()) touch(m.id);
+    recordItem(m);
     return m.id;
   }
   if (!m.np.scene_type.empty()) {
@@ -137,6 +143,7 @@ std::string Extractor::resolve(Mention& m, const Context& context, bool in_templ
   }
   if (m.np.category.empty()) return "";
   m.id = materialise(m.np, m.np.definite || force_definite, in_template);
+  recordItem(m);
   return m.id;
 }
 

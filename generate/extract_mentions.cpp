@@ -43,8 +43,22 @@ std::optional<Mention> Extractor::mention(int& p, int e, bool allow_with, bool a
     if (kind == ItemKind::With && allow_with && isMentionStart(p + 1, e)) {
       consumed_[p] = true;
       ++p;
-      m.with_items = list(p, e, false, true);
+      // A "with" list may hold its own ("a bedroom with a bed and a desk with a lamp").
+      for (auto& item : list(p, e, true, true)) m.with_items.push_back(std::move(item));
       continue;
+    }
+    // ", each with a monitor": distributive.
+    if (allow_with && !m.pronoun && (m.np.plural || m.np.count.n > 1)) {
+      int q = p;
+      if (q < e && items_[q].kind == ItemKind::Comma) ++q;
+      if (q + 2 < e + 1 && q < e && items_[q].text == "each" && q + 1 < e &&
+          items_[q + 1].kind == ItemKind::With && isMentionStart(q + 2, e)) {
+        for (int j = p; j < q + 2; ++j) consumed_[j] = true;
+        p = q + 2;
+        m.with_each = true;
+        for (auto& item : list(p, e, true, true)) m.with_items.push_back(std::move(item));
+        continue;
+      }
     }
     break;
   }

@@ -183,6 +183,8 @@ void Extractor::readOf(Mention& m, std::vector<Constraint>& out, bool in_templat
     } else {
       holder->contents = of.pronoun ? of.pronoun_word : itemWords(of.item);
       consumeWords(of.item);
+      if (of.item >= 0 && of.item < static_cast<int>(item_object_.size()))
+        item_object_[of.item] = m.id;
     }
   }
 }

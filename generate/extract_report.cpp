@@ -16,6 +16,35 @@ void Extractor::addUnused(int begin, int end, const std::string& reason,
   out_.unused.push_back(std::move(u));
 }
 
+void Extractor::accountForMentions() {
+  for (size_t k = 0; k < items_.size(); ++k) {
+    const Item& item = items_[k];
+    if (item.kind != ItemKind::NounPhrase) continue;
+    const NounPhrase& np = item.np;
+    const bool thing = !np.category.empty() || !np.unknown_head.empty();
+    if (!thing || (np.part && consumed_[k] && item_object_[k].empty())) continue;
+    const bool contents = contents_items_.count({sentence_, static_cast<int>(k)}) > 0;
+    if (item_object_[k].empty() && !np.category.empty() && !contents) {
+      if (description_clause_) {
+        // Named but read by no rule: it is in the scene all the same.
+        Mention m;
+        m.item = static_cast<int>(k);
+        m.np = np;
+        resolve(m, Context{}, true);
+        out_.notes.push_back("'" + item.text + "' is in the scene, but the parser could not tell " +
+                             "where the sentence puts it");
+      } else {
+        addUnused(item.begin, item.end, "an object the command does not use", {});
+      }
+      consumed_[k] = true;
+    }
+    std::string words;
+    for (int t = item.begin; t < item.end; ++t)
+      words += (t > item.begin ? " " : "") + (*tokens_)[t].original;
+    out_.mentions.push_back(MentionRecord{words, sentence_, item.begin, item.end, item_object_[k]});
+  }
+}
+
 void Extractor::reportUnconsumed() {
   for (size_t k = 0; k < items_.size(); ++k) {
     const Item& item = items_[k];

@@ -42,6 +42,7 @@ struct Mention {
   std::string pronoun_word;
   std::vector<Attach> attaches;
   std::vector<Mention> with_items;
+  bool with_each = false;  // ", each with Y": one Y (or the count given) per instance
   std::vector<Mention> of_items;
   std::string id;  // set when materialised
 };
@@ -118,7 +119,9 @@ class Extractor {
   std::string readMention(Mention& m, const Context& context, std::vector<Constraint>& out);
   void applyDescription(const std::string& id, Attach& attach, const Context& context,
                         std::vector<Constraint>& out);
-  void readWith(const std::string& head, std::vector<Mention>& items, std::vector<Constraint>& out);
+  void readWith(const std::string& head, std::vector<Mention>& items, std::vector<Constraint>& out,
+                bool each = false);
+  void distribute(const std::string& id, const std::string& over);
   void description(int p, int e);
   static void mergeAttributes(Attributes& into, const Attributes& from);
 
@@ -136,6 +139,10 @@ class Extractor {
   void addUnused(int begin, int end, const std::string& reason,
                  std::vector<std::string> suggestions);
   void reportUnconsumed();
+  // Every noun phrase naming a known thing that no reading used goes into the template (in a
+  // description) or is reported; then one MentionRecord per such phrase.
+  void accountForMentions();
+  void recordItem(const Mention& m);
 
   const Lexicon& lexicon_;
   ParsedText& out_;
@@ -149,6 +156,8 @@ class Extractor {
   std::vector<std::string> pending_of_;
   std::set<std::pair<int, int>> contents_items_;
   std::string previous_subject_;
+  std::vector<std::string> item_object_;  // per item of the sentence: the object it became
+  bool description_clause_ = false;       // the sentence has a description clause
 };
 
 }  // namespace generate

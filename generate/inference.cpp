@@ -16,7 +16,8 @@ namespace {
 bool isPlacementSupport(Relation r) { return r == Relation::On || r == Relation::Inside; }
 
 // The scene type under which the objects are most likely, from P_occ; "unknown" without data.
-std::string likeliestSceneType(const std::vector<PlannedObject>& objects, const kb::Priors& priors) {
+std::string likeliestSceneType(const std::vector<PlannedObject>& objects,
+                               const kb::Priors& priors) {
   std::map<std::string, double> score;
   for (const kb::SceneTypeCount& t : priors.sceneTypes()) {
     if (t.name != "unknown") score[t.name] = 0;
@@ -40,6 +41,38 @@ std::string likeliestSceneType(const std::vector<PlannedObject>& objects, const 
     }
   }
   return objects.empty() ? std::string("unknown") : best;
+}
+
+// How many more than its lower bound to make of an object counted "some", "a stack of",
+// "full of": from how many such children one parent of the stated support category carries
+// (a bookcase full of books), else from how many a scene of the type holds, else the default.
+int atLeastExtra(const ObjectSpec& spec, const SceneTemplate& scene_template,
+                 const kb::Priors* priors, const InferenceOptions& options) {
+  const int n = std::max(1, spec.count.n);
+  int extra = options.at_least_default_extra;
+  if (priors) {
+    for (const Constraint& c : scene_template.constraints) {
+      if (c.a != spec.id || !isPlacementSupport(c.relation)) continue;
+      const ObjectSpec* parent = scene_template.find(c.b);
+      if (!parent) continue;
+      // Over the parents that carry any: the zeros say how often, not how many.
+      const kb::CountPrior children = priors->childCounts(parent->category, spec.category);
+      double sum = 0, parents = 0;
+      for (const auto& [count, seen] : children.histogram) {
+        if (count <= 0) continue;
+        sum += static_cast<double>(count) * seen;
+        parents += seen;
+      }
+      if (children.backoff.level <= 1 && parents > 0)
+        return std::clamp(static_cast<int>(std::lround(sum / parents)) - n, 0, 8);
+    }
+    if (!scene_template.scene_type.empty()) {
+      kb::CountPrior c = priors->objectCounts(spec.category, scene_template.scene_type);
+      if (c.backoff.observations > 0)
+        extra = std::max(0, static_cast<int>(std::lround(c.mean)) - n);
+    }
+  }
+  return std::min(extra, 4);
 }
 
 class Inferrer {
@@ -123,7 +156,8 @@ class Inferrer {
         added.inferred = true;
         plan_.objects.push_back(added);
         parent = static_cast<int>(plan_.objects.size()) - 1;
-        plan_.warnings.push_back("added a " + chosen + " to support the " + plan_.objects[i].category);
+        plan_.warnings.push_back("added a " + chosen + " to support the " +
+                                 plan_.objects[i].category);
         inferSupport(parent, depth + 1);
       }
       PlannedObject& child = plan_.objects[i];  // the vector may have grown
@@ -152,8 +186,8 @@ class Inferrer {
 
  private:
   static bool besideRelation(Relation r) {
-    return r == Relation::LeftOf || r == Relation::RightOf || r == Relation::NextTo || r == Relation::InFrontOf ||
-           r == Relation::Behind || r == Relation::Near;
+    return r == Relation::LeftOf || r == Relation::RightOf || r == Relation::NextTo ||
+           r == Relation::InFrontOf || r == Relation::Behind || r == Relation::Near;
   }
 
   std::set<int> visiting_;
@@ -170,20 +204,31 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
                                 const InferenceOptions& options, std::mt19937_64& rng) {
   ScenePlan plan;
   const kb::Priors* priors = nullptr;
-  if (auto loaded = kb.priors(); loaded && !loaded.value()->empty()) priors = loaded.value();
-  else if (!loaded) return loaded.error();
+  if (auto loaded = kb.priors(); loaded && !loaded.value()->empty())
+    priors = loaded.value();
+  else if (!loaded)
+    return loaded.error();
 
   // Phase: instances.
   std::map<std::string, std::vector<int>> instances;  // spec id -> plan indices
+  // Distributive objects ("each with a monitor") last: their count follows the instances of
+  // the object they are distributed over.
+  std::vector<const ObjectSpec*> order;
   for (const ObjectSpec& spec : scene_template.objects) {
+    if (spec.each_of.empty() || !scene_template.find(spec.each_of)) order.push_back(&spec);
+  }
+  for (const ObjectSpec& spec : scene_template.objects) {
+    if (!spec.each_of.empty() && scene_template.find(spec.each_of)) order.push_back(&spec);
+  }
+  for (const ObjectSpec* spec_pointer : order) {
+    const ObjectSpec& spec = *spec_pointer;
     int n = std::max(1, spec.count.n);
-    if (spec.count.at_least) {
-      int extra = options.at_least_default_extra;
-      if (priors && !scene_template.scene_type.empty()) {
-        kb::CountPrior c = priors->objectCounts(spec.category, scene_template.scene_type);
-        if (c.backoff.observations > 0) extra = std::max(0, static_cast<int>(std::lround(c.mean)) - n);
-      }
-      n += std::min(extra, 4);
+    if (!spec.each_of.empty() && instances.count(spec.each_of)) {
+      const ObjectSpec* over = scene_template.find(spec.each_of);
+      const int per = std::max(1, spec.count.n / std::max(1, over->count.n));
+      n = per * static_cast<int>(instances[spec.each_of].size());
+    } else if (spec.count.at_least) {
+      n += atLeastExtra(spec, scene_template, priors, options);
     }
     for (int k = 0; k < n; ++k) {
       PlannedObject o;
@@ -258,14 +303,19 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
     const size_t stated_count = plan.objects.size();
     std::map<std::pair<int, std::string>, int> inserted;  // (parent, category) -> new index
     for (size_t i = 0; i < stated_count; ++i) {
-      if (!plan.objects[i].support_stated || plan.objects[i].support != PlannedSupport::Object) continue;
+      if (!plan.objects[i].support_stated || plan.objects[i].support != PlannedSupport::Object)
+        continue;
       const int parent = plan.objects[i].parent;
       const std::string parent_category = plan.objects[parent].category;
       kb::PriorAnswer direct = priors->supportParents(plan.objects[i].category);
       if (direct.items.empty() || direct.backoff.level > 0) continue;
       const kb::WeightedItem& top = direct.items.front();
-      if (top.probability < 0.5 || top.name == "floor" || top.name == "wall" || top.name == "ceiling") continue;
-      if (kb.taxonomy().isA(parent_category, top.name) || kb.taxonomy().isA(top.name, parent_category)) continue;
+      if (top.probability < 0.5 || top.name == "floor" || top.name == "wall" ||
+          top.name == "ceiling")
+        continue;
+      if (kb.taxonomy().isA(parent_category, top.name) ||
+          kb.taxonomy().isA(top.name, parent_category))
+        continue;
       double via = 0;
       for (const auto& item : priors->supportParents(top.name).items) {
         if (kb.taxonomy().isA(parent_category, item.name)) via += item.probability;
@@ -287,9 +337,10 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
         plan.objects.push_back(added);
         middle = static_cast<int>(plan.objects.size()) - 1;
         inserted[key] = middle;
-        plan.warnings.push_back("added a " + top.name + " under the " + plan.objects[i].category + " (" +
-                                std::to_string(static_cast<int>(std::lround(100 * top.probability))) +
-                                "% of them rest on one)");
+        plan.warnings.push_back(
+            "added a " + top.name + " under the " + plan.objects[i].category + " (" +
+            std::to_string(static_cast<int>(std::lround(100 * top.probability))) +
+            "% of them rest on one)");
       }
       plan.objects[i].parent = middle;
     }
@@ -307,7 +358,8 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
       if (item.probability < options.implied_occurrence || added >= 6) break;
       bool present = false;
       for (const PlannedObject& o : plan.objects) {
-        present = present || kb.taxonomy().isA(o.category, item.name) || kb.taxonomy().isA(item.name, o.category);
+        present = present || kb.taxonomy().isA(o.category, item.name) ||
+                  kb.taxonomy().isA(item.name, o.category);
       }
       if (present) continue;
       kb::CountPrior count = priors->objectCounts(item.name, plan.scene_type);

@@ -22,8 +22,12 @@ json countJson(const Count& count) {
 }
 
 json objectJson(const ObjectSpec& o) {
-  json j = {{"id", o.id}, {"category", o.category}, {"word", o.word}, {"count", countJson(o.count)},
-            {"definite", o.definite}, {"sentence", o.sentence}};
+  json j = {{"id", o.id},
+            {"category", o.category},
+            {"word", o.word},
+            {"count", countJson(o.count)},
+            {"definite", o.definite},
+            {"sentence", o.sentence}};
   json attributes = json::object();
   if (!o.attributes.colour.empty()) attributes["color"] = o.attributes.colour;
   if (!o.attributes.material.empty()) attributes["material"] = o.attributes.material;
@@ -32,6 +36,7 @@ json objectJson(const ObjectSpec& o) {
   j["attributes"] = attributes;
   if (!o.region.empty()) j["region"] = o.region;
   if (!o.contents.empty()) j["contents"] = o.contents;
+  if (!o.each_of.empty()) j["each_of"] = o.each_of;
   return j;
 }
 
@@ -79,7 +84,7 @@ class Namer {
   std::map<std::string, std::string> names_;
 };
 
-std::string summaryObject(const ObjectSpec& o) {
+std::string summaryObject(const ObjectSpec& o, const Namer& name) {
   std::string out = (o.count.at_least ? ">=" : "") + std::to_string(o.count.n) + " " +
                     (o.category.empty() ? "selection" : o.category);
   std::vector<std::string> parts;
@@ -88,10 +93,12 @@ std::string summaryObject(const ObjectSpec& o) {
   if (!o.attributes.size.empty()) parts.push_back("size=" + o.attributes.size);
   if (!o.attributes.modifiers.empty()) {
     std::string m = "mods=";
-    for (size_t k = 0; k < o.attributes.modifiers.size(); ++k) m += (k ? "+" : "") + o.attributes.modifiers[k];
+    for (size_t k = 0; k < o.attributes.modifiers.size(); ++k)
+      m += (k ? "+" : "") + o.attributes.modifiers[k];
     parts.push_back(m);
   }
   if (!o.contents.empty()) parts.push_back("contents=" + o.contents);
+  if (!o.each_of.empty()) parts.push_back("each=" + name(o.each_of));
   if (!o.region.empty()) parts.push_back("region=" + o.region);
   if (!parts.empty()) {
     out += " {";
@@ -112,13 +119,18 @@ std::string summaryConstraint(const Constraint& c, const Namer& name) {
 }  // namespace
 
 std::string toJson(const ParsedText& parsed, int indent) {
-  json tmpl = {{"scene_type", parsed.scene.scene_type}, {"objects", json::array()}, {"constraints", json::array()}};
+  json tmpl = {{"scene_type", parsed.scene.scene_type},
+               {"objects", json::array()},
+               {"constraints", json::array()}};
   for (const auto& o : parsed.scene.objects) tmpl["objects"].push_back(objectJson(o));
   for (const auto& c : parsed.scene.constraints) tmpl["constraints"].push_back(constraintJson(c));
   json ops = json::array();
   for (const auto& op : parsed.operations) {
-    json j = {{"kind", operationName(op.kind)}, {"text", op.text}, {"targets", json::array()},
-              {"references", json::array()}, {"constraints", json::array()}};
+    json j = {{"kind", operationName(op.kind)},
+              {"text", op.text},
+              {"targets", json::array()},
+              {"references", json::array()},
+              {"constraints", json::array()}};
     for (const auto& t : op.targets) j["targets"].push_back(objectJson(t));
     for (const auto& r : op.references) j["references"].push_back(objectJson(r));
     for (const auto& c : op.constraints) j["constraints"].push_back(constraintJson(c));
@@ -132,12 +144,20 @@ std::string toJson(const ParsedText& parsed, int indent) {
   }
   json unused = json::array();
   for (const auto& u : parsed.unused) {
-    unused.push_back({{"word", u.word}, {"sentence", u.sentence}, {"position", u.position}, {"reason", u.reason},
+    unused.push_back({{"word", u.word},
+                      {"sentence", u.sentence},
+                      {"position", u.position},
+                      {"reason", u.reason},
                       {"suggestions", u.suggestions}});
   }
-  json root = {{"kind", parsed.isCommand() ? (parsed.scene.objects.empty() ? "commands" : "mixed") : "description"},
-               {"template", tmpl}, {"operations", ops}, {"unused", unused}, {"notes", parsed.notes},
-               {"sentences", parsed.sentences}, {"words", parsed.words}};
+  json root = {{"kind", parsed.isCommand() ? (parsed.scene.objects.empty() ? "commands" : "mixed")
+                                           : "description"},
+               {"template", tmpl},
+               {"operations", ops},
+               {"unused", unused},
+               {"notes", parsed.notes},
+               {"sentences", parsed.sentences},
+               {"words", parsed.words}};
   return root.dump(indent < 0 ? -1 : indent);
 }
 
@@ -148,7 +168,8 @@ std::string toText(const ParsedText& parsed) {
   if (!parsed.scene.objects.empty()) {
     out += "objects:\n";
     for (const auto& o : parsed.scene.objects) {
-      out += "  " + o.id + "  " + describeObject(o) + "   (\"" + o.word + "\"" + (o.definite ? ", definite" : "") + ")\n";
+      out += "  " + o.id + "  " + describeObject(o) + "   (\"" + o.word + "\"" +
+             (o.definite ? ", definite" : "") + ")\n";
     }
   }
   if (!parsed.scene.constraints.empty()) {
@@ -158,13 +179,16 @@ std::string toText(const ParsedText& parsed) {
   for (const auto& op : parsed.operations) {
     out += std::string("operation: ") + operationName(op.kind) + "   \"" + op.text + "\"\n";
     for (const auto& t : op.targets) {
-      out += "  target " + t.id + "  " + describeObject(t) + (t.definite ? "  (existing)" : "  (new)") + "\n";
+      out += "  target " + t.id + "  " + describeObject(t) +
+             (t.definite ? "  (existing)" : "  (new)") + "\n";
     }
-    if (op.replacement) out += "  with " + op.replacement->id + "  " + describeObject(*op.replacement) + "  (new)\n";
+    if (op.replacement)
+      out += "  with " + op.replacement->id + "  " + describeObject(*op.replacement) + "  (new)\n";
     for (const auto& r : op.references) out += "  ref " + r.id + "  " + describeObject(r) + "\n";
     for (const auto& c : op.constraints) out += "  " + summaryConstraint(c, name) + "\n";
     if (!op.direction.empty()) {
-      out += "  direction: " + op.direction + (op.direction_reference.empty() ? "" : " " + name(op.direction_reference)) + "\n";
+      out += "  direction: " + op.direction +
+             (op.direction_reference.empty() ? "" : " " + name(op.direction_reference)) + "\n";
     }
     if (op.distance_m) out += "  distance: " + number(*op.distance_m) + " m\n";
     if (op.kind == OperationKind::Scale) out += "  factor: " + number(op.factor) + "\n";
@@ -188,7 +212,7 @@ std::string summarize(const ParsedText& parsed) {
   json j = json::object();
   if (!parsed.scene.scene_type.empty()) j["scene"] = parsed.scene.scene_type;
   json objects = json::array();
-  for (const auto& o : parsed.scene.objects) objects.push_back(summaryObject(o));
+  for (const auto& o : parsed.scene.objects) objects.push_back(summaryObject(o, name));
   if (!objects.empty()) j["objects"] = objects;
   std::vector<std::string> relations;
   for (const auto& c : parsed.scene.constraints) relations.push_back(summaryConstraint(c, name));
@@ -197,8 +221,9 @@ std::string summarize(const ParsedText& parsed) {
   json ops = json::array();
   for (const auto& op : parsed.operations) {
     std::string s = operationName(op.kind);
-    for (size_t k = 0; k < op.targets.size(); ++k) s += (k ? " + " : " ") + summaryObject(op.targets[k]);
-    if (op.replacement) s += " -> " + summaryObject(*op.replacement);
+    for (size_t k = 0; k < op.targets.size(); ++k)
+      s += (k ? " + " : " ") + summaryObject(op.targets[k], name);
+    if (op.replacement) s += " -> " + summaryObject(*op.replacement, name);
     std::vector<std::string> cs;
     for (const auto& c : op.constraints) cs.push_back(summaryConstraint(c, name));
     std::sort(cs.begin(), cs.end());

@@ -68,6 +68,10 @@ struct ObjectSpec {
   bool definite = false;  ///< First mentioned with "the"/"this"/a pronoun: may exist already.
   std::string region;     ///< Room-relative place when said: "corner", "center", or empty.
   std::string contents;   ///< What it holds when that is not an object: "wine" in "a bottle of wine".
+  /// Distributive quantity: the id of the object each of whose instances has its share of this
+  /// one ("two desks, each with a monitor": the monitors' each_of is the desks). `count` is the
+  /// total; inference makes count / each_of's count per instance of each_of.
+  std::string each_of;
   int sentence = 0;       ///< 0-based index of the sentence of first mention.
 };
 
