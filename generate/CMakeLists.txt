@@ -63,6 +63,7 @@ add_library(generate
   extract_command.cpp
   extract_report.cpp
   text_parser.cpp
+  imperatives.cpp
   parse_output.cpp
 )
 add_library(sceneseer::generate ALIAS generate)

@@ -17,21 +17,26 @@ namespace {
 
 const std::unordered_set<std::string>& functionWords() {
   static const std::unordered_set<std::string> kWords = {
-      "a", "an", "the", "this", "that", "these", "those", "is", "are", "was", "were", "be", "been", "being", "am",
-      "and", "or", "with", "of", "it", "its", "them", "they", "their", "there", "here", "to", "for", "by", "as",
-      "than", "so", "which", "who", "where", "when", "while", "if", "do", "does", "can", "could", "should", "would",
-      "will", "must", "need", "needs", "want", "like", "i", "me", "we", "you", "us", "let", "my", "your", "our",
-      "some", "any", "all", "each", "every", "another", "other", "no", "not", "has", "have", "having", "times",
-      "into", "also", "at", "from", "one", "ones", "itself", "themselves", "both", "too", "way", "same", "up",
-      "out", "over", "then", "please", "just", "more", "less", "much", "kind", "sort", "what", "how", "his", "her",
-      "make", "made", "get", "got", "see", "put", "s", "'s", "e", "g", "etc"};
+      "a",     "an",      "the",   "this", "that",  "these", "those",  "is",         "are",
+      "was",   "were",    "be",    "been", "being", "am",    "and",    "or",         "with",
+      "of",    "it",      "its",   "them", "they",  "their", "there",  "here",       "to",
+      "for",   "by",      "as",    "than", "so",    "which", "who",    "where",      "when",
+      "while", "if",      "do",    "does", "can",   "could", "should", "would",      "will",
+      "must",  "need",    "needs", "want", "like",  "i",     "me",     "we",         "you",
+      "us",    "let",     "my",    "your", "our",   "some",  "any",    "all",        "each",
+      "every", "another", "other", "no",   "not",   "has",   "have",   "having",     "times",
+      "into",  "also",    "at",    "from", "one",   "ones",  "itself", "themselves", "both",
+      "too",   "way",     "same",  "up",   "out",   "over",  "then",   "please",     "just",
+      "more",  "less",    "much",  "kind", "sort",  "what",  "how",    "his",        "her",
+      "make",  "made",    "get",   "got",  "see",   "put",   "s",      "'s",         "e",
+      "g",     "etc"};
   return kWords;
 }
 
 const std::unordered_set<std::string>& determiners() {
-  static const std::unordered_set<std::string> kWords = {"the", "this", "that", "these", "those", "each", "every",
-                                                         "all", "another", "my", "your", "our", "its", "their",
-                                                         "his", "her", "no", "any", "other"};
+  static const std::unordered_set<std::string> kWords = {
+      "the",  "this", "that", "these", "those", "each", "every", "all", "another", "my",
+      "your", "our",  "its",  "their", "his",   "her",  "no",    "any", "other"};
   return kWords;
 }
 
@@ -50,7 +55,8 @@ bool isDigits(const std::string& word) {
 }
 
 bool hasKind(const std::vector<PhraseEntry>& entries, PhraseKind kind) {
-  return std::any_of(entries.begin(), entries.end(), [&](const PhraseEntry& e) { return e.kind == kind; });
+  return std::any_of(entries.begin(), entries.end(),
+                     [&](const PhraseEntry& e) { return e.kind == kind; });
 }
 
 const PhraseEntry* entryOf(const std::vector<PhraseEntry>& entries, PhraseKind kind) {
@@ -67,7 +73,8 @@ bool isAttributeKind(PhraseKind kind) {
 
 class Chunker {
  public:
-  Chunker(const std::vector<Token>& tokens, const std::vector<WordInfo>& tags, const Lexicon& lexicon)
+  Chunker(const std::vector<Token>& tokens, const std::vector<WordInfo>& tags,
+          const Lexicon& lexicon)
       : tokens_(tokens), tags_(tags), lexicon_(lexicon) {
     for (const auto& t : tokens_) words_.push_back(t.text);
   }
@@ -101,8 +108,8 @@ class Chunker {
   }
 
   bool isCopula(const std::string& word) const {
-    return word == "is" || word == "are" || word == "was" || word == "were" || word == "be" || word == "am" ||
-           word == "'s" || word == "being" || word == "been";
+    return word == "is" || word == "are" || word == "was" || word == "were" || word == "be" ||
+           word == "am" || word == "'s" || word == "being" || word == "been";
   }
 
   // Modal + be ("should be", "must be", "needs to be"): the number of words, or 0.
@@ -111,7 +118,8 @@ class Chunker {
          w(i) == "could" || w(i) == "might" || w(i) == "may") &&
         w(i + 1) == "be")
       return 2;
-    if ((w(i) == "needs" || w(i) == "need" || w(i) == "has" || w(i) == "have") && w(i + 1) == "to" && w(i + 2) == "be")
+    if ((w(i) == "needs" || w(i) == "need" || w(i) == "has" || w(i) == "have") &&
+        w(i + 1) == "to" && w(i + 2) == "be")
       return 3;
     return 0;
   }
@@ -139,7 +147,8 @@ class Chunker {
         push(ItemKind::There, i, i + 1 + m);
         return i + 1 + m;
       }
-      if (w(i + 1) == "stands" || w(i + 1) == "stand" || w(i + 1) == "sits" || w(i + 1) == "hangs") {
+      if (w(i + 1) == "stands" || w(i + 1) == "stand" || w(i + 1) == "sits" ||
+          w(i + 1) == "hangs") {
         push(ItemKind::There, i, i + 2);
         return i + 2;
       }
@@ -147,7 +156,8 @@ class Chunker {
     }
     if (word == "that" || word == "which" || word == "who") {
       // Relative clauses: "that is on the table", "which has a lamp".
-      if (w(i + 1) == "has" || w(i + 1) == "have" || w(i + 1) == "holds" || w(i + 1) == "contains") {
+      if (w(i + 1) == "has" || w(i + 1) == "have" || w(i + 1) == "holds" ||
+          w(i + 1) == "contains") {
         push(ItemKind::With, i, i + 2);
         return i + 2;
       }
@@ -155,7 +165,9 @@ class Chunker {
     }
     auto phrase = lexicon_.phraseAt(words_, i);
     // Pose verbs ("stands", "is placed") before copulas: the longer phrase wins.
-    if (phrase && hasKind(phrase->entries, PhraseKind::Pose)) {
+    // ("Hang a painting" at the start of a clause is the command.)
+    if (phrase && hasKind(phrase->entries, PhraseKind::Pose) &&
+        !(hasKind(phrase->entries, PhraseKind::Verb) && atClauseStart())) {
       push(ItemKind::Pose, i, i + phrase->length);
       return i + phrase->length;
     }
@@ -167,8 +179,9 @@ class Chunker {
       push(ItemKind::Copula, i, i + 1);
       return i + 1;
     }
-    if (word == "with" || word == "having" || word == "holding" || word == "containing" || word == "featuring" ||
-        word == "including" || ((word == "has" || word == "have") && !atClauseStart())) {
+    if (word == "with" || word == "having" || word == "holding" || word == "containing" ||
+        word == "featuring" || word == "including" ||
+        ((word == "has" || word == "have") && !atClauseStart())) {
       push(ItemKind::With, i, i + 1);
       return i + 1;
     }
@@ -176,7 +189,8 @@ class Chunker {
       push(ItemKind::Of, i, i + 1);
       return i + 1;
     }
-    if (word == "it" || word == "them" || word == "they" || word == "itself" || word == "themselves") {
+    if (word == "it" || word == "them" || word == "they" || word == "itself" ||
+        word == "themselves") {
       push(ItemKind::Pronoun, i, i + 1);
       return i + 1;
     }
@@ -187,7 +201,8 @@ class Chunker {
     if (phrase) {
       const auto& entries = phrase->entries;
       const int end = i + phrase->length;
-      if (const PhraseEntry* verb = entryOf(entries, PhraseKind::Verb); verb && (atClauseStart() || lastIsVerbFiller())) {
+      if (const PhraseEntry* verb = entryOf(entries, PhraseKind::Verb);
+          verb && (atClauseStart() || lastIsVerbFiller())) {
         Item item;
         push(ItemKind::Verb, i, end);
         items_.back().entry = *verb;
@@ -199,7 +214,8 @@ class Chunker {
           push(ItemKind::Spatial, i, end);
           items_.back().entry = *e;
           // A direction with the same words ("to the left") travels along for commands.
-          if (const PhraseEntry* d = entryOf(entries, PhraseKind::Direction)) items_.back().np.word = d->value;
+          if (const PhraseEntry* d = entryOf(entries, PhraseKind::Direction))
+            items_.back().np.word = d->value;
           return end;
         }
         if (const PhraseEntry* e = entryOf(entries, PhraseKind::Direction)) {
@@ -254,18 +270,21 @@ class Chunker {
       const auto& entries = phrase->entries;
       // A multi-word fixed phrase starting here ("on top of", "look at") is not a noun.
       const bool attribute = std::any_of(entries.begin(), entries.end(), [](const PhraseEntry& e) {
-        return isAttributeKind(e.kind) || e.kind == PhraseKind::SceneType || e.kind == PhraseKind::Part ||
-               e.kind == PhraseKind::Ordinal;
+        return isAttributeKind(e.kind) || e.kind == PhraseKind::SceneType ||
+               e.kind == PhraseKind::Part || e.kind == PhraseKind::Ordinal;
       });
-      const bool only_attribute = std::all_of(entries.begin(), entries.end(), [](const PhraseEntry& e) {
-        return isAttributeKind(e.kind) || e.kind == PhraseKind::Ordinal;
-      });
+      const bool only_attribute =
+          std::all_of(entries.begin(), entries.end(), [](const PhraseEntry& e) {
+            return isAttributeKind(e.kind) || e.kind == PhraseKind::Ordinal;
+          });
       const bool grammar = std::any_of(entries.begin(), entries.end(), [](const PhraseEntry& e) {
-        return e.kind == PhraseKind::Pose || e.kind == PhraseKind::Verb || e.kind == PhraseKind::Spatial ||
-               e.kind == PhraseKind::Direction || e.kind == PhraseKind::Comparative || e.kind == PhraseKind::Filler;
+        return e.kind == PhraseKind::Pose || e.kind == PhraseKind::Verb ||
+               e.kind == PhraseKind::Spatial || e.kind == PhraseKind::Direction ||
+               e.kind == PhraseKind::Comparative || e.kind == PhraseKind::Filler;
       });
       // "stands" after a noun is the verb, unless the two words name a category ("tv stand").
-      if (category_word && grammar && after_noun) return i > 0 && lexicon_.category(words_, i - 1, i + 1).has_value();
+      if (category_word && grammar && after_noun)
+        return i > 0 && lexicon_.category(words_, i - 1, i + 1).has_value();
       if (category_word) return true;
       if (attribute) {
         if (after_noun && only_attribute) return false;
@@ -294,8 +313,8 @@ class Chunker {
     // Determiners.
     while (i < static_cast<int>(words_.size()) && determiners().count(w(i))) {
       const std::string& d = w(i);
-      if (d == "the" || d == "this" || d == "that" || d == "these" || d == "those" || d == "my" || d == "your" ||
-          d == "our" || d == "its" || d == "their" || d == "his" || d == "her")
+      if (d == "the" || d == "this" || d == "that" || d == "these" || d == "those" || d == "my" ||
+          d == "your" || d == "our" || d == "its" || d == "their" || d == "his" || d == "her")
         np.definite = true;
       if (d == "all" || d == "each" || d == "every") {
         np.all = true;
@@ -324,8 +343,9 @@ class Chunker {
       auto phrase = lexicon_.phraseAt(words_, i);
       const bool attribute_only =
           phrase && !lexicon_.isCategoryWord(w(i)) &&
-          std::all_of(phrase->entries.begin(), phrase->entries.end(),
-                      [](const PhraseEntry& e) { return isAttributeKind(e.kind) || e.kind == PhraseKind::Ordinal; });
+          std::all_of(phrase->entries.begin(), phrase->entries.end(), [](const PhraseEntry& e) {
+            return isAttributeKind(e.kind) || e.kind == PhraseKind::Ordinal;
+          });
       if (!attribute_only) seen_noun = true;
       ++i;
     }
@@ -344,7 +364,8 @@ class Chunker {
     if (span_begin == span_end) {
       // A determiner with nothing after it ("one", "the"): a function word.
       item.kind = ItemKind::Word;
-      if (item.np.explicit_count && item.np.count.n == 1 && (w(begin) == "one")) item.kind = ItemKind::Pronoun;
+      if (item.np.explicit_count && item.np.count.n == 1 && (w(begin) == "one"))
+        item.kind = ItemKind::Pronoun;
     }
     items_.push_back(std::move(item));
     return std::max(span_end, begin + 1);
@@ -353,6 +374,8 @@ class Chunker {
   // The head: the longest category name ending at the span's end, else a scene-type phrase,
   // else a part noun, wall or floor, else WordNet's hypernyms, else an unknown head.
   void findHead(int b, int e, NounPhrase& np) {
+    np.span_begin = b;
+    np.head_begin = e;
     if (b >= e) return;
     int head_begin = e;
     for (int start = b; start < e; ++start) {
@@ -378,7 +401,8 @@ class Chunker {
         np.wall = true;
       } else if (last == "floor" || last == "ground") {
         np.floor = true;
-      } else if (auto phrase = lexicon_.phraseAt(words_, e - 1); phrase && hasKind(phrase->entries, PhraseKind::Part)) {
+      } else if (auto phrase = lexicon_.phraseAt(words_, e - 1);
+                 phrase && hasKind(phrase->entries, PhraseKind::Part)) {
         np.part = true;
       } else if (auto match = lexicon_.categoryByHypernym(last)) {
         np.category = match->category;
@@ -393,10 +417,13 @@ class Chunker {
     }
     // The part noun may also be a category ("shelf"): keep the flag for "the X of the Y".
     if (!np.part && head_begin == e - 1) {
-      if (auto phrase = lexicon_.phraseAt(words_, e - 1); phrase && phrase->length == 1 && hasKind(phrase->entries, PhraseKind::Part))
+      if (auto phrase = lexicon_.phraseAt(words_, e - 1);
+          phrase && phrase->length == 1 && hasKind(phrase->entries, PhraseKind::Part))
         np.part = true;
     }
-    for (int k = head_begin; k < e; ++k) np.word += (k > head_begin ? " " : "") + tokens_[k].original;
+    np.head_begin = head_begin;
+    for (int k = head_begin; k < e; ++k)
+      np.word += (k > head_begin ? " " : "") + tokens_[k].original;
     // Words before the head: attributes, ordinals, other modifiers.
     for (int k = b; k < head_begin; ++k) {
       auto phrase = lexicon_.phraseAt(words_, k);

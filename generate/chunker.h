@@ -40,6 +40,8 @@ struct NounPhrase {
   std::string category;     ///< Empty when the head is not a known object.
   std::string word;         ///< The head's words as written.
   std::string unknown_head; ///< The head word when it is no known object.
+  int span_begin = 0;       ///< First token after determiners and quantity.
+  int head_begin = 0;       ///< First token of the head (== end when there is none).
   bool plural = false;
   bool definite = false;
   bool explicit_count = false;

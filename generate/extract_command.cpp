@@ -38,6 +38,13 @@ std::string Extractor::command(int p, int e) {
   consumed_[p] = true;
   const int verb_item = p;
   ++p;
+  // "Create a bedroom with a bed", "give me a living room": a room to make is a description.
+  if (p < e && items_[p].kind == ItemKind::NounPhrase && !items_[p].np.scene_type.empty() &&
+      verb.entry.operation == OperationKind::Insert) {
+    description_clause_ = true;
+    description(p, e);
+    return "";
+  }
   Operation op;
   op.kind = *verb.entry.operation;
   op.factor = 1.0;

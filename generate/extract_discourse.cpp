@@ -102,6 +102,25 @@ std::string Extractor::lastObject(bool plural, const std::string& exclude) {
   return recent_.empty() ? "" : recent_.back();
 }
 
+// "a cozy bedroom", "a modern kitchen": words about the room that the scene does not use.
+void Extractor::reportStyleWords(const NounPhrase& np) {
+  int begin = -1;
+  for (int t = np.span_begin; t <= np.head_begin; ++t) {
+    const bool style = t < np.head_begin &&
+                       std::find(np.unknown_modifiers.begin(), np.unknown_modifiers.end(), t) ==
+                           np.unknown_modifiers.end() &&
+                       !isFunctionWord((*tokens_)[t].text);
+    if (style && begin < 0) begin = t;
+    if (!style && begin >= 0) {
+      const bool reported = std::any_of(
+          out_.unused.begin(), out_.unused.end(),
+          [&](const UnusedWord& u) { return u.sentence == sentence_ && u.position == begin; });
+      if (!reported) addUnused(begin, t, "a word about the room that the scene does not use", {});
+      begin = -1;
+    }
+  }
+}
+
 void Extractor::recordItem(const Mention& m) {
   if (m.item >= 0 && m.item < static_cast<int>(item_object_.size()) && !m.id.empty())
     item_object_[m.item] = m.id;
@@ -139,6 +158,7 @@ std::string Extractor::resolve(Mention& m, const Context& context, bool in_templ
   if (!m.np.scene_type.empty()) {
     if (out_.scene.scene_type.empty() || out_.scene.scene_type == "room")
       out_.scene.scene_type = m.np.scene_type;
+    reportStyleWords(m.np);
     return "";
   }
   if (m.np.category.empty()) return "";

@@ -143,6 +143,7 @@ class Extractor {
   // description) or is reported; then one MentionRecord per such phrase.
   void accountForMentions();
   void recordItem(const Mention& m);
+  void reportStyleWords(const NounPhrase& np);
 
   const Lexicon& lexicon_;
   ParsedText& out_;

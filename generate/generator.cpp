@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <random>
 
+#include "generate/imperatives.h"
 #include "generate/inference.h"
 #include "generate/layout.h"
 #include "generate/model_selection.h"
@@ -16,10 +17,15 @@ namespace generate {
 
 namespace fs = std::filesystem;
 
-kb::Result<Scene> generateScene(const ParsedText& parsed, const std::string& text, const kb::KnowledgeBase& kb,
-                                const GenerateOptions& options) {
-  if (parsed.scene.objects.empty()) {
-    return kb::fail("the text names no object to put in a scene (try e.g. \"There is a desk with a lamp.\")");
+kb::Result<Scene> generateScene(const ParsedText& parsed_text, const std::string& text,
+                                const kb::KnowledgeBase& kb, const GenerateOptions& options) {
+  // Commands in a text to generate from describe the scene ("Put a lamp on the desk.").
+  const ParsedText parsed =
+      parsed_text.operations.empty() ? parsed_text : foldOperations(parsed_text);
+  if (parsed.scene.objects.empty() && parsed.scene.scene_type.empty()) {
+    return kb::fail(
+        "the text names no object or room to put in a scene (try e.g. \"There is a desk with a "
+        "lamp.\")");
   }
   std::mt19937_64 rng(static_cast<uint64_t>(options.seed));
 
@@ -28,7 +34,8 @@ kb::Result<Scene> generateScene(const ParsedText& parsed, const std::string& tex
   auto plan = inferPlan(parsed.scene, kb, inference, rng);
   if (!plan) return plan.error();
 
-  if (kb::Status s = selectModels(plan.value(), kb, ModelSelectionOptions{}, rng); !s) return s.error();
+  if (kb::Status s = selectModels(plan.value(), kb, ModelSelectionOptions{}, rng); !s)
+    return s.error();
 
   LayoutOptions layout;
   layout.condition = options.condition;
@@ -44,7 +51,8 @@ kb::Result<Scene> generateScene(const ParsedText& parsed, const std::string& tex
   s.provenance.condition = conditionName(options.condition);
   s.provenance.generator = "sceneseer generate " + kb::projectVersion();
   for (const UnusedWord& w : parsed.unused) {
-    std::string message = "did not understand '" + w.word + "'" + (w.reason.empty() ? "" : " (" + w.reason + ")");
+    std::string message =
+        "did not understand '" + w.word + "'" + (w.reason.empty() ? "" : " (" + w.reason + ")");
     if (!w.suggestions.empty()) message += "; did you mean " + w.suggestions.front() + "?";
     s.warnings.push_back(message);
   }
@@ -52,8 +60,10 @@ kb::Result<Scene> generateScene(const ParsedText& parsed, const std::string& tex
   return scene;
 }
 
-kb::Result<std::vector<std::string>> writeSceneOutputs(const Scene& scene, const kb::KnowledgeBase& kb,
-                                                       const std::string& dir, const OutputOptions& options) {
+kb::Result<std::vector<std::string>> writeSceneOutputs(const Scene& scene,
+                                                       const kb::KnowledgeBase& kb,
+                                                       const std::string& dir,
+                                                       const OutputOptions& options) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return kb::fail(dir + ": cannot create the output folder: " + ec.message());
@@ -70,10 +80,12 @@ kb::Result<std::vector<std::string>> writeSceneOutputs(const Scene& scene, const
     written.push_back(path);
   }
   if (options.png) {
-    const std::string name = options.stem == "scene" ? "preview.png" : options.stem + "-preview.png";
+    const std::string name =
+        options.stem == "scene" ? "preview.png" : options.stem + "-preview.png";
     const std::string path = (base / name).string();
     Camera camera = scene.camera.value_or(Camera{});
-    if (kb::Status s = renderPreview(scene, kb, camera, options.width, options.height, path); !s) return s.error();
+    if (kb::Status s = renderPreview(scene, kb, camera, options.width, options.height, path); !s)
+      return s.error();
     written.push_back(path);
   }
   return written;

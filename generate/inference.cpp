@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "kb/priors.h"
@@ -73,6 +74,62 @@ int atLeastExtra(const ObjectSpec& spec, const SceneTemplate& scene_template,
     }
   }
   return std::min(extra, 4);
+}
+
+// The objects of a room the text names without its contents ("a cozy bedroom"): what at least
+// furnish_occurrence of the KB's scenes of the type hold, with their most common count.
+void furnish(ScenePlan& plan, const kb::Priors& priors, const InferenceOptions& options) {
+  std::string type = plan.scene_type;
+  int scenes = 0;
+  for (const kb::SceneTypeCount& t : priors.sceneTypes()) {
+    if (t.name == type) scenes = t.scenes;
+  }
+  std::string why;
+  if (scenes == 0) {
+    // No scene of the type: the nearest kind of room, else the living room, else the type
+    // with most scenes.
+    static const std::map<std::string, std::string> kNearest = {
+        {"conference room", "office"}, {"classroom", "office"}, {"laundry room", "bathroom"}};
+    const auto nearest = kNearest.find(type);
+    const std::string preferred = nearest != kNearest.end() ? nearest->second : "living room";
+    std::optional<kb::SceneTypeCount> fallback;
+    for (const kb::SceneTypeCount& t : priors.sceneTypes()) {
+      if (t.name == "unknown") continue;
+      if (!fallback || t.name == preferred ||
+          (fallback->name != preferred && t.scenes > fallback->scenes))
+        fallback = t;
+    }
+    if (!fallback) return;
+    why = type == "room" ? "no room type is named, so it is furnished as a " + fallback->name + ": "
+                         : "the KB has no " + type + " scenes, so it is furnished as a " +
+                               fallback->name + ": ";
+    type = fallback->name;
+    scenes = fallback->scenes;
+  }
+  std::string chosen;
+  int added = 0;
+  for (const kb::WeightedItem& item : priors.occurrence(type).items) {
+    if (item.probability < options.furnish_occurrence || added >= options.furnish_max) break;
+    const kb::CountPrior count = priors.objectCounts(item.name, type);
+    const int n = count.backoff.level == 0 ? std::clamp(count.most_common, 1, 4) : 1;
+    for (int k = 0; k < n; ++k) {
+      PlannedObject o;
+      o.category = item.name;
+      o.word = item.name;
+      o.inferred = true;
+      plan.objects.push_back(o);
+    }
+    chosen += (chosen.empty() ? "" : ", ") + (n > 1 ? std::to_string(n) + " " : "") + item.name +
+              " (" + std::to_string(static_cast<int>(std::lround(100 * item.probability))) + "%)";
+    ++added;
+  }
+  if (added == 0) return;
+  plan.warnings.push_back(
+      "the text names a " + plan.scene_type + " and nothing in it; " + why + "furnished with " +
+      chosen + ": the categories in at least " +
+      std::to_string(static_cast<int>(std::lround(100 * options.furnish_occurrence))) +
+      "% of the KB's " + std::to_string(scenes) + " " + type +
+      " scenes, each with its most common count");
 }
 
 class Inferrer {
@@ -345,6 +402,9 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
       plan.objects[i].parent = middle;
     }
   }
+
+  // Phase: a room type alone is furnished.
+  if (scene_template.objects.empty() && priors) furnish(plan, *priors, options);
 
   // Phase: supports the text leaves out, adding parents where needed.
   Inferrer inferrer(kb, priors, options, rng, plan);

@@ -16,6 +16,7 @@
 #include "generate/evaluation.h"
 #include "generate/generator.h"
 #include "generate/lexicon.h"
+#include "generate/imperatives.h"
 #include "generate/parse_output.h"
 #include "kb/taxonomy_file.h"
 #include "generate/text_parser.h"
@@ -31,6 +32,7 @@ struct ParseSettings {
   bool json = false;
   bool summary = false;
   bool no_syntax = false;
+  bool description = false;
 };
 
 int runParse(const ParseSettings& settings) {
@@ -79,6 +81,7 @@ int runParse(const ParseSettings& settings) {
     std::fprintf(stderr, "generate: %s\n", parsed.error().message.c_str());
     return 3;
   }
+  if (settings.description) *parsed = generate::foldOperations(std::move(*parsed));
   if (settings.summary) {
     std::cout << generate::summarize(*parsed) << "\n";
   } else if (settings.json) {
@@ -255,6 +258,8 @@ int main(int argc, char** argv) {
   parse_command->add_option("--kb", parse.kb_path, "KB whose taxonomy names the categories (default: $SCENESEER_KB or the built KB)");
   parse_command->add_option("--taxonomy", parse.taxonomy_path, "Use a taxonomy TSV instead of a KB");
   parse_command->add_flag("--no-syntax", parse.no_syntax, "Do not use Link Grammar (lexicon and WordNet only)");
+  parse_command->add_flag("--description", parse.description,
+                          "Read commands as a description, as `generate TEXT` does (\"put a lamp on the desk\")");
   EditSettings edit;
   CLI::App* edit_command = app.add_subcommand("edit", "Edit a scene with text commands (a prompt, or --script/--command)");
   edit_command->add_option("scene", edit.scene_path, "The scene JSON to edit")->required();

@@ -9,6 +9,9 @@ add_executable(generate_tests
   text_parser_test.cpp
   parse_output_test.cpp
   regression_test.cpp
+  mentions_test.cpp
+  imperatives_test.cpp
+  room_furnishing_test.cpp
   scene_output_test.cpp
   metrics_test.cpp
   camera_test.cpp

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <memory>
 
+#include "generate/imperatives.h"
 #include "generate/parse_output.h"
 #include "kb/taxonomy_file.h"
 
@@ -37,6 +38,12 @@ std::string summary(const std::string& text) {
   auto parsed = parser().parse(text);
   if (!parsed) return "ERROR: " + parsed.error().message;
   return generate::summarize(*parsed);
+}
+
+std::string describedSummary(const std::string& text) {
+  auto parsed = parser().parse(text);
+  if (!parsed) return "ERROR: " + parsed.error().message;
+  return generate::summarize(generate::foldOperations(std::move(*parsed)));
 }
 
 }  // namespace generate_test

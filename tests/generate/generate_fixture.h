@@ -14,5 +14,8 @@ const generate::Lexicon& lexicon();
 const generate::TextParser& parser();
 /// Parses and returns the regression summary (generate::summarize), or "ERROR: message".
 std::string summary(const std::string& text);
+/// The same for the text read as a description, as `generate TEXT` reads it: commands fold
+/// into the template (generate::foldOperations).
+std::string describedSummary(const std::string& text);
 
 }  // namespace generate_test

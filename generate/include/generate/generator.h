@@ -21,8 +21,10 @@ struct GenerateOptions {
   std::string kb_label;    ///< How provenance names the KB (its path).
 };
 
-/// Generates one scene from a parsed description. Errors: a template with no object (the
-/// message says so), KB failures. Words the parser could not use and objects the layout
+/// Generates one scene from a parsed description. Its operations, if any, are read as part of
+/// the description (foldOperations: "Put a mouse on the desk."); a room type alone gives a
+/// furnished room (inferPlan). Errors: a text with no object and no room type (the message
+/// says so), KB failures. Words the parser could not use and objects the layout
 /// could not place become the scene's warnings.
 kb::Result<Scene> generateScene(const ParsedText& parsed, const std::string& text, const kb::KnowledgeBase& kb,
                                 const GenerateOptions& options);

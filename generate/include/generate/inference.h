@@ -25,9 +25,17 @@ struct InferenceOptions {
   double implied_occurrence = 0.6;
   /// At most this many inferred parents in a chain (cake -> plate -> table).
   int max_chain = 3;
+  /// A room type alone ("a cozy bedroom"): the categories found in at least this share of the
+  /// KB's scenes of the type furnish it, at most `furnish_max` of them, each with its most
+  /// common count, under every condition.
+  double furnish_occurrence = 0.5;
+  int furnish_max = 10;
 };
 
-/// Errors only for KB failures; an object that cannot be supported as asked gets a warning.
+/// Errors only for KB failures; an object that cannot be supported as asked gets a warning. A
+/// template with a scene type and no object is furnished from the KB's statistics for that
+/// type (or, when the KB has no scene of it, for the living room), with a warning that says
+/// what was chosen and why.
 kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::KnowledgeBase& kb,
                                 const InferenceOptions& options, std::mt19937_64& rng);
 
