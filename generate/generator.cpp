@@ -5,6 +5,7 @@
 #include <random>
 
 #include "generate/count_limits.h"
+#include "generate/imperatives.h"
 #include "generate/inference.h"
 #include "generate/layout.h"
 #include "generate/model_selection.h"
@@ -17,10 +18,12 @@ namespace generate {
 
 namespace fs = std::filesystem;
 
-kb::Result<Scene> generateScene(const ParsedText& parsed, const std::string& text, const kb::KnowledgeBase& kb,
+kb::Result<Scene> generateScene(const ParsedText& parsed_text, const std::string& text, const kb::KnowledgeBase& kb,
                                 const GenerateOptions& options) {
-  if (parsed.scene.objects.empty()) {
-    return kb::fail("the text names no object to put in a scene (try e.g. \"There is a desk with a lamp.\")");
+  // Commands in a text to generate from describe the scene ("Put a lamp on the desk.").
+  const ParsedText parsed = parsed_text.operations.empty() ? parsed_text : foldOperations(parsed_text);
+  if (parsed.scene.objects.empty() && parsed.scene.scene_type.empty()) {
+    return kb::fail("the text names no object or room to put in a scene (try e.g. \"There is a desk with a lamp.\")");
   }
   if (kb::Status s = checkCounts(parsed, text); !s) return s.error();
   std::mt19937_64 rng(static_cast<uint64_t>(options.seed));
