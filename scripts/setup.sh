@@ -12,7 +12,12 @@ packages=(
   wordnet-dev wordnet-base liblink-grammar-dev link-grammar-dictionaries-en
   zlib1g-dev
   sweethome3d-furniture
+  libcpp-httplib-dev chromium
 )
+
+# The studio's page is built from npm packages (three.js): Node.js and npm, from Debian unless
+# a Node.js with its own npm is already installed (a nodesource build bundles npm).
+if ! command -v npm >/dev/null 2>&1; then packages+=(nodejs npm); fi
 
 missing=()
 for p in "${packages[@]}"; do
