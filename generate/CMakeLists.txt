@@ -64,9 +64,13 @@ target_include_directories(generate PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR embree TinyGLTF::TinyGLTF PkgConfig::STB
                                                    nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
-add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp)
+# The studio (generate serve): the HTTP API over editing sessions and the page built from npm.
+add_subdirectory(serve)
+
+add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp tool/serve_command.cpp)
 set_target_properties(generate_tool PROPERTIES OUTPUT_NAME generate RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-target_link_libraries(generate_tool PRIVATE generate kb CLI11::CLI11 sceneseer_warnings)
+target_link_libraries(generate_tool PRIVATE generate generate_serve kb CLI11::CLI11 Threads::Threads sceneseer_warnings)
+target_compile_definitions(generate_tool PRIVATE SCENESEER_STUDIO_PAGE_DIR="${SCENESEER_STUDIO_PAGE_DIR}")
 # Line editing and history for `generate edit`: libedit (BSD licence, Debian libedit-dev,
 # installed by scripts/setup.sh) through its readline-compatible interface.
 pkg_check_modules(LIBEDIT IMPORTED_TARGET libedit)

@@ -2,7 +2,10 @@
 #include "generate/edit_operations.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 
 #include "generate/camera.h"
@@ -840,6 +843,179 @@ kb::Status applyOperation(const Operation& operation, OperationContext& context,
       return scaleOp(operation, context, state, step, g);
   }
   return kb::fail("unknown operation");
+}
+
+// --- Direct placement (the studio's drag and rotate handle) ------------------------------------
+
+std::string placementCommand(const Placement& placement) {
+  char numbers[96];
+  std::snprintf(numbers, sizeof numbers, " %.4f %.4f %.4f", placement.x_m, placement.y_m,
+                placement.yaw_rad);
+  return "@place " + placement.id + numbers;
+}
+
+std::optional<kb::Result<Placement>> parsePlacementCommand(const std::string& command) {
+  size_t b = 0;
+  while (b < command.size() && std::isspace(static_cast<unsigned char>(command[b]))) ++b;
+  if (command.compare(b, 6, "@place") != 0) return std::nullopt;
+  if (command.size() > b + 6 && !std::isspace(static_cast<unsigned char>(command[b + 6])))
+    return std::nullopt;
+  std::vector<std::string> words;
+  std::string word;
+  for (size_t i = b + 6; i <= command.size(); ++i) {
+    if (i == command.size() || std::isspace(static_cast<unsigned char>(command[i]))) {
+      if (!word.empty()) words.push_back(word);
+      word.clear();
+    } else {
+      word += command[i];
+    }
+  }
+  const char* usage = "@place takes an object id, x and y in metres and a yaw in radians";
+  if (words.size() != 4) return kb::Result<Placement>(kb::fail(usage));
+  Placement p;
+  p.id = words[0];
+  double* fields[] = {&p.x_m, &p.y_m, &p.yaw_rad};
+  for (int i = 0; i < 3; ++i) {
+    const std::string& w = words[static_cast<size_t>(i) + 1];
+    char* end = nullptr;
+    const double v = std::strtod(w.c_str(), &end);
+    if (end == w.c_str() || *end != '\0' || !std::isfinite(v) || std::abs(v) > 1e4)
+      return kb::Result<Placement>(kb::fail(std::string(usage) + "; '" + w + "' is not one"));
+    *fields[i] = v;
+  }
+  return kb::Result<Placement>(p);
+}
+
+std::string selectionCommand(const std::vector<std::string>& ids) {
+  std::string out = "@select";
+  for (const std::string& id : ids) out += " " + id;
+  return out;
+}
+
+std::optional<std::vector<std::string>> parseSelectionCommand(const std::string& command) {
+  size_t b = 0;
+  while (b < command.size() && std::isspace(static_cast<unsigned char>(command[b]))) ++b;
+  if (command.compare(b, 7, "@select") != 0) return std::nullopt;
+  if (command.size() > b + 7 && !std::isspace(static_cast<unsigned char>(command[b + 7]))) return std::nullopt;
+  std::vector<std::string> ids;
+  std::string word;
+  for (size_t i = b + 7; i <= command.size(); ++i) {
+    if (i == command.size() || std::isspace(static_cast<unsigned char>(command[i]))) {
+      if (!word.empty()) ids.push_back(word);
+      word.clear();
+    } else {
+      word += command[i];
+    }
+  }
+  return ids;
+}
+
+namespace {
+
+struct ChosenSupport {
+  std::string parent = "floor";
+  int surface = -1;
+  double z_m = 0;
+  kb::Polygon2 outline;  ///< What the footprint must stay over (the room for the floor).
+};
+
+// The support under (x, y) for object `id` (see placeObject).
+ChosenSupport supportUnder(const Scene& scene, const SceneGeometry& g, const SceneObject& o,
+                           kb::Vec2 at) {
+  ChosenSupport floor;
+  floor.outline = scene.room.polygon;
+  if (o.support_parent == "floor") return floor;
+  const std::vector<std::string> below = descendants(scene, o.id);
+  std::optional<ChosenSupport> best;
+  bool best_is_parent = false;
+  for (const BoxObject& b : g.objects) {
+    if (b.id == o.id || contains(below, b.id)) continue;
+    const bool is_parent = b.id == o.support_parent;
+    for (size_t s = 0; s < b.surfaces.size(); ++s) {
+      const SupportLevel& level = b.surfaces[s];
+      if (level.interior && !is_parent) continue;
+      if (level.polygon.size() < 3 || !polygonContains(level.polygon, at)) continue;
+      // The parent's surfaces first (the one it is on before the others), then the highest.
+      const bool current = is_parent && static_cast<int>(s) == o.support_surface;
+      const bool better = !best || (is_parent && !best_is_parent) ||
+                          (is_parent == best_is_parent && (current || level.z_m > best->z_m));
+      if (!better) continue;
+      best = ChosenSupport{b.id, static_cast<int>(s), level.z_m,
+                           kb::Polygon2(level.polygon.begin(), level.polygon.end())};
+      best_is_parent = is_parent;
+      if (current) return *best;
+    }
+  }
+  return best ? *best : floor;
+}
+
+std::string metres(double x, double y) {
+  char text[64];
+  std::snprintf(text, sizeof text, "(%.2f, %.2f)", x, y);
+  return text;
+}
+
+}  // namespace
+
+kb::Status placeObject(const Placement& placement, const kb::KnowledgeBase& kb, EditState& state,
+                       EditStep& step) {
+  SceneObject* o = state.scene.find(placement.id);
+  if (!o) return kb::fail("there is no object '" + placement.id + "' in the scene");
+  if (o->support_parent == "wall" || o->support_parent == "ceiling") {
+    return kb::fail(o->id + " hangs on the " + o->support_parent +
+                    "; say where to put it (\"move the " + o->category + " to ...\")");
+  }
+  auto geometry = sceneGeometry(state.scene, &kb);
+  if (!geometry) return geometry.error();
+  const SceneGeometry& g = *geometry;
+  const std::string old_parent = o->support_parent;
+  const kb::OrientedBox old_box = o->box();
+  const ChosenSupport support = supportUnder(state.scene, g, *o, {placement.x_m, placement.y_m});
+
+  kb::OrientedBox box = old_box;
+  box.bottom_centre = {placement.x_m, placement.y_m, support.z_m};
+  box.yaw_rad = placement.yaw_rad;
+  if (!insideRoom(box, state.scene.room)) return kb::fail(o->id + " would leave the room there");
+  if (support.parent != "floor" && footprintShareOutside(box, support.outline) > 0.1)
+    return kb::fail(o->id + " would hang over the edge of " + support.parent);
+
+  // Phase: move it with what rests on it, then look for collisions of all of them.
+  o->position_m = box.bottom_centre;
+  o->yaw_rad = placement.yaw_rad;
+  o->support_parent = support.parent;
+  o->support_surface = support.surface;
+  carryChildren(state.scene, placement.id, old_box);
+  auto moved = sceneGeometry(state.scene, &kb);
+  if (!moved) return moved.error();
+  std::vector<std::string> group = descendants(state.scene, placement.id);
+  group.insert(group.begin(), placement.id);
+  for (const std::string& id : group) {
+    const SceneObject* m = state.scene.find(id);
+    std::vector<std::string> hit = colliders(state.scene, *moved, id, m->box());
+    std::erase_if(hit, [&](const std::string& h) { return contains(group, h); });
+    if (!hit.empty()) {
+      return kb::fail((id == placement.id ? id : id + " (on " + placement.id + ")") +
+                      " would collide with " + joinIds(hit));
+    }
+  }
+
+  // Phase: say what was done.
+  const double turned =
+      std::remainder(placement.yaw_rad - old_box.yaw_rad, 2 * 3.14159265358979323846);
+  std::string message = "moved " + placement.id + " to " + metres(placement.x_m, placement.y_m);
+  if (support.parent != old_parent)
+    message += ", from " + old_parent + " onto " + (support.parent == "floor" ? "the floor" : support.parent);
+  else if (support.parent != "floor")
+    message += " on " + support.parent;
+  if (std::abs(turned) > 1e-4) {
+    char degrees[48];
+    std::snprintf(degrees, sizeof degrees, ", turned %+.0f degrees", turned * 180 / 3.14159265358979323846);
+    message += degrees;
+  }
+  if (group.size() > 1) message += "; " + joinIds({group.begin() + 1, group.end()}) + " moved with it";
+  step.messages.push_back(message);
+  state.selection = {placement.id};
+  return kb::ok();
 }
 
 }  // namespace generate

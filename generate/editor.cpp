@@ -76,6 +76,29 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
   const std::string word = trimmedLower(command);
   if (word == "undo") return undo();
   if (word == "redo") return redo();
+  if (auto ids = parseSelectionCommand(command)) {
+    // A click: the selection only, not an undoable step (edit_operations.h).
+    for (const std::string& id : *ids) {
+      if (!state_.scene.find(id)) return kb::fail("there is no object '" + id + "' in the scene");
+    }
+    EditStep step;
+    step.command = command;
+    state_.selection = *ids;
+    step.selection = *ids;
+    std::string list;
+    for (const std::string& id : *ids) list += (list.empty() ? "" : ", ") + id;
+    step.messages.push_back(ids->empty() ? "selection cleared" : "selected " + list);
+    return step;
+  }
+  if (auto placement = parsePlacementCommand(command)) {
+    if (!*placement) return placement->error();
+    EditState next = state_;
+    EditStep step;
+    step.command = command;
+    if (kb::Status s = placeObject(**placement, kb_, next, step); !s)
+      return kb::fail(s.error().message + "; nothing changed");
+    return commit(std::move(next), std::move(step));
+  }
   auto parsed = parser_.parse(command);
   if (!parsed) return parsed.error();
   if (!parsed->isCommand()) {
@@ -104,6 +127,11 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
       return kb::fail(s.error().message + what + "; nothing changed");
     }
   }
+  return commit(std::move(next), std::move(step));
+}
+
+kb::Result<EditStep> Editor::commit(EditState next, EditStep step) {
+  const std::string command = step.command;
   // Phase: the safety net. No command may leave more objects colliding, floating or outside
   // the room than there were.
   auto before_bad = implausible(state_.scene, kb_), after_bad = implausible(next.scene, kb_);

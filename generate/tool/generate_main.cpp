@@ -4,6 +4,7 @@
 //   generate parse "TEXT"     the scene template or operations the text states
 //   generate eval CASES.jsonl the metrics table of ../shared/design/metrics.md
 //   generate edit SCENE.json  edit a scene with commands (edit_command.h, docs/editing.md)
+//   generate serve            the studio: page and JSON API (serve_command.h, docs/api.md)
 // Exit codes: 0 done; 1 the KB or lexicon could not be loaded, or files could not be
 // written; 2 bad flags; 3 the text could not be used (the message says which words and why).
 #include <CLI/CLI.hpp>
@@ -13,6 +14,7 @@
 #include <iostream>
 
 #include "edit_command.h"
+#include "serve_command.h"
 #include "generate/evaluation.h"
 #include "generate/generator.h"
 #include "generate/lexicon.h"
@@ -264,6 +266,18 @@ int main(int argc, char** argv) {
   edit_command->add_flag("--json", edit.json, "Print one JSON object per step");
   edit_command->add_flag("--preview", edit.preview, "Rewrite the PNG preview after each command");
   edit_command->add_option("--seed", edit.seed, "Random seed of the session")->capture_default_str();
+  ServeSettings serve;
+  CLI::App* serve_command = app.add_subcommand("serve", "The studio: a web page and JSON API to make and edit scenes (docs/api.md)");
+  serve_command->add_option("--kb", serve.kb_path, "KB file");
+  serve_command->add_option("--host", serve.host, "Address to listen on (anything but loopback is warned about)")->capture_default_str();
+  serve_command->add_option("--port", serve.port, "Port (0: any free one, printed)")->capture_default_str();
+  serve_command->add_option("--scenes", serve.scenes_dir, "Folder the scenes and their journals are kept in")->capture_default_str();
+  serve_command->add_option("--page", serve.page_dir, "Folder of the built page (default: the build's, or $SCENESEER_STUDIO_PAGE)");
+  serve_command->add_option("--engines", serve.engines, "KB connections, so many commands run at once")->capture_default_str();
+  serve_command->add_option("--threads", serve.threads, "Requests served at once")->capture_default_str();
+  serve_command->add_option("--rate", serve.rate, "Requests per second per client (0: no limit)")->capture_default_str();
+  serve_command->add_option("--heavy-rate", serve.heavy_rate, "Generated samples and previews per second per client (0: no limit)")->capture_default_str();
+  serve_command->add_flag("--quiet,-q", serve.quiet, "Print only the address line");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -272,6 +286,7 @@ int main(int argc, char** argv) {
   if (*parse_command) return runParse(parse);
   if (*eval_command) return runEval(eval);
   if (*edit_command) return runEdit(edit);
+  if (*serve_command) return runServe(serve);
   if (gen.text.empty()) {
     std::fprintf(stderr, "generate: give a description, e.g. generate \"There is a desk with a lamp.\" -o out/\n%s",
                  app.help().c_str());

@@ -9,6 +9,7 @@
 // removed with it (a lamp on a removed table goes too), and the step says so.
 #pragma once
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -36,5 +37,36 @@ struct OperationContext {
 /// operations to a copy. Appends what it did to step.messages.
 kb::Status applyOperation(const Operation& operation, OperationContext& context, EditState& state,
                           EditStep& step);
+
+/// A direct placement, what the studio's drag and rotate handle ask for: object `id` with its
+/// bottom centre over (x_m, y_m) and turned to yaw_rad. World frame, metres and radians.
+struct Placement {
+  std::string id;
+  double x_m = 0, y_m = 0, yaw_rad = 0;
+};
+
+/// The command text of a placement, "@place ID X Y YAW" (numbers to 1e-4), which the editor
+/// applies and the journal keeps like any other command. The '@' keeps it apart from English.
+std::string placementCommand(const Placement& placement);
+/// The placement a command text states, or nullopt when the text is not "@place ..." at all.
+/// Errors: "@place" with a malformed id or numbers (the message says which).
+std::optional<kb::Result<Placement>> parsePlacementCommand(const std::string& command);
+
+/// The command text that makes `ids` the selection, "@select ID..." (none clears it). The studio
+/// journals clicks this way, so that "it" in a later command replays the same. It is not an
+/// undoable step: undo goes back over edits, not clicks.
+std::string selectionCommand(const std::vector<std::string>& ids);
+/// The ids a "@select ..." text names, or nullopt when the text is not one.
+std::optional<std::vector<std::string>> parseSelectionCommand(const std::string& command);
+
+/// Applies a placement to `state`. Support: an object on the floor stays on the floor; an
+/// object on another object goes to the highest exterior support surface under (x, y) of the
+/// objects that do not rest on it (its own parent's first), else to the floor. The height
+/// follows the support; what rests on the object moves and turns with it. Refused, with the
+/// reason, when the object hangs on a wall or the ceiling, or the new place would leave the
+/// room, overhang its surface by more than 10% of its footprint, or collide (the message names
+/// what it would hit). On error `state` may be partly changed: callers apply it to a copy.
+kb::Status placeObject(const Placement& placement, const kb::KnowledgeBase& kb, EditState& state,
+                       EditStep& step);
 
 }  // namespace generate

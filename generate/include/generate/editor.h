@@ -47,7 +47,8 @@ class Editor {
   Editor(const kb::KnowledgeBase& kb, const TextParser& parser, Scene scene,
          EditorOptions options = {});
 
-  /// Parses and applies one command ("undo" and "redo" included). On error the state is
+  /// Parses and applies one command ("undo", "redo", a direct placement "@place ID X Y YAW"
+  /// and a selection "@select ID...", edit_operations.h, included). On error the state is
   /// unchanged and the message says why: the words not understood, the object that could not
   /// be found or is ambiguous, the placement that could not be made.
   kb::Result<EditStep> apply(const std::string& command);
@@ -63,6 +64,9 @@ class Editor {
   const std::vector<std::string>& history() const { return state_.scene.provenance.commands; }
 
  private:
+  /// The safety net (no more implausible objects than before), then `next` becomes the state.
+  kb::Result<EditStep> commit(EditState next, EditStep step);
+
   const kb::KnowledgeBase& kb_;
   const TextParser& parser_;
   EditorOptions options_;

@@ -1,7 +1,8 @@
-// The whole scene as one GLB file for any glTF viewer (Blender, three.js, gltf-viewer): one node
-// per object instancing its model's mesh (materials and base-colour textures kept), stand-in
-// boxes for objects without a usable model, the floor and one node per wall. glTF is +Y up with
-// the canonical front along +Z: gltf = (x, z, -y) of the scene frame.
+// The whole scene as one GLB file for any glTF viewer (Blender, three.js, gltf-viewer): a node
+// per object instancing its model's mesh (materials and base-colour textures kept, each distinct
+// image embedded once), stand-in boxes for objects without a usable model, the floor, one node
+// per wall, a camera and the scene's description. glTF is +Y up with the canonical front along
+// +Z: gltf = (x, z, -y) of the scene frame.
 #pragma once
 
 #include <string>
@@ -20,12 +21,23 @@ struct GlbOptions {
   std::vector<std::string>* warnings = nullptr;
 };
 
-/// The GLB bytes. Nodes, in order: the objects (Scene::objects order, named by id, with the
-/// category and model id in extras), "floor", then "wall-<i>" for every polygon edge. A mesh is
-/// written once per model and shared by every instance of it; each node's transform places the
-/// mesh's bottom centre at position_m, turns it by yaw_rad about the up axis and scales it to
-/// size_m. Errors: none from bad models (they become boxes); a KB read failure is reported as
-/// a warning too. Returns an error only when the scene has no usable room polygon.
+/// The GLB bytes. The node tree follows the support tree, so moving a table in a viewer moves
+/// what stands on it:
+/// - roots: "floor", "wall-<i>" for every polygon edge (meshes in world coordinates, materials
+///   single-sided with the faces towards the room, so a camera outside sees in through the
+///   walls between it and the room), "ceiling" (an empty node at the room's height), "camera";
+/// - each object is a node named by its id under its support's node ("floor", "wall-<i>",
+///   "ceiling" or the parent object's node), carrying translation and yaw relative to it, with
+///   one child "<id>-mesh" holding the mesh and its scale to size_m. Object extras: category,
+///   model_id, support, size_m, label, attributes, surface, and the model's model_name,
+///   creator and license from the KB;
+/// - the camera node is the scene's camera (the preview's), a perspective camera of fov_deg
+///   and aspect 4:3;
+/// - the scene's extras: id, text, scene_type, kb, seed, condition, commands, generator.
+/// A mesh is written once per model and shared by every instance of it; an image is embedded
+/// once however many materials use it. Errors: none from bad models (they become boxes); a KB
+/// read failure is reported as a warning too. Returns an error only when the scene has no usable
+/// room polygon.
 kb::Result<std::string> sceneGlbBytes(const Scene& scene, const kb::KnowledgeBase* kb,
                                       const GlbOptions& options = {});
 
