@@ -69,3 +69,4 @@ target_compile_definitions(kbuild_tests PRIVATE
 gtest_discover_tests(kbuild_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(generate)
+add_subdirectory(serve)

@@ -110,12 +110,12 @@ kb::Result<std::unique_ptr<HttpServer>> HttpServer::bind(const HttpServerOptions
   s.Patch(any, serve);
   s.Delete(any, serve);
   s.Options(any, serve);
-  s.set_error_handler([](const httplib::Request&, httplib::Response& res) {
+  s.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request&, httplib::Response& res) {
     if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
     res.set_content(errorBody(reasonFor(res.status)), "application/json");
     res.set_header("X-Content-Type-Options", "nosniff");
     return httplib::Server::HandlerResponse::Handled;
-  });
+  }));
   s.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
     res.status = 500;
     res.set_content(errorBody(reasonFor(500)), "application/json");
