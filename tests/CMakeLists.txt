@@ -70,3 +70,14 @@ gtest_discover_tests(kbuild_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(generate)
 add_subdirectory(serve)
+
+# The studio in Debian's chromium, driven by playwright-core from the page's npm packages
+# (tests/browser/studio_test.mjs); needs the page built and the default KB (skipped otherwise).
+if(SCENESEER_STUDIO_PAGE_BUILT AND EXISTS /usr/bin/chromium)
+  find_program(SCENESEER_NODE_FOR_TESTS node)
+  add_test(NAME StudioBrowser.DescribeClickEditUndoScreenshot
+           COMMAND ${SCENESEER_NODE_FOR_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_test.mjs
+                   --generate ${CMAKE_BINARY_DIR}/bin/generate --kb ${SCENESEER_DEFAULT_KB}
+                   --modules ${SCENESEER_STUDIO_NODE_MODULES} --out ${CMAKE_BINARY_DIR}/studio-shots)
+  set_tests_properties(StudioBrowser.DescribeClickEditUndoScreenshot PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()

@@ -263,6 +263,7 @@ window.studio = {
     return viewer.three;
   },
   objectIds: () => [...viewer.objects.keys()],
+  screenPointOf: (id) => viewer.screenPointOf(id),
   idle: () => state.busy === 0,
   ready: true,
 };

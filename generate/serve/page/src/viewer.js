@@ -359,6 +359,24 @@ export class Viewer {
     this.hooks.onTurn?.(node.userData.name, yaw, () => node.quaternion.copy(start));
   }
 
+  /// A point of the canvas (client coordinates) where a click picks object `id`, or null: the
+  /// centre of its box and points around it, as the current camera sees them. For tests.
+  screenPointOf(id) {
+    const node = this.objects.get(id);
+    if (!node) return null;
+    const box = new THREE.Box3().setFromObject(node);
+    const r = this.canvas.getBoundingClientRect();
+    const c = box.getCenter(new THREE.Vector3()), size = box.getSize(new THREE.Vector3());
+    for (const f of [[0, 0, 0], [0, 0.3, 0], [0.25, 0, 0.25], [-0.25, 0, -0.25], [0.25, 0.3, -0.25], [-0.25, 0.3, 0.25]]) {
+      const p = new THREE.Vector3(c.x + f[0] * size.x, c.y + f[1] * size.y, c.z + f[2] * size.z).project(this.camera);
+      if (Math.abs(p.x) > 0.95 || Math.abs(p.y) > 0.95 || p.z > 1) continue;
+      const x = r.left + ((p.x + 1) / 2) * r.width, y = r.top + ((1 - p.y) / 2) * r.height;
+      const hit = this.pick({ clientX: x, clientY: y });
+      if (hit && hit.id === id) return { x, y };
+    }
+    return null;
+  }
+
   /// The world yaw (scene frame) of an object.
   yawOf(id) {
     const node = this.objects.get(id);
