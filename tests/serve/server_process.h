@@ -18,6 +18,7 @@ class ServerProcess {
 
   bool ok() const { return port_ > 0; }
   int port() const { return port_; }
+  int pid() const { return pid_; }
   /// What the server printed on stderr so far (and the address line).
   std::string log() const;
   /// Sends SIGTERM and waits; returns the exit status (-1 when it did not exit normally).
