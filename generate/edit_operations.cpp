@@ -931,16 +931,24 @@ ChosenSupport supportUnder(const Scene& scene, const SceneGeometry& g, const Sce
   for (const BoxObject& b : g.objects) {
     if (b.id == o.id || contains(below, b.id)) continue;
     const bool is_parent = b.id == o.support_parent;
-    for (size_t s = 0; s < b.surfaces.size(); ++s) {
-      const SupportLevel& level = b.surfaces[s];
+    // An object without analysed surfaces (a stand-in box) offers its top.
+    std::vector<SupportLevel> top;
+    if (b.surfaces.empty()) {
+      const auto f = b.box.footprint();
+      top.push_back(SupportLevel{b.box.top(), std::vector<kb::Vec2>(f.begin(), f.end()), false});
+    }
+    const std::vector<SupportLevel>& levels = b.surfaces.empty() ? top : b.surfaces;
+    for (size_t s = 0; s < levels.size(); ++s) {
+      const SupportLevel& level = levels[s];
       if (level.interior && !is_parent) continue;
       if (level.polygon.size() < 3 || !polygonContains(level.polygon, at)) continue;
       // The parent's surfaces first (the one it is on before the others), then the highest.
-      const bool current = is_parent && static_cast<int>(s) == o.support_surface;
+      const int index = b.surfaces.empty() ? -1 : static_cast<int>(s);
+      const bool current = is_parent && index == o.support_surface;
       const bool better = !best || (is_parent && !best_is_parent) ||
                           (is_parent == best_is_parent && (current || level.z_m > best->z_m));
       if (!better) continue;
-      best = ChosenSupport{b.id, static_cast<int>(s), level.z_m,
+      best = ChosenSupport{b.id, index, level.z_m,
                            kb::Polygon2(level.polygon.begin(), level.polygon.end())};
       best_is_parent = is_parent;
       if (current) return *best;
