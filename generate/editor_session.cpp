@@ -52,14 +52,21 @@ kb::Result<EditStep> EditSession::apply(const std::string& command) {
     return s.error();
   }
   ++journaled_;
-  auto written = writeFiles();
-  if (!written) return written.error();
+  if (options_.json || options_.glb || options_.preview) {
+    auto written = writeOutputs(scene_path_, options_.json);
+    if (!written) return written.error();
+  }
   return step;
 }
 
 kb::Result<std::vector<std::string>> EditSession::saveAs(const std::string& path) const {
+  return writeOutputs(path, true);
+}
+
+kb::Result<std::vector<std::string>> EditSession::writeOutputs(const std::string& path, bool json) const {
   fs::path p(path);
   OutputOptions out;
+  out.json = json;
   out.glb = options_.glb;
   out.png = options_.preview;
   out.stem = p.stem().string();

@@ -60,8 +60,9 @@ ModelMesh wallMesh(const kb::Polygon2& polygon, int edge, double height_m,
     m.normals.insert(m.normals.end(), {nx, ny, 0.0f});
     m.bounds.grow({c[0], c[1], c[2]});
   }
-  // Wound so that the winding normal points into the room.
-  m.indices = {0, 1, 2, 0, 2, 3};
+  // Wound so that the winding normal points into the room: (q - p) x up is the edge's right,
+  // which is outside a counter-clockwise polygon, so the triangles go p, top of q, q.
+  m.indices = {0, 2, 1, 0, 3, 2};
   m.triangle_material = {0, 0};
   m.materials.push_back(plainMaterial("wall", colour));
   return m;

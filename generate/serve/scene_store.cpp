@@ -65,7 +65,8 @@ kb::Result<std::shared_ptr<StudioSession>> SceneStore::openSession(const std::st
   Engine& engine = pool_.next();
   std::shared_ptr<StudioSession> session(new StudioSession(id, std::move(meta), engine));
   SessionOptions options;
-  options.glb = false;  // served from memory, built when asked for
+  options.json = false;  // the journal is durable; scene.json is rewritten when let go
+  options.glb = false;   // served from memory, built when asked for
   options.preview = false;
   options.editor.seed = session->meta_.editor_seed;
   options.editor.samples = options_.editor_samples;
@@ -89,6 +90,7 @@ void SceneStore::remember(const std::shared_ptr<StudioSession>& session) {
       if (oldest == live_.end() || it->second->last_used_ < oldest->second->last_used_) oldest = it;
     }
     if (oldest == live_.end()) break;
+    (void)oldest->second->edit().writeFiles();  // best effort: the journal has every command
     live_.erase(oldest);
   }
 }
@@ -154,6 +156,16 @@ bool SceneStore::remove(const std::string& id) {
   fs::remove_all(folder, ec);
   return !ec;
 }
+
+void SceneStore::flush() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& [id, session] : live_) {
+    std::lock_guard<std::mutex> held(session->mutex);
+    (void)session->edit().writeFiles();
+  }
+}
+
+SceneStore::~SceneStore() { flush(); }
 
 size_t SceneStore::liveCount() const {
   std::lock_guard<std::mutex> lock(mutex_);

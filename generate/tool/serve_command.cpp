@@ -57,7 +57,7 @@ int runServe(const ServeSettings& settings) {
                                                : SCENESEER_STUDIO_PAGE_DIR;
   options.requests_per_second = settings.rate;
   options.heavy_per_second = settings.heavy_rate;
-  options.kb_label = kb_path;
+  options.kb_label = std::filesystem::path(kb_path).filename().string();  // no server paths to clients
 
   HttpServerOptions http;
   http.host = settings.host;

@@ -418,6 +418,41 @@ TEST_F(ServeApi, ScenesSurviveARestartOfTheServer) {
   EXPECT_EQ(Json::parse(undone->body)["removed"], Json::array({vase}));
 }
 
+TEST_F(ServeApi, ScenesSurviveAKilledServer) {
+  // SIGKILL: nothing is flushed; the journal alone brings the command back.
+  Folders folders;
+  std::string id, vase;
+  {
+    ServerProcess first({"--kb", kb_path_, "--scenes", folders.scenes, "--page", folders.page});
+    ASSERT_TRUE(first.ok()) << first.log();
+    httplib::Client c("127.0.0.1", first.port());
+    c.set_read_timeout(120, 0);
+    auto made = c.Post("/api/scenes", Json{{"text", kText}}.dump(), "application/json");
+    ASSERT_TRUE(made && made->status == 201) << (made ? made->body : "no answer");
+    id = Json::parse(made->body)["samples"][0]["id"];
+    auto step = c.Post(("/api/scenes/" + id + "/commands").c_str(), Json{{"command", "put a vase on the table"}}.dump(),
+                       "application/json");
+    ASSERT_TRUE(step && step->status == 200) << (step ? step->body : "no answer");
+    vase = Json::parse(step->body)["added"][0];
+    first.kill9();
+  }
+  EXPECT_TRUE(fs::exists(fs::path(folders.scenes) / id / "scene.json.journal"));
+  ServerProcess second({"--kb", kb_path_, "--scenes", folders.scenes, "--page", folders.page});
+  ASSERT_TRUE(second.ok()) << second.log();
+  httplib::Client c("127.0.0.1", second.port());
+  c.set_read_timeout(120, 0);
+  auto scene = c.Get(("/api/scenes/" + id).c_str());
+  ASSERT_TRUE(scene && scene->status == 200);
+  EXPECT_TRUE(hasObjectOfCategory(Json::parse(scene->body), "vase"));
+  auto session = c.Get(("/api/scenes/" + id + "/session").c_str());
+  ASSERT_TRUE(session);
+  EXPECT_EQ(Json::parse(session->body)["undo_depth"], 1);
+  auto undone = c.Post(("/api/scenes/" + id + "/undo").c_str(), "", "application/json");
+  ASSERT_TRUE(undone);
+  EXPECT_EQ(undone->status, 200);
+  EXPECT_EQ(Json::parse(undone->body)["removed"], Json::array({vase}));
+}
+
 TEST_F(ServeApi, LimitsRequestsPerClient) {
   Folders folders;
   ServerProcess limited({"--kb", kb_path_, "--scenes", folders.scenes, "--page", folders.page, "--rate", "2"});

@@ -105,6 +105,14 @@ int ServerProcess::stop() {
   return -1;
 }
 
+void ServerProcess::kill9() {
+  if (pid_ <= 0) return;
+  kill(pid_, SIGKILL);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  pid_ = -1;
+}
+
 int rawRequest(int port, const std::string& request, std::string* response) {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
   if (fd < 0) return -1;

@@ -23,6 +23,8 @@ class ServerProcess {
   std::string log() const;
   /// Sends SIGTERM and waits; returns the exit status (-1 when it did not exit normally).
   int stop();
+  /// Sends SIGKILL and waits: no chance to flush anything.
+  void kill9();
 
  private:
   int pid_ = -1;

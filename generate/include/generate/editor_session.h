@@ -18,6 +18,10 @@ namespace generate {
 
 struct SessionOptions {
   EditorOptions editor;
+  /// Rewrite SCENE.json after each command. The journal alone makes a command durable (recovery
+  /// replays it over the base), so a server that serves the scene from memory may turn this off
+  /// and call writeFiles() when it lets the session go.
+  bool json = true;
   bool glb = true;       ///< Rewrite SCENE.glb beside the JSON after each command.
   bool preview = false;  ///< Rewrite the PNG preview after each command.
 };
@@ -37,7 +41,7 @@ class EditSession {
   kb::Result<EditStep> apply(const std::string& command);
   /// Writes the current scene (JSON, and GLB/preview as configured) to another JSON path.
   kb::Result<std::vector<std::string>> saveAs(const std::string& path) const;
-  /// Rewrites the session's own files.
+  /// Rewrites the session's own files (the JSON always, GLB and preview as configured).
   kb::Result<std::vector<std::string>> writeFiles() const;
 
   const Editor& editor() const { return *editor_; }
@@ -45,6 +49,7 @@ class EditSession {
 
  private:
   EditSession(const kb::KnowledgeBase& kb, SessionOptions options) : kb_(kb), options_(options) {}
+  kb::Result<std::vector<std::string>> writeOutputs(const std::string& path, bool json) const;
   const kb::KnowledgeBase& kb_;
   SessionOptions options_;
   std::string scene_path_;

@@ -56,6 +56,9 @@ export class Viewer {
     this.planOrbit.enableRotate = false;
     this.planOrbit.screenSpacePanning = true;
     this.planOrbit.enabled = false;
+    // Frames are drawn only when something changed: software GL (and laptops) thank us.
+    this.dirty = true;
+    for (const c of [this.orbit, this.planOrbit]) c.addEventListener('change', () => this.invalidate());
 
     this.turner = new TransformControls(this.perspective, canvas);
     this.turner.setMode('rotate');
@@ -65,6 +68,7 @@ export class Viewer {
     this.turner.setRotationSnap(THREE.MathUtils.degToRad(15));
     this.turner.size = 0.8;
     this.turner.addEventListener('dragging-changed', (e) => this.onTurnDrag(e.value));
+    this.turner.addEventListener('change', () => this.invalidate());
     this.three.add(this.turner.getHelper());
 
     this.composer = new EffectComposer(this.renderer);
@@ -95,6 +99,10 @@ export class Viewer {
     this.renderer.setAnimationLoop(() => this.frame());
   }
 
+  invalidate() {
+    this.dirty = true;
+  }
+
   resize() {
     const w = this.canvas.clientWidth || 800, h = this.canvas.clientHeight || 600;
     this.renderer.setSize(w, h, false);
@@ -102,6 +110,7 @@ export class Viewer {
     this.perspective.aspect = w / h;
     this.perspective.updateProjectionMatrix();
     this.fitPlan();
+    this.invalidate();
   }
 
   /// Loads a GLB (an ArrayBuffer) in place of the current scene; keeps the view unless `reframe`.
@@ -158,6 +167,7 @@ export class Viewer {
     if (reframe || !this.framed) this.resetView();
     this.fitPlan();
     if (keep && this.objects.has(keep)) this.select(keep, false);
+    this.invalidate();
   }
 
   findNode(name) {
@@ -196,6 +206,7 @@ export class Viewer {
       this.orbit.target.copy(c);
     }
     this.orbit.update();
+    this.invalidate();
   }
 
   /// Moves the camera smoothly to a scene-frame camera {position, target} (the "look at" answer).
@@ -236,6 +247,7 @@ export class Viewer {
     this.outline.renderCamera = this.camera;
     this.turner.camera = this.camera;
     if (plan) this.fitPlan();
+    this.invalidate();
     return plan;
   }
 
@@ -249,8 +261,11 @@ export class Viewer {
   }
 
   frame() {
+    const flying = !!this.flight;
     if (this.flight) this.flight(performance.now());
-    (this.camera === this.plan ? this.planOrbit : this.orbit).update();
+    const moved = (this.camera === this.plan ? this.planOrbit : this.orbit).update();
+    if (!this.dirty && !moved && !flying) return;
+    this.dirty = false;
     this.cutWalls();
     this.composer.render();
   }
@@ -276,6 +291,7 @@ export class Viewer {
     const node = id ? this.objects.get(id) : null;
     this.selected = node ? id : null;
     this.outline.selectedObjects = node ? [node] : [];
+    this.invalidate();
     if (node && node.userData.support !== 'wall' && node.userData.support !== 'ceiling') this.turner.attach(node);
     else this.turner.detach();
     if (notify) this.hooks.onSelect?.(this.selected);
@@ -323,6 +339,7 @@ export class Viewer {
     this.drag.moved = true;
     const parent = this.drag.node.parent;
     this.drag.node.position.copy(parent.worldToLocal(world.clone()));
+    this.invalidate();
   }
 
   onPointerUp(event) {
@@ -334,7 +351,10 @@ export class Viewer {
       this.canvas.releasePointerCapture(event.pointerId);
       if (drag.moved && drag.target) {
         const s = toScene(drag.target);
-        this.hooks.onMove?.(drag.id, [s[0], s[1]], () => drag.node.position.copy(drag.local));
+        this.hooks.onMove?.(drag.id, [s[0], s[1]], () => {
+          drag.node.position.copy(drag.local);
+          this.invalidate();
+        });
         return;
       }
     }
@@ -356,7 +376,10 @@ export class Viewer {
     node.getWorldQuaternion(q);
     const yaw = new THREE.Euler().setFromQuaternion(q, 'YXZ').y;
     const start = this.turnStart;
-    this.hooks.onTurn?.(node.userData.name, yaw, () => node.quaternion.copy(start));
+    this.hooks.onTurn?.(node.userData.name, yaw, () => {
+      node.quaternion.copy(start);
+      this.invalidate();
+    });
   }
 
   /// A point of the canvas (client coordinates) where a click picks object `id`, or null: the

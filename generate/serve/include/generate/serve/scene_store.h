@@ -5,7 +5,7 @@
 // ID/scene.json.journal (the session's journal), ID/session.json (what the scene was made from
 // and the session's seed). IDs are scene_ids.h's, so a folder name is never taken from a client
 // unchecked. Sessions live in memory while used; the least recently used are dropped beyond a
-// limit and reopened (journal replayed) on the next request. Each session has its own mutex,
+// limit (their scene.json rewritten) and reopened (journal replayed) on the next request. Each session has its own mutex,
 // so sessions never see each other's state, and is bound to one engine of the pool.
 #pragma once
 
@@ -83,6 +83,11 @@ class SceneStore {
   kb::Result<std::shared_ptr<StudioSession>> find(const std::string& id);
   /// Forgets a scene, in memory and on disk. False when there was none.
   bool remove(const std::string& id);
+  /// Rewrites every live session's ID/scene.json (commands update only the journal, which is
+  /// what makes them durable; scene.json is brought up to date when a session is let go).
+  void flush();
+  /// Flushes.
+  ~SceneStore();
 
   size_t liveCount() const;
   const std::string& dir() const { return dir_; }
