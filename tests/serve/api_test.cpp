@@ -73,9 +73,9 @@ class ServeApi : public ::testing::Test {
     return r ? Json::parse(r->body, nullptr, false) : Json();
   }
   /// A new scene of kText (one sample); its id.
-  static std::string newScene(long long seed = 1) {
+  static std::string newScene(long long seed = 1, const std::string& text = kText) {
     int status = 0;
-    Json out = post("/api/scenes", {{"text", kText}, {"seed", seed}}, &status);
+    Json out = post("/api/scenes", {{"text", text}, {"seed", seed}}, &status);
     EXPECT_EQ(status, 201) << out.dump();
     return out.contains("samples") ? out["samples"][0]["id"].get<std::string>() : "";
   }
@@ -161,7 +161,7 @@ TEST_F(ServeApi, CommandsAnswerWithTheStepAndUndoRedoGoBackAndForth) {
 }
 
 TEST_F(ServeApi, MovingAnObjectChecksCollisionRoomAndSupport) {
-  const std::string id = newScene();
+  const std::string id = newScene(1, "There is a dining table with a plate and two chairs.");
   Json scene = get("/api/scenes/" + id);
   const Json* table = nullptr;
   const Json* other = nullptr;
