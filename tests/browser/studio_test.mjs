@@ -158,7 +158,9 @@ try {
   console.error(`FAILED at ${elapsed()}: ${e.message}`);
 } finally {
   if (browser) await browser.close();
+  const exited = new Promise((resolve) => server.once('exit', resolve));
   server.kill('SIGTERM');
+  await Promise.race([exited, new Promise((resolve) => setTimeout(resolve, 10000))]);
   fs.rmSync(scenes, { recursive: true, force: true });
 }
 process.exit(failed ? 1 : 0);

@@ -1,7 +1,7 @@
 // The 3D view: a three.js scene showing one studio scene's GLB (scene_glb.h's node tree),
 // orbit/pan/zoom, walls between the camera and the room cut away, shadows and image-based
-// light, click to select (an outline), drag to move over the support, a ring to turn, a
-// top-down plan view, and camera moves for "look at".
+// light, click to select (the outline of its box, drawn over everything), drag to move over
+// the support, a ring to turn, a top-down plan view, and camera moves for "look at".
 //
 // Frames: the GLB is +Y up; the scene's JSON is +Z up; scene (x, y, z) = three (x, -z, y) and a
 // scene yaw is a turn about three's +Y by the same angle.
@@ -10,10 +10,6 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
-import { EffectComposer } from 'three/addons/postprocessing/EffectComposer.js';
-import { RenderPass } from 'three/addons/postprocessing/RenderPass.js';
-import { OutlinePass } from 'three/addons/postprocessing/OutlinePass.js';
-import { OutputPass } from 'three/addons/postprocessing/OutputPass.js';
 
 export const toThree = (p) => new THREE.Vector3(p[0], p[2], -p[1]);
 export const toScene = (v) => [v.x, -v.z, v.y];
@@ -27,7 +23,7 @@ export class Viewer {
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.shadowMap.enabled = true;
-    this.renderer.shadowMap.type = THREE.PCFSoftShadowMap;
+    this.renderer.shadowMap.type = THREE.PCFShadowMap;
     this.renderer.toneMapping = THREE.ACESFilmicToneMapping;
     this.renderer.toneMappingExposure = 1.0;
 
@@ -71,16 +67,13 @@ export class Viewer {
     this.turner.addEventListener('change', () => this.invalidate());
     this.three.add(this.turner.getHelper());
 
-    this.composer = new EffectComposer(this.renderer);
-    this.renderPass = new RenderPass(this.three, this.camera);
-    this.outline = new OutlinePass(new THREE.Vector2(256, 256), this.three, this.camera);
-    this.outline.visibleEdgeColor.set(0xff7a1a);
-    this.outline.hiddenEdgeColor.set(0x8a4a1a);
-    this.outline.edgeStrength = 4;
-    this.outline.edgeThickness = 1.5;
-    this.composer.addPass(this.renderPass);
-    this.composer.addPass(this.outline);
-    this.composer.addPass(new OutputPass());
+    // The selection's outline: the edges of its box, a child of its node, drawn on top.
+    this.outline = new THREE.LineSegments(
+      new THREE.EdgesGeometry(new THREE.BoxGeometry(1, 1, 1)),
+      new THREE.LineBasicMaterial({ color: 0xff6a00, depthTest: false, transparent: true, opacity: 0.95 }),
+    );
+    this.outline.renderOrder = 10;
+    this.outline.name = 'selection-outline';
 
     this.loader = new GLTFLoader();
     this.root = null;       // the loaded gltf.scene
@@ -106,7 +99,6 @@ export class Viewer {
   resize() {
     const w = this.canvas.clientWidth || 800, h = this.canvas.clientHeight || 600;
     this.renderer.setSize(w, h, false);
-    this.composer.setSize(w, h);
     this.perspective.aspect = w / h;
     this.perspective.updateProjectionMatrix();
     this.fitPlan();
@@ -243,8 +235,6 @@ export class Viewer {
     this.camera = plan ? this.plan : this.perspective;
     this.orbit.enabled = !plan;
     this.planOrbit.enabled = plan;
-    this.renderPass.camera = this.camera;
-    this.outline.renderCamera = this.camera;
     this.turner.camera = this.camera;
     if (plan) this.fitPlan();
     this.invalidate();
@@ -267,7 +257,7 @@ export class Viewer {
     if (!this.dirty && !moved && !flying) return;
     this.dirty = false;
     this.cutWalls();
-    this.composer.render();
+    this.renderer.render(this.three, this.camera);
   }
 
   // --- Selection, drag and turn ------------------------------------------------------------
@@ -290,7 +280,14 @@ export class Viewer {
   select(id, notify = true) {
     const node = id ? this.objects.get(id) : null;
     this.selected = node ? id : null;
-    this.outline.selectedObjects = node ? [node] : [];
+    this.outline.removeFromParent();
+    if (node) {
+      // size_m is the scene's (width, depth, height): three's (x, z, y) in the node's frame.
+      const [w, d, h] = node.userData.size_m || [0.2, 0.2, 0.2];
+      this.outline.scale.set(w + 0.02, h + 0.02, d + 0.02);
+      this.outline.position.set(0, h / 2, 0);
+      node.add(this.outline);
+    }
     this.invalidate();
     if (node && node.userData.support !== 'wall' && node.userData.support !== 'ceiling') this.turner.attach(node);
     else this.turner.detach();
