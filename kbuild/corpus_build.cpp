@@ -284,7 +284,7 @@ kb::Status checkNothingLost(const CorpusBuildSummary& summary, const CorpusBuild
                             int scenes) {
   if (scenes == 0) {
     return kb::fail("no scene could be read from the corpus inputs; the problems:" +
-                    listIssues(summary.issues, 20));
+                    listIssues(summary.issues, options.problems_listed));
   }
   if (options.allow_shrink) return kb::ok();
   std::string why;

@@ -575,7 +575,7 @@ int previousModelCount(const std::string& kb_path) {
 kb::Status checkNothingLost(const ModelImportSummary& summary, const ModelImportOptions& options) {
   if (summary.imported == 0) {
     return kb::fail("nothing to import: no model could be read from the inputs; the problems:" +
-                    listIssues(summary.issues, 20));
+                    listIssues(summary.issues, options.problems_listed));
   }
   if (options.allow_shrink) return kb::ok();
   std::string why;

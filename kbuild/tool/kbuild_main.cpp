@@ -5,6 +5,7 @@
 // but --strict and some model or input was skipped.
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 
@@ -143,6 +144,8 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
+  if (build_verbose) build_options.problems_listed = SIZE_MAX;
+  if (verbose) options.problems_listed = SIZE_MAX;
   if (*build) {
     auto built = kbuild::buildPriors(build_options);
     if (!built) {

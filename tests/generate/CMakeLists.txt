@@ -15,6 +15,7 @@ add_executable(generate_tests
   render_test.cpp
   editor_test.cpp
   edit_session_test.cpp
+  generation_faults_test.cpp
   real_kb.cpp
   model_fixture.cpp
   generation_test.cpp

@@ -30,6 +30,8 @@ struct CorpusBuildOptions {
   /// Write the KB even when an input failed or fewer scenes were read than the priors being
   /// replaced were mined from.
   bool allow_shrink = false;
+  /// How many problems an error lists when nothing could be imported (the rest are counted).
+  size_t problems_listed = 20;
 };
 
 struct CorpusBuildSummary {

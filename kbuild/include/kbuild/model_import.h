@@ -33,6 +33,8 @@ struct ModelImportOptions {
   /// Write the KB even when an input failed or the library would hold fewer models than the
   /// KB it replaces.
   bool allow_shrink = false;
+  /// How many problems an error lists when nothing could be imported (the rest are counted).
+  size_t problems_listed = 20;
   ProgressFn on_progress;    ///< Optional.
 };
 
