@@ -215,6 +215,27 @@ TEST_F(SessionFaults, ATornLastLineIsCutOffSoTheNextCommandCanBeReplayed) {
   EXPECT_EQ((*reopened)->editor().history().size(), 2u);
 }
 
+TEST_F(SessionFaults, AModelTheKbLacksIsReportedAndKeptWhenTheSceneIsSaved) {
+  auto scene = generate::readSceneFile(scene_path_);
+  ASSERT_TRUE(scene.ok());
+  ASSERT_FALSE(scene->objects.empty());
+  scene->objects.back().model_id = "sh3f:Gone#lamp";
+  const std::string changed = scene->objects.back().id;
+  ASSERT_TRUE(generate::writeSceneFile(*scene, scene_path_).ok());
+  std::vector<std::string> notes;
+  auto session = open(&notes);
+  ASSERT_TRUE(session.ok()) << session.error().message;
+  bool reported = false;
+  for (const std::string& n : notes) reported = reported || n.find("sh3f:Gone#lamp") != std::string::npos;
+  EXPECT_TRUE(reported) << "the missing model was not reported";
+  ASSERT_TRUE((*session)->apply("add a plant").ok());
+  auto saved = generate::readSceneFile(scene_path_);
+  ASSERT_TRUE(saved.ok());
+  const generate::SceneObject* object = saved->find(changed);
+  ASSERT_NE(object, nullptr);
+  EXPECT_EQ(object->model_id, "sh3f:Gone#lamp") << "the model id was dropped on save";
+}
+
 TEST_F(SessionFaults, SavingIntoAFolderThatDoesNotExistIsAnErrorAndCreatesNothing) {
   auto session = openOrFail();
   ASSERT_TRUE(session);

@@ -98,6 +98,19 @@ TEST(Tools, ArgumentsThatAreNotUtf8AreRefusedWithTheirBytePosition) {
   EXPECT_EQ(models.status, 2) << models.output;
 }
 
+TEST(Tools, ACatalogWhoseFileNameIsNotUtf8FailsAsAnInputNamingTheByte) {
+  kbtest::TempDir dir;
+  const std::string kb = smallKb(dir);
+  const fs::path folder = dir.path() / "catalogs";
+  fs::create_directories(folder);
+  fs::copy_file(dir.path() / "c.sh3f", folder / "good.sh3f");
+  fs::copy_file(dir.path() / "c.sh3f", folder / "caf\xe9.sh3f");
+  ToolRun r = run(bin("kbuild") + " models " + folder.string() + " --kb " + kb + " --quiet");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("not valid UTF-8"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rename it"), std::string::npos) << r.output;
+}
+
 TEST(Tools, ACorruptedKbIsAnErrorAndKbCheckListsTheProblems) {
   kbtest::TempDir dir;
   const std::string kb = smallKb(dir);
