@@ -12,8 +12,9 @@ namespace generate {
 
 namespace {
 
-const std::string kAdvice = "ask for 1 to " + std::to_string(kMaxObjectsPerCategory) + " of a kind and at most " +
-                            std::to_string(kMaxObjectsPerScene) + " objects in a scene";
+const std::string kAdvice = "ask for 1 to " + std::to_string(kMaxObjectsPerCategory) +
+                            " of a kind and at most " + std::to_string(kMaxObjectsPerScene) +
+                            " objects in a scene";
 
 bool isDigit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
 
@@ -24,7 +25,8 @@ std::string numberWithWord(const std::string& text, size_t begin) {
   size_t word_begin = end;
   while (word_begin < text.size() && text[word_begin] == ' ') ++word_begin;
   size_t word_end = word_begin;
-  while (word_end < text.size() && std::isalpha(static_cast<unsigned char>(text[word_end]))) ++word_end;
+  while (word_end < text.size() && std::isalpha(static_cast<unsigned char>(text[word_end])))
+    ++word_end;
   return text.substr(begin, word_end > word_begin ? word_end - begin : end - begin);
 }
 
@@ -45,7 +47,8 @@ kb::Status checkDigits(const std::string& text) {
     for (size_t k = 0; k < sentence.tokens.size(); ++k) {
       const std::string& word = sentence.tokens[k].text;
       if (word.empty() || word.find_first_not_of("0123456789") != std::string::npos) continue;
-      const std::string next = k + 1 < sentence.tokens.size() ? " " + sentence.tokens[k + 1].text : "";
+      const std::string next =
+          k + 1 < sentence.tokens.size() ? " " + sentence.tokens[k + 1].text : "";
       if (word.find_first_not_of('0') == std::string::npos) {
         return kb::fail("'" + word + next + "': a count must be at least 1; " + kAdvice);
       }
@@ -63,11 +66,13 @@ struct CategoryCount {
   std::string words;
 };
 
-void count(const ObjectSpec& o, std::map<std::string, CategoryCount>& by_category, std::set<std::string>& seen) {
+void count(const ObjectSpec& o, std::map<std::string, CategoryCount>& by_category,
+           std::set<std::string>& seen) {
   if (!o.id.empty() && !seen.insert(o.id).second) return;  // one object named twice
   CategoryCount& c = by_category[o.category];
   c.n += o.count.n;
-  if (c.words.empty()) c.words = std::to_string(o.count.n) + " " + (o.word.empty() ? o.category : o.word);
+  if (c.words.empty())
+    c.words = std::to_string(o.count.n) + " " + (o.word.empty() ? o.category : o.word);
 }
 
 }  // namespace
@@ -87,15 +92,18 @@ kb::Status checkCounts(const ParsedText& parsed, const std::string& text, int ob
   long long total = objects_in_scene;
   for (const auto& [category, c] : by_category) {
     if (c.n > kMaxObjectsPerCategory) {
-      return kb::fail("'" + c.words + "': more than " + std::to_string(kMaxObjectsPerCategory) + " of one kind; " +
-                      kAdvice);
+      return kb::fail("'" + c.words + "': more than " + std::to_string(kMaxObjectsPerCategory) +
+                      " of one kind; " + kAdvice);
     }
     total += c.n;
   }
   if (total > kMaxObjectsPerScene) {
     return kb::fail("that makes " + std::to_string(total) + " objects" +
-                    (objects_in_scene > 0 ? " with the " + std::to_string(objects_in_scene) + " already in the scene" : "") +
-                    ", more than " + std::to_string(kMaxObjectsPerScene) + " in one scene; " + kAdvice);
+                    (objects_in_scene > 0
+                         ? " with the " + std::to_string(objects_in_scene) + " already in the scene"
+                         : "") +
+                    ", more than " + std::to_string(kMaxObjectsPerScene) + " in one scene; " +
+                    kAdvice);
   }
   return kb::ok();
 }

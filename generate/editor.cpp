@@ -90,7 +90,8 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
     if (!w.suggestions.empty()) message += "; did you mean " + w.suggestions.front() + "?";
     return kb::fail(message + "; nothing changed");
   }
-  if (kb::Status s = checkCounts(*parsed, command, static_cast<int>(state_.scene.objects.size())); !s) {
+  if (kb::Status s = checkCounts(*parsed, command, static_cast<int>(state_.scene.objects.size()));
+      !s) {
     return kb::fail(s.error().message + "; nothing changed");
   }
   // Phase: operations in order on a copy; the first failure discards the copy.

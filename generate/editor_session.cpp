@@ -26,7 +26,8 @@ std::string startAfresh(const std::string& scene_path) {
 
 // A note for each model the scene names that this KB does not hold: they are drawn and laid
 // out as boxes, and their ids are kept in the file.
-void noteUnknownModels(const Scene& scene, const kb::KnowledgeBase& kb, std::vector<std::string>* notes) {
+void noteUnknownModels(const Scene& scene, const kb::KnowledgeBase& kb,
+                       std::vector<std::string>* notes) {
   if (!notes) return;
   for (const SceneObject& o : scene.objects) {
     if (o.model_id.empty()) continue;
@@ -62,9 +63,12 @@ kb::Status EditSession::checkSceneFile(const Journal& journal) const {
                                  ? journal.entries[journal.entries.size() - 2].scene_digest
                                  : journal.base_digest;
   if (digest == last.scene_digest || digest == before) return kb::ok();
-  return kb::fail(scene_path_ + " was changed outside this editing session: it is neither the scene of its "
-                  "journal's last step nor the one before, so replaying the journal would overwrite it; " +
-                  startAfresh(scene_path_) + ", or delete " + scene_path_ + " to recover the journaled session");
+  return kb::fail(
+      scene_path_ +
+      " was changed outside this editing session: it is neither the scene of its "
+      "journal's last step nor the one before, so replaying the journal would overwrite it; " +
+      startAfresh(scene_path_) + ", or delete " + scene_path_ +
+      " to recover the journaled session");
 }
 
 // Replays a journal over the base; the scene files are rewritten with the result.
@@ -73,8 +77,10 @@ kb::Status EditSession::recover(const Journal& journal, std::vector<std::string>
   auto scene = readSceneFile(base);
   if (!scene) return scene.error();
   if (journal.has_header && digestOf(*scene) != journal.base_digest) {
-    return kb::fail(journal_path + " does not belong to " + base + " (the base was replaced after the journal "
-                    "was started); " + startAfresh(scene_path_));
+    return kb::fail(journal_path + " does not belong to " + base +
+                    " (the base was replaced after the journal "
+                    "was started); " +
+                    startAfresh(scene_path_));
   }
   if (kb::Status s = checkSceneFile(journal); !s) return s;
   editor_ = std::make_unique<Editor>(kb_, parser_, std::move(scene).value(), options_.editor);
@@ -82,18 +88,22 @@ kb::Status EditSession::recover(const Journal& journal, std::vector<std::string>
     auto step = editor_->apply(e.command);
     if (!step) {
       return kb::fail(journal_path + ": step " + std::to_string(e.step) + " (\"" + e.command +
-                      "\") no longer applies: " + step.error().message + " (the KB or the editor changed); " +
-                      startAfresh(scene_path_));
+                      "\") no longer applies: " + step.error().message +
+                      " (the KB or the editor changed); " + startAfresh(scene_path_));
     }
   }
-  if (!journal.entries.back().scene_digest.empty() && digestOf(editor_->scene()) != journal.entries.back().scene_digest) {
-    if (notes) notes->push_back("note: the replayed scene differs from the one journaled (the KB or the editor changed)");
+  if (!journal.entries.back().scene_digest.empty() &&
+      digestOf(editor_->scene()) != journal.entries.back().scene_digest) {
+    if (notes)
+      notes->push_back(
+          "note: the replayed scene differs from the one journaled (the KB or the editor changed)");
   }
   if (journal.torn) {
     if (kb::Status s = cutJournal(journal_path, journal.good_bytes); !s) return s;
   }
   journaled_ = static_cast<long long>(journal.entries.size());
-  if (notes) notes->push_back("recovered " + std::to_string(journal.entries.size()) + " journaled commands");
+  if (notes)
+    notes->push_back("recovered " + std::to_string(journal.entries.size()) + " journaled commands");
   auto written = writeFiles();
   if (!written) return written.error();
   return kb::ok();
@@ -112,9 +122,10 @@ kb::Result<std::unique_ptr<EditSession>> EditSession::open(const std::string& sc
   auto journal = has_journal ? readJournal(journal_path, notes) : kb::Result<Journal>(Journal{});
   if (!journal) return journal.error();
   if (!journal->entries.empty() && !has_base) {
-    return kb::fail(journal_path + " holds " + std::to_string(journal->entries.size()) + " commands but " + base +
-                    ", the scene they start from, is missing, so they cannot be replayed; to edit " +
-                    scene_path + " as it is now, delete " + journal_path);
+    return kb::fail(
+        journal_path + " holds " + std::to_string(journal->entries.size()) + " commands but " +
+        base + ", the scene they start from, is missing, so they cannot be replayed; to edit " +
+        scene_path + " as it is now, delete " + journal_path);
   }
   if (!journal->entries.empty()) {
     if (kb::Status s = session->recover(*journal, notes); !s) return s.error();
@@ -125,8 +136,8 @@ kb::Result<std::unique_ptr<EditSession>> EditSession::open(const std::string& sc
   auto scene = readSceneFile(scene_path);
   if (!scene) return scene.error();
   if (has_journal && journal->has_header && notes && digestOf(*scene) != journal->base_digest) {
-    notes->push_back(journal_path + " holds no command and " + scene_path + " changed since it was started; editing " +
-                     scene_path + " as it is");
+    notes->push_back(journal_path + " holds no command and " + scene_path +
+                     " changed since it was started; editing " + scene_path + " as it is");
   }
   if (kb::Status s = session->startFresh(std::move(scene).value()); !s) return s.error();
   noteUnknownModels(session->editor_->scene(), kb, notes);
@@ -154,8 +165,9 @@ kb::Result<EditStep> EditSession::apply(const std::string& command) {
   // Phase: replace the files. The command is durable now; a failed rename is repaired by the
   // next command or the next open, which rewrite them.
   if (kb::Status s = staged.commit(); !s) {
-    step->messages.push_back("note: the command is journaled, but " + s.error().message +
-                             "; the files are rewritten by the next command or when the scene is opened again");
+    step->messages.push_back(
+        "note: the command is journaled, but " + s.error().message +
+        "; the files are rewritten by the next command or when the scene is opened again");
   }
   return step;
 }

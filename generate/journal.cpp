@@ -45,16 +45,20 @@ kb::Status appendLine(int fd, const std::string& line, off_t size_before, const 
 
 // One command line, checked. Returns an error message or "".
 std::string readEntry(const nlohmann::json& j, long long expected, JournalEntry& e) {
-  if (!j.is_object() || !j.contains("command") || !j["command"].is_string()) return "not a journal line";
+  if (!j.is_object() || !j.contains("command") || !j["command"].is_string())
+    return "not a journal line";
   e.command = j["command"].get<std::string>();
   if (kb::Status s = kb::checkUtf8(e.command, "the command"); !s) return s.error().message;
-  e.step = j.contains("step") && j["step"].is_number_integer() ? j["step"].get<long long>() : expected;
+  e.step =
+      j.contains("step") && j["step"].is_number_integer() ? j["step"].get<long long>() : expected;
   if (j.contains("scene") && j["scene"].is_string()) e.scene_digest = j["scene"].get<std::string>();
   if (e.step == expected - 1) {
-    return "step " + std::to_string(e.step) + " again: the line repeats the one before it (a duplicated line)";
+    return "step " + std::to_string(e.step) +
+           " again: the line repeats the one before it (a duplicated line)";
   }
   if (e.step != expected) {
-    return "step " + std::to_string(e.step) + " where step " + std::to_string(expected) + " was expected";
+    return "step " + std::to_string(e.step) + " where step " + std::to_string(expected) +
+           " was expected";
   }
   return "";
 }
@@ -143,7 +147,8 @@ kb::Result<Journal> readJournal(const std::string& path, std::vector<std::string
     }
     JournalEntry e;
     const std::string problem =
-        j.is_discarded() ? "not a journal line" : readEntry(j, static_cast<long long>(out.entries.size()) + 1, e);
+        j.is_discarded() ? "not a journal line"
+                         : readEntry(j, static_cast<long long>(out.entries.size()) + 1, e);
     if (problem.empty()) {
       out.entries.push_back(std::move(e));
       out.good_bytes = lines[i].end;

@@ -49,7 +49,8 @@ kb::Result<std::unique_ptr<KbLock>> KbLock::acquire(const std::string& kb_path) 
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const std::string holder = holderOf(fd);
     ::close(fd);
-    return kb::fail(kb_path + ": another kbuild (" + holder + ") is writing this KB; wait for it to "
+    return kb::fail(kb_path + ": another kbuild (" + holder +
+                    ") is writing this KB; wait for it to "
                     "finish, then run again");
   }
   const std::string pid = std::to_string(::getpid()) + "\n";

@@ -560,12 +560,17 @@ std::vector<kb::ModelRecord> gatherResults(std::vector<WorkResult>& results, Imp
   return models;
 }
 
-// How many models the KB being replaced holds, or -1 when there is no readable KB there.
-int previousModelCount(const std::string& kb_path) {
+// How many models the KB being replaced holds, or -1 when there is no readable KB there (a
+// file that is there but cannot be read is noted: nothing of it is carried over).
+int previousModelCount(const std::string& kb_path, ImportIssues& notes) {
   std::error_code ec;
   if (!fs::exists(kb_path, ec)) return -1;
   auto old = kb::KnowledgeBase::open(kb_path);
-  if (!old) return -1;
+  if (!old) {
+    notes.push_back({kb_path, "", 0, old.error().message + "; it is replaced and none of its analyses or priors "
+                     "are carried over", false});
+    return -1;
+  }
   auto counts = (*old)->modelCount();
   return counts ? *counts : -1;
 }
@@ -656,7 +661,7 @@ kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
   std::vector<kb::ModelRecord> models = gatherResults(results, state);
 
   // Phase: the nothing-lost rule, then the write.
-  state.summary.previous_models = previousModelCount(options.kb_path);
+  state.summary.previous_models = previousModelCount(options.kb_path, state.summary.notes);
   if (kb::Status s = checkNothingLost(state.summary, options); !s) return s.error();
   KbContents contents = kbContents(std::move(models), state, vocab, options, store_dir, data_dir);
   if (kb::Status s = writeKb(options.kb_path, contents); !s) return s.error();

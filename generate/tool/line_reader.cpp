@@ -54,10 +54,23 @@ int decodedGetc(FILE*) {
   if (b0 == '\n' || b0 == '\r') g_position = 0;
   if (b0 < 0x80) return b0;
   int length = 0, low = 0x80, high = 0xBF, cp = 0;
-  if (b0 >= 0xC2 && b0 <= 0xDF) { length = 2; cp = b0 & 0x1F; }
-  else if (b0 >= 0xE0 && b0 <= 0xEF) { length = 3; cp = b0 & 0x0F; if (b0 == 0xE0) low = 0xA0; if (b0 == 0xED) high = 0x9F; }
-  else if (b0 >= 0xF0 && b0 <= 0xF4) { length = 4; cp = b0 & 0x07; if (b0 == 0xF0) low = 0x90; if (b0 == 0xF4) high = 0x8F; }
-  else { noteBad(b0, at); return 0xFFFD; }
+  if (b0 >= 0xC2 && b0 <= 0xDF) {
+    length = 2;
+    cp = b0 & 0x1F;
+  } else if (b0 >= 0xE0 && b0 <= 0xEF) {
+    length = 3;
+    cp = b0 & 0x0F;
+    if (b0 == 0xE0) low = 0xA0;
+    if (b0 == 0xED) high = 0x9F;
+  } else if (b0 >= 0xF0 && b0 <= 0xF4) {
+    length = 4;
+    cp = b0 & 0x07;
+    if (b0 == 0xF0) low = 0x90;
+    if (b0 == 0xF4) high = 0x8F;
+  } else {
+    noteBad(b0, at);
+    return 0xFFFD;
+  }
   for (int k = 1; k < length; ++k) {
     const int b = nextByte();
     if (b < 0 || b < (k == 1 ? low : 0x80) || b > (k == 1 ? high : 0xBF)) {

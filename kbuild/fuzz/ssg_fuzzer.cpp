@@ -17,7 +17,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   for (const kbuild::CorpusObject& o : scene->objects) {
-    if (!std::isfinite(o.position_m.x) || !std::isfinite(o.position_m.y) || !std::isfinite(o.position_m.z)) std::abort();
+    if (!std::isfinite(o.position_m.x) || !std::isfinite(o.position_m.y) ||
+        !std::isfinite(o.position_m.z))
+      std::abort();
   }
   return 0;
 }

@@ -44,7 +44,8 @@ class SessionFaults : public ::testing::Test {
   void SetUp() override {
     if (!realKb().kb) GTEST_SKIP() << "SKIPPED: " << realKb().why_not;
     scene_path_ = (dir_.path() / "scene.json").string();
-    ASSERT_TRUE(generate::writeSceneFile(generated("There is a desk with a lamp."), scene_path_).ok());
+    ASSERT_TRUE(
+        generate::writeSceneFile(generated("There is a desk with a lamp."), scene_path_).ok());
     options_.glb = false;
   }
   kb::Result<std::unique_ptr<EditSession>> open(std::vector<std::string>* notes = nullptr) {
@@ -92,7 +93,8 @@ TEST_F(SessionFaults, AFullDiskDuringAnEditLeavesNoTraceOfTheCommand) {
     FileSizeLimit full(4096);
     auto step = session->apply("add a plant");
     ASSERT_FALSE(step.ok()) << "the command was acknowledged on a full disk";
-    EXPECT_NE(step.error().message.find("nothing changed"), std::string::npos) << step.error().message;
+    EXPECT_NE(step.error().message.find("nothing changed"), std::string::npos)
+        << step.error().message;
   }
   EXPECT_EQ(fileText(scene_path_), scene_before);
   EXPECT_EQ(fileText(journal()), journal_before) << "a command that was not done is in the journal";
@@ -135,7 +137,8 @@ TEST_F(SessionFaults, AJournalWhoseBaseIsMissingIsRefusedWithWhatToDelete) {
   auto reopened = open();
   ASSERT_FALSE(reopened.ok()) << "a journal without its base was ignored";
   EXPECT_NE(reopened.error().message.find(".base"), std::string::npos) << reopened.error().message;
-  EXPECT_NE(reopened.error().message.find("delete " + journal()), std::string::npos) << reopened.error().message;
+  EXPECT_NE(reopened.error().message.find("delete " + journal()), std::string::npos)
+      << reopened.error().message;
 }
 
 TEST_F(SessionFaults, AJournalThatDoesNotBelongToItsBaseIsRefused) {
@@ -147,7 +150,8 @@ TEST_F(SessionFaults, AJournalThatDoesNotBelongToItsBaseIsRefused) {
   ASSERT_TRUE(generate::writeSceneFile(generated("There is a bed."), base()).ok());
   auto reopened = open();
   ASSERT_FALSE(reopened.ok());
-  EXPECT_NE(reopened.error().message.find("does not belong"), std::string::npos) << reopened.error().message;
+  EXPECT_NE(reopened.error().message.find("does not belong"), std::string::npos)
+      << reopened.error().message;
 }
 
 TEST_F(SessionFaults, ASceneChangedOutsideTheSessionIsNeverOverwrittenByTheJournal) {
@@ -161,7 +165,8 @@ TEST_F(SessionFaults, ASceneChangedOutsideTheSessionIsNeverOverwrittenByTheJourn
   const std::string before = fileText(scene_path_);
   auto reopened = open();
   ASSERT_FALSE(reopened.ok());
-  EXPECT_NE(reopened.error().message.find("changed outside"), std::string::npos) << reopened.error().message;
+  EXPECT_NE(reopened.error().message.find("changed outside"), std::string::npos)
+      << reopened.error().message;
   EXPECT_EQ(fileText(scene_path_), before);
 }
 
@@ -194,7 +199,8 @@ TEST_F(SessionFaults, ADuplicatedJournalLineIsRefusedNotReplayed) {
   std::ofstream(journal(), std::ios::trunc | std::ios::binary) << text;
   auto reopened = open();
   ASSERT_FALSE(reopened.ok());
-  EXPECT_NE(reopened.error().message.find("duplicated"), std::string::npos) << reopened.error().message;
+  EXPECT_NE(reopened.error().message.find("duplicated"), std::string::npos)
+      << reopened.error().message;
   EXPECT_NE(reopened.error().message.find(":4:"), std::string::npos) << reopened.error().message;
 }
 
@@ -226,7 +232,8 @@ TEST_F(SessionFaults, AModelTheKbLacksIsReportedAndKeptWhenTheSceneIsSaved) {
   auto session = open(&notes);
   ASSERT_TRUE(session.ok()) << session.error().message;
   bool reported = false;
-  for (const std::string& n : notes) reported = reported || n.find("sh3f:Gone#lamp") != std::string::npos;
+  for (const std::string& n : notes)
+    reported = reported || n.find("sh3f:Gone#lamp") != std::string::npos;
   EXPECT_TRUE(reported) << "the missing model was not reported";
   ASSERT_TRUE((*session)->apply("add a plant").ok());
   auto saved = generate::readSceneFile(scene_path_);
@@ -242,7 +249,8 @@ TEST_F(SessionFaults, SavingIntoAFolderThatDoesNotExistIsAnErrorAndCreatesNothin
   const fs::path missing = dir_.path() / "nonexistent" / "dir";
   auto saved = session->saveAs((missing / "x.json").string());
   ASSERT_FALSE(saved.ok());
-  EXPECT_NE(saved.error().message.find("no such folder"), std::string::npos) << saved.error().message;
+  EXPECT_NE(saved.error().message.find("no such folder"), std::string::npos)
+      << saved.error().message;
   EXPECT_FALSE(fs::exists(dir_.path() / "nonexistent"));
 }
 
@@ -258,12 +266,14 @@ TEST_F(SessionFaults, ACommandThatIsNotUtf8IsRefusedWithItsBytePosition) {
 TEST_F(SessionFaults, AddingMoreThanTheCountLimitIsRefusedNamingTheWordsAndTheLimit) {
   auto session = openOrFail();
   ASSERT_TRUE(session);
-  for (const char* command : {"add 1000000 chairs", "add -3 chairs", "add 0 chairs", "add 101 chairs"}) {
+  for (const char* command :
+       {"add 1000000 chairs", "add -3 chairs", "add 0 chairs", "add 101 chairs"}) {
     const auto started = std::chrono::steady_clock::now();
     auto step = session->apply(command);
     ASSERT_FALSE(step.ok()) << command;
     EXPECT_NE(step.error().message.find("chairs"), std::string::npos) << step.error().message;
-    EXPECT_NE(step.error().message.find(std::to_string(generate::kMaxObjectsPerCategory)), std::string::npos)
+    EXPECT_NE(step.error().message.find(std::to_string(generate::kMaxObjectsPerCategory)),
+              std::string::npos)
         << step.error().message;
     EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(5)) << command;
   }
@@ -274,8 +284,8 @@ TEST_F(SessionFaults, AddingMoreThanTheCountLimitIsRefusedNamingTheWordsAndTheLi
 std::string tool() { return std::string(SCENESEER_BIN_DIR) + "/generate"; }
 
 TEST_F(SessionFaults, EditToolRefusesInvalidBytesFromAPipeWithoutCrashing) {
-  const std::string cmd = "printf '\\375\\244\\273\\257\\237\\246\\nshow\\n' | " + tool() + " edit " + scene_path_ +
-                          " --kb " + kbtest::realKbPath();
+  const std::string cmd = "printf '\\375\\244\\273\\257\\237\\246\\nshow\\n' | " + tool() +
+                          " edit " + scene_path_ + " --kb " + kbtest::realKbPath();
   kbtest::ToolRun r = kbtest::runTool(cmd);
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("not valid UTF-8: byte 1 (0xFD)"), std::string::npos) << r.output;
@@ -299,8 +309,10 @@ TEST_F(SessionFaults, EditToolRefusesInvalidBytesOnATerminalWithoutCrashing) {
     fcntl(master, F_SETFL, O_NONBLOCK);
     while (std::chrono::steady_clock::now() < deadline && output.find(until) == std::string::npos) {
       ssize_t n = read(master, buffer, sizeof buffer);
-      if (n > 0) output.append(buffer, static_cast<size_t>(n));
-      else std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (n > 0)
+        output.append(buffer, static_cast<size_t>(n));
+      else
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   };
   readFor(std::chrono::seconds(60), "edit> ");
@@ -312,7 +324,8 @@ TEST_F(SessionFaults, EditToolRefusesInvalidBytesOnATerminalWithoutCrashing) {
   int status = 0;
   waitpid(pid, &status, 0);
   close(master);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status << ": " << output;
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      << "status " << status << ": " << output;
   EXPECT_NE(output.find("not valid UTF-8: byte 1 (0xFD)"), std::string::npos) << output;
 }
 

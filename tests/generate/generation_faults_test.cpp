@@ -29,15 +29,19 @@ std::string tool() { return std::string(SCENESEER_BIN_DIR) + "/generate"; }
 TEST(GenerationFaults, CountsPastTheLimitsOrBelowOneAreRefusedAtOnceNamingTheWords) {
   REQUIRE_REAL_KB();
   const std::pair<const char*, const char*> cases[] = {
-      {"There are 1000000 chairs.", "1000000 chairs"}, {"There are -3 chairs.", "-3 chairs"},
-      {"There are 0 chairs.", "0 chairs"},             {"There are 99999999999 chairs.", "99999999999 chairs"},
-      {"There are 101 chairs.", "101 chairs"},         {"There are 90 chairs and 90 tables and 90 lamps and 90 plants.", "360"}};
+      {"There are 1000000 chairs.", "1000000 chairs"},
+      {"There are -3 chairs.", "-3 chairs"},
+      {"There are 0 chairs.", "0 chairs"},
+      {"There are 99999999999 chairs.", "99999999999 chairs"},
+      {"There are 101 chairs.", "101 chairs"},
+      {"There are 90 chairs and 90 tables and 90 lamps and 90 plants.", "360"}};
   for (const auto& [text, words] : cases) {
     const auto started = std::chrono::steady_clock::now();
     auto scene = generateFrom(text);
     ASSERT_FALSE(scene.ok()) << text;
     EXPECT_NE(scene.error().message.find(words), std::string::npos) << scene.error().message;
-    EXPECT_NE(scene.error().message.find(std::to_string(generate::kMaxObjectsPerCategory)), std::string::npos)
+    EXPECT_NE(scene.error().message.find(std::to_string(generate::kMaxObjectsPerCategory)),
+              std::string::npos)
         << scene.error().message;
     EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(5)) << text;
   }
@@ -54,7 +58,8 @@ void corruptTable(const std::string& kb_path, const std::string& table) {
     auto st = (*db)->prepare("SELECT pageno FROM dbstat WHERE name = ? ORDER BY pageno");
     ASSERT_TRUE(st.ok()) << st.error().message;
     st->bind(1, table);
-    for (auto row = st->step(); row.ok() && row.value(); row = st->step()) pages.push_back(st->integer(0));
+    for (auto row = st->step(); row.ok() && row.value(); row = st->step())
+      pages.push_back(st->integer(0));
   }
   ASSERT_GT(pages.size(), 2u);
   std::fstream f(kb_path, std::ios::in | std::ios::out | std::ios::binary);

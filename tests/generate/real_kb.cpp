@@ -36,7 +36,8 @@ RealKb& realKb() {
       return r;
     }
     r->kb = std::move(opened).value();
-    auto lexicon = generate::makeStandardLexicon(r->kb->taxonomy(), generate::defaultLexiconPaths());
+    auto lexicon =
+        generate::makeStandardLexicon(r->kb->taxonomy(), generate::defaultLexiconPaths());
     if (!lexicon) {
       r->why_not = lexicon.error().message;
       r->kb.reset();

@@ -29,7 +29,7 @@ generate::Scene generated(const std::string& text, long long seed = 1);
 
 }  // namespace kbtest
 
-#define REQUIRE_REAL_KB()                                                               \
-  do {                                                                                  \
+#define REQUIRE_REAL_KB()                                                              \
+  do {                                                                                 \
     if (!kbtest::realKb().kb) GTEST_SKIP() << "SKIPPED: " << kbtest::realKb().why_not; \
   } while (0)

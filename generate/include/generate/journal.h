@@ -33,8 +33,8 @@ struct Journal {
   std::string base_digest;  ///< From the header; empty for a journal without one.
   bool has_header = false;
   std::vector<JournalEntry> entries;
-  bool torn = false;       ///< A torn last line was ignored.
-  size_t good_bytes = 0;   ///< Length of the file up to the end of the last good line.
+  bool torn = false;      ///< A torn last line was ignored.
+  size_t good_bytes = 0;  ///< Length of the file up to the end of the last good line.
 };
 
 /// SCENE.json.journal and SCENE.json.base for a scene file path.
