@@ -102,6 +102,7 @@ int main(int argc, char** argv) {
     options.inputs = corpora;
     options.kb_path = copy.string();
     options.replicate = scale;
+    options.allow_shrink = true;  // a copy: its priors may come from another corpus
     std::vector<double> total, read, mine, written;
     long rss = 0;
     int scenes = 0;
