@@ -280,8 +280,9 @@ kb::Result<std::vector<CatalogEntry>> parseCatalogProperties(std::string_view by
     const std::string_view value = property.value;
     const std::string label = property.key;
 
+    const int entry_number = number;  // lambdas may not capture structured bindings (clang 14)
     auto issue = [&](const std::string& message) {
-      issues.push_back({file, entry.id.empty() ? "#" + std::to_string(number) : entry.id,
+      issues.push_back({file, entry.id.empty() ? "#" + std::to_string(entry_number) : entry.id,
                         property.line, message, false});
     };
     auto length = [&](bool positive) -> std::optional<double> {
@@ -394,10 +395,11 @@ kb::Result<std::vector<CatalogEntry>> parseCatalogProperties(std::string_view by
     CatalogEntry& entry = draft.entry;
     if (entry.id.empty()) entry.id = id_prefix + "#" + std::to_string(number);
     std::string missing;
+    const int entry_number = number;  // lambdas may not capture structured bindings (clang 14)
     auto need = [&](bool present, const char* key) {
       if (present) return;
       if (!missing.empty()) missing += ", ";
-      missing += std::string(key) + "#" + std::to_string(number);
+      missing += std::string(key) + "#" + std::to_string(entry_number);
     };
     need(draft.has_name, "name");
     need(draft.has_model, "model");
