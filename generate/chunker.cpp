@@ -166,8 +166,12 @@ class Chunker {
     auto phrase = lexicon_.phraseAt(words_, i);
     // Pose verbs ("stands", "is placed") before copulas: the longer phrase wins.
     // ("Hang a painting" at the start of a clause is the command.)
+    // ("stacked" after a noun is a pose, before one a modifier: "stacked books".)
     if (phrase && hasKind(phrase->entries, PhraseKind::Pose) &&
-        !(hasKind(phrase->entries, PhraseKind::Verb) && atClauseStart())) {
+        !(hasKind(phrase->entries, PhraseKind::Verb) && atClauseStart()) &&
+        !(std::any_of(phrase->entries.begin(), phrase->entries.end(),
+                      [](const PhraseEntry& x) { return isAttributeKind(x.kind); }) &&
+          !afterMention())) {
       push(ItemKind::Pose, i, i + phrase->length);
       return i + phrase->length;
     }
@@ -185,6 +189,16 @@ class Chunker {
       push(ItemKind::With, i, i + 1);
       return i + 1;
     }
+    // "full of", "covered with", "stacked with": a "with" that says there are many.
+    if (phrase && !items_.empty()) {
+      const PhraseEntry* q = entryOf(phrase->entries, PhraseKind::Quantity);
+      const std::string& last = w(i + phrase->length - 1);
+      if (q && phrase->length > 1 && (word == "full" || last == "with" || last == "in")) {
+        push(ItemKind::With, i, i + phrase->length);
+        items_.back().entry = *q;
+        return i + phrase->length;
+      }
+    }
     if (word == "of") {
       push(ItemKind::Of, i, i + 1);
       return i + 1;
@@ -193,6 +207,10 @@ class Chunker {
         word == "themselves") {
       push(ItemKind::Pronoun, i, i + 1);
       return i + 1;
+    }
+    if (int n = pronounPhrase(i)) {
+      push(ItemKind::Pronoun, i, i + n);
+      return i + n;
     }
     if ((word == "this" || word == "that") && !npAble(i + 1, false)) {
       push(ItemKind::Pronoun, i, i + 1);
@@ -251,6 +269,42 @@ class Chunker {
 
   bool lastIsVerbFiller() const { return false; }
 
+  bool afterMention() const {
+    return !items_.empty() &&
+           (items_.back().kind == ItemKind::NounPhrase || items_.back().kind == ItemKind::Pronoun);
+  }
+
+  // Words standing for objects named before: "both", "each one", "the other one", "all of
+  // them", "these" (when no noun follows). The number of words, or 0.
+  int pronounPhrase(int i) const {
+    static const std::vector<std::vector<std::string>> kPhrases = {{"each", "other"},
+                                                                   {"one", "another"},
+                                                                   {"each", "of", "them"},
+                                                                   {"each", "of", "these"},
+                                                                   {"each", "of", "those"},
+                                                                   {"all", "of", "them"},
+                                                                   {"both", "of", "them"},
+                                                                   {"either", "of", "them"},
+                                                                   {"one", "of", "them"},
+                                                                   {"the", "other", "one"},
+                                                                   {"the", "other", "two"},
+                                                                   {"each", "one"},
+                                                                   {"either", "one"},
+                                                                   {"the", "others"},
+                                                                   {"the", "other"},
+                                                                   {"both"},
+                                                                   {"either"},
+                                                                   {"these"},
+                                                                   {"those"}};
+    for (const auto& phrase : kPhrases) {
+      const int n = static_cast<int>(phrase.size());
+      bool match = true;
+      for (int k = 0; k < n && match; ++k) match = w(i + k) == phrase[k];
+      if (match && !npAble(i + n, false) && !isDigits(w(i + n))) return n;
+    }
+    return 0;
+  }
+
   bool isAttributeWord(int i) const {
     auto phrase = lexicon_.phraseAt(words_, i);
     return phrase && std::any_of(phrase->entries.begin(), phrase->entries.end(),
@@ -286,6 +340,7 @@ class Chunker {
       if (category_word && grammar && after_noun)
         return i > 0 && lexicon_.category(words_, i - 1, i + 1).has_value();
       if (category_word) return true;
+      if (after_noun && hasKind(entries, PhraseKind::Pose)) return false;  // "books scattered on"
       if (attribute) {
         if (after_noun && only_attribute) return false;
         if (after_noun && hasKind(entries, PhraseKind::Spatial)) return false;
@@ -319,6 +374,7 @@ class Chunker {
       if (d == "all" || d == "each" || d == "every") {
         np.all = true;
         np.definite = true;
+        np.each = d != "all";
       }
       if (d == "another" || d == "other") np.definite = false;
       ++i;
@@ -341,8 +397,9 @@ class Chunker {
     bool seen_noun = false;
     while (npAble(i, seen_noun)) {
       auto phrase = lexicon_.phraseAt(words_, i);
+      // ("large" is in "large pan" but names nothing alone: still an attribute.)
       const bool attribute_only =
-          phrase && !lexicon_.isCategoryWord(w(i)) &&
+          phrase && !lexicon_.category(words_, i, i + 1) &&
           std::all_of(phrase->entries.begin(), phrase->entries.end(), [](const PhraseEntry& e) {
             return isAttributeKind(e.kind) || e.kind == PhraseKind::Ordinal;
           });
@@ -357,8 +414,18 @@ class Chunker {
     for (int k = begin; k < span_end; ++k) item.text += (k > begin ? " " : "") + words_[k];
     findHead(span_begin, span_end, np);
     if (!np.explicit_count) {
-      if (np.plural && !np.definite) np.count = Count{2, true};
-      if (np.plural && np.definite) np.count = Count{2, true};
+      if (np.plural) np.count = Count{2, true};
+      // "each armchair" with no armchairs named before: at least two of them.
+      if (np.each) np.count = Count{2, true};
+      // "full of books": many.
+      if (!items_.empty() && items_.back().kind == ItemKind::With &&
+          items_.back().entry.kind == PhraseKind::Quantity)
+        np.count = items_.back().entry.count;
+      // "stacked books", "scattered papers": a pile.
+      for (const auto& m : np.attributes.modifiers) {
+        if ((m == "stacked" || m == "scattered" || m == "piled") && np.count.n < 3)
+          np.count = Count{3, true};
+      }
     }
     item.np = std::move(np);
     if (span_begin == span_end) {
@@ -404,13 +471,14 @@ class Chunker {
       } else if (auto phrase = lexicon_.phraseAt(words_, e - 1);
                  phrase && hasKind(phrase->entries, PhraseKind::Part)) {
         np.part = true;
+      } else if (isAttributeWord(e - 1)) {
+        // "red", "dark wood": a colour or material word is no object of its own.
+        head_begin = e;
+        np.attributes_only = true;
       } else if (auto match = lexicon_.categoryByHypernym(last)) {
         np.category = match->category;
         np.plural = match->plural;
         np.via_hypernym = true;
-      } else if (isAttributeWord(e - 1)) {
-        head_begin = e;
-        np.attributes_only = true;
       } else {
         np.unknown_head = last;
       }

@@ -45,7 +45,8 @@ struct NounPhrase {
   bool plural = false;
   bool definite = false;
   bool explicit_count = false;
-  bool all = false;  ///< "all the chairs", "each chair"
+  bool all = false;   ///< "all the chairs", "each chair"
+  bool each = false;  ///< "each chair", "every chair": distributive
   Count count;
   Attributes attributes;
   std::string scene_type;  ///< When the phrase names a room ("the living room").

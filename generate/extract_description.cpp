@@ -32,7 +32,7 @@ std::string Extractor::readMention(Mention& m, const Context& context,
   }
   for (auto& attach : m.attaches) applyDescription(id, attach, context, out);
   readOf(m, out, true);
-  if (!id.empty()) readWith(id, m.with_items, out, m.with_each);
+  if (!id.empty()) readWith(id, m.with_items, out, m.with_each || distributive(m));
   return id;
 }
 
@@ -61,11 +61,18 @@ void Extractor::readWith(const std::string& head, std::vector<Mention>& items,
     }
     if (each && objects_.size() > before) distribute(id, head);
     bool support = false;
+    const size_t stated = out.size();
     for (auto& attach : item.attaches) {
       support = apply(id, attach, Context{head, id}, out, true) || support;
     }
     readOf(item, out, true);
-    if (!support && id != head) {
+    // "a desk with a chair in front of it": furniture placed by its own phrase is not also
+    // next to the head.
+    const ObjectSpec* o = object(id);
+    const bool placed = o && standsOnFloor(o->category) &&
+                        std::any_of(out.begin() + stated, out.end(),
+                                    [&](const Constraint& c) { return c.a == id; });
+    if (!support && !placed && id != head) {
       if (auto r = withRelation(head, id)) addConstraint(out, *r, id, head);
     }
     // Objects first named inside this item ("a lamp to the left of a vase") share its support.
@@ -88,7 +95,7 @@ void Extractor::readWith(const std::string& head, std::vector<Mention>& items,
 void Extractor::distribute(const std::string& id, const std::string& over) {
   ObjectSpec* o = object(id);
   const ObjectSpec* group = object(over);
-  if (!o || !group || o->id == group->id || !o->each_of.empty()) return;
+  if (!o || !group || o->id == group->id || !o->each_of.empty() || o->sentence != sentence_) return;
   o->count.n *= std::max(1, group->count.n);
   o->count.at_least = o->count.at_least || group->count.at_least;
   o->each_of = group->id;
@@ -96,15 +103,13 @@ void Extractor::distribute(const std::string& id, const std::string& over) {
 
 void Extractor::description(int p, int e) {
   auto& out = out_.scene.constraints;
-  std::vector<Attach> fronted;
-  while (p < e && items_[p].kind == ItemKind::Spatial) {
-    Attach attach;
-    if (!spatial(p, e, attach)) break;
-    fronted.push_back(std::move(attach));
-    while (p < e && items_[p].kind == ItemKind::Comma) consumed_[p++] = true;
-  }
+  std::vector<Attach> fronted = readFronted(p, e);
   bool there = false;
-  if (p < e && items_[p].kind == ItemKind::There) {
+  if (p < e &&
+      (items_[p].kind == ItemKind::There ||
+       // Inverted: "In front of the couch is a coffee table", "In the corner stands a plant".
+       (!fronted.empty() &&
+        (items_[p].kind == ItemKind::Copula || items_[p].kind == ItemKind::Pose)))) {
     consumed_[p++] = true;
     there = true;
   }
@@ -115,20 +120,44 @@ void Extractor::description(int p, int e) {
     consumed_[p++] = true;
     subjects = list(p, e, true, true);
   }
-  // Fronted phrases may come after "there is" too: "There is, under the desk, a bin".
   std::vector<std::string> ids;
   Context context;
   for (auto& s : subjects) {
+    context.group = ids;
     const std::string id = readMention(s, context, out);
     if (!id.empty()) {
       ids.push_back(id);
       if (context.subject.empty()) context.subject = id;
     }
   }
+  applyFronted(fronted, ids);
+  if (p < e && (items_[p].kind == ItemKind::Copula || items_[p].kind == ItemKind::Pose)) {
+    consumed_[p++] = true;
+    readPredicate(p, e, ids);
+  }
+  readLeftovers(p, e, ids);
+  if (!ids.empty()) previous_subject_ = ids.front();
+}
+
+// "To the left of the bed, ...", "Under the desk there is ...": phrases before the subject.
+std::vector<Attach> Extractor::readFronted(int& p, int e) {
+  std::vector<Attach> fronted;
+  while (p < e && items_[p].kind == ItemKind::Spatial) {
+    Attach attach;
+    if (!spatial(p, e, attach)) break;
+    fronted.push_back(std::move(attach));
+    while (p < e && items_[p].kind == ItemKind::Comma) consumed_[p++] = true;
+  }
+  return fronted;
+}
+
+// Fronted phrases apply to every subject.
+void Extractor::applyFronted(std::vector<Attach>& fronted, const std::vector<std::string>& ids) {
+  auto& out = out_.scene.constraints;
   for (auto& attach : fronted) {
     for (const auto& id : ids) {
       Attach copy = attach;
-      applyDescription(id, copy, Context{"", id}, out);
+      applyDescription(id, copy, Context{"", id, "", ids}, out);
       attach.objects = copy.objects;  // keep resolved ids
     }
     if (ids.empty()) {
@@ -138,50 +167,77 @@ void Extractor::description(int p, int e) {
       }
     }
   }
-  // Predicate: "X is on Y next to Z", "X is red", "X stands against the wall with Y".
-  if (p < e && (items_[p].kind == ItemKind::Copula || items_[p].kind == ItemKind::Pose)) {
-    consumed_[p++] = true;
-    while (p < e) {
-      const ItemKind kind = items_[p].kind;
-      if (kind == ItemKind::Spatial) {
-        Attach attach;
-        if (!spatial(p, e, attach)) break;
-        for (const auto& id : ids) {
-          Attach copy = attach;
-          applyDescription(id, copy, Context{"", id}, out);
-          attach.objects = copy.objects;
-        }
-        continue;
+}
+
+// After the copula: "X is on Y next to Z", "X is red", "X is a round table", "X stands against
+// the wall with Y".
+void Extractor::readPredicate(int& p, int e, std::vector<std::string>& ids) {
+  auto& out = out_.scene.constraints;
+  while (p < e) {
+    const ItemKind kind = items_[p].kind;
+    const NounPhrase& np = items_[p].np;
+    if (kind == ItemKind::Spatial) {
+      Attach attach;
+      if (!spatial(p, e, attach)) break;
+      for (const auto& id : ids) {
+        Attach copy = attach;
+        applyDescription(id, copy, Context{"", id, "", ids}, out);
+        attach.objects = copy.objects;
       }
-      if (kind == ItemKind::With && !ids.empty() && isMentionStart(p + 1, e)) {
-        consumed_[p++] = true;
-        auto items = list(p, e, false, true);
-        readWith(ids.front(), items, out);
-        continue;
-      }
-      if (kind == ItemKind::NounPhrase && items_[p].np.attributes_only) {
-        for (const auto& id : ids) {
-          if (ObjectSpec* o = object(id)) mergeAttributes(o->attributes, items_[p].np.attributes);
-        }
-        consumed_[p++] = true;
-        continue;
-      }
-      if (kind == ItemKind::NounPhrase && !items_[p].np.scene_type.empty()) {
-        Mention m;
-        m.np = items_[p].np;
-        resolve(m, Context{}, true);
-        consumed_[p++] = true;
-        continue;
-      }
-      if ((kind == ItemKind::And || kind == ItemKind::Comma) && p + 1 < e &&
-          (items_[p + 1].kind == ItemKind::Spatial || items_[p + 1].kind == ItemKind::With)) {
-        consumed_[p++] = true;
-        continue;
-      }
-      break;
+      continue;
     }
+    if (kind == ItemKind::Pose) {  // "are casually placed on", "is set against"
+      consumed_[p++] = true;
+      continue;
+    }
+    if (kind == ItemKind::With && isMentionStart(p + 1, e)) {
+      consumed_[p++] = true;
+      auto items = list(p, e, true, true);
+      if (!ids.empty()) {
+        readWith(ids.front(), items, out);
+      } else {
+        // "The meeting room is crowded with chairs": the room's contents.
+        for (auto& item : items) readMention(item, Context{}, out);
+      }
+      continue;
+    }
+    if (kind == ItemKind::NounPhrase && np.attributes_only) {
+      for (const auto& id : ids) {
+        if (ObjectSpec* o = object(id)) mergeAttributes(o->attributes, np.attributes);
+      }
+      consumed_[p++] = true;
+      continue;
+    }
+    if (kind == ItemKind::NounPhrase && !np.scene_type.empty()) {
+      Mention m;
+      m.item = p;
+      m.np = np;
+      resolve(m, Context{}, true);
+      consumed_[p++] = true;
+      continue;
+    }
+    // "The table is a round wooden table": the same object, described.
+    if (kind == ItemKind::NounPhrase && !np.category.empty() && !np.definite && ids.size() == 1 &&
+        object(ids.front()) && compatible(*object(ids.front()), np)) {
+      ObjectSpec* o = object(ids.front());
+      mergeAttributes(o->attributes, np.attributes);
+      if (lexicon_.isA(np.category, o->category)) o->category = np.category;
+      item_object_[p] = o->id;
+      consumed_[p++] = true;
+      continue;
+    }
+    if ((kind == ItemKind::And || kind == ItemKind::Comma) && p + 1 < e &&
+        (items_[p + 1].kind == ItemKind::Spatial || items_[p + 1].kind == ItemKind::With)) {
+      consumed_[p++] = true;
+      continue;
+    }
+    break;
   }
-  // Objects left over (after words it could not read) still belong to the scene.
+}
+
+// Objects left over (after words it could not read) still belong to the scene.
+void Extractor::readLeftovers(int p, int e, std::vector<std::string>& ids) {
+  auto& out = out_.scene.constraints;
   for (int k = p; k < e; ++k) {
     if (items_[k].kind != ItemKind::NounPhrase || consumed_[k] || items_[k].np.category.empty())
       continue;
@@ -195,7 +251,6 @@ void Extractor::description(int p, int e) {
     if (ids.empty() && !id.empty()) ids.push_back(id);
     k = q - 1;
   }
-  if (!ids.empty()) previous_subject_ = ids.front();
 }
 
 void Extractor::mergeAttributes(Attributes& into, const Attributes& from) {

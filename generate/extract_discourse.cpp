@@ -77,7 +77,7 @@ std::string Extractor::materialise(const NounPhrase& np, bool definite, bool in_
   spec.category = np.category;
   spec.word = np.word;
   spec.count = np.count;
-  if (!np.explicit_count && !np.plural) spec.count = Count{1, false};
+  if (!np.explicit_count && !np.plural && !np.each) spec.count = Count{1, false};
   spec.attributes = np.attributes;
   spec.definite = definite;
   spec.sentence = sentence_;
@@ -121,6 +121,19 @@ void Extractor::reportStyleWords(const NounPhrase& np) {
   }
 }
 
+Extractor::PronounKind Extractor::pronounKind(const std::string& word) {
+  if (word == "it" || word == "itself" || word == "this" || word == "that")
+    return PronounKind::Single;
+  if (word == "them" || word == "they" || word == "themselves" || word == "these" ||
+      word == "those" || word == "all of them")
+    return PronounKind::Plural;
+  return PronounKind::Member;  // both, each one, either, the other one...: a group's members
+}
+
+bool Extractor::distributive(const Mention& m) {
+  return m.pronoun ? m.pronoun_word.rfind("each", 0) == 0 : m.np.each;
+}
+
 void Extractor::recordItem(const Mention& m) {
   if (m.item >= 0 && m.item < static_cast<int>(item_object_.size()) && !m.id.empty())
     item_object_[m.item] = m.id;
@@ -131,12 +144,15 @@ std::string Extractor::resolve(Mention& m, const Context& context, bool in_templ
                                bool force_definite) {
   if (!m.id.empty()) return m.id;
   if (m.pronoun) {
-    const bool plural =
-        m.pronoun_word == "them" || m.pronoun_word == "they" || m.pronoun_word == "themselves";
-    // "it" is never a group ("five chairs around the table and a lamp above it").
+    const PronounKind kind = pronounKind(m.pronoun_word);
+    const bool plural = kind != PronounKind::Single;
+    // "it" is never a group ("five chairs around the table and a lamp above it"); "both",
+    // "each one", "the other one" are about one.
     const auto fits = [&](const std::string& id) {
       const ObjectSpec* o = object(id);
-      return o && id != context.exclude && (plural || (o->count.n == 1 && !o->count.at_least));
+      if (!o || id == context.exclude) return false;
+      const bool group = o->count.n > 1 || o->count.at_least;
+      return kind == PronounKind::Single ? !group : kind == PronounKind::Plural || group;
     };
     if (!context.with_head.empty() && fits(context.with_head)) {
       m.id = context.with_head;

@@ -95,11 +95,17 @@ bool Extractor::apply(const std::string& a, Attach& attach, const Context& conte
       support = true;
       continue;
     }
+    if (m.pronoun && (m.pronoun_word == "each other" || m.pronoun_word == "one another")) {
+      reciprocal(a, attach, context, out);
+      continue;
+    }
     Context inner = context;
     if (inner.subject.empty()) inner.subject = a;
     if (m.pronoun && context.with_head.empty() && context.subject == a) inner.subject = "";
     inner.exclude = a;
     const std::string b = resolve(m, inner, in_template);
+    // "a lamp on each nightstand": one lamp per nightstand.
+    if (distributive(m) && !b.empty() && in_template) distribute(a, b);
     // The object's own phrases ("the table next to the bed"); after "on B", a phrase about
     // something that could stand on B too is about the subject ("a toaster on the counter
     // next to the microwave").
@@ -156,6 +162,24 @@ bool Extractor::apply(const std::string& a, Attach& attach, const Context& conte
   if (!entry.relation) return false;
   for (const auto& b : bs) addConstraint(out, *entry.relation, a, b, attach.part);
   return isSupportRelation(*entry.relation);
+}
+
+// "a sofa and an armchair facing each other": the relation both ways between the subjects.
+void Extractor::reciprocal(const std::string& a, const Attach& attach, const Context& context,
+                           std::vector<Constraint>& out) {
+  if (!attach.entry.relation) return;
+  bool any = false;
+  for (const auto& other : context.group) {
+    if (other == a) continue;
+    addConstraint(out, *attach.entry.relation, a, other);
+    addConstraint(out, *attach.entry.relation, other, a);
+    any = true;
+  }
+  if (!any) {
+    out_.notes.push_back(
+        "'" + attach.words +
+        " each other' among the instances of one object is not stated as a relation");
+  }
 }
 
 void Extractor::eachSide(const std::string& a, const std::string& b, std::vector<Constraint>& out) {

@@ -51,7 +51,8 @@ struct Mention {
 struct Context {
   std::string with_head;
   std::string subject;
-  std::string exclude;  // the object a pronoun cannot be (the one the phrase is about)
+  std::string exclude;             // the object a pronoun cannot be (the one the phrase is about)
+  std::vector<std::string> group;  // the clause's subjects so far ("each other")
 };
 
 inline bool isSupportRelation(Relation r) {
@@ -108,6 +109,8 @@ class Extractor {
   // Applies a spatial phrase to the object `a`. Returns true when it stated a support.
   bool apply(const std::string& a, Attach& attach, const Context& context,
              std::vector<Constraint>& out, bool in_template, bool command_goal = false);
+  void reciprocal(const std::string& a, const Attach& attach, const Context& context,
+                  std::vector<Constraint>& out);
   void eachSide(const std::string& a, const std::string& b, std::vector<Constraint>& out);
   // "a bowl of fruit": fruit (an object) inside the bowl; "a bottle of wine": contents.
   void readOf(Mention& m, std::vector<Constraint>& out, bool in_template);
@@ -123,6 +126,10 @@ class Extractor {
                 bool each = false);
   void distribute(const std::string& id, const std::string& over);
   void description(int p, int e);
+  std::vector<Attach> readFronted(int& p, int e);
+  void applyFronted(std::vector<Attach>& fronted, const std::vector<std::string>& ids);
+  void readPredicate(int& p, int e, std::vector<std::string>& ids);
+  void readLeftovers(int p, int e, std::vector<std::string>& ids);
   static void mergeAttributes(Attributes& into, const Attributes& from);
 
   // extract_command.cpp
@@ -143,6 +150,12 @@ class Extractor {
   // description) or is reported; then one MentionRecord per such phrase.
   void accountForMentions();
   void recordItem(const Mention& m);
+  // What a pronoun may stand for: one object ("it"), any ("them"), the members of a group
+  // ("both", "each one", "the other one").
+  enum class PronounKind { Single, Plural, Member };
+  static PronounKind pronounKind(const std::string& word);
+  // "each chair", "every table", "each one": one of whatever it is told about per instance.
+  static bool distributive(const Mention& m);
   void reportStyleWords(const NounPhrase& np);
 
   const Lexicon& lexicon_;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -56,6 +57,11 @@ kb::Result<ParsedText> TextParser::parse(const std::string& text) const {
       for (size_t k = 0; k < plain_tags.size(); ++k) tags[index_of[k]] = plain_tags[k];
     }
     auto items = chunkSentence(sentence.tokens, tags, lexicon_);
+    if (std::getenv("SCENESEER_DEBUG_ITEMS")) {
+      for (const auto& item : items)
+        std::fprintf(stderr, "[%d %s '%s' cat=%s]\n", static_cast<int>(item.kind),
+                     item.np.scene_type.c_str(), item.text.c_str(), item.np.category.c_str());
+    }
     std::string message = extractor.sentence(sentence.tokens, std::move(items), index);
     if (!message.empty() && error.empty()) error = message;
     out.words += static_cast<int>(sentence.tokens.size());
