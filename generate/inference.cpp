@@ -335,9 +335,16 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
       }
       continue;
     }
+    // "two desks, each with a monitor": instance k of a goes with instance k / per of b.
+    const ObjectSpec* spec_a = scene_template.find(c.a);
+    const bool each = spec_a && spec_a->each_of == c.b && bs.size() > 1;
+    const size_t per = each ? std::max<size_t>(1, a->second.size() / bs.size()) : a->second.size();
+    const auto partner = [&](size_t k) { return each ? bs[std::min(bs.size() - 1, k / per)] : bs.front(); };
     if (c.relation == Relation::Around) {
-      PlannedConstraint pc{c.relation, a->second.front(), bs.front(), true, a->second};
-      plan.constraints.push_back(pc);
+      for (size_t k = 0; k < a->second.size(); k += per) {
+        std::vector<int> members(a->second.begin() + k, a->second.begin() + std::min(a->second.size(), k + per));
+        plan.constraints.push_back(PlannedConstraint{c.relation, members.front(), partner(k), true, members});
+      }
       for (int i : a->second) {
         plan.objects[i].support = PlannedSupport::Floor;
         plan.objects[i].support_stated = true;
@@ -350,7 +357,8 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
         plan.objects[i].support_stated = true;
       }
     }
-    for (int i : a->second) plan.constraints.push_back({c.relation, i, bs.front(), true, {}});
+    for (size_t k = 0; k < a->second.size(); ++k)
+      plan.constraints.push_back({c.relation, a->second[k], partner(k), true, {}});
   }
 
   // Phase: what usually comes between a stated child and parent ("a table with a cake": the

@@ -12,6 +12,8 @@ add_executable(generate_tests
   mentions_test.cpp
   imperatives_test.cpp
   room_furnishing_test.cpp
+  reference_test.cpp
+  quantity_test.cpp
   scene_output_test.cpp
   metrics_test.cpp
   camera_test.cpp
