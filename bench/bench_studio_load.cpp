@@ -16,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -45,11 +46,55 @@ double percentile(std::vector<double> v, double p) {
   return v[i];
 }
 
-// Commands that apply to the living room of kText, in a cycle; undo/redo keep the scene from
-// drifting, selects and looks exercise the cheap paths.
-const char* kCommands[] = {"move the sofa to the left", "undo", "put a vase on the table", "move the lamp to the right",
-                           "undo", "undo", "redo", "select the sofa", "look at the coffee table", "enlarge the lamp",
-                           "undo", "move the coffee table forward", "undo"};
+// Commands for the living room of kText, naming only the sofa (the one object every sample of
+// it has), in a cycle of (edit, undo) pairs so that the scene does not drift; sessions start at
+// different pairs. A move can find no room (refused, and its undo then undoes something else).
+const char* kCommands[] = {"move the sofa to the left", "undo", "add a plant", "undo",
+                           "look at the sofa", "undo", "move the sofa forward", "undo",
+                           "enlarge the sofa", "undo", "select the sofa", "look at it"};
+
+struct Round {
+  std::vector<double> latencies;
+  std::map<std::string, std::vector<double>> by_command;
+  int errors = 0, refused = 0;
+  std::vector<std::string> refusals;
+  double wall_s = 0;
+  long rss_before = 0, rss_made = 0, rss_after = 0;
+};
+
+// Each session on its own thread and client, `commands` commands back to back (plus think).
+void runLoad(int port, const std::vector<std::string>& ids, int commands, int think_ms, Round& out) {
+  std::mutex mutex;
+  const auto t0 = Clock::now();
+  std::vector<std::thread> threads;
+  for (size_t s = 0; s < ids.size(); ++s) {
+    threads.emplace_back([&, s] {
+      httplib::Client c("127.0.0.1", port);
+      c.set_read_timeout(60, 0);
+      const std::string path = "/api/scenes/" + ids[s] + "/commands";
+      for (int k = 0; k < commands; ++k) {
+        const char* command = kCommands[(static_cast<size_t>(k) + 2 * s) % std::size(kCommands)];
+        const auto start = Clock::now();
+        auto r = c.Post(path.c_str(), Json{{"command", command}}.dump(), "application/json");
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          out.latencies.push_back(ms);
+          out.by_command[command].push_back(ms);
+          if (!r || r->status >= 500) {
+            ++out.errors;
+          } else if (r->status >= 400) {
+            ++out.refused;
+            if (out.refusals.size() < 5) out.refusals.push_back(std::string(command) + ": " + r->body.substr(0, 160));
+          }
+        }
+        if (think_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(think_ms));
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  out.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 }  // namespace
 
@@ -92,78 +137,48 @@ int main(int argc, char** argv) {
     return Json::parse(r->body)["samples"][0]["id"];
   };
 
-  // Phase: warm up (priors, meshes, WordNet caches are shared by every session), then measure
-  // the memory before the sessions exist.
-  httplib::Client warm("127.0.0.1", server.port());
-  warm.set_read_timeout(300, 0);
-  const std::string warm_id = make(warm, 1000);
-  if (warm_id.empty()) {
-    std::fprintf(stderr, "bench_studio_load: generation failed\n");
-    return 1;
-  }
-  for (const char* c : kCommands)
-    warm.Post(("/api/scenes/" + warm_id + "/commands").c_str(), Json{{"command", c}}.dump(), "application/json");
-  warm.Delete(("/api/scenes/" + warm_id).c_str());
-  const long rss_before = rssKb(pid);
-
-  std::vector<std::string> ids;
-  for (int s = 0; s < sessions; ++s) {
-    ids.push_back(make(warm, s + 1));
-    if (ids.back().empty()) {
-      std::fprintf(stderr, "bench_studio_load: generation %d failed\n", s + 1);
-      return 1;
-    }
-  }
-  const long rss_sessions = rssKb(pid);
-
-  // Phase: the load.
-  std::mutex mutex;
-  std::vector<double> latencies;
-  std::atomic<int> errors{0}, refused{0};
-  std::vector<std::string> refusals;
-  const auto t0 = Clock::now();
-  std::vector<std::thread> threads;
-  for (int s = 0; s < sessions; ++s) {
-    threads.emplace_back([&, s] {
-      httplib::Client c("127.0.0.1", server.port());
-      c.set_read_timeout(60, 0);
-      std::vector<double> mine;
-      const std::string path = "/api/scenes/" + ids[static_cast<size_t>(s)] + "/commands";
-      for (int k = 0; k < commands; ++k) {
-        const char* command = kCommands[static_cast<size_t>(k + s) % std::size(kCommands)];
-        const auto start = Clock::now();
-        auto r = c.Post(path.c_str(), Json{{"command", command}}.dump(), "application/json");
-        mine.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-        if (!r || r->status >= 500) {
-          ++errors;
-        } else if (r->status >= 400) {
-          ++refused;
-          std::lock_guard<std::mutex> lock(mutex);
-          if (refusals.size() < 5) refusals.push_back(std::string(command) + ": " + r->body.substr(0, 160));
-        }
-        if (think_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(think_ms));
+  // Two rounds of fresh sessions: the first warms what all sessions share (priors, WordNet,
+  // the meshes of the models the commands bring in); the second is the one reported, so its
+  // memory growth is what sessions themselves cost.
+  httplib::Client maker("127.0.0.1", server.port());
+  maker.set_read_timeout(300, 0);
+  Round warm_round, round;
+  for (int r = 0; r < 2; ++r) {
+    Round& out = r == 0 ? warm_round : round;
+    out.rss_before = rssKb(pid);
+    std::vector<std::string> ids;
+    for (int s = 0; s < sessions; ++s) {
+      ids.push_back(make(maker, 100 * r + s + 1));
+      if (ids.back().empty()) {
+        std::fprintf(stderr, "bench_studio_load: generation %d failed\n", s + 1);
+        return 1;
       }
-      std::lock_guard<std::mutex> lock(mutex);
-      latencies.insert(latencies.end(), mine.begin(), mine.end());
-    });
+    }
+    out.rss_made = rssKb(pid);
+    runLoad(server.port(), ids, commands, think_ms, out);
+    out.rss_after = rssKb(pid);
   }
-  for (std::thread& t : threads) t.join();
-  const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  const long rss_after = rssKb(pid);
 
   std::printf("studio load: %d sessions x %d commands, think %d ms, %d engines, over loopback\n", sessions, commands,
               think_ms, engines);
-  std::printf("  command latency ms: p50 %.1f  p95 %.1f  p99 %.1f  max %.1f  (n = %zu)\n", percentile(latencies, 0.5),
-              percentile(latencies, 0.95), percentile(latencies, 0.99), percentile(latencies, 1.0), latencies.size());
-  std::printf("  throughput %.1f commands/s; errors %d; refused (4xx) %d\n", static_cast<double>(latencies.size()) / wall_s,
-              errors.load(), refused.load());
-  for (const std::string& r : refusals) std::printf("    refused: %s\n", r.c_str());
-  std::printf("  server RSS: %.1f MB before the sessions, %.1f MB with them, %.1f MB after the load\n",
-              rss_before / 1024.0, rss_sessions / 1024.0, rss_after / 1024.0);
+  std::printf("  command latency ms: p50 %.1f  p95 %.1f  p99 %.1f  max %.1f  (n = %zu; warm-up round: p95 %.1f)\n",
+              percentile(round.latencies, 0.5), percentile(round.latencies, 0.95), percentile(round.latencies, 0.99),
+              percentile(round.latencies, 1.0), round.latencies.size(), percentile(warm_round.latencies, 0.95));
+  std::printf("  throughput %.1f commands/s; errors %d; refused (4xx) %d\n",
+              static_cast<double>(round.latencies.size()) / round.wall_s, round.errors + warm_round.errors,
+              round.refused + warm_round.refused);
+  for (const std::string& r : round.refusals) std::printf("    refused: %s\n", r.c_str());
+  for (const auto& [command, v] : round.by_command)
+    std::printf("    %-32s n %3zu  p50 %6.1f  p95 %6.1f ms\n", command.c_str(), v.size(), percentile(v, 0.5),
+                percentile(v, 0.95));
+  std::printf("  server RSS: %.1f MB at the start of the round, %.1f MB with its sessions made, %.1f MB after the load\n",
+              round.rss_before / 1024.0, round.rss_made / 1024.0, round.rss_after / 1024.0);
   std::printf("  memory per session: %.2f MB when made, %.2f MB after %d commands each (undo history kept)\n",
-              (rss_sessions - rss_before) / 1024.0 / sessions, (rss_after - rss_before) / 1024.0 / sessions, commands);
+              (round.rss_made - round.rss_before) / 1024.0 / sessions,
+              (round.rss_after - round.rss_before) / 1024.0 / sessions, commands);
+  const int errors = round.errors + warm_round.errors;
   server.stop();
   std::error_code ec;
   std::filesystem::remove_all(scenes, ec);
-  return errors.load() == 0 ? 0 : 1;
+  return errors == 0 ? 0 : 1;
 }

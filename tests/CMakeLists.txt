@@ -81,3 +81,10 @@ if(SCENESEER_STUDIO_PAGE_BUILT AND EXISTS /usr/bin/chromium)
                    --modules ${SCENESEER_STUDIO_NODE_MODULES} --out ${CMAKE_BINARY_DIR}/studio-shots)
   set_tests_properties(StudioBrowser.DescribeClickEditUndoScreenshot PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+# The scene GLB through the Khronos glTF validator (npm gltf-validator): 0 errors, 0 warnings.
+if(SCENESEER_STUDIO_PAGE_BUILT)
+  add_test(NAME SceneGlb.PassesTheKhronosValidator
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/validate_scene_glb.sh ${CMAKE_BINARY_DIR}/bin/generate
+                   ${SCENESEER_DEFAULT_KB} ${SCENESEER_STUDIO_NODE_MODULES})
+  set_tests_properties(SceneGlb.PassesTheKhronosValidator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

@@ -78,8 +78,12 @@ HttpResponse stepResponse(const EditStep& step, StudioSession& s) {
 /// selection, which leaves the scene's version (and so the cached GLB) as it was.
 HttpResponse applyCommand(StudioSession& s, const std::string& command, int refused_status,
                           bool changes_scene = true) {
+  // Undo, redo and a selection swap states the editor already holds: no KB, so no engine lock
+  // (they never wait behind another session's layout).
+  const bool needs_kb = command != "undo" && command != "redo" && !parseSelectionCommand(command);
   kb::Result<EditStep> step = [&] {
-    std::lock_guard<std::mutex> engine(s.engine().mutex);
+    std::unique_lock<std::mutex> engine(s.engine().mutex, std::defer_lock);
+    if (needs_kb) engine.lock();
     return s.edit().apply(command);
   }();
   if (!step) {
