@@ -120,7 +120,8 @@ bool isLoopbackHost(const std::string& host) {
 
 std::vector<std::string> loopbackHosts(int port) {
   const std::string p = ":" + std::to_string(port);
-  return {"127.0.0.1" + p, "localhost" + p, "[::1]" + p};
+  // Without the port too: browsers leave out :80.
+  return {"127.0.0.1" + p, "localhost" + p, "[::1]" + p, "127.0.0.1", "localhost", "[::1]"};
 }
 
 StudioApi::StudioApi(StudioOptions options, EnginePool& engines, SceneStore& scenes)

@@ -11,7 +11,7 @@ struct ServeSettings {
   int engines = 2;
   double rate = 100;      ///< Requests per second per client (0: no limit).
   double heavy_rate = 1;  ///< Generated samples and previews per second per client (0: no limit).
-  int threads = 8;
+  int threads = 16;  ///< Requests served at once (a browser keeps several connections open).
   bool quiet = false;
 };
 

@@ -44,7 +44,7 @@ struct HttpServerOptions {
   int port = 8080;                      ///< 0: any free port (see HttpServer::port()).
   size_t max_body_bytes = 256 * 1024;   ///< Larger bodies get 413 before the handler runs.
   size_t max_target_bytes = 4096;       ///< Longer request targets get 414.
-  int threads = 8;                      ///< Requests served at once.
+  int threads = 16;                     ///< Requests served at once (keep-alive holds one each).
   int read_timeout_s = 10;              ///< A client that sends nothing for this long is dropped.
 };
 
