@@ -65,7 +65,16 @@ Json sessionJson(StudioSession& s) {
 
 /// The step of an applied command, with the session's new state.
 HttpResponse stepResponse(const EditStep& step, StudioSession& s) {
-  Json j = Json::parse(editStepJson(step));
+  // The fields of editStepJson(), built here so that text the editor echoes (words the user
+  // typed) is written with invalid UTF-8 replaced rather than thrown on.
+  Json j = {{"ok", true},
+            {"command", step.command},
+            {"messages", step.messages},
+            {"added", step.added},
+            {"removed", step.removed},
+            {"changed", step.changed},
+            {"selection", step.selection},
+            {"camera_changed", step.camera_changed}};
   const Editor& e = s.edit().editor();
   j["version"] = s.version;
   j["undo_depth"] = e.undoDepth();
@@ -87,7 +96,7 @@ HttpResponse applyCommand(StudioSession& s, const std::string& command, int refu
     return s.edit().apply(command);
   }();
   if (!step) {
-    return jsonResponse(refused_status, Json::parse(editErrorJson(command, step.error().message)));
+    return jsonResponse(refused_status, Json{{"ok", false}, {"command", command}, {"error", step.error().message}});
   }
   if (changes_scene) ++s.version;
   return stepResponse(*step, s);

@@ -264,6 +264,35 @@ TEST_F(ServeApi, BadJsonUnknownIdsAndOversizeTextGet4xxWithAMessage) {
   EXPECT_EQ(status, 404);
 }
 
+TEST_F(ServeApi, GarbageOnEveryRouteGets4xxAndTheServerStaysUp) {
+  const std::string id = newScene();
+  const std::vector<std::string> paths = {"/api/scenes", "/api/scenes/" + id + "/commands",
+                                          "/api/scenes/" + id + "/objects/dining-table-1",
+                                          "/api/scenes/" + id + "/selection", "/api/scenes/" + id + "/undo"};
+  const std::vector<std::string> bodies = {
+      "\x01\x02\xff\xfe", "null", "[]", "\"text\"", "{\"text\": 5}", "{\"text\": \"\\ud800\"}",
+      "{\"command\": [\"a\"]}", "{\"position\": [1e308, -1e308]}", "{\"position\": [null, 1]}",
+      "{\"yaw\": \"north\"}", "{\"ids\": [1, 2]}", "{\"ids\": \"sofa-1\"}", "{\"seed\": 1.5, \"text\": \"a desk\"}",
+      "{\"samples\": -1, \"text\": \"a desk\"}", std::string(200000, '[') + std::string(200000, ']'),
+      "{\"text\": \"" + std::string(100, '\xc3') + "\"}",
+      "{\"command\": \"put a caf\\u00e9 on the t\\u00e4ble \\ud83d\\ude00 \\u00df\\u00df\"}",
+      "{\"text\": \"Un caf\\u00e9 \\ud83d\\ude00 with a desk\"}"};
+  for (const std::string& path : paths) {
+    for (const std::string& body : bodies) {
+      auto post = client().Post(path.c_str(), body, "application/json");
+      ASSERT_TRUE(post) << path << " " << body.substr(0, 40);
+      EXPECT_GE(post->status, 200) << path;
+      EXPECT_LT(post->status, 500) << path << " " << body.substr(0, 40) << " -> " << post->body;
+      auto put = client().Put(path.c_str(), body, "application/json");
+      ASSERT_TRUE(put) << path;
+      EXPECT_LT(put->status, 500) << path << " " << body.substr(0, 40) << " -> " << put->body;
+    }
+  }
+  auto health = client().Get("/api/health");
+  ASSERT_TRUE(health);
+  EXPECT_EQ(health->status, 200);
+}
+
 TEST_F(ServeApi, BodiesOverTheLimitGet413BeforeTheyAreRead) {
   auto r = client().Post("/api/scenes", std::string(1024 * 1024, ' '), "application/json");
   ASSERT_TRUE(r);
