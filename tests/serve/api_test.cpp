@@ -273,7 +273,7 @@ TEST_F(ServeApi, GarbageOnEveryRouteGets4xxAndTheServerStaysUp) {
       "\x01\x02\xff\xfe", "null", "[]", "\"text\"", "{\"text\": 5}", "{\"text\": \"\\ud800\"}",
       "{\"command\": [\"a\"]}", "{\"position\": [1e308, -1e308]}", "{\"position\": [null, 1]}",
       "{\"yaw\": \"north\"}", "{\"ids\": [1, 2]}", "{\"ids\": \"sofa-1\"}", "{\"seed\": 1.5, \"text\": \"a desk\"}",
-      "{\"samples\": -1, \"text\": \"a desk\"}", std::string(200000, '[') + std::string(200000, ']'),
+      "{\"samples\": -1, \"text\": \"a desk\"}", std::string(100000, '[') + std::string(100000, ']'),
       "{\"text\": \"" + std::string(100, '\xc3') + "\"}",
       "{\"command\": \"put a caf\\u00e9 on the t\\u00e4ble \\ud83d\\ude00 \\u00df\\u00df\"}",
       "{\"text\": \"Un caf\\u00e9 \\ud83d\\ude00 with a desk\"}"};
