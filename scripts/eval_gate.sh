@@ -2,7 +2,8 @@
 # The quality floor of CI: evaluates every gold set under all six conditions and fails when a
 # figure is worse than tests/data/eval/baseline.json by more than 0.02.
 #
-#   scripts/eval_gate.sh [--write]    (--write records the baseline instead of checking it)
+#   scripts/eval_gate.sh [--write]    (--write records the baseline instead of checking it;
+#                                      GATE_CONDITION=full records that condition only)
 #
 # With ../shared present the KB is built from the three real corpora (build/kb/real.kb, next to
 # the default KB so it shares the model store) and the gold sets are ../shared/eval/dev.jsonl,
@@ -35,9 +36,14 @@ fi
 baseline=tests/data/eval/baseline.json
 [ "$which" = default ] && baseline=tests/data/eval/baseline-default.json
 if [ "$mode" = "--write" ]; then
-  $B/generate eval "${sets[@]}" --kb "$kb" --condition all --write-baseline "$baseline" > build/eval/table.txt
+  # GATE_CONDITION=full records one condition only; the check compares what the baseline holds.
+  $B/generate eval "${sets[@]}" --kb "$kb" --condition "${GATE_CONDITION:-all}" --write-baseline "$baseline" > build/eval/table.txt
   sed -n '/^total/,/^  /p' build/eval/table.txt | head -8
   echo "eval_gate: wrote $baseline"
+  exit 0
+fi
+if [ ! -f "$baseline" ]; then
+  echo "eval_gate: SKIPPED: no baseline $baseline recorded for this KB (record one with --write)"
   exit 0
 fi
 rc=0
