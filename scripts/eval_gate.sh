@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
-# The quality floor of CI: evaluates every gold set under all six conditions and fails when a
-# figure is worse than tests/data/eval/baseline.json by more than 0.02.
+# The quality floor of CI: evaluates every gold set (under `full`, or GATE_CONDITION) and fails
+# when a figure is worse than tests/data/eval/baseline.json by more than 0.02.
 #
-#   scripts/eval_gate.sh [--write]    (--write records the baseline instead of checking it;
-#                                      GATE_CONDITION=full records that condition only)
+#   scripts/eval_gate.sh [--write]    (--write records the baseline instead of checking it)
 #
 # With ../shared present the KB is built from the three real corpora (build/kb/real.kb, next to
 # the default KB so it shares the model store) and the gold sets are ../shared/eval/dev.jsonl,
@@ -17,6 +16,9 @@ cd "$(dirname "$0")/.."
 B=build/bin
 S=../shared
 mode="${1:-check}"
+# The condition(s) gated: full by default (what the baseline holds; about 1 s of CPU a scene, so
+# all six conditions over 338 cases take half an hour on two cores). GATE_CONDITION=all for all.
+condition="${GATE_CONDITION:-full}"
 mkdir -p build/eval
 sets=(tests/data/eval/descriptions.jsonl tests/data/eval/edits.jsonl)
 if [ -d "$S/corpora" ] && [ -f "$S/eval/dev.jsonl" ]; then
@@ -36,8 +38,7 @@ fi
 baseline=tests/data/eval/baseline.json
 [ "$which" = default ] && baseline=tests/data/eval/baseline-default.json
 if [ "$mode" = "--write" ]; then
-  # GATE_CONDITION=full records one condition only; the check compares what the baseline holds.
-  $B/generate eval "${sets[@]}" --kb "$kb" --condition "${GATE_CONDITION:-all}" --write-baseline "$baseline" > build/eval/table.txt
+  $B/generate eval "${sets[@]}" --kb "$kb" --condition "$condition" --write-baseline "$baseline" > build/eval/table.txt
   sed -n '/^total/,/^  /p' build/eval/table.txt | head -8
   echo "eval_gate: wrote $baseline"
   exit 0
@@ -47,6 +48,6 @@ if [ ! -f "$baseline" ]; then
   exit 0
 fi
 rc=0
-$B/generate eval "${sets[@]}" --kb "$kb" --condition all --baseline "$baseline" > build/eval/table.txt || rc=$?
+$B/generate eval "${sets[@]}" --kb "$kb" --condition "$condition" --baseline "$baseline" > build/eval/table.txt || rc=$?
 sed -n '/^total/,/^  /p' build/eval/table.txt | head -8
 exit $rc
