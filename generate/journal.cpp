@@ -43,6 +43,13 @@ kb::Status appendLine(int fd, const std::string& line, off_t size_before, const 
   return kb::ok();
 }
 
+// The string value of j[key], or "" when j is no object or the value no string.
+std::string stringField(const nlohmann::json& j, const char* key) {
+  if (!j.is_object()) return "";
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : "";
+}
+
 // One command line, checked. Returns an error message or "".
 std::string readEntry(const nlohmann::json& j, long long expected, JournalEntry& e) {
   if (!j.is_object() || !j.contains("command") || !j["command"].is_string())
@@ -51,7 +58,7 @@ std::string readEntry(const nlohmann::json& j, long long expected, JournalEntry&
   if (kb::Status s = kb::checkUtf8(e.command, "the command"); !s) return s.error().message;
   e.step =
       j.contains("step") && j["step"].is_number_integer() ? j["step"].get<long long>() : expected;
-  if (j.contains("scene") && j["scene"].is_string()) e.scene_digest = j["scene"].get<std::string>();
+  e.scene_digest = stringField(j, "scene");
   if (e.step == expected - 1) {
     return "step " + std::to_string(e.step) +
            " again: the line repeats the one before it (a duplicated line)";
@@ -139,9 +146,9 @@ kb::Result<Journal> readJournal(const std::string& path, std::vector<std::string
     const std::string& text = lines[i].text;
     const std::string where = path + ":" + std::to_string(line_number) + ": ";
     nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-    if (i == 0 && j.is_object() && j.value("journal", "") == kFormat) {
+    if (i == 0 && stringField(j, "journal") == kFormat) {
       out.has_header = true;
-      out.base_digest = j.value("base", "");
+      out.base_digest = stringField(j, "base");
       out.good_bytes = lines[i].end;
       continue;
     }

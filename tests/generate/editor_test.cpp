@@ -336,6 +336,17 @@ TEST(Journal, SkipsATornLastLineAndRejectsABadMiddleOne) {
   EXPECT_NE(bad.error().message.find(":3:"), std::string::npos) << bad.error().message;
 }
 
+TEST(Journal, AHeaderWithFieldsOfTheWrongTypeIsAnErrorNotACrash) {
+  kbtest::TempDir dir;
+  const std::string path = (dir.path() / "s.json.journal").string();
+  // Found by the journal fuzzer: "journal" given twice, the second time as a number.
+  std::ofstream(path) << "{\"journal\":\"sceneseer-edit\",\"journal\":1,\"base\":7}\n"
+                         "{\"step\":1,\"command\":\"add a rug\",\"scene\":3}\n";
+  auto journal = generate::readJournal(path);
+  ASSERT_FALSE(journal.ok());
+  EXPECT_NE(journal.error().message.find(":1:"), std::string::npos) << journal.error().message;
+}
+
 // Runs the real tool on a long script, kills it with SIGKILL once a few commands are
 // journaled, and reopens the scene: every journaled command is there, and the recovered scene
 // is the one a clean replay gives.
