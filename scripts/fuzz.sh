@@ -55,6 +55,9 @@ seeds_of() {
   echo "$dir"
 }
 
+# Undefined behaviour stops a run like a crash does.
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
+
 # Phase: run each for the same fixed time. -max_len bounds one input; -timeout catches hangs;
 # leaks of the process-wide dictionaries are reachable, not lost, so leak detection stays on.
 failed=()
