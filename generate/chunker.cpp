@@ -138,6 +138,14 @@ class Chunker {
       push(ItemKind::And, i, i + 3);
       return i + 3;
     }
+    if ((word == "along" || word == "together") && w(i + 1) == "with") {
+      push(ItemKind::And, i, i + 2);
+      return i + 2;
+    }
+    if (word == "in" && w(i + 1) == "addition" && w(i + 2) == "to") {
+      push(ItemKind::And, i, i + 3);
+      return i + 3;
+    }
     if (word == "there" || word == "here") {
       if (isCopula(w(i + 1))) {
         push(ItemKind::There, i, i + 2);
@@ -161,7 +169,17 @@ class Chunker {
         push(ItemKind::With, i, i + 2);
         return i + 2;
       }
-      if (isCopula(w(i + 1))) return i + 2;  // the relation follows
+      // "that is on the table", "which stands next to the bed", "that is placed under",
+      // "that is red": the relation or the attributes follow.
+      int n = 1;
+      if (isCopula(w(i + 1))) ++n;
+      if (auto pose = lexicon_.phraseAt(words_, i + n);
+          pose && hasKind(pose->entries, PhraseKind::Pose))
+        n += pose->length;
+      if (n > 1) {
+        push(ItemKind::Relative, i, i + n);
+        return i + n;
+      }
     }
     auto phrase = lexicon_.phraseAt(words_, i);
     // Pose verbs ("stands", "is placed") before copulas: the longer phrase wins.
@@ -212,7 +230,8 @@ class Chunker {
       push(ItemKind::Pronoun, i, i + n);
       return i + n;
     }
-    if ((word == "this" || word == "that") && !npAble(i + 1, false)) {
+    if ((word == "this" || word == "that") && !npAble(i + 1, false) &&
+        !(phrase && phrase->length > 1)) {
       push(ItemKind::Pronoun, i, i + 1);
       return i + 1;
     }
@@ -268,6 +287,20 @@ class Chunker {
   }
 
   bool lastIsVerbFiller() const { return false; }
+
+  // A colour, material, size, modifier or ordinal that names nothing alone ("large" is in
+  // "large pan" but is still an attribute).
+  WordTag tagOf(int i) const {
+    return i >= 0 && i < static_cast<int>(tags_.size()) ? tags_[i].tag : WordTag::Unknown;
+  }
+
+  bool attributeOnly(int i) const {
+    auto phrase = lexicon_.phraseAt(words_, i);
+    return phrase && !lexicon_.category(words_, i, i + 1) &&
+           std::all_of(phrase->entries.begin(), phrase->entries.end(), [](const PhraseEntry& e) {
+             return isAttributeKind(e.kind) || e.kind == PhraseKind::Ordinal;
+           });
+  }
 
   bool afterMention() const {
     return !items_.empty() &&
@@ -395,16 +428,19 @@ class Chunker {
     // Span of attribute and noun words.
     const int span_begin = i;
     bool seen_noun = false;
-    while (npAble(i, seen_noun)) {
-      auto phrase = lexicon_.phraseAt(words_, i);
-      // ("large" is in "large pan" but names nothing alone: still an attribute.)
-      const bool attribute_only =
-          phrase && !lexicon_.category(words_, i, i + 1) &&
-          std::all_of(phrase->entries.begin(), phrase->entries.end(), [](const PhraseEntry& e) {
-            return isAttributeKind(e.kind) || e.kind == PhraseKind::Ordinal;
-          });
-      if (!attribute_only) seen_noun = true;
-      ++i;
+    while (true) {
+      while (npAble(i, seen_noun)) {
+        if (!attributeOnly(i)) seen_noun = true;
+        ++i;
+      }
+      // "a dark wood, rectangular coffee table", "two sleek, white laptops", "a sleek and white
+      // laptop": attributes listed before one noun.
+      if (!seen_noun && i > span_begin && (w(i) == "," || w(i) == "and") &&
+          (attributeOnly(i + 1) || tagOf(i + 1) == WordTag::Adjective) && npAble(i + 1, false)) {
+        ++i;
+        continue;
+      }
+      break;
     }
     const int span_end = i;
     Item item;
@@ -494,6 +530,7 @@ class Chunker {
       np.word += (k > head_begin ? " " : "") + tokens_[k].original;
     // Words before the head: attributes, ordinals, other modifiers.
     for (int k = b; k < head_begin; ++k) {
+      if (w(k) == "," || w(k) == "and") continue;
       auto phrase = lexicon_.phraseAt(words_, k);
       bool used = false;
       if (phrase && phrase->length == 1) {

@@ -32,16 +32,17 @@ enum class ItemKind {
   Direction,
   Comparative,
   Number,
-  Word,     ///< A known function word with no role of its own ("for", "by", "than").
-  Unknown,  ///< A word the parser does not know.
+  Relative,  ///< "that is", "which stands": a relative clause about the noun before.
+  Word,      ///< A known function word with no role of its own ("for", "by", "than").
+  Unknown,   ///< A word the parser does not know.
 };
 
 struct NounPhrase {
-  std::string category;     ///< Empty when the head is not a known object.
-  std::string word;         ///< The head's words as written.
-  std::string unknown_head; ///< The head word when it is no known object.
-  int span_begin = 0;       ///< First token after determiners and quantity.
-  int head_begin = 0;       ///< First token of the head (== end when there is none).
+  std::string category;      ///< Empty when the head is not a known object.
+  std::string word;          ///< The head's words as written.
+  std::string unknown_head;  ///< The head word when it is no known object.
+  int span_begin = 0;        ///< First token after determiners and quantity.
+  int head_begin = 0;        ///< First token of the head (== end when there is none).
   bool plural = false;
   bool definite = false;
   bool explicit_count = false;
@@ -52,10 +53,10 @@ struct NounPhrase {
   std::string scene_type;  ///< When the phrase names a room ("the living room").
   bool wall = false;
   bool floor = false;
-  bool part = false;        ///< Its head is a part noun ("shelf", "top").
-  std::string ordinal;      ///< "2" in "the second shelf".
+  bool part = false;    ///< Its head is a part noun ("shelf", "top").
+  std::string ordinal;  ///< "2" in "the second shelf".
   bool via_hypernym = false;
-  bool attributes_only = false;  ///< Only attribute words ("red" in "the chair is red").
+  bool attributes_only = false;        ///< Only attribute words ("red" in "the chair is red").
   std::vector<int> unknown_modifiers;  ///< Token indices of modifier words not understood.
 };
 

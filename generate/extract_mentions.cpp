@@ -9,7 +9,8 @@
 namespace generate {
 
 bool Extractor::isMentionStart(int p, int e) const {
-  return p < e && (items_[p].kind == ItemKind::NounPhrase || items_[p].kind == ItemKind::Pronoun);
+  return p < e && ((items_[p].kind == ItemKind::NounPhrase && !items_[p].np.attributes_only) ||
+                   items_[p].kind == ItemKind::Pronoun);
 }
 
 std::optional<Mention> Extractor::mention(int& p, int e, bool allow_with, bool allow_spatial) {
@@ -34,6 +35,16 @@ std::optional<Mention> Extractor::mention(int& p, int e, bool allow_with, bool a
       p = q;
       continue;
     }
+    if (kind == ItemKind::Relative) {
+      consumed_[p++] = true;
+      // "a chair that is red": the attributes describe the noun.
+      if (p < e && items_[p].kind == ItemKind::NounPhrase && items_[p].np.attributes_only &&
+          !m.pronoun) {
+        mergeAttributes(m.np.attributes, items_[p].np.attributes);
+        consumed_[p++] = true;
+      }
+      continue;
+    }
     if (kind == ItemKind::Spatial && allow_spatial) {
       Attach attach;
       if (!spatial(p, e, attach)) break;
@@ -44,7 +55,9 @@ std::optional<Mention> Extractor::mention(int& p, int e, bool allow_with, bool a
       consumed_[p] = true;
       ++p;
       // A "with" list may hold its own ("a bedroom with a bed and a desk with a lamp").
+      ++with_depth_;
       for (auto& item : list(p, e, true, true)) m.with_items.push_back(std::move(item));
+      --with_depth_;
       continue;
     }
     // ", each with a monitor": distributive.
@@ -56,7 +69,9 @@ std::optional<Mention> Extractor::mention(int& p, int e, bool allow_with, bool a
         for (int j = p; j < q + 2; ++j) consumed_[j] = true;
         p = q + 2;
         m.with_each = true;
+        ++with_depth_;
         for (auto& item : list(p, e, true, true)) m.with_items.push_back(std::move(item));
+        --with_depth_;
         continue;
       }
     }
@@ -72,8 +87,15 @@ std::vector<Mention> Extractor::list(int& p, int e, bool allow_with, bool allow_
   out.push_back(std::move(*first));
   while (p < e) {
     int q = p;
-    while (q < e && (items_[q].kind == ItemKind::Comma || items_[q].kind == ItemKind::And)) ++q;
+    bool comma = false;
+    while (q < e && (items_[q].kind == ItemKind::Comma || items_[q].kind == ItemKind::And)) {
+      comma = comma || items_[q].kind == ItemKind::Comma;
+      ++q;
+    }
     if (q == p || !isMentionStart(q, e)) break;
+    // A "with" list inside a "with" list ends at a comma: "a room with a tv stand with a
+    // television, a bookcase ..." puts the bookcase in the room.
+    if (comma && with_depth_ >= 2) break;
     for (int j = p; j < q; ++j) consumed_[j] = true;
     p = q;
     auto next = mention(p, e, allow_with, allow_spatial);
@@ -117,15 +139,20 @@ bool Extractor::spatial(int& p, int e, Attach& attach) {
     object = std::move(whole);
   }
   attach.objects.push_back(std::move(*object));
-  if (attach.entry.special == "between") {
+  // "between X and Y", "in the middle of X and Y", "surrounded by X, Y and Z".
+  const std::string& special = attach.entry.special;
+  const size_t most = special == "surrounded"                         ? 6
+                      : (special == "between" || special == "center") ? 2
+                                                                      : 1;
+  while (attach.objects.size() < most) {
     int r = q;
     while (r < e && (items_[r].kind == ItemKind::And || items_[r].kind == ItemKind::Comma)) ++r;
-    if (r > q && isMentionStart(r, e)) {
-      for (int j = q; j < r; ++j) consumed_[j] = true;
-      auto second = mention(r, e, false, false);
-      attach.objects.push_back(std::move(*second));
-      q = r;
-    }
+    if (r == q || !isMentionStart(r, e)) break;
+    if (special == "center" && items_[q].kind != ItemKind::And) break;
+    for (int j = q; j < r; ++j) consumed_[j] = true;
+    auto next = mention(r, e, false, false);
+    attach.objects.push_back(std::move(*next));
+    q = r;
   }
   p = q;
   return true;

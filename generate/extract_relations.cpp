@@ -146,8 +146,29 @@ bool Extractor::apply(const std::string& a, Attach& attach, const Context& conte
     return true;
   }
   if (special == "center") {
+    // "in the middle of two sofas", "in the centre of the chairs": between them; "in the
+    // middle of the table": on it.
+    const ObjectSpec* b = object(bs.front());
+    if (bs.size() > 1 || (b && (b->count.n > 1 || b->count.at_least))) {
+      for (const auto& id : bs) addConstraint(out, Relation::NextTo, a, id);
+      return false;
+    }
     addConstraint(out, Relation::On, a, bs.front());
     return true;
+  }
+  if (special == "surrounded") {
+    // "a rug surrounded by a sofa and two chairs": they are around it.
+    for (const auto& id : bs) {
+      const ObjectSpec* b = object(id);
+      addConstraint(
+          out, b && (b->count.n > 1 || b->count.at_least) ? Relation::Around : Relation::NextTo, id,
+          a);
+    }
+    return false;
+  }
+  if (special == "flanked") {
+    eachSide(bs.front(), a, out);  // "a sofa flanked by two lamps"
+    return false;
   }
   if (special == "from") {
     if (!command_goal) addConstraint(out, Relation::On, a, bs.front());

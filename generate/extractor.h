@@ -172,6 +172,7 @@ class Extractor {
   std::string previous_subject_;
   std::vector<std::string> item_object_;  // per item of the sentence: the object it became
   bool description_clause_ = false;       // the sentence has a description clause
+  int with_depth_ = 0;                    // how many "with" lists are being read
 };
 
 }  // namespace generate

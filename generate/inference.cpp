@@ -339,11 +339,15 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
     const ObjectSpec* spec_a = scene_template.find(c.a);
     const bool each = spec_a && spec_a->each_of == c.b && bs.size() > 1;
     const size_t per = each ? std::max<size_t>(1, a->second.size() / bs.size()) : a->second.size();
-    const auto partner = [&](size_t k) { return each ? bs[std::min(bs.size() - 1, k / per)] : bs.front(); };
+    const auto partner = [&](size_t k) {
+      return each ? bs[std::min(bs.size() - 1, k / per)] : bs.front();
+    };
     if (c.relation == Relation::Around) {
       for (size_t k = 0; k < a->second.size(); k += per) {
-        std::vector<int> members(a->second.begin() + k, a->second.begin() + std::min(a->second.size(), k + per));
-        plan.constraints.push_back(PlannedConstraint{c.relation, members.front(), partner(k), true, members});
+        std::vector<int> members(a->second.begin() + k,
+                                 a->second.begin() + std::min(a->second.size(), k + per));
+        plan.constraints.push_back(
+            PlannedConstraint{c.relation, members.front(), partner(k), true, members});
       }
       for (int i : a->second) {
         plan.objects[i].support = PlannedSupport::Floor;

@@ -17,6 +17,46 @@
 
 namespace generate {
 
+namespace {
+
+// Link Grammar's word classes for one sentence. It does not need the commas, and a long
+// sentence is given to it in pieces of at most kMaxSyntaxWords words cut at list and clause
+// boundaries (commas, then "and"), so a long list is tagged like several short ones.
+std::vector<WordInfo> tagSentence(const SyntaxTagger& tagger, const std::vector<Token>& tokens) {
+  std::vector<WordInfo> tags(tokens.size());
+  std::vector<int> piece;  // token indices
+  const auto flush = [&] {
+    std::vector<std::string> words;
+    for (int k : piece) words.push_back(tokens[k].text);
+    const auto piece_tags = tagger.tag(words);
+    for (size_t k = 0; k < piece_tags.size(); ++k) tags[piece[k]] = piece_tags[k];
+    piece.clear();
+  };
+  // Segments: runs between commas.
+  std::vector<std::vector<int>> segments(1);
+  for (int k = 0; k < static_cast<int>(tokens.size()); ++k) {
+    if (tokens[k].text == ",") {
+      if (!segments.back().empty()) segments.emplace_back();
+      continue;
+    }
+    segments.back().push_back(k);
+  }
+  for (const auto& segment : segments) {
+    if (piece.size() + segment.size() > static_cast<size_t>(kMaxSyntaxWords)) flush();
+    for (int k : segment) {
+      // A segment too long by itself is cut before an "and", else where it must be.
+      if (piece.size() >= static_cast<size_t>(kMaxSyntaxWords) ||
+          (piece.size() > static_cast<size_t>(kMaxSyntaxWords) / 2 && tokens[k].text == "and"))
+        flush();
+      piece.push_back(k);
+    }
+  }
+  if (!piece.empty()) flush();
+  return tags;
+}
+
+}  // namespace
+
 TextParser::TextParser(const Lexicon& lexicon, ParserOptions options)
     : lexicon_(lexicon), options_(options) {
   if (options_.use_syntax) {
@@ -32,30 +72,18 @@ kb::Result<ParsedText> TextParser::parse(const std::string& text) const {
   if (options_.use_syntax && !tagger_)
     out.notes.push_back("Link Grammar is not available; parsed with the lexicon only");
   if (tokenized.dropped_words > 0) {
-    out.notes.push_back("input too long: " + std::to_string(tokenized.dropped_words) +
-                        " words past the limits (" + std::to_string(kMaxWordsPerSentence) +
-                        " a sentence, " + std::to_string(kMaxWords) + " in all, " +
-                        std::to_string(kMaxSentences) + " sentences) were not read");
+    out.notes.push_back(
+        "input too long: " + std::to_string(tokenized.dropped_words) + " words past the limits (" +
+        std::to_string(kMaxWordsPerSentence) + " a sentence, " + std::to_string(kMaxWords) +
+        " in all, " + std::to_string(kMaxSentences) + " sentences) were not read, from '" +
+        tokenized.first_dropped + (tokenized.dropped_words > 6 ? " ..." : "") + "'");
   }
   Extractor extractor(lexicon_, out);
   std::string error;
   int index = 0;
   for (const auto& sentence : tokenized.sentences) {
-    std::vector<std::string> words;
-    for (const auto& t : sentence.tokens) words.push_back(t.text);
-    std::vector<WordInfo> tags(words.size());
-    if (tagger_) {
-      // Link Grammar does not need the commas; align without them.
-      std::vector<std::string> plain;
-      std::vector<int> index_of;
-      for (size_t k = 0; k < words.size(); ++k) {
-        if (words[k] == ",") continue;
-        plain.push_back(words[k]);
-        index_of.push_back(static_cast<int>(k));
-      }
-      const auto plain_tags = static_cast<const SyntaxTagger*>(tagger_)->tag(plain);
-      for (size_t k = 0; k < plain_tags.size(); ++k) tags[index_of[k]] = plain_tags[k];
-    }
+    std::vector<WordInfo> tags(sentence.tokens.size());
+    if (tagger_) tags = tagSentence(*static_cast<const SyntaxTagger*>(tagger_), sentence.tokens);
     auto items = chunkSentence(sentence.tokens, tags, lexicon_);
     if (std::getenv("SCENESEER_DEBUG_ITEMS")) {
       for (const auto& item : items)

@@ -2,9 +2,12 @@
 //
 // Sentences end at . ! ? ; and at line breaks between non-empty lines; a period between
 // digits ("1.5") is part of a number. Words are runs of letters, digits, apostrophes and
-// hyphens; a comma is a word of its own (coordination needs it); "'s" is dropped; every other
-// character separates words. Caps: at most kMaxWordsPerSentence words a sentence and
-// kMaxWords a text; what lies beyond is not read and the result says so.
+// hyphens; a comma (or colon) is a word of its own (coordination needs it); "'s" is dropped;
+// every other character separates words. A parenthesis is a sentence of its own, read after
+// the sentence it interrupts. Caps: at most kMaxWordsPerSentence words a sentence, kMaxWords
+// a text and kMaxSentences sentences; what lies beyond is not read and the result says so,
+// naming the first words dropped. (Long sentences are read whole; the parser splits them at
+// list and clause boundaries where it needs shorter pieces.)
 #pragma once
 
 #include <string>
@@ -12,9 +15,9 @@
 
 namespace generate {
 
-inline constexpr int kMaxWordsPerSentence = 60;
-inline constexpr int kMaxWords = 600;
-inline constexpr int kMaxSentences = 60;
+inline constexpr int kMaxWordsPerSentence = 200;
+inline constexpr int kMaxWords = 1000;
+inline constexpr int kMaxSentences = 100;
 
 struct Token {
   std::string text;      ///< Lower case.
@@ -28,7 +31,8 @@ struct TokenizedSentence {
 
 struct TokenizedText {
   std::vector<TokenizedSentence> sentences;
-  int dropped_words = 0;  ///< Words past the caps, not read.
+  int dropped_words = 0;      ///< Words past the caps, not read.
+  std::string first_dropped;  ///< The first of them (up to six), as written.
 };
 
 /// Splits `text` (any bytes; non-ASCII bytes separate words) into sentences of tokens,
