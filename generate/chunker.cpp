@@ -29,7 +29,7 @@ const std::unordered_set<std::string>& functionWords() {
       "too",   "way",     "same",  "up",   "out",   "over",  "then",   "please",     "just",
       "more",  "less",    "much",  "kind", "sort",  "what",  "how",    "his",        "her",
       "make",  "made",    "get",   "got",  "see",   "put",   "s",      "'s",         "e",
-      "g",     "etc"};
+      "g",     "etc",   "plus",  "&"};
   return kWords;
 }
 

@@ -14,6 +14,8 @@ add_executable(generate_tests
   room_furnishing_test.cpp
   reference_test.cpp
   quantity_test.cpp
+  constructions_test.cpp
+  long_text_test.cpp
   scene_output_test.cpp
   metrics_test.cpp
   camera_test.cpp
