@@ -217,20 +217,58 @@ class StandardLexicon final : public Lexicon {
   }
 
   std::vector<std::string> suggestions(const std::string& word, int max) const override {
-    if (word.size() < 3) return {};
-    const int bound = word.size() <= 4 ? 1 : 2;
-    std::vector<std::pair<int, std::string>> scored;
-    for (const auto& candidate : suggestion_words_) {
-      const int distance = editDistance(word, candidate, bound);
-      if (distance >= 1 && distance <= bound) scored.emplace_back(distance, candidate);
-    }
-    std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<std::pair<int, std::string>> scored = nearWords(word, false);
     std::vector<std::string> out;
     for (const auto& [distance, candidate] : scored) {
       if (static_cast<int>(out.size()) >= max) break;
       if (std::find(out.begin(), out.end(), candidate) == out.end()) out.push_back(candidate);
     }
     return out;
+  }
+
+  std::optional<std::string> correction(const std::string& word) const override {
+    const auto scored = nearWords(word, true);
+    if (scored.empty() || (scored.size() > 1 && scored[1].first == scored[0].first)) return std::nullopt;
+    return scored.front().second;
+  }
+
+ private:
+  // Lexicon nouns and adjectives within the edit bound of `word`, nearest first, then most
+  // frequent first. `single_words`: one-word candidates only.
+  std::vector<std::pair<int, std::string>> nearWords(const std::string& word, bool single_words) const {
+    if (word.size() < 3) return {};
+    const int bound = word.size() <= 4 ? 1 : 2;
+    std::vector<std::pair<int, std::string>> scored;
+    for (const auto& candidate : suggestion_words_) {
+      if (single_words && candidate.find(' ') != std::string::npos) continue;
+      const int distance = editDistance(word, candidate, bound);
+      if (distance >= 1 && distance <= bound) scored.emplace_back(distance, candidate);
+    }
+    std::stable_sort(scored.begin(), scored.end(), [&](const auto& a, const auto& b) {
+      if (a.first != b.first) return a.first < b.first;
+      return frequency(a.second) > frequency(b.second);
+    });
+    return scored;
+  }
+
+  int frequency(const std::string& word) const {
+    auto it = frequency_.find(word);
+    return it == frequency_.end() ? 0 : it->second;
+  }
+
+ public:
+  // Sense-tagged counts of WordNet (cntlist.rev: "lemma%key sense count"), summed per word.
+  void loadFrequencies(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+      const size_t percent = line.find('%');
+      const size_t space = line.rfind(' ');
+      if (percent == std::string::npos || space == std::string::npos) continue;
+      std::string lemma = line.substr(0, percent);
+      std::replace(lemma.begin(), lemma.end(), '_', ' ');
+      frequency_[lemma] += std::atoi(line.c_str() + space + 1);
+    }
   }
 
  private:
@@ -408,10 +446,11 @@ class StandardLexicon final : public Lexicon {
     }
     for (const auto& [name, category] : categories_) add(name);
     for (const auto& word : scene_words_) add(word);
+    // Nouns and adjectives only: a misspelt object is not suggested a verb or a preposition.
     for (const auto& [phrase, entries] : phrases_) {
       for (const auto& entry : entries) {
-        if (entry.kind == PhraseKind::Colour || entry.kind == PhraseKind::Material || entry.kind == PhraseKind::Verb ||
-            entry.kind == PhraseKind::Size || entry.kind == PhraseKind::Modifier || entry.kind == PhraseKind::Spatial) {
+        if (entry.kind == PhraseKind::Colour || entry.kind == PhraseKind::Material || entry.kind == PhraseKind::Size ||
+            entry.kind == PhraseKind::Modifier) {
           add(phrase);
         }
       }
@@ -425,6 +464,7 @@ class StandardLexicon final : public Lexicon {
   std::unordered_map<std::string, std::vector<PhraseEntry>> phrases_;
   std::vector<std::string> scene_words_;
   std::vector<std::string> suggestion_words_;
+  std::unordered_map<std::string, int> frequency_;
   int max_phrase_words_ = 1;
 };
 
@@ -439,6 +479,10 @@ kb::Result<std::unique_ptr<Lexicon>> makeStandardLexicon(const kb::Taxonomy& tax
   }
   auto lexicon = std::make_unique<StandardLexicon>(taxonomy, wordnet);
   if (auto status = lexicon->load(paths); !status) return status.error();
+  if (wordnet) {
+    const char* dir = std::getenv("WNSEARCHDIR");
+    lexicon->loadFrequencies(std::string(dir ? dir : "/usr/share/wordnet") + "/cntlist.rev");
+  }
   return std::unique_ptr<Lexicon>(std::move(lexicon));
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cctype>
 #include <cstdlib>
 #include <set>
 #include <sstream>
@@ -55,6 +56,32 @@ std::vector<WordInfo> tagSentence(const SyntaxTagger& tagger, const std::vector<
   return tags;
 }
 
+// Is this word one nobody knows, so perhaps misspelt? Not a grammar word, number, lexicon
+// word, taxonomy word or WordNet noun, and unknown to Link Grammar's dictionary when it tagged
+// the sentence ("center", "sleek" and "tucked" are English: never corrected).
+bool mayBeMisspelt(const std::string& word, const WordInfo& tag, bool tagged, const Lexicon& lexicon) {
+  if (word.size() < 3 || word == "," || std::isdigit(static_cast<unsigned char>(word[0])) || isFunctionWord(word))
+    return false;
+  if ((tagged && tag.known) || lexicon.isCategoryWord(word) || lexicon.isNoun(word)) return false;
+  return !lexicon.phraseAt({word}, 0);
+}
+
+// Corrects the words of a sentence that are within reach of exactly one lexicon noun or
+// adjective ("tabel" -> "table"), with a note for each. Returns whether any was corrected.
+bool correctSpelling(std::vector<Token>& tokens, const std::vector<WordInfo>& tags, bool tagged,
+                     const Lexicon& lexicon, std::vector<std::string>& notes) {
+  bool any = false;
+  for (size_t k = 0; k < tokens.size(); ++k) {
+    if (!mayBeMisspelt(tokens[k].text, tags[k], tagged, lexicon)) continue;
+    if (auto fixed = lexicon.correction(tokens[k].text)) {
+      notes.push_back("read '" + tokens[k].original + "' as '" + *fixed + "' (spelling)");
+      tokens[k].text = *fixed;
+      any = true;
+    }
+  }
+  return any;
+}
+
 }  // namespace
 
 TextParser::TextParser(const Lexicon& lexicon, ParserOptions options)
@@ -81,9 +108,12 @@ kb::Result<ParsedText> TextParser::parse(const std::string& text) const {
   Extractor extractor(lexicon_, out);
   std::string error;
   int index = 0;
-  for (const auto& sentence : tokenized.sentences) {
+  for (auto sentence : tokenized.sentences) {
     std::vector<WordInfo> tags(sentence.tokens.size());
-    if (tagger_) tags = tagSentence(*static_cast<const SyntaxTagger*>(tagger_), sentence.tokens);
+    const auto* tagger = static_cast<const SyntaxTagger*>(tagger_);
+    if (tagger) tags = tagSentence(*tagger, sentence.tokens);
+    if (correctSpelling(sentence.tokens, tags, tagger != nullptr, lexicon_, out.notes) && tagger)
+      tags = tagSentence(*tagger, sentence.tokens);
     auto items = chunkSentence(sentence.tokens, tags, lexicon_);
     if (std::getenv("SCENESEER_DEBUG_ITEMS")) {
       for (const auto& item : items)

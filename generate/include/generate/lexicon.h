@@ -91,9 +91,16 @@ class Lexicon {
   /// The taxonomy's isA.
   virtual bool isA(const std::string& category, const std::string& ancestor) const = 0;
 
-  /// Up to `max` known categories, synonyms and lexicon words closest to a misspelt word by
-  /// edit distance (at most 1 for words of up to 4 letters, 2 for longer), best first.
+  /// Up to `max` nouns and adjectives of the lexicon (categories, synonyms, scene words,
+  /// colour, material, size and modifier words) closest to a misspelt word by edit distance
+  /// (at most 1 for words of up to 4 letters, 2 for longer), nearest first, then the most
+  /// frequent in English first (WordNet's sense-tagged counts).
   virtual std::vector<std::string> suggestions(const std::string& word, int max = 3) const = 0;
+
+  /// The correction of a misspelt word: the one single-word noun or adjective of the lexicon
+  /// nearest to it, when exactly one is nearest within the bound of suggestions() ("tabel" ->
+  /// "table"); nullopt otherwise. The caller decides which words may be misspelt.
+  virtual std::optional<std::string> correction(const std::string& word) const = 0;
 };
 
 /// Where the standard lexicon reads its curated lists: lexicon_dir holds spatial_phrases.tsv,
