@@ -16,6 +16,13 @@ void Extractor::addUnused(int begin, int end, const std::string& reason,
   out_.unused.push_back(std::move(u));
 }
 
+// Near misses for a word the parser could not use; none for an English noun it simply does
+// not place ("sides", "level"): those are not misspellings.
+std::vector<std::string> Extractor::suggest(const std::string& word) const {
+  if (lexicon_.isNoun(word)) return {};
+  return lexicon_.suggestions(word);
+}
+
 void Extractor::accountForMentions() {
   for (size_t k = 0; k < items_.size(); ++k) {
     const Item& item = items_[k];
@@ -50,14 +57,14 @@ void Extractor::reportUnconsumed() {
     const Item& item = items_[k];
     if (item.kind == ItemKind::NounPhrase) {
       for (int t : item.np.unknown_modifiers)
-        addUnused(t, t + 1, "not understood", lexicon_.suggestions((*tokens_)[t].text));
+        addUnused(t, t + 1, "not understood", suggest((*tokens_)[t].text));
       if (!item.np.unknown_head.empty() &&
           !contents_items_.count({sentence_, static_cast<int>(k)})) {
         // Name the whole phrase after its determiners ("flower garden"), suggest for the head.
         int first = item.begin;
         while (first < item.end - 1 && isFunctionWord((*tokens_)[first].text)) ++first;
         addUnused(first, item.end, "not a known object",
-                  lexicon_.suggestions(item.np.unknown_head));
+                  suggest(item.np.unknown_head));
         continue;
       }
       if (!consumed_[k] && !item.np.category.empty()) {
@@ -72,7 +79,7 @@ void Extractor::reportUnconsumed() {
     if (consumed_[k]) continue;
     switch (item.kind) {
       case ItemKind::Unknown:
-        addUnused(item.begin, item.end, "not understood", lexicon_.suggestions(item.text));
+        addUnused(item.begin, item.end, "not understood", suggest(item.text));
         break;
       case ItemKind::Spatial:
       case ItemKind::Direction:

@@ -149,6 +149,7 @@ class Extractor {
   // Every noun phrase naming a known thing that no reading used goes into the template (in a
   // description) or is reported; then one MentionRecord per such phrase.
   void accountForMentions();
+  std::vector<std::string> suggest(const std::string& word) const;
   void recordItem(const Mention& m);
   // What a pronoun may stand for: one object ("it"), any ("them"), the members of a group
   // ("both", "each one", "the other one").
