@@ -149,6 +149,7 @@ class Extractor {
   // Every noun phrase naming a known thing that no reading used goes into the template (in a
   // description) or is reported; then one MentionRecord per such phrase.
   void accountForMentions();
+  std::vector<std::string> suggest(const std::string& word) const;
   void recordItem(const Mention& m);
   // What a pronoun may stand for: one object ("it"), any ("them"), the members of a group
   // ("both", "each one", "the other one").
@@ -172,6 +173,7 @@ class Extractor {
   std::string previous_subject_;
   std::vector<std::string> item_object_;  // per item of the sentence: the object it became
   bool description_clause_ = false;       // the sentence has a description clause
+  int with_depth_ = 0;                    // how many "with" lists are being read
 };
 
 }  // namespace generate
