@@ -54,7 +54,7 @@ const char* kCommands[] = {"move the sofa to the left", "undo", "add a plant", "
                            "enlarge the sofa", "undo", "select the sofa", "look at it"};
 
 struct Round {
-  std::vector<double> latencies;
+  std::vector<double> latencies, waits, applies;  ///< waits, applies: the server's Server-Timing
   std::map<std::string, std::vector<double>> by_command;
   int errors = 0, refused = 0;
   std::vector<std::string> refusals;
@@ -81,6 +81,14 @@ void runLoad(int port, const std::vector<std::string>& ids, int commands, int th
           std::lock_guard<std::mutex> lock(mutex);
           out.latencies.push_back(ms);
           out.by_command[command].push_back(ms);
+          if (r) {
+            const std::string t = r->get_header_value("Server-Timing");
+            double wait = 0, apply = 0;
+            if (std::sscanf(t.c_str(), "wait;dur=%lf, apply;dur=%lf", &wait, &apply) == 2) {
+              out.waits.push_back(wait);
+              out.applies.push_back(apply);
+            }
+          }
           if (!r || r->status >= 500) {
             ++out.errors;
           } else if (r->status >= 400) {
@@ -164,6 +172,9 @@ int main(int argc, char** argv) {
   std::printf("  command latency ms: p50 %.1f  p95 %.1f  p99 %.1f  max %.1f  (n = %zu; warm-up round: p95 %.1f)\n",
               percentile(round.latencies, 0.5), percentile(round.latencies, 0.95), percentile(round.latencies, 0.99),
               percentile(round.latencies, 1.0), round.latencies.size(), percentile(warm_round.latencies, 0.95));
+  std::printf("  inside the server: waiting for an engine p50 %.1f p95 %.1f ms; applying (editor + journal) p50 %.1f p95 %.1f ms\n",
+              percentile(round.waits, 0.5), percentile(round.waits, 0.95), percentile(round.applies, 0.5),
+              percentile(round.applies, 0.95));
   std::printf("  throughput %.1f commands/s; errors %d; refused (4xx) %d\n",
               static_cast<double>(round.latencies.size()) / round.wall_s, round.errors + warm_round.errors,
               round.refused + warm_round.refused);

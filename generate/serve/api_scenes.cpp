@@ -3,6 +3,8 @@
 // (commands, undo, redo, direct placements). Locks: the session's mutex for the whole request,
 // then its engine's mutex around anything that reads the KB.
 #include <atomic>
+#include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <thread>
 
@@ -90,16 +92,24 @@ HttpResponse applyCommand(StudioSession& s, const std::string& command, int refu
   // Undo, redo and a selection swap states the editor already holds: no KB, so no engine lock
   // (they never wait behind another session's layout).
   const bool needs_kb = command != "undo" && command != "redo" && !parseSelectionCommand(command);
+  using Clock = std::chrono::steady_clock;
+  const auto asked = Clock::now();
+  Clock::time_point started;
   kb::Result<EditStep> step = [&] {
     std::unique_lock<std::mutex> engine(s.engine().mutex, std::defer_lock);
     if (needs_kb) engine.lock();
+    started = Clock::now();
     return s.edit().apply(command);
   }();
-  if (!step) {
-    return jsonResponse(refused_status, Json{{"ok", false}, {"command", command}, {"error", step.error().message}});
-  }
-  if (changes_scene) ++s.version;
-  return stepResponse(*step, s);
+  // How long the command waited for its engine and how long it took (editor and journal).
+  auto ms = [](Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
+  char timing[96];
+  std::snprintf(timing, sizeof timing, "wait;dur=%.2f, apply;dur=%.2f", ms(started - asked), ms(Clock::now() - started));
+  HttpResponse r = step ? (changes_scene ? (++s.version, stepResponse(*step, s)) : stepResponse(*step, s))
+                        : jsonResponse(refused_status,
+                                       Json{{"ok", false}, {"command", command}, {"error", step.error().message}});
+  r.headers.push_back({"Server-Timing", timing});
+  return r;
 }
 
 /// A JSON integer field, or the 400 to answer.
