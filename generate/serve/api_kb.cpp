@@ -155,9 +155,16 @@ HttpResponse StudioApi::Impl::stats(const HttpRequest& request, const std::strin
     if (cp.backoff.level == 0 && cp.backoff.observations > 0) counts[t.name] = countJson(cp);
   }
   out["counts_per_scene"] = counts;
-  // Position priors: samples about the most frequent reference categories (capped for the page).
+  // Position priors: samples about the most frequent reference categories (capped for the page);
+  // without samples of its own, about its likeliest support parents, through the backoff.
   Json positions = Json::array();
   auto refs = p.relposReferences(c, 3);
+  if (refs && refs->items.empty()) {
+    for (const kb::WeightedItem& parent : parents.items) {
+      if (parent.name != "floor" && parent.name != "wall" && parent.name != "ceiling" && refs->items.size() < 2)
+        refs->items.push_back(parent);
+    }
+  }
   if (refs) {
     for (const kb::WeightedItem& ref : refs->items) {
       for (const char* relation : {"child_parent", "sibling"}) {

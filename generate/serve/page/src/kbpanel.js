@@ -74,7 +74,8 @@ export function renderStats(container, stats) {
   }
   const position = stats.positions[0];
   if (position) {
-    container.append(el('p', { className: 'note', textContent: `position about ${position.reference} (${position.relation.replace('_', '-')}, ${position.count} samples)` }));
+    const via = position.obj_backoff.level > 0 ? `; ${backoffNote(position.obj_backoff)}` : '';
+    container.append(el('p', { className: 'note', textContent: `position about ${position.reference} (${position.relation.replace('_', '-')}, ${position.count} samples${via}); the reference at the centre, its front down` }));
     container.append(scatter(position));
   } else {
     container.append(el('p', { className: 'note', textContent: 'no relative-position samples' }));
