@@ -85,11 +85,20 @@ TEST(TextParser, RejectsEmptyText) {
   EXPECT_NE(parsed.error().message.find("empty"), std::string::npos);
 }
 
-TEST(TextParser, RejectsNonsenseNamingTheWordsAndSuggestingCategories) {
+TEST(TextParser, CorrectsAOneLetterTypoOfAKnownNounAndSaysSo) {
   auto parsed = parser().parse("There is a tabel.");
+  ASSERT_TRUE(parsed);
+  ASSERT_EQ(parsed->scene.objects.size(), 1u);
+  EXPECT_EQ(parsed->scene.objects[0].category, "table");
+  bool noted = false;
+  for (const auto& w : parsed->notes) noted = noted || w.find("'tabel' as 'table'") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+TEST(TextParser, RejectsNonsenseNamingTheWords) {
+  auto parsed = parser().parse("There is a qzxwv.");
   ASSERT_FALSE(parsed);
-  EXPECT_NE(parsed.error().message.find("'tabel'"), std::string::npos);
-  EXPECT_NE(parsed.error().message.find("did you mean table"), std::string::npos);
+  EXPECT_NE(parsed.error().message.find("'qzxwv'"), std::string::npos);
 }
 
 TEST(TextParser, ReportsUnknownNounsButKeepsTheRest) {
