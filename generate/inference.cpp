@@ -152,6 +152,12 @@ class Inferrer {
       visiting_.erase(i);
       PlannedObject& self = plan_.objects[i];
       const PlannedObject& ref = plan_.objects[c.b];
+      // A desk by the window stands on the floor: a wall or ceiling is shared only by things
+      // that hang there themselves (a picture next to the window).
+      if ((ref.support == PlannedSupport::Wall || ref.support == PlannedSupport::Ceiling) &&
+          !hangsFrom(self.category, ref.support == PlannedSupport::Wall ? "wall" : "ceiling")) {
+        continue;
+      }
       self.support = ref.support;
       self.parent = ref.parent;
       self.support_stated = true;
@@ -161,8 +167,14 @@ class Inferrer {
       o.support = PlannedSupport::Floor;
       return;
     }
-    kb::PriorAnswer parents = priors_->supportParents(o.category, plan_.scene_type);
-    if (parents.items.empty()) parents = priors_->supportParents(o.category);
+    kb::PriorAnswer parents = supportParentsOf(o.category);
+    // Doors and windows are openings in a wall; a KB that has seen none of them says nothing
+    // better than what "objects" stand on.
+    if (kb_.taxonomy().contains("opening") && kb_.taxonomy().isA(o.category, "opening") &&
+        (parents.items.empty() || parents.backoff.level > 0)) {
+      o.support = PlannedSupport::Wall;
+      return;
+    }
     if (parents.items.empty()) {
       o.support = PlannedSupport::Floor;
       return;
@@ -221,6 +233,26 @@ class Inferrer {
       child.support = PlannedSupport::Object;
       child.parent = parent;
     }
+  }
+
+  // Support parents of a category, from its own scene type's observations unless those back off
+  // further up the taxonomy than the observations of all scene types do (153 windows on walls
+  // outweigh "objects in offices" standing on desks).
+  kb::PriorAnswer supportParentsOf(const std::string& category) const {
+    kb::PriorAnswer typed = priors_->supportParents(category, plan_.scene_type);
+    kb::PriorAnswer any = priors_->supportParents(category);
+    if (typed.items.empty()) return any;
+    if (!any.items.empty() && typed.backoff.level > any.backoff.level) return any;
+    return typed;
+  }
+
+  // Whether this category is seen on the wall (or ceiling) in at least a fifth of its observations.
+  bool hangsFrom(const std::string& category, const std::string& where) const {
+    if (!priors_) return false;
+    for (const kb::WeightedItem& item : supportParentsOf(category).items) {
+      if (item.name == where) return item.probability >= 0.2;
+    }
+    return false;
   }
 
   // An instance of a category (or one below it) other than `except`, not supported by it.

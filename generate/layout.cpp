@@ -106,6 +106,7 @@ class Layout {
       if (o.fixed) placed_[i] = Placement{*o.fixed, o.fixed_surface, o.fixed_wall};
     }
     for (int r : roots) placeTree(r, scene.warnings);
+    reportUnreached(scene.warnings);
 
     // Phase: the scene. Kept objects keep their ids; new ones get "<category>-<n>".
     std::set<std::string> taken;
@@ -177,7 +178,17 @@ class Layout {
     return true;
   }
 
+  // Objects no tree reached (their support parents form a loop) are never dropped unsaid.
+  void reportUnreached(std::vector<std::string>& warnings) const {
+    for (size_t i = 0; i < plan_.objects.size(); ++i) {
+      if (reached_.count(static_cast<int>(i)) || placed_[i]) continue;
+      warnings.push_back("could not place the " + plan_.objects[i].category +
+                         ": what it would stand on is not in the scene; left it out");
+    }
+  }
+
   void placeTree(int i, std::vector<std::string>& warnings) {
+    reached_.insert(i);
     if (!placed_[i] && !place(i)) {
       std::string what = plan_.objects[i].category;
       int lost = 0;
@@ -185,6 +196,7 @@ class Layout {
       while (!stack.empty()) {
         int c = stack.back();
         stack.pop_back();
+        reached_.insert(c);
         ++lost;
         for (int g : children_[c]) stack.push_back(g);
       }
@@ -781,6 +793,7 @@ class Layout {
   const kb::Priors* priors_ = nullptr;
   Room room_;
   std::vector<Wall> walls_;
+  std::set<int> reached_;  // objects a support tree reached, placed or reported
   Camera camera_;
   ViewAxes view_;
   std::vector<std::optional<Placement>> placed_;

@@ -25,6 +25,7 @@ add_executable(generate_tests
   editor_test.cpp
   edit_session_test.cpp
   generation_faults_test.cpp
+  support_inference_test.cpp
   real_kb.cpp
   model_fixture.cpp
   generation_test.cpp
