@@ -204,6 +204,50 @@ std::vector<CorpusScene> readCorpusFile(const ReadInput& in, const fs::path& fil
   return read;
 }
 
+// Every string a corpus reader took from a file is checked once here, whatever the reader: an
+// object with a name that is not UTF-8 is left out, a scene whose own names are not is skipped,
+// each with an issue naming the file, the string and the byte. Returns false to skip the scene.
+bool keepValidUtf8(CorpusScene& scene, ImportIssues& issues) {
+  auto bad = [&](const std::string& text, const std::string& what, const std::string& entry) {
+    kb::Status s = kb::checkUtf8(text, what + " '" + kb::printableUtf8(text) + "'");
+    if (s) return false;
+    issues.push_back({scene.source_path, entry, 0, s.error().message + "; left out", true});
+    return true;
+  };
+  if (bad(scene.id, "the scene id", "") || bad(scene.room_name, "the room name", kb::printableUtf8(scene.id)) ||
+      bad(scene.scene_type, "the scene type", kb::printableUtf8(scene.id))) {
+    return false;
+  }
+  std::vector<int> new_index(scene.objects.size(), -1);
+  std::vector<CorpusObject> kept;
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const CorpusObject& o = scene.objects[i];
+    bool invalid = bad(o.label, "the object label", scene.id) || bad(o.model_id, "the model id", scene.id) ||
+                   bad(o.category, "the category", scene.id);
+    for (const std::string& a : o.attributes) invalid = invalid || bad(a, "the attribute", scene.id);
+    if (invalid) continue;
+    new_index[i] = static_cast<int>(kept.size());
+    kept.push_back(o);
+  }
+  if (kept.size() == scene.objects.size()) return true;
+  // Indices of support parents and relations follow the objects that stayed.
+  for (CorpusObject& o : kept) {
+    if (o.support_parent < 0) continue;
+    o.support_parent = new_index[static_cast<size_t>(o.support_parent)];
+    if (o.support_parent < 0) o.support = SupportKind::Unknown;
+  }
+  std::vector<CorpusRelation> relations;
+  for (CorpusRelation r : scene.relations) {
+    if (r.a < 0 || r.b < 0 || static_cast<size_t>(r.a) >= new_index.size() || static_cast<size_t>(r.b) >= new_index.size()) continue;
+    r.a = new_index[static_cast<size_t>(r.a)];
+    r.b = new_index[static_cast<size_t>(r.b)];
+    if (r.a >= 0 && r.b >= 0) relations.push_back(r);
+  }
+  scene.objects = std::move(kept);
+  scene.relations = std::move(relations);
+  return true;
+}
+
 // Phase: read one input (a file or a folder of one reader's files).
 void readInput(const std::string& input, const CorpusBuildOptions& options, BuildState& state) {
   if (kb::Status s = kb::checkUtf8(input, "the corpus path"); !s) {
@@ -240,6 +284,7 @@ void readInput(const std::string& input, const CorpusBuildOptions& options, Buil
     ++rc.files;
     rc.skipped += skipped;
     for (CorpusScene& scene : read) {
+      if (!keepValidUtf8(scene, issues)) continue;
       ++record.scenes;
       record.objects += static_cast<int>(scene.objects.size());
       for (const CorpusObject& o : scene.objects) record.support_relations += o.support == SupportKind::Object ? 1 : 0;

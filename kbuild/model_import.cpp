@@ -595,6 +595,8 @@ kb::Status checkNothingLost(const ModelImportSummary& summary, const ModelImport
     message += "an input failed, so its models would be missing";
   }
   if (!why.empty()) message += "; inputs that failed:" + why;
+  // What was skipped, and why: the reasons a smaller library would hold fewer models.
+  if (!summary.issues.empty()) message += "\nThe problems met:" + listIssues(summary.issues, options.problems_listed);
   return kb::fail(message + "\nFix the inputs, or pass --allow-shrink to replace the library anyway.");
 }
 

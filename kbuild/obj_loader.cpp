@@ -18,6 +18,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "kb/utf8.h"
 #include "kbuild/texture_colour.h"
 
 namespace kbuild {
@@ -169,6 +170,18 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
       }
       return kb::fail("cannot parse " + where + ": " + detail);
     }
+  }
+  // Names end up in the GLB's JSON, the KB and messages: invalid bytes are refused here.
+  for (const tinyobj::material_t& m : obj_materials) {
+    for (const auto& [what, name] : {std::pair<const char*, const std::string*>{"material name", &m.name},
+                                     {"texture name", &m.diffuse_texname}}) {
+      if (kb::Status s = kb::checkUtf8(*name, std::string("the ") + what + " '" + kb::printableUtf8(*name) + "'"); !s)
+        return kb::fail("cannot load " + where + ": " + s.error().message);
+    }
+  }
+  for (const tinyobj::shape_t& shape : shapes) {
+    if (kb::Status s = kb::checkUtf8(shape.name, "the object name '" + kb::printableUtf8(shape.name) + "'"); !s)
+      return kb::fail("cannot load " + where + ": " + s.error().message);
   }
   {
     std::set<std::string> seen;

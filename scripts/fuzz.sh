@@ -6,7 +6,8 @@
 #
 # Targets: parser (texts), ssg, sh3d (Home.xml), procthor, scene_json (kbuild's corpus reader),
 # scene_file (generate's scene reader), manifest (models.json), obj, journal (the edit journal).
-# Environment: BUILD_DIR (default build-fuzz), JOBS (default 2), CXX (default clang++).
+# Environment: BUILD_DIR (default build-san, shared with scripts/sanitize.sh), JOBS (default 2),
+# CXX (default clang++).
 # Seeds: tests/data/fuzz/<target>/, data/scenes/*.json for the scene readers, the texts of
 # tests/data/parser_regression.jsonl for the parser. Exit status: 0 when every run ends without
 # a crash, leak, timeout or sanitizer report; else 1 after all have run (each crashing input
@@ -17,24 +18,13 @@ SECONDS_TO_RUN="${1:-${FUZZ_SECONDS:-15}}"
 (($#)) && shift
 TARGETS=(parser ssg sh3d procthor scene_json scene_file manifest obj journal)
 (($#)) && TARGETS=("$@")
-BUILD_DIR="${BUILD_DIR:-build-fuzz}"
-JOBS="${JOBS:-2}"
-CXX_COMPILER="${CXX:-clang++}"
-C_COMPILER="${CC:-clang}"
-if ! command -v "$CXX_COMPILER" >/dev/null; then
-  echo "fuzz.sh: $CXX_COMPILER not found (apt-get install clang)" >&2
-  exit 2
-fi
+export BUILD_DIR="${BUILD_DIR:-build-san}"
+export JOBS="${JOBS:-2}"
 
-# Phase: build.
-SANITIZE="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
-cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_COMPILER="$CXX_COMPILER" -DCMAKE_C_COMPILER="$C_COMPILER" \
-  -DCMAKE_CXX_FLAGS="$SANITIZE" -DCMAKE_C_FLAGS="$SANITIZE" \
-  -DSCENESEER_BUILD_FUZZER=ON -DSCENESEER_BUILD_TESTS=OFF -DSCENESEER_BUILD_BENCH=OFF >/dev/null
+# Phase: build (the sanitized tree of scripts/sanitized_build.sh; nothing to do after sanitize.sh).
 BINARIES=()
 for t in "${TARGETS[@]}"; do BINARIES+=("${t}_fuzzer"); done
-cmake --build "$BUILD_DIR" --target "${BINARIES[@]}" -j "$JOBS"
+bash scripts/sanitized_build.sh "${BINARIES[@]}"
 
 # Phase: seeds, one folder per target.
 seeds_of() {

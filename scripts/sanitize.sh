@@ -1,24 +1,19 @@
 #!/usr/bin/env bash
-# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer: configures and
-# builds into build-asan/ with -fsanitize=address,undefined (any undefined behaviour aborts the
-# test), builds that tree's default KB with its own sanitized kbuild (so kbuild's import and
-# mining run under the sanitizers too, and the editing tests have a KB and skip nothing),
-# then runs every suite through CTest.
+# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer: builds the clang
+# tree of scripts/sanitized_build.sh (build-san/, shared with the fuzzers; any undefined
+# behaviour aborts the test), builds that tree's default KB with its own sanitized kbuild (so
+# kbuild's import and mining run under the sanitizers too, and the editing tests have a KB and
+# skip nothing), then runs every suite through CTest.
 #
 #   scripts/sanitize.sh [ctest arguments...]      e.g. scripts/sanitize.sh -R Journal
 #
-# Environment: BUILD_DIR (default build-asan), JOBS (default: the number of cores).
+# Environment: BUILD_DIR (default build-san), JOBS (default: the number of cores).
 # Exit status: 0 when every test passes with no sanitizer report; CTest's otherwise.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-BUILD_DIR="${BUILD_DIR:-build-asan}"
+export BUILD_DIR="${BUILD_DIR:-build-san}"
 JOBS="${JOBS:-$(nproc)}"
-FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS="$FLAGS" -DCMAKE_C_FLAGS="$FLAGS" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DSCENESEER_BUILD_BENCH=OFF >/dev/null
-cmake --build "$BUILD_DIR" -j"$JOBS"
+bash scripts/sanitized_build.sh
 
 # Reports abort the process; reachable memory of process-wide singletons is not a leak.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_string_checks=1}"

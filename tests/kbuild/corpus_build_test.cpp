@@ -200,6 +200,34 @@ TEST_F(CorpusBuild, AStanfordFileWhoseUnitCannotBeEstimatedSaysToPassTheUnit) {
   EXPECT_EQ(built->scenes, 1);
 }
 
+TEST_F(CorpusBuild, AnObjectLabelThatIsNotUtf8IsLeftOutNamingTheFileAndTheByte) {
+  const fs::path ssg = dir_.path() / "latin.ssg";
+  std::ofstream(ssg) << "StanfordSceneDatabase\nmodelCount 3\n"
+                        "newModel 0 room01\ntransform 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\nposition 100 150 0\n"
+                        "frontDir 0 -1 0\nupDir 0 0 1\nbbTopPlane 0 0 135 200 0 135 200 300 135 0 300 135\n"
+                        "parentId -1\nparentPlaneUVH 0.5 0.5 0\n"
+                        "newModel 1 deskmodel\ntransform 1 0 0 0 0 1 0 0 0 0 1 0 50 100 0 1\nposition 100 130 0\n"
+                        "frontDir 0 -1 0\nupDir 0 0 1\nbbTopPlane 50 100 43 150 100 43 150 160 43 50 160 43\n"
+                        "parentId 0\nparentPlaneUVH 0.5 0.5 0\n"
+                        "newModel 2 lampmodel\ntransform 1 0 0 0 0 1 0 0 0 0 1 0 90 120 43 1\nposition 100 130 43\n"
+                        "frontDir 0 -1 0\nupDir 0 0 1\nbbTopPlane 90 120 60 110 120 60 110 140 60 90 140 60\n"
+                        "parentId 1\nparentPlaneUVH 0.5 0.5 0\n"
+                        "nodeNum 4\n0,object,room,,\n1,object,desk,,\n2,object,lamp\xe9,,\n"
+                        "3,pair_relation,vertsupport,1,0\n"
+                        "edgeNum 0\n";
+  options_.inputs = {ssg.string()};
+  options_.ssg_metres_per_unit = 0.0173;
+  auto built = kbuild::buildPriors(options_);
+  ASSERT_TRUE(built.ok()) << built.error().message;
+  EXPECT_EQ(built->scenes, 1);
+  bool named = false;
+  for (const auto& issue : built->issues) {
+    named = named || (issue.file == ssg.string() && issue.message.find("not valid UTF-8") != std::string::npos &&
+                      issue.message.find("byte 5 (0xE9)") != std::string::npos);
+  }
+  EXPECT_TRUE(named) << "an issue names latin.ssg and the byte";
+}
+
 TEST_F(CorpusBuild, ASecondBuildOfTheSameKbIsRefusedWhileTheFirstRuns) {
   auto lock = kbuild::KbLock::acquire(kb_path_);
   ASSERT_TRUE(lock.ok()) << lock.error().message;

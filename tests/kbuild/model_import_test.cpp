@@ -195,6 +195,27 @@ TEST_F(ModelImport, AFolderWhoseModelsAreAllSkippedIsAnErrorThatListsThem) {
                                                                          << summary.error().message;
 }
 
+TEST_F(ModelImport, ARefusedSmallerLibraryListsTheModelsSkippedAndWhy) {
+  const fs::path folder = dir_.path() / "mine";
+  fs::create_directories(folder);
+  std::ofstream(folder / "models.json")
+      << "{\"models\": [{\"id\": \"good\", \"file\": \"good.obj\", \"category\": \"table\"},"
+         " {\"id\": \"flat\", \"file\": \"flat.obj\", \"category\": \"table\"}]}";
+  std::ofstream(folder / "good.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 2 3 4\nf 1 3 4\n";
+  std::ofstream(folder / "flat.obj") << "v 0 0 0\nv 0 0 0\nv 0 0 0\nf 1 2 3\n";  // degenerate
+  options_.procedural = true;
+  ASSERT_TRUE(kbuild::importModels(options_).ok());
+  const int before = modelCount(options_.kb_path);
+  options_.procedural = false;
+  options_.inputs = {folder.string()};
+  auto refused = kbuild::importModels(options_);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("would hold 1 models"), std::string::npos) << refused.error().message;
+  EXPECT_NE(refused.error().message.find("flat"), std::string::npos)
+      << "the skipped model is named: " << refused.error().message;
+  EXPECT_EQ(modelCount(options_.kb_path), before);
+}
+
 TEST_F(ModelImport, AManifestCategoryTheTaxonomyKnowsIsUsed) {
   const fs::path folder = dir_.path() / "mine";
   fs::create_directories(folder);

@@ -208,6 +208,25 @@ TEST(ObjLoader, RejectsAnIndexTooLargeForAnIntNamingItsLineAndTheFile) {
   EXPECT_EQ(mesh.error().message.find("''"), std::string::npos) << "an empty name: " << mesh.error().message;
 }
 
+TEST(ObjLoader, RejectsAMaterialNameThatIsNotUtf8NamingTheByte) {
+  TempDir dir;
+  dir.write("latin.obj", std::string("mtllib latin.mtl\nusemtl caf\xe9\n") + kQuadObj);
+  dir.write("latin.mtl", "newmtl caf\xe9\nKd 0.9 0.1 0.2\n");
+  auto mesh = loadObj(FolderSource(dir.path()), "latin.obj");
+  ASSERT_FALSE(mesh.ok());
+  EXPECT_NE(mesh.error().message.find("material name"), std::string::npos) << mesh.error().message;
+  EXPECT_NE(mesh.error().message.find("byte 4 (0xE9)"), std::string::npos) << mesh.error().message;
+  EXPECT_NE(mesh.error().message.find("latin.obj"), std::string::npos) << mesh.error().message;
+}
+
+TEST(ObjLoader, RejectsAnObjectNameThatIsNotUtf8) {
+  TempDir dir;
+  dir.write("named.obj", std::string("o chaise\xff\n") + kQuadObj);
+  auto mesh = loadObj(FolderSource(dir.path()), "named.obj");
+  ASSERT_FALSE(mesh.ok());
+  EXPECT_NE(mesh.error().message.find("object name"), std::string::npos) << mesh.error().message;
+}
+
 TEST(ObjLoader, RejectsMeshWhoseVerticesCoincide) {
   TempDir dir;
   dir.write("point.obj", "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n");
