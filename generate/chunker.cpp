@@ -36,7 +36,7 @@ const std::unordered_set<std::string>& functionWords() {
 const std::unordered_set<std::string>& determiners() {
   static const std::unordered_set<std::string> kWords = {
       "the",  "this", "that", "these", "those", "each", "every", "all", "another", "my",
-      "your", "our",  "its",  "their", "his",   "her",  "no",    "any", "other"};
+      "your", "our",  "its",  "their", "his",   "her",  "no",    "any", "other", "both"};
   return kWords;
 }
 
@@ -410,6 +410,12 @@ class Chunker {
         np.each = d != "all";
       }
       if (d == "another" || d == "other") np.definite = false;
+      // "both desks": the two named before, each on its own.
+      if (d == "both") {
+        np.all = np.definite = np.each = true;
+        np.explicit_count = true;
+        np.count = Count{2, false};
+      }
       ++i;
     }
     // Quantity: words of the lexicon or digits.

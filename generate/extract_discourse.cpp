@@ -54,7 +54,11 @@ std::string Extractor::materialise(const NounPhrase& np, bool definite, bool in_
   if (definite) {
     for (auto it = recent_.rbegin(); it != recent_.rend(); ++it) {
       ObjectSpec* existing = object(*it);
-      if (existing && compatible(*existing, np)) {
+      // A broader name in the same sentence is another object: "a crib next to the bed".
+      const bool broader_here = existing && existing->sentence == sentence_ &&
+                                existing->category != np.category &&
+                                lexicon_.isA(existing->category, np.category);
+      if (existing && !broader_here && compatible(*existing, np)) {
         // A more specific name refines the object ("a table ... the dining table").
         if (lexicon_.isA(np.category, existing->category) && np.category != existing->category)
           existing->category = np.category;

@@ -455,6 +455,14 @@ class StandardLexicon final : public Lexicon {
         }
       }
     }
+    // The words of many-word names last, so that "cofee table" reads as "coffee table".
+    const auto addParts = [&](const std::string& name) {
+      if (name.find(' ') == std::string::npos) return;
+      std::istringstream words(name);
+      for (std::string word; words >> word;) add(word);
+    };
+    for (const kb::CategoryInfo* info : taxonomy_.topologicalOrder()) addParts(info->name);
+    for (const auto& [name, category] : categories_) addParts(name);
   }
 
   kb::Taxonomy taxonomy_;

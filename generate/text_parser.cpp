@@ -66,13 +66,27 @@ bool mayBeMisspelt(const std::string& word, const WordInfo& tag, bool tagged, co
   return !lexicon.phraseAt({word}, 0);
 }
 
+// An English word that is a typo here: "dinning table" is no name, "dining table" is one. Only
+// for words the lexicon does not know, corrected to make a name with the next word.
+bool misspeltInName(const std::vector<Token>& tokens, size_t k, const Lexicon& lexicon) {
+  const std::string& word = tokens[k].text;
+  if (k + 1 >= tokens.size() || word.size() < 4 || isFunctionWord(word) || lexicon.isCategoryWord(word) ||
+      lexicon.phraseAt({word}, 0) || lexicon.category({word, tokens[k + 1].text}, 0, 2)) {
+    return false;
+  }
+  auto fixed = lexicon.correction(word);
+  if (!fixed) return false;
+  auto name = lexicon.category({*fixed, tokens[k + 1].text}, 0, 2);
+  return name && name->length == 2;
+}
+
 // Corrects the words of a sentence that are within reach of exactly one lexicon noun or
 // adjective ("tabel" -> "table"), with a note for each. Returns whether any was corrected.
 bool correctSpelling(std::vector<Token>& tokens, const std::vector<WordInfo>& tags, bool tagged,
                      const Lexicon& lexicon, std::vector<std::string>& notes) {
   bool any = false;
   for (size_t k = 0; k < tokens.size(); ++k) {
-    if (!mayBeMisspelt(tokens[k].text, tags[k], tagged, lexicon)) continue;
+    if (!mayBeMisspelt(tokens[k].text, tags[k], tagged, lexicon) && !misspeltInName(tokens, k, lexicon)) continue;
     if (auto fixed = lexicon.correction(tokens[k].text)) {
       notes.push_back("read '" + tokens[k].original + "' as '" + *fixed + "' (spelling)");
       tokens[k].text = *fixed;
