@@ -752,6 +752,9 @@ class Layout {
         }
         proposal->bottom_centre.z = s->z;
         p.box = *proposal;
+        // A printer deeper than a narrow cabinet top fits across it: a quarter turn, then the
+        // middle of the surface, before giving up on this sample.
+        if (footprintShareOutside(p.box, s->world) > 0.05) fitAcross(p.box, *s);
         if (footprintShareOutside(p.box, s->world) > 0.05) continue;
         if (p.box.size.z > s->clearance + 1e-6) continue;
       }
@@ -769,6 +772,25 @@ class Layout {
     if (!best) return false;
     placed_[i] = best;
     return true;
+  }
+
+  // Tries the box turned by a quarter (either way) where it stands, then at the surface's
+  // middle in both turns; keeps the first that lies on the surface, else leaves the box as it was.
+  void fitAcross(kb::OrientedBox& box, const Surface& s) const {
+    kb::Vec2 middle{0, 0};
+    for (const kb::Vec2& v : s.world) middle = {middle.x + v.x / s.world.size(), middle.y + v.y / s.world.size()};
+    for (const kb::Vec2 at : {kb::Vec2{box.bottom_centre.x, box.bottom_centre.y}, middle}) {
+      for (const double turn : {0.0, kPi / 2, -kPi / 2}) {
+        kb::OrientedBox tried = box;
+        tried.bottom_centre.x = at.x;
+        tried.bottom_centre.y = at.y;
+        tried.yaw_rad = kb::wrapAngle(box.yaw_rad + turn);
+        if (footprintShareOutside(tried, s.world) <= 0.05) {
+          box = tried;
+          return;
+        }
+      }
+    }
   }
 
   int nearestWall(kb::Vec2 p) const {

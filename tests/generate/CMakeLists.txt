@@ -26,6 +26,7 @@ add_executable(generate_tests
   edit_session_test.cpp
   generation_faults_test.cpp
   support_inference_test.cpp
+  surface_fit_test.cpp
   real_kb.cpp
   model_fixture.cpp
   generation_test.cpp
