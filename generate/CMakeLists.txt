@@ -64,6 +64,7 @@ add_library(generate
   tokenizer.cpp
   link_grammar_parser.cpp
   chunker.cpp
+  extract_capacity.cpp
   extract_clauses.cpp
   extract_mentions.cpp
   extract_discourse.cpp

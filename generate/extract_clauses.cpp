@@ -18,10 +18,12 @@ std::string Extractor::sentence(const std::vector<Token>& tokens, std::vector<It
   item_object_.assign(items_.size(), "");
   description_clause_ = false;
   std::string error;
+  readCapacity();
   for (auto [b, e] : clauses()) {
     std::string message = clause(b, e);
     if (!message.empty() && error.empty()) error = message;
   }
+  resolveCapacity();
   accountForMentions();
   reportUnconsumed();
   return error;

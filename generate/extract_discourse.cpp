@@ -14,6 +14,7 @@ void Extractor::finish() {
   for (size_t k = 0; k < objects_.size(); ++k) {
     if (in_template_[k]) out_.scene.objects.push_back(objects_[k]);
   }
+  seatPeople();
   for (auto& op : out_.operations) {
     for (auto& target : op.targets) refresh(target);
     for (auto& reference : op.references) refresh(reference);

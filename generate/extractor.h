@@ -142,6 +142,18 @@ class Extractor {
   // "by 2", "by 50 cm", "2 times", "by half". Returns false when nothing was read.
   bool readAmount(Operation& op, int& p, int e);
 
+  // extract_capacity.cpp: "for two people", "a table for six".
+  struct Capacity {
+    int people = 0;
+    int item = -1;         // the table's item in its sentence, until resolved
+    std::string table_id;  // the table it is for, or empty for the room
+    std::string words;
+  };
+  void readCapacity();
+  void resolveCapacity();
+  void seatPeople();
+  std::string ensure(const std::string& category, int n);
+
   // extract_report.cpp
   void addUnused(int begin, int end, const std::string& reason,
                  std::vector<std::string> suggestions);
@@ -174,6 +186,7 @@ class Extractor {
   std::vector<std::string> item_object_;  // per item of the sentence: the object it became
   bool description_clause_ = false;       // the sentence has a description clause
   int with_depth_ = 0;                    // how many "with" lists are being read
+  std::vector<Capacity> capacity_;        // "for two people", in text order
 };
 
 }  // namespace generate
