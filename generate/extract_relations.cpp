@@ -104,8 +104,10 @@ bool Extractor::apply(const std::string& a, Attach& attach, const Context& conte
     if (m.pronoun && context.with_head.empty() && context.subject == a) inner.subject = "";
     inner.exclude = a;
     const std::string b = resolve(m, inner, in_template);
-    // "a lamp on each nightstand": one lamp per nightstand.
-    if (distributive(m) && !b.empty() && in_template) distribute(a, b);
+    // "a lamp on each nightstand", "put a lamp on both nightstands": one lamp per nightstand
+    // (in a command only for a new object: "move the lamp to each nightstand" is not two).
+    const ObjectSpec* subject = object(a);
+    if (distributive(m) && !b.empty() && (in_template || (subject && !subject->definite))) distribute(a, b);
     // The object's own phrases ("the table next to the bed"); after "on B", a phrase about
     // something that could stand on B too is about the subject ("a toaster on the counter
     // next to the microwave").

@@ -77,3 +77,18 @@ TEST(Imperatives, EachFoldedCommandIsNoted) {
   ASSERT_EQ(described.notes.size(), 1u);
   EXPECT_NE(described.notes[0].find("Put a lamp on it"), std::string::npos);
 }
+
+TEST(Imperatives, PutALampOnBothNightstandsPutsOneOnEach) {
+  EXPECT_EQ(describedSummary("Put a lamp on both nightstands."),
+            R"j({"objects":["2 lamp {each=nightstand}","2 nightstand"],"relations":["on(lamp, nightstand)"]})j");
+}
+
+TEST(Imperatives, MovingTheLampOntoEachNightstandMakesNoSecondLamp) {
+  auto parsed = parser().parse("There is a bed with two nightstands and a lamp. Move the lamp onto each nightstand.");
+  ASSERT_TRUE(parsed.ok());
+  for (const auto& op : parsed->operations) {
+    for (const auto& t : op.targets) {
+      if (t.category == "lamp") EXPECT_EQ(t.count.n, 1);
+    }
+  }
+}
