@@ -1,6 +1,8 @@
-// The regression set: every sentence of tests/data/parser_regression.jsonl with its expected
-// summary (generate::summarize) or expected error. Fails on any case not marked
-// "known_limit"; prints the share exactly right over all cases.
+// The regression set: every sentence of tests/data/parser_regression.jsonl and
+// parser_regression_more.jsonl with its expected summary (generate::summarize) or expected
+// error. Fails on any case not marked "known_limit"; prints the share exactly right over all
+// cases. And the coverage set, tests/data/parser_coverage.jsonl: sentences without expectations,
+// never used to develop the parser, only to measure how many it understands fully.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,20 +19,40 @@ nlohmann::json sorted(nlohmann::json j) {
   return j;
 }
 
+// The lines of the regression files, each with its file and line number for messages.
+struct Case {
+  std::string where;
+  nlohmann::json entry;
+};
+
+std::vector<Case> readCases(const std::vector<std::string>& names) {
+  std::vector<Case> cases;
+  for (const std::string& name : names) {
+    const std::string path = std::string(SCENESEER_TEST_DATA_DIR) + "/" + name;
+    std::ifstream in(path);
+    EXPECT_TRUE(in) << "cannot read " << path;
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+      if (line.empty()) continue;
+      auto entry = nlohmann::json::parse(line, nullptr, false);
+      EXPECT_FALSE(entry.is_discarded()) << path << ":" << number << ": not JSON";
+      if (!entry.is_discarded()) cases.push_back({name + ":" + std::to_string(number), std::move(entry)});
+    }
+  }
+  return cases;
+}
+
+const std::vector<std::string> kRegressionFiles = {"parser_regression.jsonl", "parser_regression_more.jsonl"};
+
+// Issue 15's target for the coverage share (95.7% when the set was written).
+constexpr int kCoverageFloorPercent = 95;
+
 }  // namespace
 
 TEST(ParserRegression, EveryCaseParsesAsExpected) {
-  const std::string path = std::string(SCENESEER_TEST_DATA_DIR) + "/parser_regression.jsonl";
-  std::ifstream in(path);
-  ASSERT_TRUE(in) << "cannot read " << path;
   int total = 0, right = 0, known_limits_failing = 0;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    const auto entry = nlohmann::json::parse(line, nullptr, false);
-    ASSERT_FALSE(entry.is_discarded()) << path << ":" << number << ": not JSON";
+  for (const Case& c : readCases(kRegressionFiles)) {
+    const nlohmann::json& entry = c.entry;
     const std::string text = entry.at("text");
     const bool known_limit = entry.value("known_limit", false);
     const std::string actual = generate_test::summary(text);
@@ -60,21 +82,16 @@ TEST(ParserRegression, EveryCaseParsesAsExpected) {
   }
   std::printf("[ share ] parser regression: %d of %d exactly right (%.1f%%); %d known limits\n",
               right, total, total ? 100.0 * right / total : 0.0, known_limits_failing);
-  EXPECT_GE(total, 150);
+  EXPECT_GE(total, 600);
   EXPECT_GE(right * 100, total * 95) << "below 95% exactly right";
 }
 
 // Every noun phrase that names a thing ends in the template (or an operation) or in a warning
 // that names it: no object is dropped without a word.
 TEST(ParserRegression, EveryMentionEndsInTheSceneOrInAWarning) {
-  const std::string path = std::string(SCENESEER_TEST_DATA_DIR) + "/parser_regression.jsonl";
-  std::ifstream in(path);
-  ASSERT_TRUE(in) << "cannot read " << path;
-  std::string line;
   int mentions = 0;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const auto entry = nlohmann::json::parse(line, nullptr, false);
+  for (const Case& c : readCases(kRegressionFiles)) {
+    const nlohmann::json& entry = c.entry;
     const std::string text = entry.at("text");
     auto parsed = generate_test::parser().parse(text);
     if (!parsed) continue;  // expected errors are checked by EveryCaseParsesAsExpected
@@ -95,4 +112,29 @@ TEST(ParserRegression, EveryMentionEndsInTheSceneOrInAWarning) {
     }
   }
   EXPECT_GT(mentions, 300);
+}
+
+// The coverage set: the share of sentences read in full, every mention placed in the scene or
+// an operation and no word "not understood" (style words about the room are not misreadings).
+// Measured, never developed against.
+TEST(ParserCoverage, ShareOfHeldOutSentencesUnderstoodInFull) {
+  int total = 0, full = 0;
+  std::string misses;
+  for (const Case& c : readCases({"parser_coverage.jsonl"})) {
+    const std::string text = c.entry.at("text");
+    ++total;
+    auto parsed = generate_test::parser().parse(text);
+    bool ok = parsed.ok();
+    if (ok) {
+      for (const auto& m : parsed->mentions) ok = ok && !m.object_id.empty();
+      for (const auto& u : parsed->unused) ok = ok && u.reason.find("does not use") != std::string::npos;
+    }
+    full += ok ? 1 : 0;
+    if (!ok) misses += "\n  " + c.entry.value("id", "") + " " + text;
+  }
+  std::printf("[ share ] parser coverage: %d of %d held-out sentences understood in full (%.1f%%)\n", full,
+              total, total ? 100.0 * full / total : 0.0);
+  std::printf("[ misses ]%s\n", misses.c_str());
+  EXPECT_GE(total, 300);
+  EXPECT_GE(full * 100, total * kCoverageFloorPercent) << "coverage fell below its floor";
 }
