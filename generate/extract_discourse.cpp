@@ -51,15 +51,14 @@ bool Extractor::compatible(const ObjectSpec& existing, const NounPhrase& np) con
 
 // The object a noun phrase denotes: an earlier one for definite phrases that match one,
 // else a new one. `in_template`: a new object belongs to the description.
-std::string Extractor::materialise(const NounPhrase& np, bool definite, bool in_template) {
+std::string Extractor::materialise(const NounPhrase& np, bool definite, bool in_template,
+                                   const std::string& exclude) {
   if (definite) {
     for (auto it = recent_.rbegin(); it != recent_.rend(); ++it) {
+      // A relation's object is never its subject: "a crib next to the bed" is two objects.
+      if (*it == exclude) continue;
       ObjectSpec* existing = object(*it);
-      // A broader name in the same sentence is another object: "a crib next to the bed".
-      const bool broader_here = existing && existing->sentence == sentence_ &&
-                                existing->category != np.category &&
-                                lexicon_.isA(existing->category, np.category);
-      if (existing && !broader_here && compatible(*existing, np)) {
+      if (existing && compatible(*existing, np)) {
         // A more specific name refines the object ("a table ... the dining table").
         if (lexicon_.isA(np.category, existing->category) && np.category != existing->category)
           existing->category = np.category;
@@ -183,7 +182,7 @@ std::string Extractor::resolve(Mention& m, const Context& context, bool in_templ
     return "";
   }
   if (m.np.category.empty()) return "";
-  m.id = materialise(m.np, m.np.definite || force_definite, in_template);
+  m.id = materialise(m.np, m.np.definite || force_definite, in_template, context.exclude);
   recordItem(m);
   return m.id;
 }

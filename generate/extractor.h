@@ -77,7 +77,9 @@ class Extractor {
   bool compatible(const ObjectSpec& existing, const NounPhrase& np) const;
   // The object a noun phrase denotes: an earlier one for definite phrases that match one,
   // else a new one. `in_template`: a new object belongs to the description.
-  std::string materialise(const NounPhrase& np, bool definite, bool in_template);
+  // `exclude`: an object the phrase cannot be (the subject of the relation it is the object of).
+  std::string materialise(const NounPhrase& np, bool definite, bool in_template,
+                          const std::string& exclude = "");
   void markTemplate(const std::string& id);
   std::string lastObject(bool plural, const std::string& exclude = "");
   // The object of a mention, or "" when it names none (unknown head, scene, wall...).
