@@ -245,6 +245,9 @@ class Chunker {
         items_.back().entry = *verb;
         return end;
       }
+      // "can you add ...": a filler of several words is no noun phrase ("can").
+      if (phrase->length > 1 && hasKind(entries, PhraseKind::Filler) && !hasKind(entries, PhraseKind::Quantity))
+        return end;
       const bool starts_np = hasKind(entries, PhraseKind::Quantity) || npAble(i, false);
       if (!starts_np) {
         if (const PhraseEntry* e = entryOf(entries, PhraseKind::Spatial)) {
