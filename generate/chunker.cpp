@@ -336,7 +336,9 @@ class Chunker {
       const int n = static_cast<int>(phrase.size());
       bool match = true;
       for (int k = 0; k < n && match; ++k) match = w(i + k) == phrase[k];
-      if (match && !npAble(i + n, false) && !isDigits(w(i + n))) return n;
+      // "both of the lamps" is a noun phrase; "both of them" is matched by its own entry.
+      const bool of_phrase = w(i + n) == "of" && determiners().count(w(i + n + 1)) > 0;
+      if (match && !npAble(i + n, false) && !isDigits(w(i + n)) && !of_phrase) return n;
     }
     return 0;
   }
@@ -413,6 +415,11 @@ class Chunker {
         np.each = d != "all";
       }
       if (d == "another" || d == "other") np.definite = false;
+      // "each of the two tables", "both of the lamps", "all of the chairs": "of" is no relation.
+      if ((d == "each" || d == "both" || d == "all" || d == "every") && w(i + 1) == "of" &&
+          determiners().count(w(i + 2)) && w(i + 2) != "of") {
+        ++i;
+      }
       // "both desks": the two named before, each on its own.
       if (d == "both") {
         np.all = np.definite = np.each = true;
