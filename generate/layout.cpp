@@ -243,10 +243,16 @@ class Layout {
     const PlannedObject& o = plan_.objects[i];
     double p_interior = 0.3;
     if (priors_ && usesSupportPriors(options_.condition)) {
-      p_interior = 0;
-      for (const auto& item : priors_->supportSurfaces(o.category).items) {
-        if (item.name == "up-interior") p_interior = item.probability;
+      // One KB query per category, not one per sample.
+      auto known = interior_share_.find(o.category);
+      if (known == interior_share_.end()) {
+        double share = 0;
+        for (const auto& item : priors_->supportSurfaces(o.category).items) {
+          if (item.name == "up-interior") share = item.probability;
+        }
+        known = interior_share_.emplace(o.category, share).first;
       }
+      p_interior = known->second;
     }
     std::vector<double> weights;
     for (const Surface& s : surfaces) {
@@ -816,6 +822,7 @@ class Layout {
   Room room_;
   std::vector<Wall> walls_;
   std::set<int> reached_;  // objects a support tree reached, placed or reported
+  std::map<std::string, double> interior_share_;  // category -> P(up-interior surface)
   Camera camera_;
   ViewAxes view_;
   std::vector<std::optional<Placement>> placed_;

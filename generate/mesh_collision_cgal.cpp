@@ -1,6 +1,8 @@
-// MeshCollider on CGAL's AABB tree: the only file of generate that includes CGAL. World-space
-// triangles per instance, surface sample points per instance, and one tree per instance built
-// on first use (with its distance acceleration), all kept for the collider's lifetime.
+// MeshCollider on CGAL's AABB tree: the only file of generate that includes CGAL. Per instance
+// its world bounds at once; its world-space triangles and surface sample points the first time
+// a pair with touching bounds needs them, and its tree (with its distance acceleration) the
+// first time it is tested against; all kept for the collider's lifetime. Most instances of a
+// room touch few others, so most are never triangulated or sampled.
 #include "generate/mesh_collision.h"
 
 #include <CGAL/AABB_traits.h>
@@ -25,12 +27,15 @@ using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 constexpr double kSampleSpacing = 0.02;  // [m] between surface points
 constexpr size_t kMaxSamples = 40000;    // per instance; the spacing grows beyond it
 constexpr int kMaxLattice = 48;          // subdivisions of one triangle's edges
+constexpr double kNegligibleDepth = 0.005;  // [m] half the collision threshold of metrics.md
 
 /// Skewed directions so a ray rarely runs along an edge or through a vertex.
 const K::Vector_3 kRayDirections[3] = {
     {0.0123, 0.0231, 1.0}, {1.0, 0.0311, 0.0173}, {-0.0219, 1.0, 0.0141}};
 
 struct Body {
+  RayInstance instance;
+  bool built = false;  // triangles and samples made
   std::vector<Triangle> triangles;
   std::vector<Point> samples;
   kb::Box3 bounds;
@@ -57,9 +62,24 @@ void sampleTriangle(const Point& a, const Point& b, const Point& c, int k, std::
   }
 }
 
+/// The instance and its world bounds (from its vertices); the rest is made by buildBody.
 Body makeBody(const RayInstance& inst) {
   Body body;
-  if (!inst.mesh) return body;
+  body.instance = inst;
+  if (!inst.mesh) {
+    body.built = true;
+    return body;
+  }
+  const ModelMesh& m = *inst.mesh;
+  for (size_t v = 0; v + 2 < m.positions.size(); v += 3) body.bounds.grow(toWorld(inst, &m.positions[v]));
+  return body;
+}
+
+/// World triangles and surface samples of a body, once.
+void buildBody(Body& body) {
+  if (body.built) return;
+  body.built = true;
+  const RayInstance& inst = body.instance;
   const ModelMesh& m = *inst.mesh;
   double area = 0;
   for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
@@ -68,7 +88,6 @@ Body makeBody(const RayInstance& inst) {
     Triangle tri(Point(w[0].x, w[0].y, w[0].z), Point(w[1].x, w[1].y, w[1].z),
                  Point(w[2].x, w[2].y, w[2].z));
     if (tri.is_degenerate()) continue;
-    for (const kb::Vec3& p : w) body.bounds.grow(p);
     area += std::sqrt(CGAL::to_double(tri.squared_area()));
     body.triangles.push_back(tri);
   }
@@ -83,7 +102,6 @@ Body makeBody(const RayInstance& inst) {
     const int k = std::min(kMaxLattice, static_cast<int>(std::floor(longest / spacing)));
     sampleTriangle(tri.vertex(0), tri.vertex(1), tri.vertex(2), k, body.samples);
   }
-  return body;
 }
 
 bool boxesTouch(const kb::Box3& a, const kb::Box3& b, double margin) {
@@ -104,6 +122,7 @@ struct MeshCollider::Impl {
 
   Tree& tree(size_t i) {
     Body& b = bodies[i];
+    buildBody(b);
     if (!b.tree) {
       b.tree = std::make_unique<Tree>(b.triangles.cbegin(), b.triangles.cend());
       b.tree->accelerate_distance_queries();
@@ -138,17 +157,25 @@ kb::Box3 MeshCollider::bounds(size_t i) const { return impl_->bodies[i].bounds; 
 double MeshCollider::depthInside(size_t a, size_t b, std::optional<IgnoredLayer> ignore) {
   Body& A = impl_->bodies[a];
   Body& B = impl_->bodies[b];
-  if (A.triangles.empty() || B.triangles.empty() || !boxesTouch(A.bounds, B.bounds, 0)) return 0;
+  if (!boxesTouch(A.bounds, B.bounds, 0)) return 0;
+  buildBody(A);
+  buildBody(B);
+  if (A.triangles.empty() || B.triangles.empty()) return 0;
   Tree& tree = impl_->tree(b);
-  double depth = 0;
+  // Deepest candidates first: the first one inside is the answer, so most pairs cast few rays.
+  // Points within kNegligibleDepth of B's surface are touching, not inside, for every use.
+  std::vector<std::pair<double, const Point*>> candidates;
   for (const Point& p : A.samples) {
     if (!inBox(B.bounds, p)) continue;
     if (ignore && p.z() >= ignore->min_z && p.z() <= ignore->max_z) continue;
     const double d = std::sqrt(CGAL::to_double(tree.squared_distance(p)));
-    if (d <= depth) continue;  // cannot deepen the answer
-    if (impl_->inside(tree, p)) depth = d;
+    if (d > kNegligibleDepth) candidates.emplace_back(d, &p);
   }
-  return depth;
+  std::sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  for (const auto& [d, p] : candidates) {
+    if (impl_->inside(tree, *p)) return d;
+  }
+  return 0;
 }
 
 double MeshCollider::penetration(size_t a, size_t b, std::optional<IgnoredLayer> ignore) {

@@ -37,10 +37,11 @@ class MeshCollider {
   ~MeshCollider();
 
   size_t size() const;
-  /// World bounds of instance i's triangles (empty box for no triangles). [m]
+  /// World bounds of instance i's vertices (empty box for no mesh). [m]
   kb::Box3 bounds(size_t i) const;
   /// How deep the surface of instance a reaches inside instance b, in metres (0 when no point
-  /// of a is inside b). Points of a in `ignore` are skipped. Symmetric use: call both ways.
+  /// of a is inside b deeper than 5 mm, a touch). Points of a in `ignore` are skipped.
+  /// Symmetric use: call both ways.
   double depthInside(size_t a, size_t b, std::optional<IgnoredLayer> ignore = std::nullopt);
   /// max(depthInside(a, b), depthInside(b, a)) with the same layer skipped on both sides.
   double penetration(size_t a, size_t b, std::optional<IgnoredLayer> ignore = std::nullopt);
