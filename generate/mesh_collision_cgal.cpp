@@ -28,6 +28,8 @@ constexpr double kSampleSpacing = 0.02;  // [m] between surface points
 constexpr size_t kMaxSamples = 40000;    // per instance; the spacing grows beyond it
 constexpr int kMaxLattice = 48;          // subdivisions of one triangle's edges
 constexpr double kNegligibleDepth = 0.005;  // [m] half the collision threshold of metrics.md
+constexpr size_t kDeepestTested = 1000;     // candidate points always tested, deepest first
+constexpr size_t kMaxTested = 4000;         // candidate points tested at most per pair and side
 
 /// Skewed directions so a ray rarely runs along an edge or through a vertex.
 const K::Vector_3 kRayDirections[3] = {
@@ -130,11 +132,12 @@ struct MeshCollider::Impl {
     return *b.tree;
   }
 
-  /// Majority of three ray parities.
+  /// Majority of three ray parities (the third ray only when the first two disagree).
   bool inside(Tree& t, const Point& p) const {
     int odd = 0;
-    for (const K::Vector_3& d : kRayDirections) {
-      if (t.number_of_intersected_primitives(K::Ray_3(p, d)) % 2 == 1) ++odd;
+    for (int k = 0; k < 3; ++k) {
+      if (t.number_of_intersected_primitives(K::Ray_3(p, kRayDirections[k])) % 2 == 1) ++odd;
+      if (k == 1 && odd != 1) return odd == 2;
     }
     return odd >= 2;
   }
@@ -172,8 +175,11 @@ double MeshCollider::depthInside(size_t a, size_t b, std::optional<IgnoredLayer>
     if (d > kNegligibleDepth) candidates.emplace_back(d, &p);
   }
   std::sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
-  for (const auto& [d, p] : candidates) {
-    if (impl_->inside(tree, *p)) return d;
+  // The deepest kDeepestTested all; beyond them an even share, so at most kMaxTested in all.
+  const size_t stride =
+      candidates.size() <= kMaxTested ? 1 : (candidates.size() - kDeepestTested) / (kMaxTested - kDeepestTested) + 1;
+  for (size_t k = 0; k < candidates.size(); k += k < kDeepestTested ? 1 : stride) {
+    if (impl_->inside(tree, *candidates[k].second)) return candidates[k].first;
   }
   return 0;
 }
