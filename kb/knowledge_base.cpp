@@ -16,7 +16,7 @@ constexpr const char* kModelColumns =
     "id, name, category, category_how, catalog_category, tags, creator, license, source, source_path, "
     "content_hash, width_m, depth_m, height_m, elevation_m, door_or_window, wall_piece, "
     "attachment, colours, materials, mesh_path, bbox_min_x, bbox_min_y, bbox_min_z, "
-    "bbox_max_x, bbox_max_y, bbox_max_z, triangle_count";
+    "bbox_max_x, bbox_max_y, bbox_max_z, triangle_count, named_category, fit, fit_note";
 
 ModelSource sourceFromName(const std::string& name) {
   if (name == "folder") return ModelSource::Folder;
@@ -55,6 +55,9 @@ ModelRecord modelFromRow(const Statement& s) {
   m.bbox.max.y = s.real(c++);
   m.bbox.max.z = s.real(c++);
   m.triangle_count = static_cast<int>(s.integer(c++));
+  m.named_category = s.text(c++);
+  m.fit = s.text(c++);
+  m.fit_note = s.text(c++);
   return m;
 }
 }  // namespace
@@ -179,13 +182,13 @@ Result<std::vector<ModelRecord>> KnowledgeBase::modelsOfCategory(const std::stri
   if (!all) return all.error();
   std::vector<ModelRecord> out;
   for (auto& m : all.value()) {
-    if (taxonomy_.isA(m.category, category)) out.push_back(std::move(m));
+    if (!m.keptOut() && taxonomy_.isA(m.category, category)) out.push_back(std::move(m));
   }
   return out;
 }
 
 Result<std::vector<CategoryCount>> KnowledgeBase::categoryCounts() const {
-  auto stmt = db_->prepare("SELECT category, COUNT(*) FROM models GROUP BY category");
+  auto stmt = db_->prepare("SELECT category, COUNT(*) FROM models WHERE fit != 'kept out' GROUP BY category");
   if (!stmt) return stmt.error();
   std::unordered_map<std::string, int> direct;
   for (auto row = stmt->step(); ; row = stmt->step()) {

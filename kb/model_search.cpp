@@ -77,7 +77,7 @@ Result<std::vector<ModelHit>> KnowledgeBase::searchModels(const std::string& que
   auto stmt = db_->prepare(
       "SELECT s.id, bm25(model_search, 0.0, 4.0, 6.0, 3.0, 1.0, 3.0, 3.0), m.category, "
       "m.colours, m.materials FROM model_search s JOIN models m ON m.id = s.id "
-      "WHERE model_search MATCH ? ORDER BY bm25(model_search, 0.0, 4.0, 6.0, 3.0, 1.0, 3.0, 3.0) "
+      "WHERE model_search MATCH ? AND m.fit != 'kept out' ORDER BY bm25(model_search, 0.0, 4.0, 6.0, 3.0, 1.0, 3.0, 3.0) "
       "LIMIT 500");
   if (!stmt) return stmt.error();
   stmt->bind(1, match);

@@ -217,20 +217,27 @@ CountPrior Priors::childCounts(const std::string& parent, const std::string& chi
 }
 
 std::optional<SizePrior> Priors::size(const std::string& category) const {
+  // Rows cover a category and everything below it (kbuild aggregates them). A top-level group
+  // ("furniture", "household item") mixes things of every size, so a backoff stops below it
+  // and tries the model library first; only then are the groups and the root used.
   std::vector<std::string> chain = backoffChain(taxonomy_, category);
+  const size_t below_groups = chain.size() >= 2 ? chain.size() - 2 : chain.size();
+  auto find = [&](const char* source, size_t level, int min_n) -> std::optional<SizePrior> {
+    auto it = sizes_.find({chain[level], source});
+    if (it == sizes_.end() || it->second.n < min_n) return std::nullopt;
+    SizePrior s = it->second;
+    s.backoff = {category, chain[level], static_cast<int>(level), s.n};
+    return s;
+  };
   for (const char* source : {"corpus", "models"}) {
-    for (size_t level = 0; level < chain.size(); ++level) {
-      auto it = sizes_.find({chain[level], source});
-      if (it != sizes_.end() && it->second.n >= (level + 1 == chain.size() ? 1 : k_)) {
-        SizePrior s = it->second;
-        s.backoff = {category, chain[level], static_cast<int>(level), s.n};
-        return s;
-      }
-      if (it != sizes_.end() && level == 0 && it->second.n > 0 && std::string(source) == "models") {
-        SizePrior s = it->second;
-        s.backoff = {category, chain[level], 0, s.n};
-        return s;
-      }
+    for (size_t level = 0; level < std::max<size_t>(below_groups, 1); ++level) {
+      const int min_n = std::string(source) == "models" && level == 0 ? 1 : k_;
+      if (auto s = find(source, level, min_n)) return s;
+    }
+  }
+  for (const char* source : {"corpus", "models"}) {
+    for (size_t level = below_groups; level < chain.size(); ++level) {
+      if (auto s = find(source, level, level + 1 == chain.size() ? 1 : k_)) return s;
     }
   }
   return std::nullopt;

@@ -40,6 +40,8 @@ set(KBUILD_ANALYSIS_SOURCES
 set(KBUILD_LEXICON_SOURCES
 
   category_mapper.cpp
+  category_shapes.cpp
+  model_check.cpp
   material_words.cpp
   procedural_models.cpp
 )

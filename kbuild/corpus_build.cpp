@@ -12,6 +12,7 @@
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
 #include "kbuild/category_mapper.h"
+#include "kbuild/category_shapes.h"
 #include "kbuild/content_hash.h"
 #include "kbuild/kb_writer.h"
 #include "kbuild/prior_miner.h"
@@ -165,6 +166,11 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
   if (!overrides) return overrides.error();
   const WordNet* wordnet = nullptr;
   if (auto wn = WordNet::instance()) wordnet = wn.value();
+  auto shapes = ShapeRules::load((data_dir / "category_shapes.tsv").string());
+  if (!shapes) return shapes.error();
+  if (kb::Status s = shapes->check(taxonomy); !s) {
+    return kb::fail(s.error().message + " (the KB's taxonomy is older than data/: run `kbuild models` first)");
+  }
   CategoryMapper mapper(taxonomy, overrides.value(), wordnet);
   LabelMapper label_mapper(std::move(labels).value(), mapper);
 
@@ -252,6 +258,13 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
       if (!o.category.empty()) categories.push_back(o.category);
     }
     inferSupport(scene);
+    // Broad labels made specific by size and placement, as models are ("lamp" 1.7 m tall).
+    for (CorpusObject& o : scene.objects) {
+      if (o.category.empty()) continue;
+      ShapeFacts facts{o.size_m, o.position_m.z, o.support == SupportKind::Wall,
+                       o.support == SupportKind::Ceiling};
+      if (auto specific = shapes->refine(o.category, facts)) o.category = *specific;
+    }
     if (scene.scene_type.empty() || scene.scene_type == "unknown") {
       std::string guess = inferSceneType(categories);
       if (!guess.empty() && guess != "unknown") {
@@ -273,7 +286,9 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
 
   // Phase: mine.
   const auto mine_start = Clock::now();
-  MinedPriors priors = minePriors(scenes);
+  MiningOptions mining;
+  mining.taxonomy = &taxonomy;
+  MinedPriors priors = minePriors(scenes, mining);
   summary.mine_seconds = secondsSince(mine_start);
   summary.scenes = static_cast<int>(scenes.size());
   for (const CorpusScene& s : scenes) summary.objects += static_cast<int>(s.objects.size());
@@ -288,6 +303,7 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
   contents.priors = &priors;
   contents.corpus_inputs = provenance;
   contents.carry_models = true;
+  contents.check_counts = &summary.check;
   contents.carry_from = options.kb_path;
   contents.issues = summary.issues;
   contents.issue_stage = "corpus";

@@ -86,8 +86,8 @@ kb::Status writeModels(kb::Database& db, const KbContents& c) {
       "INSERT INTO models(id, name, category, category_how, catalog_category, tags, creator, "
       "license, source, source_path, content_hash, width_m, depth_m, height_m, elevation_m, "
       "door_or_window, wall_piece, attachment, colours, materials, mesh_path, bbox_min_x, "
-      "bbox_min_y, bbox_min_z, bbox_max_x, bbox_max_y, bbox_max_z, triangle_count) VALUES "
-      "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "bbox_min_y, bbox_min_z, bbox_max_x, bbox_max_y, bbox_max_z, triangle_count, named_category) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   if (!model) return model.error();
   auto surface = db.prepare(
       "INSERT INTO model_surfaces(model_id, surface_order, height_m, area_m2, clearance_m, "
@@ -130,6 +130,7 @@ kb::Status writeModels(kb::Database& db, const KbContents& c) {
     real(m.bbox.max.y);
     real(m.bbox.max.z);
     model->bind(++i, m.triangle_count);
+    text(m.category);  // what the name gave; the check may change `category` later
     if (kb::Status s = model->run(); !s) return s;
 
     for (const kb::SupportSurface& sf : m.surfaces) {
@@ -196,9 +197,7 @@ kb::Status writeSizes(kb::Database& db, const std::string& source,
 kb::Status writeModelSizes(kb::Database& db, const KbContents& c) {
   std::map<std::string, std::vector<kb::Vec3>> extents;
   for (const kb::ModelRecord& m : c.models) extents[m.category].push_back(m.size_m);
-  std::map<std::string, SizeStats> sizes;
-  for (const auto& [category, list] : extents) sizes[category] = sizeStats(list);
-  return writeSizes(db, "models", sizes);
+  return writeSizes(db, "models", subtreeSizes(extents, *c.taxonomy));
 }
 
 kb::Status writePriors(kb::Database& db, const MinedPriors& p, const std::vector<CorpusInputRecord>& inputs) {
@@ -350,6 +349,9 @@ kb::Status writeAll(const std::string& path, const KbContents& contents) {
   } else if (!contents.carry_models && !contents.carry_from.empty()) {
     if (kb::Status s = carryTables(d, contents.carry_from, /*models=*/false); !s) return s;
   }
+  auto checked = applyModelChecks(d, *contents.taxonomy);
+  if (!checked) return checked.error();
+  if (contents.check_counts != nullptr) *contents.check_counts = *checked;
   if (kb::Status s = writeProvenance(d, contents); !s) return s;
   if (kb::Status s = d.exec("COMMIT"); !s) return s;
   if (!contents.carry_from.empty()) return d.exec("DETACH DATABASE old");

@@ -19,6 +19,7 @@
 #include "kbuild/canonical_frame.h"
 #include "kbuild/catalog_entry.h"
 #include "kbuild/category_mapper.h"
+#include "kbuild/category_shapes.h"
 #include "kbuild/colour_naming.h"
 #include "kbuild/content_hash.h"
 #include "kbuild/file_source.h"
@@ -51,6 +52,7 @@ struct Vocabularies {
   std::unordered_map<std::string, std::string> name_overrides;
   ColourVocabulary colours = ColourVocabulary::builtin();
   std::optional<MaterialVocabulary> materials;
+  ShapeRules shapes;
   std::string analysis_key;  // hash of what the analysis depends on besides the model
 };
 
@@ -77,6 +79,10 @@ kb::Result<Vocabularies> loadVocabularies(const std::string& data_dir) {
   auto materials = MaterialVocabulary::load((dir / "materials.tsv").string());
   if (!materials) return materials.error();
   v.materials = std::move(materials).value();
+  auto shapes = ShapeRules::load((dir / "category_shapes.tsv").string());
+  if (!shapes) return shapes.error();
+  if (kb::Status s = shapes->check(v.taxonomy); !s) return s.error();
+  v.shapes = std::move(shapes).value();
 
   ContentHash key;
   key.add(std::string_view(kAnalysisVersion));
@@ -131,7 +137,8 @@ std::string modelId(const CatalogEntry& e) {
 // people hang (pictures, mirrors, wall lamps, switches).
 bool isWallPiece(const CatalogEntry& e, const std::string& category, const kb::Taxonomy& taxonomy) {
   if (e.door_or_window) return true;
-  for (const char* group : {"painting", "picture frame", "mirror", "wall lamp", "light switch",
+  // (Not picture frames: most stand on desks and shelves; a raised flat one is caught below.)
+  for (const char* group : {"painting", "mirror", "wall lamp", "light switch",
                             "electrical fitting", "whiteboard", "radiator", "opening", "curtain",
                             "window blind", "wall cabinet"}) {
     auto resolved = taxonomy.resolve(group);
@@ -142,6 +149,20 @@ bool isWallPiece(const CatalogEntry& e, const std::string& category, const kb::T
   if (lower.rfind("wall ", 0) == 0) return true;
   double largest = std::max({e.width_m, e.height_m});
   return e.elevation_m >= 0.5 && e.depth_m > 0 && e.depth_m <= 0.25 * largest;
+}
+
+// A broad category ("lamp") made specific by the entry's size and elevation (a 1.6 m lamp is
+// a floor lamp). Returns true when a shape rule changed the category.
+bool refineByShape(CategoryMatch& match, const CatalogEntry& e, const Vocabularies& vocab) {
+  ShapeFacts facts;
+  facts.size_m = {e.width_m, e.depth_m, e.height_m};
+  facts.bottom_m = e.elevation_m;
+  facts.on_wall = isWallPiece(e, match.category, vocab.taxonomy);
+  auto specific = vocab.shapes.refine(match.category, facts);
+  if (!specific || *specific == match.category) return false;
+  match.note += "; made specific by its shape: '" + *specific + "'";
+  match.category = *specific;
+  return true;
 }
 
 // Archive members by normalised path (no leading '/'), sorted, with their CRCs: the cheap
@@ -389,6 +410,7 @@ kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
         ++in.excluded;
         continue;
       }
+      const bool refined = refineByShape(match, e, vocab);
       if (match.how != CategoryMatch::How::Override && match.how != CategoryMatch::How::Curated) {
         summary.notes.push_back({input.path, e.id + " (" + e.name + ")", e.line,
                                  "category '" + match.category + "': " + match.note, false});
@@ -396,8 +418,8 @@ kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
       WorkItem item;
       item.category = match.category;
       switch (match.how) {
-        case CategoryMatch::How::Override: item.category_how = "override"; break;
-        case CategoryMatch::How::Curated: item.category_how = "curated"; break;
+        case CategoryMatch::How::Override: item.category_how = refined ? "shape" : "override"; break;
+        case CategoryMatch::How::Curated: item.category_how = refined ? "shape" : "curated"; break;
         case CategoryMatch::How::WordNet: item.category_how = "wordnet"; break;
         case CategoryMatch::How::CatalogFallback: item.category_how = "catalog"; break;
         case CategoryMatch::How::Unknown: item.category_how = "unknown"; break;
@@ -502,6 +524,7 @@ kb::Result<ModelImportSummary> importModels(const ModelImportOptions& options) {
   }
   summary.imported = static_cast<int>(contents.models.size());
   contents.inputs = provenance;
+  contents.check_counts = &summary.check;
   contents.issues = summary.issues;
   contents.issues.insert(contents.issues.end(), summary.notes.begin(), summary.notes.end());
   contents.meta.push_back({"model_store", store_dir.string()});

@@ -113,6 +113,22 @@ SizeStats sizeStats(const std::vector<kb::Vec3>& extents) {
   return s;
 }
 
+std::map<std::string, SizeStats> subtreeSizes(const std::map<std::string, std::vector<kb::Vec3>>& extents,
+                                              const kb::Taxonomy& taxonomy) {
+  std::map<std::string, std::vector<kb::Vec3>> pooled;
+  for (const auto& [category, list] : extents) {
+    std::vector<std::string> lineage = taxonomy.contains(category) ? taxonomy.lineage(category)
+                                                                   : std::vector<std::string>{category};
+    for (const std::string& level : lineage) {
+      std::vector<kb::Vec3>& into = pooled[level];
+      into.insert(into.end(), list.begin(), list.end());
+    }
+  }
+  std::map<std::string, SizeStats> out;
+  for (const auto& [category, list] : pooled) out[category] = sizeStats(list);
+  return out;
+}
+
 MinedPriors minePriors(const std::vector<CorpusScene>& scenes, const MiningOptions& options) {
   MinedPriors p;
   std::map<std::string, std::vector<kb::Vec3>> extents;
@@ -200,7 +216,11 @@ MinedPriors minePriors(const std::vector<CorpusScene>& scenes, const MiningOptio
   for (const RelPosSample& s : p.relpos) grouped[{s.obj, s.ref, s.relation}].push_back(&s);
   for (const auto& [key, samples] : grouped) p.bandwidths[key] = bandwidth(samples);
 
-  for (const auto& [category, list] : extents) p.sizes[category] = sizeStats(list);
+  if (options.taxonomy != nullptr) {
+    p.sizes = subtreeSizes(extents, *options.taxonomy);
+  } else {
+    for (const auto& [category, list] : extents) p.sizes[category] = sizeStats(list);
+  }
   for (const auto& [relation, list] : gaps) {
     p.relation_gaps[relation] = {static_cast<int>(list.size()), percentile(list, 0.1),
                                  percentile(list, 0.5), percentile(list, 0.9)};

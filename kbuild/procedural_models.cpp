@@ -227,7 +227,27 @@ ProceduralModel computerTower() {
   b.box({-0.085, -0.227, 0.03}, {0.085, -0.225, 0.43}, panel);
   b.box({-0.015, -0.229, 0.38}, {0.015, -0.227, 0.41}, light);
   return finishModel("computer-tower", "Computer tower", "Office",
-                     {"Electronics", "Computer", "Desktop", "PC"}, "desktop computer", b);
+                     {"Electronics", "Computer", "Desktop", "PC"}, "computer tower", b);
+}
+
+// A built-in dishwasher: a white cabinet with a door, a control strip and a bar handle.
+ProceduralModel dishwasher() {
+  SolidBuilder b;
+  uint32_t body = b.material("metal_dishwasher", kWhite);
+  uint32_t strip = b.material("plastic_controls", kDarkGrey);
+  uint32_t handle = b.material("metal_handle_steel", kLightGrey);
+  b.box({-0.3, -0.29, 0.0}, {0.3, 0.3, 0.85}, body);
+  b.box({-0.29, -0.3, 0.74}, {0.29, -0.29, 0.83}, strip);
+  b.box({-0.2, -0.315, 0.69}, {0.2, -0.3, 0.71}, handle);
+  return finishModel("dishwasher", "Dishwasher", "Kitchen", {"Appliance", "Dishes"}, "dishwasher", b);
+}
+
+// A mouse pad: a thin dark rectangle.
+ProceduralModel mousePad() {
+  SolidBuilder b;
+  uint32_t pad = b.material("fabric_pad", kDarkGrey);
+  b.box({-0.11, -0.09, 0.0}, {0.11, 0.09, 0.004}, pad);
+  return finishModel("mouse-pad", "Mouse pad", "Office", {"Computer", "Mouse"}, "mouse pad", b);
 }
 
 // A book standing upright, its spine facing the viewer (-Y).
@@ -302,7 +322,7 @@ ProceduralModel pictureFrame() {
   uint32_t mat = b.material("paper_mount", kWhite);
   uint32_t photo = b.material("paper_photo", {0.55f, 0.45f, 0.38f});
   return framedPicture(
-      "picture-frame", "Picture frame", "picture frame", 0.4, 0.5, 0.035, frame, b,
+      "picture-frame", "Picture frame", "painting", 0.4, 0.5, 0.035, frame, b,  // hangs: wall art
       [&](double x0, double x1, double z0, double z1) {
         b.box({x0, 0.01, z0}, {x1, 0.02, z1}, mat);
         b.box({x0 + 0.05, 0.008, z0 + 0.06}, {x1 - 0.05, 0.01, z1 - 0.06}, photo);
@@ -412,6 +432,8 @@ std::vector<ProceduralModel> proceduralModels() {
   models.push_back(computerMouse());
   models.push_back(keyboard());
   models.push_back(computerTower());
+  models.push_back(dishwasher());
+  models.push_back(mousePad());
   models.push_back(book("red", kRed, 0.24, 0.035));
   models.push_back(book("blue", kBlue, 0.22, 0.03));
   models.push_back(book("green", kGreen, 0.2, 0.025));

@@ -3,7 +3,7 @@
 -- version it was built for and refuses any other. Change a table: bump the version.
 -- docs/kb_schema.md explains each table. Lengths are metres, areas square metres, in a
 -- model's canonical frame (+Z up, front towards -Y, origin at the bottom centre).
-PRAGMA user_version = 1;
+PRAGMA user_version = 2;
 
 -- Build facts: project_version, built_at (UTC, ISO 8601), options (JSON), model_store.
 CREATE TABLE meta (
@@ -32,7 +32,7 @@ CREATE TABLE models (
   id               TEXT PRIMARY KEY,
   name             TEXT NOT NULL,
   category         TEXT NOT NULL REFERENCES categories(name),
-  category_how     TEXT NOT NULL,   -- override, curated, wordnet, catalog, unknown
+  category_how     TEXT NOT NULL,   -- override, curated, shape, wordnet, catalog, unknown
   catalog_category TEXT NOT NULL DEFAULT '',
   tags             TEXT NOT NULL DEFAULT '[]',
   creator          TEXT NOT NULL DEFAULT '',
@@ -52,7 +52,14 @@ CREATE TABLE models (
   mesh_path        TEXT NOT NULL,   -- GLB, relative to the KB file's folder
   bbox_min_x REAL NOT NULL, bbox_min_y REAL NOT NULL, bbox_min_z REAL NOT NULL,
   bbox_max_x REAL NOT NULL, bbox_max_y REAL NOT NULL, bbox_max_z REAL NOT NULL,
-  triangle_count   INTEGER NOT NULL
+  triangle_count   INTEGER NOT NULL,
+  -- The category the name gave (before the check against the priors below), and the check:
+  -- fit is '' (unchecked: no corpus prior), 'ok', 'recategorised' (category was changed from
+  -- named_category) or 'kept out' (too big, too small or hung where the category never
+  -- hangs: never selected); fit_note says why.
+  named_category   TEXT NOT NULL DEFAULT '',
+  fit              TEXT NOT NULL DEFAULT '',
+  fit_note         TEXT NOT NULL DEFAULT ''
 );
 CREATE INDEX models_by_category ON models(category);
 CREATE INDEX models_by_hash ON models(content_hash);

@@ -36,6 +36,7 @@ set(KBUILD_LEXICON_TESTS
   kbuild/wordnet_test.cpp
   kbuild/taxonomy_file_test.cpp
   kbuild/category_mapper_test.cpp
+  kbuild/category_shapes_test.cpp
   kbuild/material_words_test.cpp
   kbuild/procedural_models_test.cpp
 )
@@ -53,6 +54,7 @@ set(KBUILD_CORE_TESTS
   kbuild/tools_test.cpp
   kbuild/priors_test.cpp
   kbuild/corpus_build_test.cpp
+  kbuild/model_check_test.cpp
 )
 add_executable(kbuild_tests
   ${KBUILD_IO_TESTS} ${KBUILD_ANALYSIS_TESTS} ${KBUILD_LEXICON_TESTS} ${KBUILD_CORPUS_TESTS}

@@ -47,6 +47,9 @@ json modelJson(const kb::ModelRecord& m, const kb::KnowledgeBase& kb) {
           {"category", m.category},
           {"lineage", kb.taxonomy().lineage(m.category)},
           {"category_how", m.category_how},
+          {"named_category", m.named_category},
+          {"fit", m.fit},
+          {"fit_note", m.fit_note},
           {"catalog_category", m.catalog_category},
           {"tags", m.tags},
           {"creator", m.creator},
@@ -72,6 +75,9 @@ void printModel(const kb::ModelRecord& m, const kb::KnowledgeBase& kb) {
   std::printf("%s  \"%s\"\n", m.id.c_str(), m.name.c_str());
   std::printf("  category     %s  (%s; found by %s)\n", m.category.c_str(),
               joined(kb.taxonomy().lineage(m.category), " > ").c_str(), m.category_how.c_str());
+  if (!m.fit.empty()) {
+    std::printf("  check        %s%s%s\n", m.fit.c_str(), m.fit_note.empty() ? "" : ": ", m.fit_note.c_str());
+  }
   std::printf("  catalog      %s, %s\n", m.catalog_category.c_str(), m.source_path.c_str());
   std::printf("  tags         %s\n", joined(m.tags).c_str());
   std::printf("  creator      %s; licence: %s\n", m.creator.c_str(), m.license.c_str());

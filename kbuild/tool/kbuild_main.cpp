@@ -17,6 +17,10 @@ void printSummary(const kbuild::ModelImportSummary& s, const std::string& kb_pat
               "%d skipped, %d excluded (people, vehicles, exterior), %.1f s\n",
               s.imported, kb_path.c_str(), s.analysed, s.reused, s.procedural, s.skipped,
               s.excluded, s.seconds);
+  if (s.check.ok + s.check.recategorised + s.check.kept_out > 0) {
+    std::printf("  model check against the priors: %d ok, %d recategorised, %d kept out, %d unchecked\n",
+                s.check.ok, s.check.recategorised, s.check.kept_out, s.check.unchecked);
+  }
   for (const kbuild::InputSummary& in : s.inputs) {
     std::printf("  %-60s %4d entries, %4d imported, %4d reused, %3d excluded, %3d skipped\n",
                 in.path.c_str(), in.entries, in.imported, in.reused, in.excluded, in.skipped);
@@ -56,6 +60,8 @@ void printBuildSummary(const kbuild::CorpusBuildSummary& s, const std::string& k
                 r.support_relations, r.skipped);
   }
   if (s.ssg_metres_per_unit > 0) std::printf("  Stanford SSG unit: %.5f m\n", s.ssg_metres_per_unit);
+  std::printf("  model check: %d ok, %d recategorised, %d kept out, %d unchecked (kb model ID shows why)\n",
+              s.check.ok, s.check.recategorised, s.check.kept_out, s.check.unchecked);
   std::printf("  time: read %.2f s, mine %.2f s, write %.2f s\n", s.read_seconds, s.mine_seconds, s.write_seconds);
   if (!s.issues.empty()) {
     std::printf("problems (%zu%s):\n", s.issues.size(), verbose ? "" : "; --verbose lists them all");

@@ -34,8 +34,8 @@ TEST(ProceduralModels, CoverTheCategoriesTheCatalogsLack) {
   std::set<std::string> categories;
   for (const ProceduralModel& m : models()) categories.insert(m.category);
   for (const char* category :
-       {"monitor", "computer mouse", "keyboard", "book", "painting", "picture frame", "mirror",
-        "pillow", "sandwich", "bowl", "desktop computer", "floor lamp"}) {
+       {"monitor", "computer mouse", "keyboard", "book", "painting", "mirror", "pillow", "sandwich",
+        "bowl", "computer tower", "floor lamp", "dishwasher", "mouse pad"}) {
     EXPECT_TRUE(categories.count(category)) << category;
   }
   int books = 0;

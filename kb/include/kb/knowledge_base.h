@@ -58,9 +58,9 @@ class KnowledgeBase {
 
   /// One model by id; nullopt when there is none.
   Result<std::optional<ModelRecord>> model(const std::string& id) const;
-  /// Every model, ordered by id.
+  /// Every model, ordered by id, kept-out ones included.
   Result<std::vector<ModelRecord>> models() const;
-  /// Models whose category is `category` or lies below it, ordered by id.
+  /// Models whose category is `category` or lies below it, ordered by id; not kept-out ones.
   Result<std::vector<ModelRecord>> modelsOfCategory(const std::string& category) const;
 
   /// Keyword search over names, tags, categories, colours and materials (FTS5). Words that
@@ -69,7 +69,7 @@ class KnowledgeBase {
   /// matches. Errors only for database failures.
   Result<std::vector<ModelHit>> searchModels(const std::string& query, int limit = 10) const;
 
-  /// Every category in taxonomy order with its model counts.
+  /// Every category in taxonomy order with its model counts (kept-out models not counted).
   Result<std::vector<CategoryCount>> categoryCounts() const;
   /// Everything the import recorded.
   Result<std::vector<RecordedIssue>> importIssues() const;

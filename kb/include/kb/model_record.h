@@ -70,6 +70,14 @@ struct ModelRecord {
   std::string mesh_path;  ///< GLB in the model store, relative to the KB file's folder.
   Box3 bbox;              ///< Bounding box of the canonical mesh. [Units: m]
   int triangle_count = 0;
+
+  /// The check of the model against its category's corpus priors (kbuild, model_check.h):
+  /// the category its name gave, the verdict ("" unchecked, "ok", "recategorised", "kept
+  /// out") and why. Kept-out models are never offered by searches or category listings.
+  std::string named_category;
+  std::string fit;
+  std::string fit_note;
+  bool keptOut() const { return fit == "kept out"; }
 };
 
 }  // namespace kb

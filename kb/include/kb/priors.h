@@ -103,7 +103,10 @@ class Priors {
   CountPrior objectCounts(const std::string& category, const std::string& scene_type) const;
   /// How many children of a category one parent instance carries.
   CountPrior childCounts(const std::string& parent, const std::string& child) const;
-  /// Size distribution from the corpora, else from the model library.
+  /// Size distribution of a category and everything below it: from the corpora with at
+  /// least k objects, backing off to parents but not into a top-level group (whose members
+  /// differ too much in size); else from the model library (the category's own models, then
+  /// its parents'); else from the groups and the root. nullopt when nothing is known.
   std::optional<SizePrior> size(const std::string& category) const;
   /// Categories that occur in the same scenes, most often first.
   PriorAnswer cooccurring(const std::string& category, int limit = 10) const;

@@ -12,6 +12,7 @@
 #include "kb/result.h"
 #include "kbuild/corpus.h"
 #include "kbuild/import_issue.h"
+#include "kbuild/model_check.h"
 #include "kbuild/progress.h"
 
 namespace kbuild {
@@ -36,6 +37,7 @@ struct CorpusBuildSummary {
   int scenes = 0, objects = 0, support_relations = 0, relpos_samples = 0;
   double ssg_metres_per_unit = 0;
   double read_seconds = 0, mine_seconds = 0, write_seconds = 0;
+  ModelCheckCounts check;  ///< The library's models against the new priors.
 };
 
 /// Runs the build. Errors: no KB at kb_path (or another schema version), no readable input,

@@ -12,6 +12,7 @@
 #include "kb/result.h"
 #include "kb/taxonomy.h"
 #include "kbuild/import_issue.h"
+#include "kbuild/model_check.h"
 #include "kbuild/prior_miner.h"
 
 namespace kbuild {
@@ -48,6 +49,10 @@ struct KbContents {
   /// A KB of the current schema whose model or prior tables are carried over (see above and
   /// `priors`); empty for none.
   std::string carry_from;
+
+  /// Filled with the outcome of the model check (model_check.h), which runs on every write
+  /// once models and priors are both in the KB; may be null.
+  ModelCheckCounts* check_counts = nullptr;
 };
 
 /// Writes `contents` to `kb_path`. Errors: a model whose category is not in the taxonomy or

@@ -13,6 +13,7 @@
 
 #include "kb/result.h"
 #include "kbuild/import_issue.h"
+#include "kbuild/model_check.h"
 #include "kbuild/progress.h"
 
 namespace kbuild {
@@ -46,6 +47,7 @@ struct ModelImportSummary {
   std::vector<InputSummary> inputs;
   ImportIssues issues;  ///< Problems (skipped = true when a model was left out).
   ImportIssues notes;   ///< Category reports: names the curated table does not know.
+  ModelCheckCounts check;  ///< Models against the priors carried over (none: all unchecked).
   double seconds = 0;
 };
 

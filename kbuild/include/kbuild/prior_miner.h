@@ -3,7 +3,9 @@
 // with KDE bandwidths, sizes, co-occurrence and the gap statistics that ground spatial words.
 //
 // Observations are kept at the category the corpus gave; aggregation over the taxonomy and
-// backoff happen at query time (kb/priors.h), so the tables stay exact counts. The output is
+// backoff happen at query time (kb/priors.h), so the tables stay exact counts. Sizes are the
+// exception: percentiles cannot be merged later, so with a taxonomy each size row already
+// covers the category's whole subtree. The output is
 // deterministic: the same scenes in the same order give the same rows in the same order.
 #pragma once
 
@@ -12,6 +14,7 @@
 #include <tuple>
 #include <vector>
 
+#include "kb/taxonomy.h"
 #include "kbuild/corpus.h"
 
 namespace kbuild {
@@ -54,6 +57,10 @@ struct MinedPriors {
 struct MiningOptions {
   /// Sibling pairs farther apart than this (footprint gap) give no relative-position sample.
   double max_sibling_gap_m = 2.0;
+  /// When given, each size row describes a category and everything below it (a "lamp" row
+  /// holds desk, floor and ceiling lamps too), so that a query backing off to a parent sees
+  /// the whole kind; without it, only objects labelled exactly that category.
+  const kb::Taxonomy* taxonomy = nullptr;
 };
 
 /// Mines every scene; objects with an empty category are ignored (and so are their
@@ -62,5 +69,11 @@ MinedPriors minePriors(const std::vector<CorpusScene>& scenes, const MiningOptio
 
 /// Size statistics of a list of extents (width, depth, height), for the model library.
 SizeStats sizeStats(const std::vector<kb::Vec3>& extents);
+
+/// Size statistics per category over the category and all its descendants, from extents
+/// listed by the category they were observed at. Categories the taxonomy lacks count for
+/// themselves only.
+std::map<std::string, SizeStats> subtreeSizes(const std::map<std::string, std::vector<kb::Vec3>>& extents,
+                                              const kb::Taxonomy& taxonomy);
 
 }  // namespace kbuild
