@@ -30,6 +30,8 @@ set(GENERATE_PIPELINE_SOURCES
   scene_plan.cpp
   inference.cpp
   model_selection.cpp
+  appearance.cpp
+  credits.cpp
   layout.cpp
   generator.cpp
   evaluation.cpp

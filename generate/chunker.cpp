@@ -413,7 +413,10 @@ class Chunker {
               if (np.attributes.material.empty()) np.attributes.material = entry.value;
               break;
             case PhraseKind::Size:
-              if (np.attributes.size.empty()) np.attributes.size = entry.value;
+              if (np.attributes.size.empty()) {
+                np.attributes.size = entry.value;
+                np.attributes.size_word = words_[k];
+              }
               break;
             case PhraseKind::Modifier:
               np.attributes.modifiers.push_back(entry.value);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "generate/appearance.h"
 #include "generate/camera.h"
 #include "generate/inference.h"
 #include "generate/layout.h"
@@ -133,6 +134,9 @@ kb::Result<Laid> runLayout(const Scene& before, const ScenePlan& plan, Operation
   for (SceneObject& o : out.scene.objects) {
     if (const SceneObject* old = before.find(o.id)) {
       o.attributes = old->attributes;
+      o.tint_colour = old->tint_colour;
+      o.tint_rgb = old->tint_rgb;
+      o.tint_material = old->tint_material;
       o.label = old->label;
       o.has_front = old->has_front;
     }
@@ -723,6 +727,28 @@ kb::Status moveOp(const Operation& op, OperationContext& ctx, EditState& state, 
   return kb::ok();
 }
 
+// Per-axis factors of a scale command. "bigger", "smaller", "twice as big" keep the height
+// of a category whose height serves a use (a table stays 0.75 m tall, a bed's mattress at
+// sitting height); "taller", "higher", "shorter", "lower" change only the height, "wider",
+// "longer", "narrower" only the footprint.
+kb::Vec3 scaleFactors(const Operation& op, const SceneObject& o, const kb::Taxonomy& taxonomy) {
+  std::string text = op.text;
+  for (char& ch : text) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  auto says = [&](std::initializer_list<const char*> words) {
+    for (const char* w : words) {
+      if (text.find(w) != std::string::npos) return true;
+    }
+    return false;
+  };
+  const double k = op.factor;
+  const bool height = says({"taller", "higher", "shorter", "lower", "as tall", "as high"});
+  const bool footprint = says({"wider", "longer", "narrower", "as wide", "as long"});
+  if (height && !footprint) return {1, 1, k};
+  if (footprint && !height) return {k, k, 1};
+  if (!height && functionalHeight(o.category, taxonomy)) return {k, k, 1};
+  return {k, k, k};
+}
+
 kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
                    const SceneGeometry& g) {
   if (!(op.factor > 0.05 && op.factor < 20))
@@ -733,12 +759,13 @@ kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state,
     Scene scaled = state.scene;
     SceneObject* o = scaled.find(id);
     const kb::OrientedBox old_box = o->box();
-    o->size_m = o->size_m * op.factor;
-    o->scale *= op.factor;
+    const kb::Vec3 f = scaleFactors(op, *o, ctx.kb.taxonomy());
+    o->size_m = {o->size_m.x * f.x, o->size_m.y * f.y, o->size_m.z * f.z};
+    o->scale *= std::cbrt(f.x * f.y * f.z);
     // Children keep their horizontal offsets and rise or sink with the surface they are on.
     for (const std::string& d : descendants(scaled, id)) {
       SceneObject* c = scaled.find(d);
-      c->position_m.z = old_box.bottom() + (c->position_m.z - old_box.bottom()) * op.factor;
+      c->position_m.z = old_box.bottom() + (c->position_m.z - old_box.bottom()) * f.z;
     }
     // Phase: an enlarged object that now pokes through a wall is pushed back in (with what
     // it carries) before anything else is considered.

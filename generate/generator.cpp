@@ -1,6 +1,9 @@
 // The generation pipeline and its outputs.
 #include "generate/generator.h"
 
+#include "generate/atomic_file.h"
+#include "generate/credits.h"
+
 #include <filesystem>
 #include <random>
 
@@ -67,6 +70,12 @@ kb::Result<std::vector<std::string>> writeSceneOutputs(const Scene& scene, const
   if (options.glb) {
     const std::string path = (base / (options.stem + ".glb")).string();
     if (kb::Status s = writeSceneGlb(scene, kb, path); !s) return s.error();
+    written.push_back(path);
+  }
+  if (options.credits) {
+    const std::string name = options.stem == "scene" ? "CREDITS.txt" : options.stem + "-CREDITS.txt";
+    const std::string path = (base / name).string();
+    if (kb::Status s = writeFileAtomically(path, creditsText(scene)); !s) return s.error();
     written.push_back(path);
   }
   if (options.png) {

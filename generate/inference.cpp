@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <set>
 
 #include "kb/priors.h"
@@ -14,6 +15,31 @@ namespace generate {
 namespace {
 
 bool isPlacementSupport(Relation r) { return r == Relation::On || r == Relation::Inside; }
+
+// Parents the support prior gives under this share are odd (a mouse on a keyboard) and are
+// never sampled; walls and ceilings need the share the metrics ask of wall pieces.
+constexpr double kMinParentShare = 0.01;
+constexpr double kMinHangingShare = 0.2;
+
+// A category that can be a support: it has models, and it is a kind of thing rather than an
+// inner node of the taxonomy ("computer peripheral" is no object on a desk): either a leaf,
+// or some model is of exactly this category. Remembered per KB and category.
+bool realCategory(const std::string& category, const kb::KnowledgeBase& kb) {
+  static std::mutex mutex;
+  static std::map<std::pair<const kb::KnowledgeBase*, std::string>, bool> known;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto key = std::make_pair(&kb, category);
+  if (auto it = known.find(key); it != known.end()) return it->second;
+  bool real = false;
+  if (kb.taxonomy().contains(category)) {
+    auto models = kb.modelsOfCategory(category);
+    if (models && !models->empty()) {
+      real = kb.taxonomy().children(category).empty();
+      for (const kb::ModelRecord& m : *models) real = real || m.category == category;
+    }
+  }
+  return known[key] = real;
+}
 
 // The scene type under which the objects are most likely, from P_occ; "unknown" without data.
 std::string likeliestSceneType(const std::vector<PlannedObject>& objects, const kb::Priors& priors) {
@@ -83,13 +109,19 @@ class Inferrer {
     std::vector<std::string> names;
     for (const kb::WeightedItem& item : parents.items) {
       double w = item.probability;
+      if (w < kMinParentShare) continue;
+      if (item.name == "wall" || item.name == "ceiling") {
+        // Only categories the KB sees hanging there often enough are hung.
+        if (w < kMinHangingShare) continue;
+        if (item.name == "wall" && backShare(o.category) < kMinHangingShare) continue;
+      }
       if (item.name == "floor" || item.name == "wall" || item.name == "ceiling") {
         names.push_back(item.name);
         weights.push_back(w);
         continue;
       }
       if (item.name == "object" || kb_.taxonomy().isA(item.name, o.category) ||
-          kb_.taxonomy().isA(o.category, item.name)) {
+          kb_.taxonomy().isA(o.category, item.name) || !realCategory(item.name, kb_)) {
         continue;
       }
       if (presentInstance(item.name, i) >= 0) {
@@ -140,6 +172,15 @@ class Inferrer {
       if (kb_.taxonomy().isA(plan_.objects[j].category, category)) return static_cast<int>(j);
     }
     return -1;
+  }
+
+  // P_surf_att(back | category): how often the category touches its support with its back.
+  double backShare(const std::string& category) const {
+    if (!priors_) return 1;
+    for (const kb::WeightedItem& item : priors_->attachmentSides(category).items) {
+      if (item.name == "back") return item.probability;
+    }
+    return 0;
   }
 
   bool plausibleInScene(const std::string& category) const {
@@ -265,6 +306,7 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
       if (direct.items.empty() || direct.backoff.level > 0) continue;
       const kb::WeightedItem& top = direct.items.front();
       if (top.probability < 0.5 || top.name == "floor" || top.name == "wall" || top.name == "ceiling") continue;
+      if (!realCategory(top.name, kb)) continue;  // never an inner taxonomy node or a category without models
       if (kb.taxonomy().isA(parent_category, top.name) || kb.taxonomy().isA(top.name, parent_category)) continue;
       double via = 0;
       for (const auto& item : priors->supportParents(top.name).items) {

@@ -1,6 +1,8 @@
 // The layout sampler: room, placement order, proposals, rejection, scoring.
 #include "generate/layout.h"
 
+#include "generate/appearance.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -54,6 +56,16 @@ bool wallAffine(const std::string& category, const kb::Taxonomy& t) {
 
 class Layout {
  public:
+  // Categories fixed to a wall that still stand on the floor.
+  bool standsOnTheFloor(const std::string& category) const {
+    for (const char* group : {"door", "radiator", "fireplace", "staircase", "opening"}) {
+      if (kb_.taxonomy().contains(group) && kb_.taxonomy().isA(category, group)) {
+        return std::string(group) != "opening" || !kb_.taxonomy().isA(category, "window");
+      }
+    }
+    return false;
+  }
+
   Layout(const ScenePlan& plan, const kb::KnowledgeBase& kb, const LayoutOptions& options, std::mt19937_64& rng)
       : plan_(plan), kb_(kb), options_(options), rng_(rng), placed_(plan.objects.size()) {
     if (auto p = kb.priors(); p && !p.value()->empty()) priors_ = p.value();
@@ -137,10 +149,15 @@ class Layout {
       s.label = o.word != o.category ? o.word : "";
       if (o.fixed && o.word == o.category) s.label.clear();
       s.model_id = o.model_id;
-      if (!o.attributes.colour.empty()) s.attributes.push_back(o.attributes.colour);
-      if (!o.attributes.material.empty()) s.attributes.push_back(o.attributes.material);
-      if (!o.attributes.size.empty()) s.attributes.push_back(o.attributes.size);
-      for (const std::string& m : o.attributes.modifiers) s.attributes.push_back(m);
+      s.attributes = o.shown_attributes;  // only what the object shows (model_selection.h)
+      s.tint_colour = o.tint_colour;
+      s.tint_material = o.tint_material;
+      if (auto rgb = o.tint_colour.empty() ? materialRgb(o.tint_material) : colourRgb(o.tint_colour)) s.tint_rgb = *rgb;
+      if (!o.model_id.empty()) {
+        s.model_name = o.model.name;
+        s.creator = o.model.creator;
+        s.license = o.model.license;
+      }
       s.position_m = placed_[i]->box.bottom_centre;
       s.yaw_rad = kb::wrapAngle(placed_[i]->box.yaw_rad);
       s.size_m = o.size_m;
@@ -678,6 +695,7 @@ class Layout {
       if (o.support == PlannedSupport::Wall) {
         int k = randomWall(true);
         double bottom = o.model.elevation_m > 0.3 ? o.model.elevation_m : std::max(0.15, 1.5 - o.size_m.z / 2);
+        if (standsOnTheFloor(o.category)) bottom = 0;  // a door or radiator on its wall, at the floor
         if (bottom + o.size_m.z > room_.height_m) bottom = std::max(0.11, room_.height_m - o.size_m.z - 0.05);
         double lo = o.size_m.x / 2 + 0.02, hi = walls_[k].length - o.size_m.x / 2 - 0.02;
         if (hi < lo) continue;

@@ -1,15 +1,28 @@
-// Model selection: FTS candidates, attribute re-ranking, a seeded draw among the best.
+// Model selection: FTS candidates, scored by attributes and by context (support, scene type,
+// the parent to fit), one model per kind of object in a scene, a seeded draw among the best;
+// then tints for what no model shows, sizes by axis, and the attributes the object shows.
 #include "generate/model_selection.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
+#include <set>
 
+#include "generate/appearance.h"
 #include "kb/priors.h"
 
 namespace generate {
 
 namespace {
+
+// Weights of the context terms, in units of the attribute score (a first colour match is 4).
+constexpr double kSupportWeight = 1.5;  // x log P_support(parent | model category)
+constexpr double kSceneWeight = 1.0;    // x log of P_occ(model category | scene type), relative
+constexpr double kWrongHanging = 6.0;   // a hung model on the floor, a standing one on the ceiling
+constexpr double kSameCatalogRelated = 0.6;  // table and chairs from one catalogue
+constexpr double kSameCatalogScene = 0.2;
+constexpr double kHungElevation_m = 0.3;
 
 bool contains(const std::vector<std::string>& words, const std::string& w) {
   return !w.empty() && std::find(words.begin(), words.end(), w) != words.end();
@@ -22,8 +35,25 @@ std::string lower(std::string s) {
 
 double largestExtent(const kb::Vec3& s) { return std::max({s.x, s.y, s.z}); }
 
+bool hangs(const kb::ModelRecord& m) {
+  return m.wall_piece || (m.elevation_m >= kHungElevation_m && !m.door_or_window);
+}
+
+// Categories that stand on the floor even when fixed to a wall (a door, a radiator).
+bool floorStanding(const std::string& category, const kb::Taxonomy& t) {
+  for (const char* group : {"door", "radiator", "fireplace", "staircase"}) {
+    if (t.contains(group) && t.isA(category, group)) return true;
+  }
+  return false;
+}
+
+// Depth of a category below the root (1 for the top-level groups such as "furniture").
+int depthOf(const std::string& category, const kb::Taxonomy& t) {
+  return static_cast<int>(t.lineage(category).size()) - 1;
+}
+
 // Models of a category and below, best keyword matches first; falls back to a scan of the
-// whole library when the keyword query finds none of them.
+// whole library when the keyword query finds none of them. Kept-out models never come back.
 std::vector<kb::ModelRecord> candidates(const std::string& category, const Attributes& attributes,
                                         const kb::KnowledgeBase& kb) {
   std::string query = category;
@@ -79,6 +109,182 @@ bool hasRoundTop(const kb::ModelRecord& m) {
   return w > 0 && d > 0 && std::min(w, d) / std::max(w, d) > 0.85;
 }
 
+// Whether the model shows a modifier word: in its name or tags, or by its top's outline.
+bool showsModifier(const kb::ModelRecord& m, const std::string& modifier) {
+  if (lower(m.name).find(modifier) != std::string::npos) return true;
+  for (const std::string& t : m.tags) {
+    if (lower(t) == modifier) return true;
+  }
+  if ((modifier == "round" || modifier == "circular") && hasRoundTop(m)) return true;
+  if ((modifier == "square" || modifier == "rectangular") && !m.surfaces.empty() && !hasRoundTop(m)) return true;
+  return false;
+}
+
+// The name of what the object rests on, as the support prior names parents.
+std::string parentName(const PlannedObject& o, const ScenePlan& plan) {
+  switch (o.support) {
+    case PlannedSupport::Floor: return "floor";
+    case PlannedSupport::Wall: return "wall";
+    case PlannedSupport::Ceiling: return "ceiling";
+    case PlannedSupport::Object: return o.parent >= 0 ? plan.objects[o.parent].category : "floor";
+  }
+  return "floor";
+}
+
+// How well a model suits where the object goes: hung models on walls and ceilings, standing
+// ones on floors and furniture, and the model category's own support prior for the parent.
+double supportFit(const kb::ModelRecord& m, const PlannedObject& o, const ScenePlan& plan,
+                  const kb::Priors* priors, const kb::Taxonomy& t) {
+  double score = 0;
+  const bool hung = hangs(m);
+  switch (o.support) {
+    case PlannedSupport::Wall:
+      if (!hung && !m.door_or_window && !floorStanding(m.category, t)) score -= kWrongHanging;
+      break;
+    case PlannedSupport::Ceiling:
+      if (!(m.elevation_m >= 1.2 && !m.wall_piece)) score -= kWrongHanging;
+      break;
+    case PlannedSupport::Floor:
+    case PlannedSupport::Object:
+      if (hung && !floorStanding(m.category, t)) score -= kWrongHanging;
+      break;
+  }
+  if (priors == nullptr) return score;
+  kb::PriorAnswer parents = priors->supportParents(m.category, plan.scene_type);
+  if (parents.backoff.observations < priors->k()) parents = priors->supportParents(m.category);
+  if (parents.backoff.observations < priors->k() || depthOf(parents.backoff.used, t) < 2) return score;
+  const std::string parent = parentName(o, plan);
+  const bool object_parent = o.support == PlannedSupport::Object;
+  double p = 0;
+  for (const kb::WeightedItem& item : parents.items) {
+    if (item.name == parent || (object_parent && t.contains(item.name) && t.isA(parent, item.name))) {
+      p += item.probability;
+    }
+  }
+  return score + kSupportWeight * std::log(p + 0.03);
+}
+
+// How usual the model's category is in this scene type, relative to the type where it is
+// most usual (0 there; about -3 where it never occurs). 0 without occurrence data.
+double sceneFit(const kb::ModelRecord& m, const std::string& scene_type, const kb::Priors* priors) {
+  if (priors == nullptr || scene_type.empty() || scene_type == "unknown") return 0;
+  kb::PriorAnswer by_type = priors->occurrenceByType(m.category);
+  double here = 0, best = 0;
+  for (const kb::WeightedItem& item : by_type.items) {
+    best = std::max(best, item.probability);
+    if (item.name == scene_type) here = item.probability;
+  }
+  if (best <= 0) return 0;
+  return kSceneWeight * std::log((here + 0.05) / (best + 0.05));
+}
+
+// The key under which instances share a model: the category, the attributes and where it
+// goes (a lamp on a nightstand and one beside the sofa are different kinds of lamp).
+std::string styleKey(const PlannedObject& o, const ScenePlan& plan) {
+  std::string key = o.category + "|" + o.attributes.colour + "|" + o.attributes.material + "|" + o.attributes.size;
+  for (const std::string& m : o.attributes.modifiers) key += "|" + m;
+  return key + "|" + parentName(o, plan);
+}
+
+// Objects related to i (parent, children, constraint partners): their models should match.
+std::set<int> relatedObjects(int i, const ScenePlan& plan) {
+  std::set<int> out;
+  const PlannedObject& o = plan.objects[i];
+  if (o.support == PlannedSupport::Object && o.parent >= 0) out.insert(o.parent);
+  for (size_t j = 0; j < plan.objects.size(); ++j) {
+    if (plan.objects[j].support == PlannedSupport::Object && plan.objects[j].parent == i) out.insert(static_cast<int>(j));
+  }
+  for (const PlannedConstraint& c : plan.constraints) {
+    if (c.a == i && c.b >= 0) out.insert(c.b);
+    if (c.b == i && c.a >= 0) out.insert(c.a);
+  }
+  out.erase(i);
+  return out;
+}
+
+// Scale factors per axis for a size word the chosen model does not meet, within the
+// category's corpus range. "long", "wide", "narrow" act on the horizontal axes, "tall",
+// "high", "short", "low" on the height, and big/small on all three, or only the horizontal
+// ones for categories whose height serves a use (a big table is not a tall one).
+kb::Vec3 sizeFactors(const PlannedObject& o, const kb::ModelRecord& m, const kb::Priors* priors,
+                     const kb::Taxonomy& t) {
+  kb::Vec3 f{1, 1, 1};
+  if (o.attributes.size.empty() || priors == nullptr) return f;
+  auto size = priors->size(o.category);
+  if (!size) return f;
+  const bool big = o.attributes.size == "big";
+  const std::string word = lower(o.attributes.size_word);
+  bool ax = true, ay = true, az = !functionalHeight(o.category, t);
+  if (word == "long") {
+    ax = m.size_m.x >= m.size_m.y, ay = !ax, az = false;
+  } else if (word == "wide" || word == "narrow") {
+    ax = true, ay = false, az = false;
+  } else if (word == "tall" || word == "high" || word == "short" || word == "low") {
+    ax = ay = false, az = true;
+  }
+  const double largest = largestExtent(m.size_m);
+  if (largest <= 0) return f;
+  double factor = 1;
+  if (big && largest < size->p60) factor = std::min(1.6, size->p60 * 1.05 / largest);
+  if (!big && largest > size->p40) factor = std::max(0.6, size->p40 * 0.95 / largest);
+  // An axis that is not the largest cannot reach the percentile: a fixed step instead.
+  const bool largest_meant = (ax && m.size_m.x >= largest) || (ay && m.size_m.y >= largest) || (az && m.size_m.z >= largest);
+  if (!largest_meant) factor = big ? 1.3 : 0.75;
+  if (factor == 1) return f;
+  f = {ax ? factor : 1, ay ? factor : 1, az ? factor : 1};
+  // Within the corpus range of the largest extent.
+  const kb::Vec3 scaled{m.size_m.x * f.x, m.size_m.y * f.y, m.size_m.z * f.z};
+  const double grown = largestExtent(scaled);
+  const double hi = 2 * size->p90 * 0.97, lo = 0.5 * size->p10 * 1.03;
+  double fix = 1;
+  if (grown > hi) fix = hi / grown;
+  if (grown < lo) fix = lo / grown;
+  if (fix != 1) {
+    f.x = ax ? std::max(std::min(f.x * fix, 1.6), 0.6) : 1;
+    f.y = ay ? std::max(std::min(f.y * fix, 1.6), 0.6) : 1;
+    f.z = az ? std::max(std::min(f.z * fix, 1.6), 0.6) : 1;
+  }
+  return f;
+}
+
+// The attribute words the object shows, and warnings for those it cannot.
+void settleAttributes(PlannedObject& o, const kb::Priors* priors, std::vector<std::string>& all_warnings) {
+  o.shown_attributes.clear();
+  std::vector<std::string> warnings;
+  const kb::ModelRecord& m = o.model;
+  const bool stand_in = o.model_id.empty();
+  if (!o.attributes.colour.empty()) {
+    if (contains(m.colours, o.attributes.colour) || o.tint_colour == o.attributes.colour) {
+      o.shown_attributes.push_back(o.attributes.colour);
+    } else {
+      warnings.push_back("no model of '" + o.category + "' is " + o.attributes.colour);
+    }
+  }
+  if (!o.attributes.material.empty()) {
+    if (contains(m.materials, o.attributes.material) || o.tint_material == o.attributes.material) {
+      o.shown_attributes.push_back(o.attributes.material);
+    } else {
+      warnings.push_back("no model of '" + o.category + "' is of " + o.attributes.material);
+    }
+  }
+  if (!o.attributes.size.empty() && priors != nullptr) {
+    if (auto size = priors->size(o.category)) {
+      const double largest = largestExtent(o.size_m);
+      const bool met = o.attributes.size == "big" ? largest >= size->p60 : largest <= size->p40;
+      const bool axis_met = o.scale != 1;  // scaled along the axes the word means
+      if (met || axis_met) {
+        o.shown_attributes.push_back(o.attributes.size_word.empty() ? o.attributes.size : lower(o.attributes.size_word));
+      }
+    }
+  }
+  for (const std::string& word : o.attributes.modifiers) {
+    if (!stand_in && showsModifier(m, word)) o.shown_attributes.push_back(word);
+  }
+  for (const std::string& w : warnings) {
+    if (std::find(all_warnings.begin(), all_warnings.end(), w) == all_warnings.end()) all_warnings.push_back(w);
+  }
+}
+
 }  // namespace
 
 double attributeScore(const kb::ModelRecord& model, const Attributes& attributes, const kb::KnowledgeBase& kb) {
@@ -114,7 +320,8 @@ double attributeScore(const kb::ModelRecord& model, const Attributes& attributes
 kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const ModelSelectionOptions& options,
                         std::mt19937_64& rng) {
   const kb::Priors* priors = nullptr;
-  if (auto loaded = kb.priors(); loaded) priors = loaded.value();
+  if (auto loaded = kb.priors(); loaded && !loaded.value()->empty()) priors = loaded.value();
+  const kb::Taxonomy& taxonomy = kb.taxonomy();
 
   // Children are chosen before their parents so that a parent can be asked to hold them.
   std::vector<int> order;
@@ -128,8 +335,14 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
   }
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[a] > depth[b]; });
 
-  // One choice per template object (or per inferred category), shared by its instances.
-  std::map<std::string, std::pair<kb::ModelRecord, bool>> chosen;  // key -> (model, is stand-in)
+  // One choice per kind of object in the scene, shared by its instances (matching chairs).
+  struct Choice {
+    kb::ModelRecord model;
+    bool stand_in = false;
+    std::string tint_colour, tint_material;
+  };
+  std::map<std::string, Choice> chosen;
+  std::vector<const kb::ModelRecord*> model_of(plan.objects.size(), nullptr);
   std::vector<char> goes_under(plan.objects.size(), 0);
   for (const PlannedConstraint& c : plan.constraints) {
     if (c.relation == Relation::Under && c.a >= 0) goes_under[c.a] = 1;
@@ -153,46 +366,75 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
         room_b = std::min(size->width_m, size->depth_m);
       }
     }
-    const std::string key = o.spec_id.empty() ? "inferred:" + o.category : o.spec_id;
+    const std::string key = styleKey(o, plan);
     auto done = chosen.find(key);
     if (done == chosen.end()) {
-      // Phase: candidates of the category, else of the nearest ancestor with models.
-      // Only the category itself and its parent, and never a top-level group: a chair is
-      // no stand-in for a sofa just because both are furniture.
+      // Phase: candidates of the category, else of its parent (never a top-level group: a
+      // chair is no stand-in for a sofa), keeping only those of the category's size.
       std::vector<kb::ModelRecord> models;
       std::string used = o.category;
-      const std::vector<std::string> lineage = kb.taxonomy().lineage(o.category);
+      const std::vector<std::string> lineage = taxonomy.lineage(o.category);
       for (size_t level = 0; level < lineage.size() && level < 2; ++level) {
         if (level > 0 && lineage.size() - level <= 2) break;  // the root and its children are too broad
         models = candidates(lineage[level], o.attributes, kb);
         used = lineage[level];
+        if (level > 0 && priors) {
+          auto size = priors->size(o.category);
+          if (size && size->source == "corpus") {
+            std::erase_if(models, [&](const kb::ModelRecord& m) {
+              const double l = largestExtent(m.size_m);
+              return l < 0.5 * size->p10 || l > 2 * size->p90;
+            });
+          }
+        }
         if (!models.empty()) break;
       }
       if (!models.empty() && used != o.category) {
         plan.warnings.push_back("no model of '" + o.category + "' in the library; used a model of '" + used + "'");
       }
-      // Phase: rank by attributes, then by what suits the support (wall pieces on walls).
+      // Phase: catalogues already used by related objects and by the scene.
+      std::set<std::string> related_catalogues, scene_catalogues;
+      const std::set<int> related = relatedObjects(index, plan);
+      for (size_t j = 0; j < plan.objects.size(); ++j) {
+        if (model_of[j] == nullptr) continue;
+        scene_catalogues.insert(model_of[j]->source_path);
+        if (related.count(static_cast<int>(j))) related_catalogues.insert(model_of[j]->source_path);
+      }
+      // Phase: rank by attributes, context and fit.
       std::vector<std::pair<double, size_t>> ranked;
       for (size_t i = 0; i < models.size(); ++i) {
-        double s = attributeScore(models[i], o.attributes, kb);
-        if ((o.support == PlannedSupport::Wall) == models[i].wall_piece) s += 0.5;
-        if (models[i].category == o.category) s += 0.5;
-        if (need_a > 0 && !canHold(models[i], need_a, need_b, need_area)) s -= 5;
+        const kb::ModelRecord& m = models[i];
+        double s = attributeScore(m, o.attributes, kb);
+        s += supportFit(m, o, plan, priors, taxonomy) + sceneFit(m, plan.scene_type, priors);
+        if (m.category == o.category) s += 0.5;
+        if (related_catalogues.count(m.source_path)) s += kSameCatalogRelated;
+        else if (scene_catalogues.count(m.source_path)) s += kSameCatalogScene;
+        if (need_a > 0 && !canHold(m, need_a, need_b, need_area)) s -= 5;
         if (room_a > 0) {
-          double a = std::max(models[i].size_m.x, models[i].size_m.y), b = std::min(models[i].size_m.x, models[i].size_m.y);
+          double a = std::max(m.size_m.x, m.size_m.y), b = std::min(m.size_m.x, m.size_m.y);
           if (a > 0.8 * room_a || b > 0.8 * room_b) s -= 4;  // a floor lamp on a nightstand
         }
         // Under a table or desk there is about 0.65 m of room.
-        if (goes_under[index] && models[i].size_m.z > 0.6) s -= 5;
+        if (goes_under[index] && m.size_m.z > 0.6) s -= 5;
         ranked.push_back({s, i});
       }
       std::stable_sort(ranked.begin(), ranked.end(), [](auto& a, auto& b) { return a.first > b.first; });
-      // Draw among the best, but never below the best score's attribute matches.
+      // Draw among the best, but never more than one point below the best.
       size_t pool = std::min<size_t>(ranked.size(), static_cast<size_t>(options.top_k));
       while (pool > 1 && ranked[pool - 1].first < ranked[0].first - 1.0) --pool;
+      Choice choice;
       if (pool > 0) {
         std::uniform_int_distribution<size_t> pick(0, pool - 1);
-        chosen[key] = {models[ranked[pick(rng)].second], false};
+        choice.model = models[ranked[pick(rng)].second];
+        // Phase: tints for what no candidate shows.
+        if (!o.attributes.colour.empty() && !contains(choice.model.colours, o.attributes.colour) &&
+            colourRgb(o.attributes.colour)) {
+          choice.tint_colour = o.attributes.colour;
+        }
+        if (!o.attributes.material.empty() && !contains(choice.model.materials, o.attributes.material) &&
+            materialRgb(o.attributes.material)) {
+          choice.tint_material = o.attributes.material;
+        }
       } else {
         kb::ModelRecord box;
         box.category = o.category;
@@ -202,25 +444,24 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
         }
         box.bbox.grow({-box.size_m.x / 2, -box.size_m.y / 2, 0});
         box.bbox.grow({box.size_m.x / 2, box.size_m.y / 2, box.size_m.z});
-        chosen[key] = {box, true};
+        choice.model = box;
+        choice.stand_in = true;
         plan.warnings.push_back("no model of '" + o.category + "' or of a broader category; a plain box stands in");
       }
-      done = chosen.find(key);
+      done = chosen.emplace(key, std::move(choice)).first;
     }
-    const kb::ModelRecord& m = done->second.first;
+    const Choice& c = done->second;
+    const kb::ModelRecord& m = c.model;
     o.model = m;
-    o.model_id = done->second.second ? std::string() : m.id;
-    o.size_m = m.size_m;
-    o.scale = 1;
-    // Size words the model does not meet are honoured by scaling within reason.
-    if (!o.attributes.size.empty() && priors) {
-      if (auto size = priors->size(o.category)) {
-        double largest = largestExtent(m.size_m);
-        if (largest > 0 && o.attributes.size == "big" && largest < size->p60) o.scale = std::min(1.6, size->p60 * 1.05 / largest);
-        if (largest > 0 && o.attributes.size == "small" && largest > size->p40) o.scale = std::max(0.6, size->p40 * 0.95 / largest);
-        o.size_m = m.size_m * o.scale;
-      }
-    }
+    o.model_id = c.stand_in ? std::string() : m.id;
+    model_of[index] = c.stand_in ? nullptr : &done->second.model;
+    o.tint_colour = c.tint_colour;
+    o.tint_material = c.tint_material;
+    // Phase: size words the model does not meet, along the axes they mean.
+    const kb::Vec3 f = sizeFactors(o, m, priors, taxonomy);
+    o.size_m = {m.size_m.x * f.x, m.size_m.y * f.y, m.size_m.z * f.z};
+    o.scale = std::cbrt(f.x * f.y * f.z);
+    settleAttributes(o, priors, plan.warnings);
   }
   return kb::ok();
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "generate/atomic_file.h"
+#include "generate/credits.h"
 #include "generate/scene_instances.h"
 
 namespace generate {
@@ -93,6 +94,7 @@ class GlbBuilder {
   }
 
   void addNode(Json node) { gltf_["nodes"].push_back(std::move(node)); }
+  void setCopyright(const std::string& text) { gltf_["asset"]["copyright"] = text; }
 
   std::string finish() {
     const size_t nodes = gltf_["nodes"].size();
@@ -217,6 +219,10 @@ kb::Result<std::string> sceneGlbBytes(const Scene& scene, const kb::KnowledgeBas
       node["rotation"] = {0.0, std::sin(inst.yaw_rad / 2), 0.0, std::cos(inst.yaw_rad / 2)};
       node["scale"] = {inst.scale.x, inst.scale.z, inst.scale.y};
       node["extras"] = {{"category", o.category}, {"model_id", o.model_id}};
+      if (!o.creator.empty()) node["extras"]["creator"] = o.creator;
+      if (!o.license.empty()) node["extras"]["license"] = o.license;
+      if (!o.model_name.empty()) node["extras"]["model_name"] = o.model_name;
+      if (!o.tint_colour.empty()) node["extras"]["tint"] = o.tint_colour;
     } else {
       // Floor and walls are written in world coordinates: their origin is the mesh origin.
       node["name"] = name;
@@ -224,6 +230,7 @@ kb::Result<std::string> sceneGlbBytes(const Scene& scene, const kb::KnowledgeBas
     }
     glb.addNode(std::move(node));
   }
+  glb.setCopyright(creditsLine(scene));
   return glb.finish();
 }
 

@@ -2,6 +2,7 @@
 // mesh (and so one Embree bottom level) through a small process-wide table.
 #include "generate/scene_instances.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -19,6 +20,32 @@ std::shared_ptr<const ModelMesh> standInBox(const std::string& category) {
   auto& box = boxes[category];
   if (!box) box = std::make_shared<const ModelMesh>(unitBoxMesh(categoryColour(category)));
   return box;
+}
+
+// A copy of a model's mesh whose opaque materials take the tint colour, each keeping its
+// brightness relative to the others (light panels stay lighter than dark legs); textures are
+// dropped so that the tint shows. Transparent materials (glass) are left as they are.
+std::shared_ptr<const ModelMesh> tintedMesh(const ModelMesh& mesh, const std::array<double, 3>& rgb) {
+  auto luminance = [](const std::array<float, 3>& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; };
+  double mean = 0;
+  int opaque = 0;
+  for (const MeshMaterial& m : mesh.materials) {
+    if (m.opacity < 0.5) continue;
+    mean += luminance(m.flatColour());
+    ++opaque;
+  }
+  mean = opaque > 0 && mean > 0 ? mean / opaque : 1;
+  auto copy = std::make_shared<ModelMesh>(mesh);
+  for (MeshMaterial& m : copy->materials) {
+    if (m.opacity < 0.5) continue;
+    const double relative = std::clamp(luminance(m.flatColour()) / mean, 0.6, 1.3);
+    for (int c = 0; c < 3; ++c) m.base_colour[c] = static_cast<float>(std::clamp(rgb[c] * relative, 0.0, 1.0));
+    m.has_texture_mean = false;
+    m.texture_mean = {1, 1, 1};
+    m.texture_bytes.clear();
+    m.texture_mime.clear();
+  }
+  return copy;
 }
 
 MeshMaterial plainMaterial(const char* name, std::array<float, 3> colour) {
@@ -76,7 +103,8 @@ SceneInstances sceneInstances(const Scene& scene, const kb::KnowledgeBase* kb,
     out.wall_of_instance.push_back(wall);
   };
 
-  // Objects.
+  // Objects; tinted meshes are made once per model and tint.
+  std::map<std::pair<const ModelMesh*, std::array<double, 3>>, std::shared_ptr<const ModelMesh>> tinted;
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];
     std::shared_ptr<const ModelMesh> mesh;
@@ -89,6 +117,11 @@ SceneInstances sceneInstances(const Scene& scene, const kb::KnowledgeBase* kb,
       }
     }
     if (!mesh) mesh = standInBox(o.category);
+    if (!o.tint_colour.empty() || !o.tint_material.empty()) {
+      auto& t = tinted[{mesh.get(), o.tint_rgb}];
+      if (!t) t = tintedMesh(*mesh, o.tint_rgb);
+      mesh = t;
+    }
     const kb::Vec3 size = mesh->bounds.size();
     RayInstance instance;
     instance.mesh = mesh;

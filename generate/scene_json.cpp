@@ -6,6 +6,7 @@
 // path of the value it reads ("objects[3] \"lamp-1\": field 'size_m'") for its messages.
 #include "generate/scene_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -103,6 +104,20 @@ Json objectJson(const SceneObject& object) {
   if (!object.label.empty() && object.label != object.category) j["label"] = object.label;
   if (!object.model_id.empty()) j["model_id"] = object.model_id;
   if (!object.attributes.empty()) j["attributes"] = object.attributes;
+  if (!object.tint_colour.empty() || !object.tint_material.empty()) {
+    Json tint;
+    if (!object.tint_colour.empty()) tint["colour"] = object.tint_colour;
+    if (!object.tint_material.empty()) tint["material"] = object.tint_material;
+    tint["rgb"] = Json::array({number(object.tint_rgb[0]), number(object.tint_rgb[1]), number(object.tint_rgb[2])});
+    j["tint"] = std::move(tint);
+  }
+  if (!object.creator.empty() || !object.license.empty()) {
+    Json credit;
+    if (!object.model_name.empty()) credit["model"] = object.model_name;
+    if (!object.creator.empty()) credit["creator"] = object.creator;
+    if (!object.license.empty()) credit["license"] = object.license;
+    j["credit"] = std::move(credit);
+  }
   j["position_m"] = vec3(object.position_m);
   j["yaw_rad"] = number(object.yaw_rad);
   j["size_m"] = vec3(object.size_m);
@@ -275,8 +290,8 @@ kb::Result<SceneObject> readObject(const Reader& r, const Json& j, size_t index,
     where += " \"" + j.at("id").get<std::string>() + "\"";
   }
   if (kb::Status s = r.checkKeys(j, where,
-                                 {"id", "category", "label", "model_id", "attributes", "position_m",
-                                  "yaw_rad", "size_m", "has_front", "support"});
+                                 {"id", "category", "label", "model_id", "attributes", "tint", "credit",
+                                  "position_m", "yaw_rad", "size_m", "has_front", "support"});
       !s) {
     return s.error();
   }
@@ -303,6 +318,38 @@ kb::Result<SceneObject> readObject(const Reader& r, const Json& j, size_t index,
       if (!w.is_string()) return r.error(where, "field 'attributes' must be an array of strings");
       o.attributes.push_back(w.get<std::string>());
     }
+  }
+  if (j.contains("tint")) {
+    const Json& t = j.at("tint");
+    const std::string twhere = where + ": tint";
+    if (!t.is_object()) return r.error(twhere, "must be an object");
+    if (kb::Status s = r.checkKeys(t, twhere, {"colour", "material", "rgb"}); !s) return s.error();
+    kb::Result<std::string> colour = r.string(t, twhere, "colour", false, false);
+    if (!colour) return colour.error();
+    o.tint_colour = *colour;
+    kb::Result<std::string> material = r.string(t, twhere, "material", false, false);
+    if (!material) return material.error();
+    o.tint_material = *material;
+    if (t.contains("rgb")) {
+      kb::Result<kb::Vec3> rgb = r.vec3(t, twhere, "rgb");
+      if (!rgb) return rgb.error();
+      o.tint_rgb = {std::clamp(rgb->x, 0.0, 1.0), std::clamp(rgb->y, 0.0, 1.0), std::clamp(rgb->z, 0.0, 1.0)};
+    }
+  }
+  if (j.contains("credit")) {
+    const Json& c = j.at("credit");
+    const std::string cwhere = where + ": credit";
+    if (!c.is_object()) return r.error(cwhere, "must be an object");
+    if (kb::Status s = r.checkKeys(c, cwhere, {"model", "creator", "license"}); !s) return s.error();
+    kb::Result<std::string> model = r.string(c, cwhere, "model", false, false);
+    if (!model) return model.error();
+    kb::Result<std::string> creator = r.string(c, cwhere, "creator", false, false);
+    if (!creator) return creator.error();
+    kb::Result<std::string> license = r.string(c, cwhere, "license", false, false);
+    if (!license) return license.error();
+    o.model_name = *model;
+    o.creator = *creator;
+    o.license = *license;
   }
   kb::Result<kb::Vec3> position = r.vec3(j, where, "position_m");
   if (!position) return position.error();

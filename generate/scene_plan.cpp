@@ -20,6 +20,9 @@ kb::Result<ScenePlan> planFromScene(const Scene& scene, const kb::KnowledgeBase&
     o.model_id = s.model_id;
     o.size_m = s.size_m;
     o.scale = s.scale;
+    o.shown_attributes = s.attributes;
+    o.tint_colour = s.tint_colour;
+    o.tint_material = s.tint_material;
     o.fixed = s.box();
     o.fixed_surface = s.support_surface;
     o.fixed_wall = s.wall_index;

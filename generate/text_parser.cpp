@@ -129,7 +129,7 @@ class Extractor {
           Attributes& a = existing->attributes;
           if (a.colour.empty()) a.colour = np.attributes.colour;
           if (a.material.empty()) a.material = np.attributes.material;
-          if (a.size.empty()) a.size = np.attributes.size;
+          if (a.size.empty()) a.size = np.attributes.size, a.size_word = np.attributes.size_word;
           for (const auto& m : np.attributes.modifiers) {
             if (std::find(a.modifiers.begin(), a.modifiers.end(), m) == a.modifiers.end()) a.modifiers.push_back(m);
           }
@@ -742,7 +742,7 @@ class Extractor {
   static void mergeAttributes(Attributes& into, const Attributes& from) {
     if (!from.colour.empty()) into.colour = from.colour;
     if (!from.material.empty()) into.material = from.material;
-    if (!from.size.empty()) into.size = from.size;
+    if (!from.size.empty()) into.size = from.size, into.size_word = from.size_word;
     for (const auto& m : from.modifiers) {
       if (std::find(into.modifiers.begin(), into.modifiers.end(), m) == into.modifiers.end()) into.modifiers.push_back(m);
     }

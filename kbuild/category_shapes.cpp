@@ -53,6 +53,13 @@ kb::Result<ShapeRules> ShapeRules::parse(const std::string& text, const std::str
     std::string word;
     while (words >> word) {
       Condition c;
+      if (word.rfind("scene=", 0) == 0 && word.size() > 6) {
+        c.kind = Condition::Kind::Scene;
+        c.scene_type = word.substr(6);
+        std::replace(c.scene_type.begin(), c.scene_type.end(), '_', ' ');
+        rule.conditions.push_back(c);
+        continue;
+      }
       if (word == "wall" || word == "ceiling") {
         c.kind = word == "wall" ? Condition::Kind::Wall : Condition::Kind::Ceiling;
         rule.conditions.push_back(c);
@@ -62,7 +69,7 @@ kb::Result<ShapeRules> ShapeRules::parse(const std::string& text, const std::str
       const std::string name = word.substr(0, op);
       if (op == std::string::npos || (name != "height" && name != "largest" && name != "bottom")) {
         return kb::fail(where + "unknown condition '" + word +
-                        "' (height, largest, bottom with < or >=; wall; ceiling)");
+                        "' (height, largest, bottom with < or >=; wall; ceiling; scene=TYPE)");
       }
       c.kind = name == "height" ? Condition::Kind::Height
                : name == "largest" ? Condition::Kind::Largest : Condition::Kind::Bottom;
@@ -119,6 +126,11 @@ bool ShapeRules::holds(const Condition& c, const ShapeFacts& f) {
   switch (c.kind) {
     case Condition::Kind::Wall: return f.on_wall;
     case Condition::Kind::Ceiling: return f.on_ceiling;
+    case Condition::Kind::Scene: {
+      std::string type = f.scene_type;
+      for (char& ch : type) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      return type == c.scene_type;
+    }
     case Condition::Kind::Height: value = f.size_m.z; break;
     case Condition::Kind::Largest: value = std::max({f.size_m.x, f.size_m.y, f.size_m.z}); break;
     case Condition::Kind::Bottom: value = f.bottom_m; break;

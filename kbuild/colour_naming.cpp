@@ -6,6 +6,10 @@
 // one pass over the triangles.
 #include "kbuild/colour_naming.h"
 
+#include <optional>
+
+#include "kbuild/texture_colour.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -126,6 +130,51 @@ double triangleArea(const Mesh& mesh, size_t t) {
   return 0.5 * kb::length(kb::cross(b - a, c - a));
 }
 
+// Per material, the mean texture colour over the texels its triangles cover, each triangle
+// sampled on a barycentric grid (more points for triangles covering more texels) and weighted
+// by its 3D area; nullopt for materials without a decodable texture or without UVs.
+std::vector<std::optional<std::array<float, 3>>> uvWeightedColours(const Mesh& mesh) {
+  std::vector<std::optional<std::array<float, 3>>> out(mesh.materials.size());
+  const size_t vertex_count = mesh.vertexCount();
+  if (mesh.uvs.size() != 2 * vertex_count) return out;
+  for (size_t m = 0; m < mesh.materials.size(); ++m) {
+    if (mesh.materials[m].texture_bytes.empty()) continue;
+    std::optional<DecodedTexture> texture = decodeTexture(mesh.materials[m].texture_bytes);
+    if (!texture) continue;
+    double sum[3] = {0, 0, 0}, weight = 0;
+    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+      const uint32_t material = t < mesh.triangle_material.size() ? mesh.triangle_material[t] : 0;
+      if (material != m) continue;
+      const uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
+      if (i0 >= vertex_count || i1 >= vertex_count || i2 >= vertex_count) continue;
+      const double area = triangleArea(mesh, t);
+      if (!(area > 0) || !std::isfinite(area)) continue;
+      const double u[3] = {mesh.uvs[2 * i0], mesh.uvs[2 * i1], mesh.uvs[2 * i2]};
+      const double v[3] = {mesh.uvs[2 * i0 + 1], mesh.uvs[2 * i1 + 1], mesh.uvs[2 * i2 + 1]};
+      const double uv_area = 0.5 * std::abs((u[1] - u[0]) * (v[2] - v[0]) - (u[2] - u[0]) * (v[1] - v[0]));
+      const double texels = uv_area * texture->width * texture->height;
+      const int n = std::clamp(static_cast<int>(std::sqrt(std::max(0.0, texels) / 16)), 2, 12);
+      double tri_sum[3] = {0, 0, 0}, tri_weight = 0;
+      for (int a = 0; a < n; ++a) {
+        for (int b = 0; a + b < n; ++b) {
+          const double wa = (a + 1.0 / 3) / n, wb = (b + 1.0 / 3) / n, wc = 1 - wa - wb;
+          const std::array<float, 4> texel = texture->at(wa * u[0] + wb * u[1] + wc * u[2], wa * v[0] + wb * v[1] + wc * v[2]);
+          for (int c = 0; c < 3; ++c) tri_sum[c] += texel[3] * texel[c];
+          tri_weight += texel[3];
+        }
+      }
+      if (tri_weight <= 0) continue;
+      for (int c = 0; c < 3; ++c) sum[c] += area * tri_sum[c] / tri_weight;
+      weight += area;
+    }
+    if (weight > 0) {
+      out[m] = std::array<float, 3>{static_cast<float>(sum[0] / weight), static_cast<float>(sum[1] / weight),
+                                    static_cast<float>(sum[2] / weight)};
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 kb::Result<ColourVocabulary> ColourVocabulary::parse(std::string_view text,
@@ -231,6 +280,10 @@ std::vector<std::string> nameColours(const Mesh& mesh, const ColourVocabulary& v
     if (std::isfinite(area)) material_area[material] += area;
   }
 
+  // The texture colour each textured material shows: texels where its triangles' UVs fall,
+  // weighted by the triangles' area (a texture atlas is mostly not the part one sees).
+  std::vector<std::optional<std::array<float, 3>>> uv_colour = uvWeightedColours(mesh);
+
   // Opaque materials only, unless they have no area.
   double opaque_area = 0;
   for (size_t m = 0; m < mesh.materials.size(); ++m) {
@@ -246,7 +299,9 @@ std::vector<std::string> nameColours(const Mesh& mesh, const ColourVocabulary& v
     if (material_area[m] <= 0) continue;
     if (skip_transparent && material.opacity < options.min_opacity) continue;
     std::array<float, 3> colour = material.base_colour;
-    if (material.has_texture_mean) {
+    if (uv_colour[m]) {
+      for (int c = 0; c < 3; ++c) colour[c] *= (*uv_colour[m])[c];
+    } else if (material.has_texture_mean) {
       for (int c = 0; c < 3; ++c) colour[c] *= material.texture_mean[c];
     }
     std::string word = vocabulary.nearest(colour);

@@ -258,13 +258,6 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
       if (!o.category.empty()) categories.push_back(o.category);
     }
     inferSupport(scene);
-    // Broad labels made specific by size and placement, as models are ("lamp" 1.7 m tall).
-    for (CorpusObject& o : scene.objects) {
-      if (o.category.empty()) continue;
-      ShapeFacts facts{o.size_m, o.position_m.z, o.support == SupportKind::Wall,
-                       o.support == SupportKind::Ceiling};
-      if (auto specific = shapes->refine(o.category, facts)) o.category = *specific;
-    }
     if (scene.scene_type.empty() || scene.scene_type == "unknown") {
       std::string guess = inferSceneType(categories);
       if (!guess.empty() && guess != "unknown") {
@@ -273,6 +266,13 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
       } else {
         scene.scene_type = "unknown";
       }
+    }
+    // Broad labels made specific by size and placement, as models are ("lamp" 1.7 m tall).
+    for (CorpusObject& o : scene.objects) {
+      if (o.category.empty()) continue;
+      ShapeFacts facts{o.size_m, o.position_m.z, o.support == SupportKind::Wall,
+                       o.support == SupportKind::Ceiling, scene.scene_type};
+      if (auto specific = shapes->refine(o.category, facts)) o.category = *specific;
     }
   }
   if (options.replicate > 1) {

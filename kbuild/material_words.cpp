@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -138,6 +139,59 @@ std::vector<std::string> materialWords(const MaterialVocabulary& vocabulary,
   scan(name);
   for (const std::string& tag : tags) scan(tag);
   for (const std::string& material_name : material_names) scan(material_name);
+  return out;
+}
+
+std::vector<std::string> materialWords(const MaterialVocabulary& vocabulary, const std::string& name,
+                                       const std::vector<std::string>& tags, const Mesh& mesh, bool living) {
+  // Area per material, and how much of it is see-through.
+  std::vector<double> area(mesh.materials.size(), 0.0);
+  double total = 0, clear = 0;
+  const size_t vertex_count = mesh.vertexCount();
+  for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+    const uint32_t m = t < mesh.triangle_material.size() ? mesh.triangle_material[t] : 0;
+    const uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
+    if (m >= mesh.materials.size() || i0 >= vertex_count || i1 >= vertex_count || i2 >= vertex_count) continue;
+    const double a = 0.5 * kb::length(kb::cross(mesh.vertex(i1) - mesh.vertex(i0), mesh.vertex(i2) - mesh.vertex(i0)));
+    if (!std::isfinite(a)) continue;
+    area[m] += a;
+    total += a;
+    if (mesh.materials[m].opacity < 0.9f) clear += a;
+  }
+  const bool see_through = total > 0 && clear >= 0.01 * total;
+
+  std::vector<std::string> out;
+  auto keep = [&](const std::string& material) {
+    if (material == "glass" && !see_through) return;
+    if (std::find(out.begin(), out.end(), material) == out.end()) out.push_back(material);
+  };
+  // The name and tags.
+  if (!living) {
+    std::vector<std::string> texts{name};
+    texts.insert(texts.end(), tags.begin(), tags.end());
+    for (const std::string& text : texts) {
+      for (const std::string& word : splitMaterialName(text)) {
+        if (auto material = vocabulary.canonical(word)) keep(*material);
+      }
+    }
+  }
+  // The mesh's material names, by the area they cover.
+  std::vector<std::pair<std::string, double>> by_area;
+  for (size_t m = 0; m < mesh.materials.size(); ++m) {
+    std::vector<std::string> seen;
+    for (const std::string& word : splitMaterialName(mesh.materials[m].name)) {
+      auto material = vocabulary.canonical(word);
+      if (!material || std::find(seen.begin(), seen.end(), *material) != seen.end()) continue;
+      seen.push_back(*material);
+      auto it = std::find_if(by_area.begin(), by_area.end(), [&](const auto& e) { return e.first == *material; });
+      if (it == by_area.end()) by_area.push_back({*material, area[m]});
+      else it->second += area[m];
+    }
+  }
+  std::stable_sort(by_area.begin(), by_area.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  for (const auto& [material, covered] : by_area) {
+    if (total > 0 && covered >= 0.03 * total) keep(material);
+  }
   return out;
 }
 

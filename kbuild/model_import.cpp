@@ -44,7 +44,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bump when the analysis changes so that cached results are recomputed.
-constexpr const char* kAnalysisVersion = "analysis-1";
+constexpr const char* kAnalysisVersion = "analysis-2";  // 2: colours by UV area, materials by evidence
 
 // The curated tables the import reads from the data folder.
 struct Vocabularies {
@@ -158,6 +158,7 @@ bool refineByShape(CategoryMatch& match, const CatalogEntry& e, const Vocabulari
   facts.size_m = {e.width_m, e.depth_m, e.height_m};
   facts.bottom_m = e.elevation_m;
   facts.on_wall = isWallPiece(e, match.category, vocab.taxonomy);
+  facts.scene_type = e.category;
   auto specific = vocab.shapes.refine(match.category, facts);
   if (!specific || *specific == match.category) return false;
   match.note += "; made specific by its shape: '" + *specific + "'";
@@ -259,9 +260,8 @@ WorkResult analyse(const WorkItem& item, const Vocabularies& vocab, const kb::Ta
   r.wall_piece = isWallPiece(e, item.category, taxonomy);
   r.attachment = guessAttachment(r.size_m, r.wall_piece);
   r.colours = nameColours(mesh, vocab.colours);
-  std::vector<std::string> material_names;
-  for (const Material& m : mesh.materials) material_names.push_back(m.name);
-  r.materials = materialWords(*vocab.materials, e.name, e.tags, material_names);
+  const bool living = taxonomy.isA(item.category, "plant") || taxonomy.isA(item.category, "food");
+  r.materials = materialWords(*vocab.materials, e.name, e.tags, mesh, living);
 
   const fs::path glb = store_dir / (safeFileName(r.id) + ".glb");
   if (kb::Status s = writeGlb(mesh, glb.string()); !s) return issue(s.error().message);

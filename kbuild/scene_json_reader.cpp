@@ -210,7 +210,7 @@ const std::set<std::string>& roomFields() {
 const std::set<std::string>& objectFields() {
   static const std::set<std::string> fields = {"id",         "category",   "label",   "model_id",
                                                "attributes", "position_m", "yaw_rad", "size_m",
-                                               "has_front",  "support"};
+                                               "has_front",  "support",    "tint",    "credit"};
   return fields;
 }
 const std::set<std::string>& supportFields() {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 
 namespace kbuild {
 
@@ -50,6 +51,49 @@ std::optional<std::array<float, 3>> meanTextureColour(const std::vector<unsigned
     mean[c] = static_cast<float>(std::clamp(value / 255.0, 0.0, 1.0));
   }
   return mean;
+}
+
+std::optional<DecodedTexture> decodeTexture(const std::vector<unsigned char>& encoded) {
+  if (encoded.empty() || encoded.size() > static_cast<size_t>(INT_MAX)) return std::nullopt;
+  int width = 0, height = 0, channels = 0;
+  unsigned char* pixels = stbi_load_from_memory(encoded.data(), static_cast<int>(encoded.size()),
+                                                &width, &height, &channels, 4);
+  if (pixels == nullptr) return std::nullopt;
+  if (width <= 0 || height <= 0) {
+    stbi_image_free(pixels);
+    return std::nullopt;
+  }
+  // Box-filter down to at most kMaxSide a side.
+  const int step = std::max(1, (std::max(width, height) + DecodedTexture::kMaxSide - 1) / DecodedTexture::kMaxSide);
+  DecodedTexture t;
+  t.width = std::max(1, width / step);
+  t.height = std::max(1, height / step);
+  t.rgba.resize(static_cast<size_t>(t.width) * t.height * 4);
+  for (int y = 0; y < t.height; ++y) {
+    for (int x = 0; x < t.width; ++x) {
+      unsigned sum[4] = {0, 0, 0, 0}, n = 0;
+      for (int dy = 0; dy < step && y * step + dy < height; ++dy) {
+        for (int dx = 0; dx < step && x * step + dx < width; ++dx) {
+          const unsigned char* p = pixels + (static_cast<size_t>(y * step + dy) * width + (x * step + dx)) * 4;
+          for (int c = 0; c < 4; ++c) sum[c] += p[c];
+          ++n;
+        }
+      }
+      for (int c = 0; c < 4; ++c) t.rgba[(static_cast<size_t>(y) * t.width + x) * 4 + c] = static_cast<unsigned char>(sum[c] / std::max(1u, n));
+    }
+  }
+  stbi_image_free(pixels);
+  return t;
+}
+
+std::array<float, 4> DecodedTexture::at(double u, double v) const {
+  if (width <= 0 || height <= 0 || !std::isfinite(u) || !std::isfinite(v)) return {1, 1, 1, 1};
+  u -= std::floor(u);
+  v -= std::floor(v);
+  const int x = std::clamp(static_cast<int>(u * width), 0, width - 1);
+  const int y = std::clamp(static_cast<int>(v * height), 0, height - 1);  // v = 0: the top row
+  const unsigned char* p = rgba.data() + (static_cast<size_t>(y) * width + x) * 4;
+  return {p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f, p[3] / 255.0f};
 }
 
 std::string textureMimeType(const std::vector<unsigned char>& encoded) {

@@ -16,6 +16,7 @@ add_executable(generate_tests
   editor_test.cpp
   model_fixture.cpp
   generation_test.cpp
+  model_choice_test.cpp
   ../kb/kb_fixture.cpp
 )
 find_package(TinyGLTF REQUIRED)

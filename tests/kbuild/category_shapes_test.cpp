@@ -33,6 +33,17 @@ TEST(CategoryShapes, ALampIsMadeSpecificByItsHeightAndWhereItHangs) {
   EXPECT_EQ(r.refine("stove", ShapeFacts{{0.6, 0.6, 0.85}, 0, false, false}), std::nullopt);
 }
 
+TEST(CategoryShapes, ASinkInAKitchenIsAKitchenSink) {
+  auto r = ShapeRules::parse("sink\tkitchen sink\tscene=kitchen\nsink\twashbasin\tscene=bathroom\n", "s.tsv");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ShapeFacts facts{{0.8, 0.6, 0.9}, 0, false, false, "Kitchen"};
+  EXPECT_EQ(r->refine("sink", facts), "kitchen sink");
+  facts.scene_type = "bathroom";
+  EXPECT_EQ(r->refine("sink", facts), "washbasin");
+  facts.scene_type = "office";
+  EXPECT_EQ(r->refine("sink", facts), std::nullopt);
+}
+
 TEST(CategoryShapes, ASpecificCategoryIsLeftAlone) {
   EXPECT_EQ(rules().refine("desk lamp", ShapeFacts{{0.3, 0.3, 1.6}, 0, false, false}), std::nullopt);
 }

@@ -3,6 +3,7 @@
 #include "kbuild/colour_naming.h"
 
 #include <gtest/gtest.h>
+#include <stb/stb_image_write.h>
 
 #include <fstream>
 
@@ -161,6 +162,39 @@ TEST(NameColours, TextureMeanTintsTheBaseColour) {
   EXPECT_EQ(nameColours(mesh, ColourVocabulary::builtin()), (std::vector<std::string>{"brown"}));
   mesh.materials[0].has_texture_mean = false;  // the mean is ignored when not set
   EXPECT_EQ(nameColours(mesh, ColourVocabulary::builtin()), (std::vector<std::string>{"white"}));
+}
+
+void appendPng(void* context, void* data, int size) {
+  auto* out = static_cast<std::vector<unsigned char>*>(context);
+  out->insert(out->end(), static_cast<unsigned char*>(data), static_cast<unsigned char*>(data) + size);
+}
+
+TEST(NameColours, ATextureAtlasCountsOnlyTheTexelsTheUvsUse) {
+  // A 64 x 16 atlas: the left quarter orange, the rest grey. The box's UVs all fall in the
+  // orange quarter, so the box is orange although the texture's mean is grey.
+  std::vector<unsigned char> pixels(64 * 16 * 3);
+  for (int y = 0; y < 16; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const bool orange = x < 16;
+      unsigned char* p = &pixels[(y * 64 + x) * 3];
+      p[0] = orange ? 240 : 128, p[1] = orange ? 130 : 128, p[2] = orange ? 30 : 128;
+    }
+  }
+  std::vector<unsigned char> png;
+  ASSERT_NE(stbi_write_png_to_func(appendPng, &png, 64, 16, 3, pixels.data(), 64 * 3), 0);
+  Material atlas = test::plainMaterial("atlas", {1.0f, 1.0f, 1.0f});
+  atlas.texture_bytes = png;
+  atlas.texture_mean = rgb255(156, 142, 126);  // the whole image's mean: greyish
+  atlas.has_texture_mean = true;
+  Mesh mesh = boxesWithMaterials({{{1, 1, 1}, atlas}});
+  mesh.uvs.clear();
+  for (size_t i = 0; i < mesh.vertexCount(); ++i) {
+    mesh.uvs.push_back(0.02f + 0.2f * static_cast<float>(i % 3) / 2);  // u in [0.02, 0.22]
+    mesh.uvs.push_back(0.1f + 0.8f * static_cast<float>(i % 2));
+  }
+  EXPECT_EQ(nameColours(mesh, ColourVocabulary::builtin()), (std::vector<std::string>{"orange"}));
+  mesh.uvs.clear();  // without UVs the whole image's mean is all there is
+  EXPECT_NE(nameColours(mesh, ColourVocabulary::builtin()), (std::vector<std::string>{"orange"}));
 }
 
 TEST(NameColours, GlassIsSkippedUnlessItIsAllThereIs) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "kbuild/test_meshes.h"
+
 namespace kbuild {
 namespace {
 
@@ -66,6 +68,30 @@ TEST(MaterialWords, OrdersByFirstAppearanceWithoutRepeats) {
   EXPECT_EQ(materialWords(v, "Oak and glass table", {"Wood", "Steel"},
                           {"glass_top", "wood_legs", "leather_seat"}),
             (Words{"wood", "glass", "metal", "leather"}));
+}
+
+Mesh twoBoxes(const char* big_name, float big_opacity, const char* small_name) {
+  Mesh mesh;
+  mesh.materials.push_back(test::plainMaterial(big_name, {0.5f, 0.4f, 0.3f}));
+  mesh.materials[0].opacity = big_opacity;
+  mesh.materials.push_back(test::plainMaterial(small_name, {0.7f, 0.7f, 0.7f}));
+  test::appendBox(mesh, {-0.5, -0.2, 0}, {0.5, 0.2, 2}, 0);
+  test::appendBox(mesh, {-0.01, -0.01, 0}, {0.01, 0.01, 0.02}, 1);  // a screw
+  return mesh;
+}
+
+TEST(MaterialWords, GlassNeedsASeeThroughMaterial) {
+  const MaterialVocabulary v = realVocabulary();
+  EXPECT_EQ(materialWords(v, "Bookcase", {}, twoBoxes("Wood_glass_shelf", 1.0f, "x"), false), (Words{"wood"}));
+  EXPECT_EQ(materialWords(v, "Bookcase", {}, twoBoxes("Wood_glass_shelf", 0.3f, "x"), false), (Words{"wood", "glass"}));
+  EXPECT_EQ(materialWords(v, "Glass bookcase", {}, twoBoxes("paint", 1.0f, "x"), false), (Words{}));
+}
+
+TEST(MaterialWords, TinyPartsAndLivingNamesDoNotCount) {
+  const MaterialVocabulary v = realVocabulary();
+  EXPECT_EQ(materialWords(v, "Cupboard", {}, twoBoxes("paint_white", 1.0f, "chrome_screw"), false), (Words{}));
+  EXPECT_EQ(materialWords(v, "Copper beech", {}, twoBoxes("leaves", 1.0f, "x"), true), (Words{}));
+  EXPECT_EQ(materialWords(v, "Copper lamp", {}, twoBoxes("leaves", 1.0f, "x"), false), (Words{"metal"}));
 }
 
 TEST(MaterialWords, ParsesInlineVocabulary) {

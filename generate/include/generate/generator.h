@@ -29,8 +29,9 @@ kb::Result<Scene> generateScene(const ParsedText& parsed, const std::string& tex
 
 struct OutputOptions {
   bool json = true, glb = true, png = true;
+  bool credits = true;  ///< CREDITS.txt (or <stem>-CREDITS.txt): who made each model, its licence
   int width = 800, height = 600;
-  std::string stem = "scene";  ///< Files are <stem>.json, <stem>.glb and preview.png (or <stem>-preview.png).
+  std::string stem = "scene";  ///< Files are <stem>.json, <stem>.glb, CREDITS.txt and preview.png (or <stem>-CREDITS.txt, <stem>-preview.png).
 };
 
 /// Writes the scene's files into `dir` (created if needed), each atomically. Returns the

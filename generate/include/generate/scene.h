@@ -8,6 +8,7 @@
 // size_m is its extent along its own X, Y, Z after scaling.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,14 @@ struct SceneObject {
   kb::Vec3 size_m;       ///< Extent along own X, Y, Z after scaling. [m]
   double scale = 1;      ///< Uniform scale applied to the model's own size.
   bool has_front = true;
+
+  /// A tint over the model's materials ("" for none): the colour word and its RGB (sRGB in
+  /// [0, 1]), and/or a material word whose typical colour was applied.
+  std::string tint_colour;
+  std::array<double, 3> tint_rgb{0, 0, 0};
+  std::string tint_material;
+  /// Who made the model and under which licence (empty for stand-ins and unknown models).
+  std::string model_name, creator, license;
 
   std::string support_parent = "floor";  ///< "floor", "wall", "ceiling" or an object id.
   int support_surface = -1;  ///< Index into the parent model's support surfaces, or -1.

@@ -35,8 +35,14 @@ struct PlannedObject {
   // Filled by model selection.
   std::string model_id;  ///< Empty for a stand-in box.
   kb::ModelRecord model; ///< The selected model (size, surfaces, front), or a stand-in's size.
-  kb::Vec3 size_m;       ///< Extent after scaling.
-  double scale = 1;
+  kb::Vec3 size_m;       ///< Extent after scaling (per axis: "a long table" grows in length).
+  double scale = 1;      ///< The geometric mean of the per-axis factors (informative).
+  /// Tints where no model shows the colour or material asked for (appearance.h): the colour
+  /// word and the material word applied, "" for none.
+  std::string tint_colour, tint_material;
+  /// The attribute words the object really shows (model colours and materials, tints, size
+  /// met, modifiers matched); only these are written to the scene.
+  std::vector<std::string> shown_attributes;
 
   // Set for objects of an existing scene that layout must keep where they are (editing).
   std::string id;                         ///< Keep this scene id ("" for new objects).

@@ -52,10 +52,15 @@ struct Count {
 struct Attributes {
   std::string colour;
   std::string material;
-  std::string size;
+  std::string size;       ///< "big" or "small"
+  /// The size word as written ("long", "tall", "wide", "low"): which axes it means. Not
+  /// part of equality ("a large table" and "a big table" ask for the same thing).
+  std::string size_word;
   std::vector<std::string> modifiers;
   bool empty() const { return colour.empty() && material.empty() && size.empty() && modifiers.empty(); }
-  bool operator==(const Attributes&) const = default;
+  bool operator==(const Attributes& o) const {
+    return colour == o.colour && material == o.material && size == o.size && modifiers == o.modifiers;
+  }
 };
 
 /// One object the text names. Repeated mentions ("a plate ... the plate", "it") are one object.

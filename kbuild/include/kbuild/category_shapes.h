@@ -25,6 +25,8 @@ struct ShapeFacts {
   double bottom_m = 0;   ///< Height of the bottom above the floor.
   bool on_wall = false;  ///< Hangs on a wall.
   bool on_ceiling = false;  ///< Hangs from the ceiling.
+  /// The room it is for: a corpus scene's type, or a catalog's own category ("kitchen").
+  std::string scene_type;
 };
 
 class ShapeRules {
@@ -47,9 +49,10 @@ class ShapeRules {
 
  private:
   struct Condition {
-    enum class Kind { Height, Largest, Bottom, Wall, Ceiling } kind = Kind::Height;
+    enum class Kind { Height, Largest, Bottom, Wall, Ceiling, Scene } kind = Kind::Height;
     bool at_least = true;  ///< >= X when true, < X when false
     double value = 0;
+    std::string scene_type;  ///< for Scene
   };
   struct Rule {
     std::string category, specific;

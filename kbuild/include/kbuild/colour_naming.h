@@ -57,7 +57,9 @@ struct ColourNamingOptions {
 };
 
 /// The colour words of mesh, most area first. Each triangle counts with its area and the
-/// colour of its material: base_colour times texture_mean when has_texture_mean, read as sRGB.
+/// colour of its material, read as sRGB: base_colour times, for a textured material with
+/// UVs, the mean of the texels its triangles' UVs cover (weighted by the triangles' area, so
+/// the unused parts of a texture atlas do not count), else times texture_mean.
 /// Words with at least options.min_share of the total area are returned, largest first, at most
 /// options.max_words; when no word reaches the share, the largest one alone. Nearly transparent
 /// materials (opacity < options.min_opacity) are skipped unless they are all there is.

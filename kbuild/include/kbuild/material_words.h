@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kb/result.h"
+#include "kbuild/mesh.h"
 
 namespace kbuild {
 
@@ -47,5 +48,17 @@ std::vector<std::string> materialWords(const MaterialVocabulary& vocabulary,
                                        const std::string& name,
                                        const std::vector<std::string>& tags,
                                        const std::vector<std::string>& material_names);
+
+/// The materials a model shows, from evidence cross-checked against the mesh:
+///   - words of the name and tags, unless `living` (a plant or food: "Copper beech" is no
+///     metal, "Bamboo" no wood);
+///   - words of the mesh's material names, each counting with the area of the triangles of
+///     its materials, kept when they cover at least 3% of the area, most area first;
+///   - "glass" only when some material of the mesh is see-through (opacity < 0.9) over at
+///     least 1% of the area: a bookcase whose MTL names a "glass" shelf that is opaque is not
+///     of glass.
+/// Each word once; name and tag words first.
+std::vector<std::string> materialWords(const MaterialVocabulary& vocabulary, const std::string& name,
+                                       const std::vector<std::string>& tags, const Mesh& mesh, bool living);
 
 }  // namespace kbuild
