@@ -151,6 +151,30 @@ std::string mimeOf(const std::vector<unsigned char>& bytes) {
   return "";
 }
 
+/// The image decoded and sampled down to at most TextureImage::kMaxSide a side, or null.
+std::shared_ptr<const TextureImage> decodeImage(const std::vector<unsigned char>& bytes) {
+  if (bytes.empty()) return nullptr;
+  int w = 0, h = 0, n = 0;
+  unsigned char* pixels = stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &w, &h, &n, 3);
+  if (pixels == nullptr || w <= 0 || h <= 0) {
+    if (pixels != nullptr) stbi_image_free(pixels);
+    return nullptr;
+  }
+  const int step = std::max(1, (std::max(w, h) + TextureImage::kMaxSide - 1) / TextureImage::kMaxSide);
+  auto image = std::make_shared<TextureImage>();
+  image->width = std::max(1, w / step);
+  image->height = std::max(1, h / step);
+  image->rgb.resize(static_cast<size_t>(image->width) * image->height * 3);
+  for (int y = 0; y < image->height; ++y) {
+    for (int x = 0; x < image->width; ++x) {
+      const unsigned char* p = pixels + 3 * (static_cast<size_t>(y * step) * w + static_cast<size_t>(x * step));
+      std::copy(p, p + 3, image->rgb.begin() + 3 * (static_cast<size_t>(y) * image->width + x));
+    }
+  }
+  stbi_image_free(pixels);
+  return image;
+}
+
 /// Mean colour of an encoded image (sampled on at most 64 x 64 pixels), in 0..1.
 std::optional<std::array<float, 3>> meanColour(const std::vector<unsigned char>& bytes) {
   if (bytes.empty()) return std::nullopt;
@@ -202,6 +226,7 @@ MeshMaterial readMaterial(const tinygltf::Model& model, int index) {
         m.texture_mean = *mean;
         m.texture_mime = mimeOf(bytes);
         if (!m.texture_mime.empty()) m.texture_bytes = bytes;
+        m.texture = decodeImage(bytes);
       }
     }
   }
@@ -318,6 +343,16 @@ class Flattener {
 };
 
 }  // namespace
+
+std::array<float, 3> TextureImage::at(double u, double v) const {
+  if (width <= 0 || height <= 0 || !std::isfinite(u) || !std::isfinite(v)) return {1, 1, 1};
+  u -= std::floor(u);
+  v -= std::floor(v);
+  const int x = std::clamp(static_cast<int>(u * width), 0, width - 1);
+  const int y = std::clamp(static_cast<int>(v * height), 0, height - 1);
+  const unsigned char* p = rgb.data() + 3 * (static_cast<size_t>(y) * width + x);
+  return {p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f};
+}
 
 std::array<float, 3> MeshMaterial::flatColour() const {
   if (!has_texture_mean) return base_colour;

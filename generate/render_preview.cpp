@@ -3,8 +3,12 @@
 // stb_image_write (Debian's libstb carries the implementation).
 //
 // Shading is in linear RGB, then sRGB-encoded: albedo * (ambient + diffuse * N.L * shadow),
-// with N the winding normal turned towards the viewer (catalog windings are not consistent).
-// The light comes from above, behind and left of the camera so that the faces one sees are lit.
+// with N the winding normal turned towards the viewer (catalog windings are not consistent)
+// and the albedo as a glTF viewer takes it: the base colour (linear) times the base-colour
+// texture (sRGB) at the hit's UV. Each pixel averages stratified sub-pixel samples (4 by
+// default), each with its shadow ray to another point of a disc-shaped light, so edges are
+// smooth and shadows soft. The light comes from above, behind and left of the camera so that
+// the faces one sees are lit.
 #include "generate/render_preview.h"
 
 #include <stb/stb_image_write.h>
@@ -23,6 +27,56 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kAmbient = 0.38, kDiffuse = 0.70, kShadowKeep = 0.35;
+constexpr double kLightRadius = 0.12;  // of the light disc, per unit of distance: soft shadows
+
+double srgbToLinear(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+// The albedo (linear RGB) where a ray hits triangle t of an instance at world point p: the
+// material's base colour times its texture at the point's UV (found from the barycentric
+// coordinates of the point in the mesh frame), as a glTF viewer draws it; without a texture
+// or UVs, the base colour times the texture's mean.
+std::array<float, 3> surfaceColour(const RayInstance& inst, uint32_t t, kb::Vec3 p) {
+  const ModelMesh& mesh = *inst.mesh;
+  const uint32_t material = t < mesh.triangle_material.size() ? mesh.triangle_material[t] : 0;
+  if (material >= mesh.materials.size()) return {0.7f, 0.7f, 0.7f};
+  const MeshMaterial& m = mesh.materials[material];
+  const size_t n = mesh.vertexCount();
+  if (!m.texture || mesh.uvs.size() != 2 * n || 3 * static_cast<size_t>(t) + 2 >= mesh.indices.size()) {
+    std::array<float, 3> c = m.base_colour;
+    if (m.has_texture_mean) {
+      for (int k = 0; k < 3; ++k) c[k] = static_cast<float>(c[k] * srgbToLinear(m.texture_mean[k]));
+    }
+    return c;
+  }
+  // The point in the mesh frame: local = origin + S^-1 Rz(-yaw) (p - position).
+  const double cy = std::cos(inst.yaw_rad), sy = std::sin(inst.yaw_rad);
+  const kb::Vec3 w = p - inst.position;
+  const kb::Vec3 r{cy * w.x + sy * w.y, -sy * w.x + cy * w.y, w.z};
+  const kb::Vec3 local{inst.mesh_origin.x + r.x / inst.scale.x, inst.mesh_origin.y + r.y / inst.scale.y,
+                       inst.mesh_origin.z + r.z / inst.scale.z};
+  const uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
+  auto vertex = [&](uint32_t i) {
+    return kb::Vec3{mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]};
+  };
+  const kb::Vec3 a = vertex(i0), e1 = vertex(i1) - a, e2 = vertex(i2) - a, q = local - a;
+  const double d00 = kb::dot(e1, e1), d01 = kb::dot(e1, e2), d11 = kb::dot(e2, e2);
+  const double d20 = kb::dot(q, e1), d21 = kb::dot(q, e2), det = d00 * d11 - d01 * d01;
+  double b1 = 0.333, b2 = 0.333;
+  if (std::abs(det) > 1e-18) {
+    b1 = std::clamp((d11 * d20 - d01 * d21) / det, 0.0, 1.0);
+    b2 = std::clamp((d00 * d21 - d01 * d20) / det, 0.0, 1.0 - b1);
+  }
+  const double b0 = 1 - b1 - b2;
+  const double u = b0 * mesh.uvs[2 * i0] + b1 * mesh.uvs[2 * i1] + b2 * mesh.uvs[2 * i2];
+  const double v = b0 * mesh.uvs[2 * i0 + 1] + b1 * mesh.uvs[2 * i1 + 1] + b2 * mesh.uvs[2 * i2 + 1];
+  const std::array<float, 3> texel = m.texture->at(u, v);
+  return {static_cast<float>(m.base_colour[0] * srgbToLinear(texel[0])),
+          static_cast<float>(m.base_colour[1] * srgbToLinear(texel[1])),
+          static_cast<float>(m.base_colour[2] * srgbToLinear(texel[2]))};
+}
 
 kb::Vec3 normalised(kb::Vec3 v) {
   const double l = kb::length(v);
@@ -90,51 +144,63 @@ kb::Result<std::vector<unsigned char>> renderToRgb(const Scene& scene, const kb:
   }
 
   std::vector<unsigned char> rgb(static_cast<size_t>(width) * static_cast<size_t>(height) * 3);
+  // Soft shadows: each sample's shadow ray goes to another point of a disc-shaped light.
+  kb::Vec3 light_u = normalised(kb::cross(light, {0, 0, 1}));
+  if (kb::length(light_u) < 1e-6) light_u = {1, 0, 0};
+  const kb::Vec3 light_v = kb::cross(light, light_u);
+  const int samples = std::clamp(options.samples_per_pixel, 1, 16);
+  const int side = std::max(1, static_cast<int>(std::lround(std::sqrt(samples))));
   auto renderRows = [&](int first_row, int step) {
     std::vector<float> dirs(static_cast<size_t>(width) * 3);
     std::vector<SceneRayHit> hits;
+    std::vector<double> sum(static_cast<size_t>(width) * 3);
     for (int y = first_row; y < height; y += step) {
-      const double v = (1 - 2 * (y + 0.5) / height) * f.half_h;
-      for (int x = 0; x < width; ++x) {
-        const double u = (2 * (x + 0.5) / width - 1) * f.half_w;
-        const kb::Vec3 d = f.forward + f.right * u + f.up * v;
-        dirs[3 * static_cast<size_t>(x)] = static_cast<float>(d.x);
-        dirs[3 * static_cast<size_t>(x) + 1] = static_cast<float>(d.y);
-        dirs[3 * static_cast<size_t>(x) + 2] = static_cast<float>(d.z);
-      }
-      caster->firstHits(f.origin, dirs, max_distance, hits);
-      for (int x = 0; x < width; ++x) {
-        const SceneRayHit& hit = hits[static_cast<size_t>(x)];
-        const kb::Vec3 d =
-            normalised({dirs[3 * static_cast<size_t>(x)], dirs[3 * static_cast<size_t>(x) + 1],
-                        dirs[3 * static_cast<size_t>(x) + 2]});
-        double colour[3];
-        if (hit.instance < 0) {
-          // Background: a pale vertical gradient.
-          const double t = std::clamp(0.5 + 0.5 * d.z, 0.0, 1.0);
-          colour[0] = 0.55 + 0.25 * t, colour[1] = 0.58 + 0.25 * t, colour[2] = 0.62 + 0.28 * t;
-        } else {
-          const RayInstance& inst = placed.instances[static_cast<size_t>(hit.instance)];
-          const ModelMesh& mesh = *inst.mesh;
-          const uint32_t material = hit.triangle < mesh.triangle_material.size()
-                                        ? mesh.triangle_material[hit.triangle]
-                                        : 0;
-          const std::array<float, 3> albedo = material < mesh.materials.size()
-                                                  ? mesh.materials[material].flatColour()
-                                                  : std::array<float, 3>{0.7f, 0.7f, 0.7f};
-          kb::Vec3 n = hit.normal;
-          if (kb::dot(n, d) > 0) n = n * -1.0;  // face the viewer
-          double lambert = std::max(0.0, kb::dot(n, light));
-          if (options.shadows && lambert > 0) {
-            const kb::Vec3 p = f.origin + d * hit.distance_m + n * 1e-3;
-            if (caster->firstHit(p, light, max_distance)) lambert *= kShadowKeep;
-          }
-          const double shade = kAmbient + kDiffuse * lambert;
-          for (size_t c = 0; c < 3; ++c) colour[c] = albedo[c] * shade;
+      std::fill(sum.begin(), sum.end(), 0.0);
+      for (int k = 0; k < samples; ++k) {
+        // Stratified sub-pixel offsets, the same pattern in every pixel.
+        const double sx = (k % side + 0.5) / side, sy = ((k / side) % side + 0.5) / side;
+        const double v = (1 - 2 * (y + sy) / height) * f.half_h;
+        for (int x = 0; x < width; ++x) {
+          const double u = (2 * (x + sx) / width - 1) * f.half_w;
+          const kb::Vec3 d = f.forward + f.right * u + f.up * v;
+          dirs[3 * static_cast<size_t>(x)] = static_cast<float>(d.x);
+          dirs[3 * static_cast<size_t>(x) + 1] = static_cast<float>(d.y);
+          dirs[3 * static_cast<size_t>(x) + 2] = static_cast<float>(d.z);
         }
+        caster->firstHits(f.origin, dirs, max_distance, hits);
+        const double angle = 2 * kPi * (k + 0.5) / samples, radius = kLightRadius * std::sqrt((k + 0.5) / samples);
+        const kb::Vec3 to_light =
+            normalised(light + light_u * (radius * std::cos(angle)) + light_v * (radius * std::sin(angle)));
+        for (int x = 0; x < width; ++x) {
+          const SceneRayHit& hit = hits[static_cast<size_t>(x)];
+          const kb::Vec3 d =
+              normalised({dirs[3 * static_cast<size_t>(x)], dirs[3 * static_cast<size_t>(x) + 1],
+                          dirs[3 * static_cast<size_t>(x) + 2]});
+          double colour[3];
+          if (hit.instance < 0) {
+            // Background: a pale vertical gradient.
+            const double t = std::clamp(0.5 + 0.5 * d.z, 0.0, 1.0);
+            colour[0] = 0.55 + 0.25 * t, colour[1] = 0.58 + 0.25 * t, colour[2] = 0.62 + 0.28 * t;
+          } else {
+            const RayInstance& inst = placed.instances[static_cast<size_t>(hit.instance)];
+            const kb::Vec3 p = f.origin + d * hit.distance_m;
+            const std::array<float, 3> albedo = surfaceColour(inst, hit.triangle, p);
+            kb::Vec3 n = hit.normal;
+            if (kb::dot(n, d) > 0) n = n * -1.0;  // face the viewer
+            double lambert = std::max(0.0, kb::dot(n, to_light));
+            if (options.shadows && lambert > 0) {
+              if (caster->firstHit(p + n * 1e-3, to_light, max_distance)) lambert *= kShadowKeep;
+            }
+            const double shade = kAmbient + kDiffuse * lambert;
+            for (size_t c = 0; c < 3; ++c) colour[c] = albedo[c] * shade;
+          }
+          for (int c = 0; c < 3; ++c) sum[3 * static_cast<size_t>(x) + c] += colour[c];
+        }
+      }
+      for (int x = 0; x < width; ++x) {
         unsigned char* out = &rgb[3 * (static_cast<size_t>(y) * static_cast<size_t>(width) +
                                        static_cast<size_t>(x))];
-        for (int c = 0; c < 3; ++c) out[c] = toSrgb(colour[c]);
+        for (int c = 0; c < 3; ++c) out[c] = toSrgb(sum[3 * static_cast<size_t>(x) + c] / samples);
       }
     }
   };

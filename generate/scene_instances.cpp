@@ -39,11 +39,16 @@ std::shared_ptr<const ModelMesh> tintedMesh(const ModelMesh& mesh, const std::ar
   for (MeshMaterial& m : copy->materials) {
     if (m.opacity < 0.5) continue;
     const double relative = std::clamp(luminance(m.flatColour()) / mean, 0.6, 1.3);
-    for (int c = 0; c < 3; ++c) m.base_colour[c] = static_cast<float>(std::clamp(rgb[c] * relative, 0.0, 1.0));
+    // The tint is sRGB (as the colour vocabulary); glTF base colours are linear.
+    for (int c = 0; c < 3; ++c) {
+      const double srgb = std::clamp(rgb[c] * relative, 0.0, 1.0);
+      m.base_colour[c] = static_cast<float>(srgb <= 0.04045 ? srgb / 12.92 : std::pow((srgb + 0.055) / 1.055, 2.4));
+    }
     m.has_texture_mean = false;
     m.texture_mean = {1, 1, 1};
     m.texture_bytes.clear();
     m.texture_mime.clear();
+    m.texture.reset();
   }
   return copy;
 }

@@ -35,6 +35,7 @@ set(KBUILD_ANALYSIS_SOURCES
   support_surfaces.cpp
   attachment.cpp
   colour_naming.cpp
+  visible_colours.cpp
 )
 # Categories, words and the project's procedural models.
 set(KBUILD_LEXICON_SOURCES

@@ -7,6 +7,7 @@
 #include "kbuild/colour_naming.h"
 
 #include <optional>
+#include <unordered_map>
 
 #include "kbuild/texture_colour.h"
 
@@ -130,47 +131,68 @@ double triangleArea(const Mesh& mesh, size_t t) {
   return 0.5 * kb::length(kb::cross(b - a, c - a));
 }
 
-// Per material, the mean texture colour over the texels its triangles cover, each triangle
-// sampled on a barycentric grid (more points for triangles covering more texels) and weighted
-// by its 3D area; nullopt for materials without a decodable texture or without UVs.
-std::vector<std::optional<std::array<float, 3>>> uvWeightedColours(const Mesh& mesh) {
-  std::vector<std::optional<std::array<float, 3>>> out(mesh.materials.size());
+// Exporters write a neutral grey Kd (0.64, 0.8) beside a texture: the texture is the colour
+// one sees. A coloured Kd tints it.
+bool neutralBase(const Material& m) {
+  const auto& b = m.base_colour;
+  return std::max({b[0], b[1], b[2]}) - std::min({b[0], b[1], b[2]}) < 0.02f && b[0] >= 0.5f;
+}
+
+// The colour words a textured material shows, with the area each covers: every triangle is
+// sampled on a barycentric grid at its UVs (more points for triangles covering more texels),
+// each sample named (names cached per 5-bit colour cell) and given its share of the
+// triangle's 3D area. A texture atlas thus counts only where it is used, and an atlas holding
+// an orange top and grey drawers names both. Empty when the material has no decodable
+// texture or the mesh no UVs.
+std::vector<std::pair<std::string, double>> texturedWordAreas(const Mesh& mesh, size_t m,
+                                                              const ColourVocabulary& vocabulary) {
+  std::vector<std::pair<std::string, double>> out;
   const size_t vertex_count = mesh.vertexCount();
-  if (mesh.uvs.size() != 2 * vertex_count) return out;
-  for (size_t m = 0; m < mesh.materials.size(); ++m) {
-    if (mesh.materials[m].texture_bytes.empty()) continue;
-    std::optional<DecodedTexture> texture = decodeTexture(mesh.materials[m].texture_bytes);
-    if (!texture) continue;
-    double sum[3] = {0, 0, 0}, weight = 0;
-    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
-      const uint32_t material = t < mesh.triangle_material.size() ? mesh.triangle_material[t] : 0;
-      if (material != m) continue;
-      const uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
-      if (i0 >= vertex_count || i1 >= vertex_count || i2 >= vertex_count) continue;
-      const double area = triangleArea(mesh, t);
-      if (!(area > 0) || !std::isfinite(area)) continue;
-      const double u[3] = {mesh.uvs[2 * i0], mesh.uvs[2 * i1], mesh.uvs[2 * i2]};
-      const double v[3] = {mesh.uvs[2 * i0 + 1], mesh.uvs[2 * i1 + 1], mesh.uvs[2 * i2 + 1]};
-      const double uv_area = 0.5 * std::abs((u[1] - u[0]) * (v[2] - v[0]) - (u[2] - u[0]) * (v[1] - v[0]));
-      const double texels = uv_area * texture->width * texture->height;
-      const int n = std::clamp(static_cast<int>(std::sqrt(std::max(0.0, texels) / 16)), 2, 12);
-      double tri_sum[3] = {0, 0, 0}, tri_weight = 0;
-      for (int a = 0; a < n; ++a) {
-        for (int b = 0; a + b < n; ++b) {
-          const double wa = (a + 1.0 / 3) / n, wb = (b + 1.0 / 3) / n, wc = 1 - wa - wb;
-          const std::array<float, 4> texel = texture->at(wa * u[0] + wb * u[1] + wc * u[2], wa * v[0] + wb * v[1] + wc * v[2]);
-          for (int c = 0; c < 3; ++c) tri_sum[c] += texel[3] * texel[c];
-          tri_weight += texel[3];
+  const Material& material = mesh.materials[m];
+  if (mesh.uvs.size() != 2 * vertex_count || material.texture_bytes.empty()) return out;
+  std::optional<DecodedTexture> texture = decodeTexture(material.texture_bytes);
+  if (!texture) return out;
+  const bool neutral = neutralBase(material);
+  std::unordered_map<int, size_t> word_of_cell;  // 5-bit colour cell -> index into out
+  for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+    const uint32_t tm = t < mesh.triangle_material.size() ? mesh.triangle_material[t] : 0;
+    if (tm != m) continue;
+    const uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
+    if (i0 >= vertex_count || i1 >= vertex_count || i2 >= vertex_count) continue;
+    const double area = triangleArea(mesh, t);
+    if (!(area > 0) || !std::isfinite(area)) continue;
+    const double u[3] = {mesh.uvs[2 * i0], mesh.uvs[2 * i1], mesh.uvs[2 * i2]};
+    const double v[3] = {mesh.uvs[2 * i0 + 1], mesh.uvs[2 * i1 + 1], mesh.uvs[2 * i2 + 1]};
+    const double uv_area = 0.5 * std::abs((u[1] - u[0]) * (v[2] - v[0]) - (u[2] - u[0]) * (v[1] - v[0]));
+    const double texels = uv_area * texture->width * texture->height;
+    const int n = std::clamp(static_cast<int>(std::sqrt(std::max(0.0, texels) / 16)), 2, 12);
+    std::vector<std::pair<size_t, double>> samples;  // word index, alpha
+    double alpha_sum = 0;
+    for (int a = 0; a < n; ++a) {
+      for (int b = 0; a + b < n; ++b) {
+        const double wa = (a + 1.0 / 3) / n, wb = (b + 1.0 / 3) / n, wc = 1 - wa - wb;
+        const std::array<float, 4> texel =
+            texture->at(wa * u[0] + wb * u[1] + wc * u[2], wa * v[0] + wb * v[1] + wc * v[2]);
+        if (texel[3] <= 0) continue;
+        std::array<float, 3> colour{texel[0], texel[1], texel[2]};
+        if (!neutral) {
+          for (int c = 0; c < 3; ++c) colour[c] *= material.base_colour[c];
         }
+        const auto cell = [](float x) { return std::clamp(static_cast<int>(x * 31.99f), 0, 31); };
+        const int key = cell(colour[0]) << 10 | cell(colour[1]) << 5 | cell(colour[2]);
+        auto found = word_of_cell.find(key);
+        if (found == word_of_cell.end()) {
+          const std::string word = vocabulary.nearest(colour);
+          auto it = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.first == word; });
+          size_t index = static_cast<size_t>(it - out.begin());
+          if (it == out.end()) out.emplace_back(word, 0.0);
+          found = word_of_cell.emplace(key, index).first;
+        }
+        samples.push_back({found->second, texel[3]});
+        alpha_sum += texel[3];
       }
-      if (tri_weight <= 0) continue;
-      for (int c = 0; c < 3; ++c) sum[c] += area * tri_sum[c] / tri_weight;
-      weight += area;
     }
-    if (weight > 0) {
-      out[m] = std::array<float, 3>{static_cast<float>(sum[0] / weight), static_cast<float>(sum[1] / weight),
-                                    static_cast<float>(sum[2] / weight)};
-    }
+    for (const auto& [index, alpha] : samples) out[index].second += area * alpha / alpha_sum;
   }
   return out;
 }
@@ -280,10 +302,6 @@ std::vector<std::string> nameColours(const Mesh& mesh, const ColourVocabulary& v
     if (std::isfinite(area)) material_area[material] += area;
   }
 
-  // The texture colour each textured material shows: texels where its triangles' UVs fall,
-  // weighted by the triangles' area (a texture atlas is mostly not the part one sees).
-  std::vector<std::optional<std::array<float, 3>>> uv_colour = uvWeightedColours(mesh);
-
   // Opaque materials only, unless they have no area.
   double opaque_area = 0;
   for (size_t m = 0; m < mesh.materials.size(); ++m) {
@@ -298,21 +316,27 @@ std::vector<std::string> nameColours(const Mesh& mesh, const ColourVocabulary& v
     const Material& material = mesh.materials[m];
     if (material_area[m] <= 0) continue;
     if (skip_transparent && material.opacity < options.min_opacity) continue;
+    auto add = [&](const std::string& word, double area) {
+      auto it = std::find_if(word_area.begin(), word_area.end(),
+                             [&](const auto& entry) { return entry.first == word; });
+      if (it == word_area.end()) {
+        word_area.emplace_back(word, area);
+      } else {
+        it->second += area;
+      }
+      total += area;
+    };
+    // A texture with UVs: named where it is used (texturedWordAreas).
+    std::vector<std::pair<std::string, double>> textured = texturedWordAreas(mesh, m, vocabulary);
+    if (!textured.empty()) {
+      for (const auto& [word, area] : textured) add(word, area);
+      continue;
+    }
     std::array<float, 3> colour = material.base_colour;
-    if (uv_colour[m]) {
-      for (int c = 0; c < 3; ++c) colour[c] *= (*uv_colour[m])[c];
-    } else if (material.has_texture_mean) {
-      for (int c = 0; c < 3; ++c) colour[c] *= material.texture_mean[c];
+    if (material.has_texture_mean) {
+      for (int c = 0; c < 3; ++c) colour[c] = neutralBase(material) ? material.texture_mean[c] : colour[c] * material.texture_mean[c];
     }
-    std::string word = vocabulary.nearest(colour);
-    auto it = std::find_if(word_area.begin(), word_area.end(),
-                           [&](const auto& entry) { return entry.first == word; });
-    if (it == word_area.end()) {
-      word_area.emplace_back(std::move(word), material_area[m]);
-    } else {
-      it->second += material_area[m];
-    }
-    total += material_area[m];
+    add(vocabulary.nearest(colour), material_area[m]);
   }
   if (!(total > 0)) return {};
 

@@ -259,7 +259,7 @@ WorkResult analyse(const WorkItem& item, const Vocabularies& vocab, const kb::Ta
   r.surfaces = std::move(surfaces).value();
   r.wall_piece = isWallPiece(e, item.category, taxonomy);
   r.attachment = guessAttachment(r.size_m, r.wall_piece);
-  r.colours = nameColours(mesh, vocab.colours);
+  r.colours = nameVisibleColours(mesh, vocab.colours);
   const bool living = taxonomy.isA(item.category, "plant") || taxonomy.isA(item.category, "food");
   r.materials = materialWords(*vocab.materials, e.name, e.tags, mesh, living);
 

@@ -197,6 +197,16 @@ TEST(NameColours, ATextureAtlasCountsOnlyTheTexelsTheUvsUse) {
   EXPECT_NE(nameColours(mesh, ColourVocabulary::builtin()), (std::vector<std::string>{"orange"}));
 }
 
+TEST(NameVisibleColours, HiddenPartsDoNotCount) {
+  // An orange cabinet with a black box inside it: by area both, to the eye orange only.
+  Mesh mesh;
+  mesh.materials = {test::plainMaterial("shell", rgb255(240, 130, 30)), test::plainMaterial("inner", rgb255(20, 20, 20))};
+  test::appendBox(mesh, {-0.5, -0.5, 0}, {0.5, 0.5, 1}, 0);
+  test::appendBox(mesh, {-0.45, -0.45, 0.05}, {0.45, 0.45, 0.95}, 1);
+  EXPECT_EQ(nameColours(mesh, ColourVocabulary::builtin()), (std::vector<std::string>{"orange", "black"}));
+  EXPECT_EQ(nameVisibleColours(mesh, ColourVocabulary::builtin()), (std::vector<std::string>{"orange"}));
+}
+
 TEST(NameColours, GlassIsSkippedUnlessItIsAllThereIs) {
   Material glass = test::plainMaterial("glass", rgb255(150, 200, 230));
   glass.opacity = 0.2f;

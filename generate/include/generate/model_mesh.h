@@ -21,6 +21,15 @@
 
 namespace generate {
 
+/// A decoded base-colour texture for the preview: 8-bit sRGB, at most kMaxSide a side.
+struct TextureImage {
+  static constexpr int kMaxSide = 512;
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;  ///< Row-major from the image's top row.
+  /// The texel at (u, v), wrapped (REPEAT), glTF convention (v = 0 the top row), sRGB in [0, 1].
+  std::array<float, 3> at(double u, double v) const;
+};
+
 struct MeshMaterial {
   std::string name;
   std::array<float, 3> base_colour{0.8f, 0.8f, 0.8f};  ///< Linear RGB in 0..1.
@@ -29,6 +38,7 @@ struct MeshMaterial {
   std::array<float, 3> texture_mean{1, 1, 1};  ///< Mean of the base-colour texture, 0..1.
   std::string texture_mime;                    ///< "image/png" or "image/jpeg", or empty.
   std::vector<unsigned char> texture_bytes;    ///< The encoded texture, or empty.
+  std::shared_ptr<const TextureImage> texture;  ///< The same, decoded for the preview, or null.
 
   /// The colour a flat shader should use: base colour times the texture's mean.
   std::array<float, 3> flatColour() const;

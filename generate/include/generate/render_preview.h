@@ -17,7 +17,8 @@ namespace generate {
 
 struct RenderOptions {
   int threads = 2;      ///< Worker threads (rows are interleaved between them).
-  bool shadows = true;  ///< One shadow ray per lit pixel.
+  bool shadows = true;  ///< One shadow ray per lit sample, to a disc-shaped light (soft shadows).
+  int samples_per_pixel = 4;  ///< Stratified sub-pixel samples (1..16).
   /// Leave out walls the camera is outside of, so the room is visible from outside-ish views.
   bool cull_walls = true;
   ModelMeshCache* cache = nullptr;  ///< null: the process-wide cache.

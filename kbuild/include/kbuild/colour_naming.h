@@ -57,9 +57,11 @@ struct ColourNamingOptions {
 };
 
 /// The colour words of mesh, most area first. Each triangle counts with its area and the
-/// colour of its material, read as sRGB: base_colour times, for a textured material with
-/// UVs, the mean of the texels its triangles' UVs cover (weighted by the triangles' area, so
-/// the unused parts of a texture atlas do not count), else times texture_mean.
+/// colour of its material, read as sRGB: for a textured material with UVs, the texels its UVs
+/// cover, each sample named on its own and given its share of the triangle's area (so the
+/// unused parts of a texture atlas do not count, and an atlas of an orange top and grey
+/// drawers names both); else base_colour times texture_mean. A neutral grey base of 0.5 or
+/// more beside a texture (what exporters write) counts as white.
 /// Words with at least options.min_share of the total area are returned, largest first, at most
 /// options.max_words; when no word reaches the share, the largest one alone. Nearly transparent
 /// materials (opacity < options.min_opacity) are skipped unless they are all there is.
@@ -67,5 +69,15 @@ struct ColourNamingOptions {
 /// is out of range are skipped; a mesh without materials or without area gives no words.
 std::vector<std::string> nameColours(const Mesh& mesh, const ColourVocabulary& vocabulary,
                                      const ColourNamingOptions& options = {});
+
+/// The colour words of mesh as someone walking around it sees them: orthographic views from
+/// eight directions 30 degrees above the horizon and one from above (48 x 48 rays each over
+/// the model's bounding sphere), each ray's first opaque hit named by its material's colour
+/// at the hit (the texel at its UV for textured materials, as in nameColours), each ray
+/// counting equally. Hidden faces (the underside of a table top, inner walls) do not count,
+/// so an orange desk top over black legs is orange. Falls back to nameColours when no ray
+/// hits (or the mesh cannot be ray cast). Same options and result as nameColours.
+std::vector<std::string> nameVisibleColours(const Mesh& mesh, const ColourVocabulary& vocabulary,
+                                            const ColourNamingOptions& options = {});
 
 }  // namespace kbuild
