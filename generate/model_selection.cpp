@@ -131,10 +131,56 @@ std::string parentName(const PlannedObject& o, const ScenePlan& plan) {
   return "floor";
 }
 
+// Which kinds of the object's category the corpora put where it goes ("of the computers on
+// the floor, 16 of 16 are towers"): per candidate category, 1.5 x log of its smoothed share
+// of those observations, counting for a category only the observations not of a more
+// specific candidate category (a tower is no evidence for the all-in-one iMac above it in the
+// taxonomy). Empty when the corpora hold fewer than k such observations.
+class KindFit {
+ public:
+  KindFit(const PlannedObject& o, const ScenePlan& plan, const std::vector<kb::ModelRecord>& models,
+          const kb::Priors* priors, const kb::Taxonomy& t)
+      : taxonomy_(t) {
+    if (priors == nullptr) return;
+    const std::string parent = parentName(o, plan);
+    counts_ = priors->kindsOn(parent, o.category, plan.scene_type);
+    if (total() < priors->k()) counts_ = priors->kindsOn(parent, o.category);
+    if (total() < priors->k()) {
+      counts_.clear();
+      return;
+    }
+    for (const kb::ModelRecord& m : models) categories_.insert(m.category);
+  }
+  bool known() const { return !counts_.empty(); }
+  double score(const std::string& category) const {
+    if (!known()) return 0;
+    double n = 0;
+    for (const auto& [child, count] : counts_) {
+      if (!taxonomy_.isA(child, category)) continue;
+      bool more_specific = false;
+      for (const std::string& other : categories_) {
+        more_specific = more_specific || (other != category && taxonomy_.isA(other, category) && taxonomy_.isA(child, other));
+      }
+      if (!more_specific) n += count;
+    }
+    return kSupportWeight * std::log((n + 0.5) / (total() + 0.5 * std::max<size_t>(1, categories_.size())));
+  }
+
+ private:
+  double total() const {
+    double n = 0;
+    for (const auto& [child, count] : counts_) n += count;
+    return n;
+  }
+  const kb::Taxonomy& taxonomy_;
+  std::map<std::string, int> counts_;
+  std::set<std::string> categories_;
+};
+
 // How well a model suits where the object goes: hung models on walls and ceilings, standing
 // ones on floors and furniture, and the model category's own support prior for the parent.
 double supportFit(const kb::ModelRecord& m, const PlannedObject& o, const ScenePlan& plan,
-                  const kb::Priors* priors, const kb::Taxonomy& t) {
+                  const kb::Priors* priors, const kb::Taxonomy& t, const KindFit* kinds = nullptr) {
   double score = 0;
   const bool hung = hangs(m);
   switch (o.support) {
@@ -149,6 +195,7 @@ double supportFit(const kb::ModelRecord& m, const PlannedObject& o, const SceneP
       if (hung && !floorStanding(m.category, t)) score -= kWrongHanging;
       break;
   }
+  if (kinds != nullptr && kinds->known()) return score + kinds->score(m.category);
   if (priors == nullptr) return score;
   kb::PriorAnswer parents = priors->supportParents(m.category, plan.scene_type);
   if (parents.backoff.observations < priors->k()) parents = priors->supportParents(m.category);
@@ -401,11 +448,12 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
         if (related.count(static_cast<int>(j))) related_catalogues.insert(model_of[j]->source_path);
       }
       // Phase: rank by attributes, context and fit.
+      const KindFit kinds(o, plan, models, priors, taxonomy);
       std::vector<std::pair<double, size_t>> ranked;
       for (size_t i = 0; i < models.size(); ++i) {
         const kb::ModelRecord& m = models[i];
         double s = attributeScore(m, o.attributes, kb);
-        s += supportFit(m, o, plan, priors, taxonomy) + sceneFit(m, plan.scene_type, priors);
+        s += supportFit(m, o, plan, priors, taxonomy, &kinds) + sceneFit(m, plan.scene_type, priors);
         if (m.category == o.category) s += 0.5;
         if (related_catalogues.count(m.source_path)) s += kSameCatalogRelated;
         else if (scene_catalogues.count(m.source_path)) s += kSameCatalogScene;

@@ -125,6 +125,21 @@ PriorAnswer Priors::supportParents(const std::string& child, const std::string& 
       [](const SupportRow& r) { return r.parent; });
 }
 
+std::map<std::string, int> Priors::kindsOn(const std::string& parent, const std::string& ancestor,
+                                           const std::string& scene_type) const {
+  std::map<std::string, int> out;
+  const bool reserved = parent == "floor" || parent == "wall" || parent == "ceiling";
+  for (const SupportRow& row : support_) {
+    if (!scene_type.empty() && row.scene_type != scene_type) continue;
+    if (!taxonomy_.isA(row.child, ancestor) || row.parent == Taxonomy::kRoot) continue;
+    const bool match = reserved ? row.parent == parent
+                                : row.parent == parent || (taxonomy_.contains(row.parent) &&
+                                                           (taxonomy_.isA(parent, row.parent) || taxonomy_.isA(row.parent, parent)));
+    if (match) out[row.child] += row.count;
+  }
+  return out;
+}
+
 PriorAnswer Priors::supportSurfaces(const std::string& child) const {
   return supportQuery(child, [](const SupportRow&) { return true; },
                       [](const SupportRow& r) { return r.surface; });

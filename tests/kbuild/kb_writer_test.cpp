@@ -13,6 +13,7 @@
 
 #include "kb/kb_fixture.h"
 #include "kb/knowledge_base.h"
+#include "kb/schema.h"
 
 namespace {
 
@@ -93,7 +94,7 @@ TEST(KbWriter, ModelsAndSurfacesReadBackAsWritten) {
   ASSERT_TRUE(issues.ok());
   ASSERT_EQ(issues->size(), 1u);
   EXPECT_EQ(issues->front().line, 7);
-  EXPECT_EQ((*opened)->meta("schema_version"), "1");
+  EXPECT_EQ((*opened)->meta("schema_version"), std::to_string(kb::kSchemaVersion));
   EXPECT_FALSE(hasTemporaries(dir.path()));
 }
 

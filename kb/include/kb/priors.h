@@ -90,6 +90,13 @@ class Priors {
   /// P_support(parent | child): parents are categories or floor, wall, ceiling. With a scene
   /// type, only observations from scenes of that type count (backoff still applies).
   PriorAnswer supportParents(const std::string& child, const std::string& scene_type = "") const;
+  /// Which kinds of `ancestor` the corpora put on `parent`: support observations whose child
+  /// is `ancestor` or below it and whose parent is `parent` (or a category above or below
+  /// it; "floor", "wall", "ceiling" match themselves), counted by the child category exactly
+  /// as observed. With a scene type, only scenes of that type. "Of the computers on the
+  /// floor, which are towers?" No backoff.
+  std::map<std::string, int> kindsOn(const std::string& parent, const std::string& ancestor,
+                                     const std::string& scene_type = "") const;
   /// P_surf_sup(s | child): s in up-exterior, up-interior, vertical, down.
   PriorAnswer supportSurfaces(const std::string& child) const;
   /// P_surf_att(s | child): the child's side that touches its support.
