@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "generate/appearance.h"
@@ -195,10 +196,19 @@ int goalsHeld(const Operation& op, OperationContext& ctx, const Scene& scene, in
   return held;
 }
 
-/// A new planned object for a spec: support by the KB's priors (a one-object inference) and a
-/// model honouring its attributes.
+/// Where a new object will go, when the command already says: its support, and for an object
+/// parent that parent's category. The model is chosen for it (a lamp replacing a bowl on a
+/// table is a table lamp, not a pendant).
+struct Placement {
+  PlannedSupport support = PlannedSupport::Floor;
+  std::string parent_category;
+};
+
+/// A new planned object for a spec: support by the KB's priors (a one-object inference) unless
+/// `where` gives it, and a model honouring its attributes and that support.
 kb::Result<PlannedObject> newObject(const ObjectSpec& spec, const Scene& scene,
-                                    OperationContext& ctx, std::string* inferred_parent_category) {
+                                    OperationContext& ctx, std::string* inferred_parent_category,
+                                    const std::optional<Placement>& where = std::nullopt) {
   SceneTemplate t;
   t.scene_type = scene.scene_type;
   ObjectSpec one = spec;
@@ -209,6 +219,23 @@ kb::Result<PlannedObject> newObject(const ObjectSpec& spec, const Scene& scene,
   inference.condition = Condition::Full;
   auto plan = inferPlan(t, ctx.kb, inference, ctx.rng);
   if (!plan) return plan.error();
+  if (where) {
+    for (size_t k = 0; k < plan->objects.size(); ++k) {
+      PlannedObject& o = plan->objects[k];
+      if (o.spec_id != spec.id) continue;
+      o.support = where->support;
+      o.parent = -1;
+      if (where->support == PlannedSupport::Object) {
+        PlannedObject parent;
+        parent.category = where->parent_category;
+        parent.word = where->parent_category;
+        parent.inferred = true;
+        plan->objects.push_back(parent);
+        plan->objects[k].parent = static_cast<int>(plan->objects.size()) - 1;
+      }
+      break;
+    }
+  }
   if (kb::Status s = selectModels(plan.value(), ctx.kb, ModelSelectionOptions{}, ctx.rng); !s)
     return s.error();
   for (const PlannedObject& o : plan->objects) {
@@ -308,7 +335,11 @@ kb::Status insertOp(const Operation& op, OperationContext& ctx, EditState& state
   for (const ObjectSpec& target : op.targets) {
     const int n = std::max(1, target.count.n);
     std::string hint;
-    auto o = newObject(target, state.scene, ctx, &hint);
+    std::optional<Placement> where;
+    if (!op.support.empty()) {
+      if (const SceneObject* on = state.scene.find(op.support)) where = Placement{PlannedSupport::Object, on->category};
+    }
+    auto o = newObject(target, state.scene, ctx, &hint, where);
     if (!o) return o.error();
     for (int k = 0; k < n; ++k) {
       made[target.id].push_back(static_cast<int>(plan.objects.size()));
@@ -435,7 +466,12 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
     ScenePlan plan = std::move(base).value();
     std::map<std::string, int> index = planIndex(plan);
     const int i = index.at(old_id);
-    auto made = newObject(*op.replacement, state.scene, ctx, nullptr);
+    const PlannedObject& replaced = plan.objects[i];
+    Placement where{replaced.support, ""};
+    if (replaced.support == PlannedSupport::Object && replaced.parent >= 0) {
+      where.parent_category = plan.objects[replaced.parent].category;
+    }
+    auto made = newObject(*op.replacement, state.scene, ctx, nullptr, where);
     if (!made) return made.error();
     PlannedObject& o = plan.objects[i];
     const kb::OrientedBox old_box = *o.fixed;

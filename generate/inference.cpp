@@ -88,8 +88,14 @@ class Inferrer {
       visiting_.erase(i);
       PlannedObject& self = plan_.objects[i];
       const PlannedObject& ref = plan_.objects[c.b];
-      self.support = ref.support;
-      self.parent = ref.parent;
+      // Beside a door or a painting is on the floor, not on its wall.
+      if (ref.support == PlannedSupport::Wall || ref.support == PlannedSupport::Ceiling) {
+        self.support = PlannedSupport::Floor;
+        self.parent = -1;
+      } else {
+        self.support = ref.support;
+        self.parent = ref.parent;
+      }
       self.support_stated = true;
       return;
     }
@@ -99,6 +105,22 @@ class Inferrer {
     }
     kb::PriorAnswer parents = priors_->supportParents(o.category, plan_.scene_type);
     if (parents.items.empty()) parents = priors_->supportParents(o.category);
+    // A backoff says what the category's relatives rest on. When the corpora saw the category
+    // itself a couple of times (two ovens, both on the floor), or the backoff went as far as a
+    // top-level group, its own observations say more; with none, a big thing stands.
+    if (parents.backoff.level > 0) {
+      const kb::PriorAnswer own = priors_->ownSupportParents(o.category);
+      const bool too_far = depthOf(parents.backoff.used) <= 1;
+      if (own.backoff.observations >= 2 || (too_far && own.backoff.observations >= 1)) {
+        parents = own;
+      } else if (too_far) {
+        auto size = priors_->size(o.category);
+        if (size && size->p50 >= 0.6) {
+          o.support = PlannedSupport::Floor;
+          return;
+        }
+      }
+    }
     if (parents.items.empty()) {
       o.support = PlannedSupport::Floor;
       return;
@@ -121,7 +143,8 @@ class Inferrer {
         continue;
       }
       if (item.name == "object" || kb_.taxonomy().isA(item.name, o.category) ||
-          kb_.taxonomy().isA(o.category, item.name) || !realCategory(item.name, kb_)) {
+          kb_.taxonomy().isA(o.category, item.name) || !realCategory(item.name, kb_) ||
+          !fitsOn(o.category, item.name)) {
         continue;
       }
       if (presentInstance(item.name, i) >= 0) {
@@ -172,6 +195,22 @@ class Inferrer {
       if (kb_.taxonomy().isA(plan_.objects[j].category, category)) return static_cast<int>(j);
     }
     return -1;
+  }
+
+  // Depth below the root (1 for the top-level groups).
+  int depthOf(const std::string& category) const {
+    return static_cast<int>(kb_.taxonomy().lineage(category).size()) - 1;
+  }
+
+  // The child fits its parent: a typical child's footprint is not larger than a typical
+  // parent's (no sink on a pan), from the mean extents of their size priors.
+  bool fitsOn(const std::string& child, const std::string& parent) const {
+    if (!priors_) return true;
+    auto c = priors_->size(child), p = priors_->size(parent);
+    if (!c || !p) return true;
+    const double c_long = std::max(c->width_m, c->depth_m), c_short = std::min(c->width_m, c->depth_m);
+    const double p_long = std::max(p->width_m, p->depth_m), p_short = std::min(p->width_m, p->depth_m);
+    return c_long <= 1.25 * p_long && c_short <= 1.25 * p_short;
   }
 
   // P_surf_att(back | category): how often the category touches its support with its back.
@@ -307,6 +346,10 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
       const kb::WeightedItem& top = direct.items.front();
       if (top.probability < 0.5 || top.name == "floor" || top.name == "wall" || top.name == "ceiling") continue;
       if (!realCategory(top.name, kb)) continue;  // never an inner taxonomy node or a category without models
+      if (auto c = priors->size(plan.objects[i].category), m = priors->size(top.name); c && m &&
+          std::max(c->width_m, c->depth_m) > 1.25 * std::max(m->width_m, m->depth_m)) {
+        continue;  // the child must fit on what is put under it
+      }
       if (kb.taxonomy().isA(parent_category, top.name) || kb.taxonomy().isA(top.name, parent_category)) continue;
       double via = 0;
       for (const auto& item : priors->supportParents(top.name).items) {

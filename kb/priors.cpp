@@ -125,6 +125,14 @@ PriorAnswer Priors::supportParents(const std::string& child, const std::string& 
       [](const SupportRow& r) { return r.parent; });
 }
 
+PriorAnswer Priors::ownSupportParents(const std::string& child) const {
+  std::map<std::string, int> counts;
+  for (const SupportRow& row : support_) {
+    if (row.child == child) counts[row.parent] += row.count;
+  }
+  return normalised(std::move(counts), {child, child, 0, 0});
+}
+
 std::map<std::string, int> Priors::kindsOn(const std::string& parent, const std::string& ancestor,
                                            const std::string& scene_type) const {
   std::map<std::string, int> out;

@@ -121,6 +121,15 @@ kb::Status ShapeRules::check(const kb::Taxonomy& taxonomy) const {
   return kb::fail("shape rules name categories wrongly:" + bad);
 }
 
+ShapeRules ShapeRules::restrictedTo(const kb::Taxonomy& taxonomy) const {
+  ShapeRules out;
+  out.source_ = source_;
+  for (const Rule& r : rules_) {
+    if (taxonomy.contains(r.category) && taxonomy.contains(r.specific)) out.rules_.push_back(r);
+  }
+  return out;
+}
+
 bool ShapeRules::holds(const Condition& c, const ShapeFacts& f) {
   double value = 0;
   switch (c.kind) {

@@ -166,11 +166,10 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
   if (!overrides) return overrides.error();
   const WordNet* wordnet = nullptr;
   if (auto wn = WordNet::instance()) wordnet = wn.value();
-  auto shapes = ShapeRules::load((data_dir / "category_shapes.tsv").string());
-  if (!shapes) return shapes.error();
-  if (kb::Status s = shapes->check(taxonomy); !s) {
-    return kb::fail(s.error().message + " (the KB's taxonomy is older than data/: run `kbuild models` first)");
-  }
+  auto loaded_shapes = ShapeRules::load((data_dir / "category_shapes.tsv").string());
+  if (!loaded_shapes) return loaded_shapes.error();
+  const ShapeRules rules = loaded_shapes->restrictedTo(taxonomy);  // the KB's taxonomy may be smaller
+  const ShapeRules* shapes = &rules;
   CategoryMapper mapper(taxonomy, overrides.value(), wordnet);
   LabelMapper label_mapper(std::move(labels).value(), mapper);
 

@@ -90,6 +90,9 @@ class Priors {
   /// P_support(parent | child): parents are categories or floor, wall, ceiling. With a scene
   /// type, only observations from scenes of that type count (backoff still applies).
   PriorAnswer supportParents(const std::string& child, const std::string& scene_type = "") const;
+  /// P_support(parent | child) from the observations of exactly this category (not its
+  /// subcategories), without any threshold or backoff: what little the corpora say of it.
+  PriorAnswer ownSupportParents(const std::string& child) const;
   /// Which kinds of `ancestor` the corpora put on `parent`: support observations whose child
   /// is `ancestor` or below it and whose parent is `parent` (or a category above or below
   /// it; "floor", "wall", "ceiling" match themselves), counted by the child category exactly

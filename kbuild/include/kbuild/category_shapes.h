@@ -41,6 +41,10 @@ class ShapeRules {
   /// The error lists every bad row.
   kb::Status check(const kb::Taxonomy& taxonomy) const;
 
+  /// The rules whose categories the taxonomy has (a KB built from a small taxonomy of its
+  /// own uses the rules that apply to it).
+  ShapeRules restrictedTo(const kb::Taxonomy& taxonomy) const;
+
   /// The specific category for a thing mapped to exactly `category` (not a descendant), or
   /// nullopt when no rule of that category holds (or there are none).
   std::optional<std::string> refine(const std::string& category, const ShapeFacts& facts) const;
