@@ -6,9 +6,10 @@ pkg_check_modules(LINK_GRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
 
 # Scene output and judgement (scene JSON, GLB, preview, camera, metrics) and the generation
 # pipeline (inference, model selection, layout, evaluation). Embree stays inside
-# raycast_embree.cpp, tinygltf inside model_mesh.cpp and scene_glb.cpp, stb inside
+# raycast_embree.cpp, CGAL inside mesh_collision_cgal.cpp, tinygltf inside model_mesh.cpp and scene_glb.cpp, stb inside
 # render_preview.cpp.
 find_package(embree 3 REQUIRED)
+find_package(CGAL REQUIRED)
 find_package(TinyGLTF REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 set(GENERATE_SCENE_SOURCES
@@ -17,6 +18,11 @@ set(GENERATE_SCENE_SOURCES
   scene_json.cpp
   scene_geometry.cpp
   relations.cpp
+  box_tests.cpp
+  mesh_collision_cgal.cpp
+  walkable.cpp
+  plausibility.cpp
+  gold_case.cpp
   metrics.cpp
   model_mesh.cpp
   raycast_embree.cpp
@@ -28,6 +34,7 @@ set(GENERATE_SCENE_SOURCES
 set(GENERATE_PIPELINE_SOURCES
   conditions.cpp
   scene_plan.cpp
+  count_limits.cpp
   inference.cpp
   model_selection.cpp
   appearance.cpp
@@ -35,6 +42,8 @@ set(GENERATE_PIPELINE_SOURCES
   layout.cpp
   generator.cpp
   evaluation.cpp
+  eval_report_html.cpp
+  eval_baseline.cpp
 )
 
 # Interactive editing (docs/editing.md): the editor, its operations, object resolution and
@@ -57,18 +66,31 @@ add_library(generate
   tokenizer.cpp
   link_grammar_parser.cpp
   chunker.cpp
+  extract_clauses.cpp
+  extract_mentions.cpp
+  extract_discourse.cpp
+  extract_relations.cpp
+  extract_description.cpp
+  extract_command.cpp
+  extract_report.cpp
   text_parser.cpp
+  imperatives.cpp
   parse_output.cpp
 )
 add_library(sceneseer::generate ALIAS generate)
 target_include_directories(generate PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR embree TinyGLTF::TinyGLTF PkgConfig::STB
+target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR embree CGAL::CGAL TinyGLTF::TinyGLTF PkgConfig::STB
                                                    nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
-add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp)
+# The studio (generate serve): the HTTP API over editing sessions and the page built from npm.
+add_subdirectory(serve)
+
+add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp tool/line_reader.cpp
+  tool/judge_commands.cpp tool/serve_command.cpp)
 set_target_properties(generate_tool PROPERTIES OUTPUT_NAME generate RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-target_link_libraries(generate_tool PRIVATE generate kb CLI11::CLI11 sceneseer_warnings)
+target_link_libraries(generate_tool PRIVATE generate generate_serve kb CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
+target_compile_definitions(generate_tool PRIVATE SCENESEER_STUDIO_PAGE_DIR="${SCENESEER_STUDIO_PAGE_DIR}")
 # Line editing and history for `generate edit`: libedit (BSD licence, Debian libedit-dev,
 # installed by scripts/setup.sh) through its readline-compatible interface.
 pkg_check_modules(LIBEDIT IMPORTED_TARGET libedit)
@@ -77,15 +99,18 @@ if(LIBEDIT_FOUND)
   target_link_libraries(generate_tool PRIVATE PkgConfig::LIBEDIT)
 endif()
 
-# libFuzzer target for the parser: needs clang (scripts/fuzz.sh configures a clang build).
-option(SCENESEER_BUILD_FUZZER "Build the libFuzzer target for the text parser (clang only)" OFF)
+# libFuzzer targets: need clang (scripts/fuzz.sh configures a clang build).
 if(SCENESEER_BUILD_FUZZER)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "SCENESEER_BUILD_FUZZER needs clang++ (-fsanitize=fuzzer); configure with CMAKE_CXX_COMPILER=clang++")
   endif()
-  add_executable(parser_fuzzer fuzz/parser_fuzzer.cpp)
-  target_compile_options(parser_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(parser_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(parser_fuzzer PRIVATE generate kb)
-  set_target_properties(parser_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+  # One target per reader: the text parser, the scene file, the edit journal (the kbuild
+  # readers' targets are in kbuild/CMakeLists.txt).
+  foreach(fuzzer parser_fuzzer scene_file_fuzzer journal_fuzzer)
+    add_executable(${fuzzer} fuzz/${fuzzer}.cpp)
+    target_compile_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${fuzzer} PRIVATE generate kb)
+    set_target_properties(${fuzzer} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+  endforeach()
 endif()

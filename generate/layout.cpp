@@ -8,7 +8,8 @@
 #include <map>
 #include <set>
 
-#include "generate/metrics.h"
+#include "generate/box_tests.h"
+#include "generate/plausibility.h"
 #include "generate/relations.h"
 #include "generate/scene_geometry.h"
 #include "kb/priors.h"
@@ -117,6 +118,7 @@ class Layout {
       if (o.fixed) placed_[i] = Placement{*o.fixed, o.fixed_surface, o.fixed_wall};
     }
     for (int r : roots) placeTree(r, scene.warnings);
+    reportUnreached(scene.warnings);
 
     // Phase: the scene. Kept objects keep their ids; new ones get "<category>-<n>".
     std::set<std::string> taken;
@@ -193,7 +195,17 @@ class Layout {
     return true;
   }
 
+  // Objects no tree reached (their support parents form a loop) are never dropped unsaid.
+  void reportUnreached(std::vector<std::string>& warnings) const {
+    for (size_t i = 0; i < plan_.objects.size(); ++i) {
+      if (reached_.count(static_cast<int>(i)) || placed_[i]) continue;
+      warnings.push_back("could not place the " + plan_.objects[i].category +
+                         ": what it would stand on is not in the scene; left it out");
+    }
+  }
+
   void placeTree(int i, std::vector<std::string>& warnings) {
+    reached_.insert(i);
     if (!placed_[i] && !place(i)) {
       std::string what = plan_.objects[i].category;
       int lost = 0;
@@ -201,6 +213,7 @@ class Layout {
       while (!stack.empty()) {
         int c = stack.back();
         stack.pop_back();
+        reached_.insert(c);
         ++lost;
         for (int g : children_[c]) stack.push_back(g);
       }
@@ -273,8 +286,10 @@ class Layout {
     return box.top() <= room_.height_m + 1e-6 && box.bottom() >= -1e-6;
   }
 
+  // Both walks are bounded by the object count, so a support cycle cannot hang them.
   bool ancestorOf(int maybe, int i) const {
-    for (int p = plan_.objects[i].parent; p >= 0; p = plan_.objects[p].parent) {
+    size_t steps = 0;
+    for (int p = plan_.objects[i].parent; p >= 0 && steps++ <= plan_.objects.size(); p = plan_.objects[p].parent) {
       if (p == maybe) return true;
       if (plan_.objects[p].support != PlannedSupport::Object) break;
     }
@@ -297,7 +312,7 @@ class Layout {
     for (size_t j = 0; j < placed_.size(); ++j) {
       if (!placed_[j] || static_cast<int>(j) == i) continue;
       if (ancestorOf(static_cast<int>(j), i)) continue;
-      if (!boxesCollide(box, placed_[j]->box)) continue;
+      if (!boxesCollide(box, placed_[j]->box, kPlacementShrink_m)) continue;
       if (fitsUnder(box, static_cast<int>(j), placed_[j]->box) || fitsUnder(placed_[j]->box, i, box)) continue;
       return true;
     }
@@ -308,7 +323,8 @@ class Layout {
 
   // True when d rests (through any chain) on i.
   bool descendantOf(int d, int i) const {
-    for (int p = d; p >= 0 && plan_.objects[p].support == PlannedSupport::Object;) {
+    size_t steps = 0;
+    for (int p = d; p >= 0 && plan_.objects[p].support == PlannedSupport::Object && steps++ <= plan_.objects.size();) {
       p = plan_.objects[p].parent;
       if (p == i) return true;
     }
@@ -795,6 +811,7 @@ class Layout {
   const kb::Priors* priors_ = nullptr;
   Room room_;
   std::vector<Wall> walls_;
+  std::set<int> reached_;  // objects a support tree reached, placed or reported
   Camera camera_;
   ViewAxes view_;
   std::vector<std::optional<Placement>> placed_;

@@ -52,23 +52,33 @@ int depthOf(const std::string& category, const kb::Taxonomy& t) {
   return static_cast<int>(t.lineage(category).size()) - 1;
 }
 
+// No extent below 5 mm: a flat model of an older KB would otherwise give a scene the scene
+// format refuses (sizes must be > 0). kbuild gives flat meshes this thickness too.
+kb::Vec3 withThickness(kb::Vec3 s) {
+  constexpr double kMinExtentM = 0.005;
+  return {std::max(s.x, kMinExtentM), std::max(s.y, kMinExtentM), std::max(s.z, kMinExtentM)};
+}
+
 // Models of a category and below, best keyword matches first; falls back to a scan of the
 // whole library when the keyword query finds none of them. Kept-out models never come back.
-std::vector<kb::ModelRecord> candidates(const std::string& category, const Attributes& attributes,
-                                        const kb::KnowledgeBase& kb) {
+// Errors: the KB cannot be read (a corrupted file is an error, never an empty library).
+kb::Result<std::vector<kb::ModelRecord>> candidates(const std::string& category, const Attributes& attributes,
+                                                    const kb::KnowledgeBase& kb) {
   std::string query = category;
   for (const std::string& w : {attributes.colour, attributes.material}) {
     if (!w.empty()) query = w + " " + query;
   }
   for (const std::string& m : attributes.modifiers) query = m + " " + query;
   std::vector<kb::ModelRecord> out;
-  if (auto hits = kb.searchModels(query, 200)) {
-    for (auto& h : hits.value()) {
-      if (kb.taxonomy().isA(h.model.category, category)) out.push_back(std::move(h.model));
-    }
+  auto hits = kb.searchModels(query, 200);
+  if (!hits) return hits.error();
+  for (auto& h : hits.value()) {
+    if (kb.taxonomy().isA(h.model.category, category)) out.push_back(std::move(h.model));
   }
   if (out.empty()) {
-    if (auto all = kb.modelsOfCategory(category)) out = std::move(all).value();
+    auto all = kb.modelsOfCategory(category);
+    if (!all) return all.error();
+    out = std::move(all).value();
   }
   return out;
 }
@@ -366,8 +376,9 @@ double attributeScore(const kb::ModelRecord& model, const Attributes& attributes
 
 kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const ModelSelectionOptions& options,
                         std::mt19937_64& rng) {
-  const kb::Priors* priors = nullptr;
-  if (auto loaded = kb.priors(); loaded && !loaded.value()->empty()) priors = loaded.value();
+  auto loaded = kb.priors();
+  if (!loaded) return loaded.error();
+  const kb::Priors* priors = loaded.value()->empty() ? nullptr : loaded.value();
   const kb::Taxonomy& taxonomy = kb.taxonomy();
 
   // Children are chosen before their parents so that a parent can be asked to hold them.
@@ -423,7 +434,9 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
       const std::vector<std::string> lineage = taxonomy.lineage(o.category);
       for (size_t level = 0; level < lineage.size() && level < 2; ++level) {
         if (level > 0 && lineage.size() - level <= 2) break;  // the root and its children are too broad
-        models = candidates(lineage[level], o.attributes, kb);
+        auto found = candidates(lineage[level], o.attributes, kb);
+        if (!found) return found.error();
+        models = std::move(found).value();
         used = lineage[level];
         if (level > 0 && priors) {
           auto size = priors->size(o.category);
@@ -509,6 +522,7 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
     const kb::Vec3 f = sizeFactors(o, m, priors, taxonomy);
     o.size_m = {m.size_m.x * f.x, m.size_m.y * f.y, m.size_m.z * f.z};
     o.scale = std::cbrt(f.x * f.y * f.z);
+    o.size_m = withThickness(o.size_m);
     settleAttributes(o, priors, plan.warnings);
   }
   return kb::ok();

@@ -2,10 +2,13 @@
 //   generate "TEXT" -o DIR    the main job: a scene from a description (scene.json, scene.glb,
 //                             preview.png in DIR; --samples K writes K alternatives)
 //   generate parse "TEXT"     the scene template or operations the text states
-//   generate eval CASES.jsonl the metrics table of ../shared/design/metrics.md
+//   generate eval CASES.jsonl... the metrics tables of ../shared/design/metrics.md
+//   generate check SCENE.json the plausibility figures of one scene, every offence in words
 //   generate edit SCENE.json  edit a scene with commands (edit_command.h, docs/editing.md)
-// Exit codes: 0 done; 1 the KB or lexicon could not be loaded, or files could not be
-// written; 2 bad flags; 3 the text could not be used (the message says which words and why).
+//   generate serve            the studio: page and JSON API (serve_command.h, docs/api.md)
+// Exit codes: 0 done (check: no defect); 1 the KB or lexicon could not be loaded, or files could not be
+// written; 2 bad flags; 3 the text could not be used (the message says which words and why);
+// 4 check found defects.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -13,14 +16,18 @@
 #include <iostream>
 
 #include "edit_command.h"
+#include "judge_commands.h"
+#include "serve_command.h"
 #include "generate/evaluation.h"
 #include "generate/generator.h"
 #include "generate/lexicon.h"
+#include "generate/imperatives.h"
 #include "generate/parse_output.h"
 #include "kb/taxonomy_file.h"
 #include "generate/text_parser.h"
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
+#include "kb/utf8.h"
 
 namespace {
 
@@ -31,6 +38,7 @@ struct ParseSettings {
   bool json = false;
   bool summary = false;
   bool no_syntax = false;
+  bool description = false;
 };
 
 int runParse(const ParseSettings& settings) {
@@ -79,6 +87,7 @@ int runParse(const ParseSettings& settings) {
     std::fprintf(stderr, "generate: %s\n", parsed.error().message.c_str());
     return 3;
   }
+  if (settings.description) *parsed = generate::foldOperations(std::move(*parsed));
   if (settings.summary) {
     std::cout << generate::summarize(*parsed) << "\n";
   } else if (settings.json) {
@@ -98,16 +107,6 @@ struct GenerateSettings {
   int samples = 1;
   bool no_preview = false;
   bool quiet = false;
-};
-
-struct EvalSettings {
-  std::string cases;
-  std::string kb_path;
-  std::string condition = "full";
-  std::string out_dir;
-  long long seed = 1;
-  bool json = false;
-  bool previews = false;
 };
 
 // The KB the user chose (or the default), with a message saying how to build one.
@@ -160,6 +159,8 @@ int runGenerate(GenerateSettings settings) {
     }
     generate::OutputOptions out;
     out.png = !settings.no_preview;
+    std::vector<std::string> box_warnings;
+    out.warnings = &box_warnings;
     if (settings.samples > 1) out.stem = "scene-" + std::to_string(k + 1);
     auto written = generate::writeSceneOutputs(*scene, *kb, settings.out_dir, out);
     if (!written) {
@@ -174,52 +175,10 @@ int runGenerate(GenerateSettings settings) {
                     o.support_parent.c_str());
       }
       for (const std::string& w : scene->warnings) std::printf("  warning: %s\n", w.c_str());
+      for (const std::string& w : box_warnings) std::printf("  warning: %s\n", w.c_str());
       for (const std::string& path : *written) std::printf("  wrote %s\n", path.c_str());
     }
   }
-  return 0;
-}
-
-int runEval(EvalSettings settings) {
-  auto kb = openKb(settings.kb_path);
-  if (!kb) return 1;
-  auto cases = generate::readGoldCases(settings.cases);
-  if (!cases) {
-    std::fprintf(stderr, "generate: %s\n", cases.error().message.c_str());
-    return 1;
-  }
-  generate::EvalOptions options;
-  if (settings.condition == "all") {
-    options.conditions = generate::allConditions();
-  } else if (auto c = generate::conditionFromName(settings.condition)) {
-    options.conditions = {*c};
-  } else {
-    std::fprintf(stderr, "generate: unknown condition '%s'\n", settings.condition.c_str());
-    return 2;
-  }
-  options.seed = settings.seed;
-  options.out_dir = settings.out_dir;
-  options.kb_label = settings.kb_path;
-  options.previews = settings.previews;
-  auto lexicon = loadLexicon(*kb);
-  if (!lexicon) return 1;
-  generate::TextParser parser(*lexicon);
-  auto report = generate::evaluateCases(*cases, parser, *kb, options);
-  if (!report) {
-    std::fprintf(stderr, "generate: %s\n", report.error().message.c_str());
-    return 1;
-  }
-  if (settings.json) {
-    std::cout << generate::evalReportJson(*report) << "\n";
-    return 0;
-  }
-  std::cout << generate::formatEvalTable(*report);
-  for (const auto& c : report->cases) {
-    for (const std::string& f : c.figures.failed) {
-      std::printf("  %s [%s]: %s\n", c.id.c_str(), generate::conditionName(c.condition), f.c_str());
-    }
-  }
-  for (const std::string& note : report->notes) std::printf("  note: %s\n", note.c_str());
   return 0;
 }
 
@@ -240,13 +199,22 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet,-q", gen.quiet, "Print nothing on success");
   EvalSettings eval;
   CLI::App* eval_command = app.add_subcommand("eval", "Run gold cases and print the metrics table");
-  eval_command->add_option("cases", eval.cases, "Cases in JSON Lines (../shared/eval/dev.jsonl)")->required();
+  eval_command->add_option("cases", eval.cases, "Gold files in JSON Lines (../shared/eval/dev.jsonl ...)")->required();
   eval_command->add_option("--kb", eval.kb_path, "KB file");
   eval_command->add_option("--condition", eval.condition, "A condition or 'all'")->capture_default_str();
   eval_command->add_option("--out", eval.out_dir, "Keep every case's scene files here");
   eval_command->add_option("--seed", eval.seed, "Random seed")->capture_default_str();
   eval_command->add_flag("--json", eval.json, "Print the JSON report");
   eval_command->add_flag("--previews", eval.previews, "Render previews of kept scenes");
+  eval_command->add_option("--report", eval.report_dir, "Write an HTML report (index.html, previews) into this folder");
+  eval_command->add_option("--baseline", eval.baseline, "Fail (exit 5) when a figure is worse than this baseline");
+  eval_command->add_option("--tolerance", eval.tolerance, "Allowed drop below the baseline")->capture_default_str();
+  eval_command->add_option("--write-baseline", eval.write_baseline, "Record this run's figures as a baseline");
+  CheckSettings check;
+  CLI::App* check_command = app.add_subcommand("check", "Judge one scene: collisions, support, walls, sizes, floor");
+  check_command->add_option("scene", check.scene_path, "The scene JSON")->required();
+  check_command->add_option("--kb", check.kb_path, "KB file");
+  check_command->add_flag("--json", check.json, "Print JSON");
   ParseSettings parse;
   CLI::App* parse_command = app.add_subcommand("parse", "Parse a description or edit command and print what it states");
   parse_command->add_option("text", parse.text, "The text (quote it)")->required();
@@ -255,6 +223,8 @@ int main(int argc, char** argv) {
   parse_command->add_option("--kb", parse.kb_path, "KB whose taxonomy names the categories (default: $SCENESEER_KB or the built KB)");
   parse_command->add_option("--taxonomy", parse.taxonomy_path, "Use a taxonomy TSV instead of a KB");
   parse_command->add_flag("--no-syntax", parse.no_syntax, "Do not use Link Grammar (lexicon and WordNet only)");
+  parse_command->add_flag("--description", parse.description,
+                          "Read commands as a description, as `generate TEXT` does (\"put a lamp on the desk\")");
   EditSettings edit;
   CLI::App* edit_command = app.add_subcommand("edit", "Edit a scene with text commands (a prompt, or --script/--command)");
   edit_command->add_option("scene", edit.scene_path, "The scene JSON to edit")->required();
@@ -264,6 +234,22 @@ int main(int argc, char** argv) {
   edit_command->add_flag("--json", edit.json, "Print one JSON object per step");
   edit_command->add_flag("--preview", edit.preview, "Rewrite the PNG preview after each command");
   edit_command->add_option("--seed", edit.seed, "Random seed of the session")->capture_default_str();
+  if (kb::Status s = kb::checkArgumentsUtf8(argc, argv); !s) {
+    std::fprintf(stderr, "generate: %s\n", s.error().message.c_str());
+    return 2;
+  }
+  ServeSettings serve;
+  CLI::App* serve_command = app.add_subcommand("serve", "The studio: a web page and JSON API to make and edit scenes (docs/api.md)");
+  serve_command->add_option("--kb", serve.kb_path, "KB file");
+  serve_command->add_option("--host", serve.host, "Address to listen on (anything but loopback is warned about)")->capture_default_str();
+  serve_command->add_option("--port", serve.port, "Port (0: any free one, printed)")->capture_default_str();
+  serve_command->add_option("--scenes", serve.scenes_dir, "Folder the scenes and their journals are kept in")->capture_default_str();
+  serve_command->add_option("--page", serve.page_dir, "Folder of the built page (default: the build's, or $SCENESEER_STUDIO_PAGE)");
+  serve_command->add_option("--engines", serve.engines, "KB connections, so many commands run at once")->capture_default_str();
+  serve_command->add_option("--threads", serve.threads, "Requests served at once")->capture_default_str();
+  serve_command->add_option("--rate", serve.rate, "Requests per second per client (0: no limit)")->capture_default_str();
+  serve_command->add_option("--heavy-rate", serve.heavy_rate, "Generated samples and previews per second per client (0: no limit)")->capture_default_str();
+  serve_command->add_flag("--quiet,-q", serve.quiet, "Print only the address line");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -271,7 +257,9 @@ int main(int argc, char** argv) {
   }
   if (*parse_command) return runParse(parse);
   if (*eval_command) return runEval(eval);
+  if (*check_command) return runCheck(check);
   if (*edit_command) return runEdit(edit);
+  if (*serve_command) return runServe(serve);
   if (gen.text.empty()) {
     std::fprintf(stderr, "generate: give a description, e.g. generate \"There is a desk with a lamp.\" -o out/\n%s",
                  app.help().c_str());

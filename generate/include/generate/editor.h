@@ -47,13 +47,18 @@ class Editor {
   Editor(const kb::KnowledgeBase& kb, const TextParser& parser, Scene scene,
          EditorOptions options = {});
 
-  /// Parses and applies one command ("undo" and "redo" included). On error the state is
+  /// Parses and applies one command ("undo", "redo", a direct placement "@place ID X Y YAW"
+  /// and a selection "@select ID...", edit_operations.h, included). On error the state is
   /// unchanged and the message says why: the words not understood, the object that could not
   /// be found or is ambiguous, the placement that could not be made.
   kb::Result<EditStep> apply(const std::string& command);
   /// Steps back (forward) one applied command. Errors: nothing to undo (redo).
   kb::Result<EditStep> undo();
   kb::Result<EditStep> redo();
+  /// Takes back the last successful apply(), undo() or redo() exactly, its step number
+  /// included, as if it had never been called: for a caller that could not make the step
+  /// durable. Does nothing when there is nothing to take back (at most one step is kept).
+  void rollback();
 
   const EditState& state() const { return state_; }
   const Scene& scene() const { return state_.scene; }
@@ -63,12 +68,17 @@ class Editor {
   const std::vector<std::string>& history() const { return state_.scene.provenance.commands; }
 
  private:
+  /// The safety net (no more implausible objects than before), then `next` becomes the state.
+  kb::Result<EditStep> commit(EditState next, EditStep step);
+
   const kb::KnowledgeBase& kb_;
   const TextParser& parser_;
   EditorOptions options_;
   EditState state_;
   std::vector<EditState> undo_, redo_;
   long long steps_ = 0;  ///< Applied commands so far (seeds the next one).
+  enum class LastChange { None, Command, Undo, Redo } last_ = LastChange::None;
+  std::vector<EditState> rolled_redo_;  ///< The redo list the last command cleared.
 };
 
 /// One JSON object for a step: {"ok":true,"command":...,"messages":[...],"added":[...],...}.
