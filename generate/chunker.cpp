@@ -36,7 +36,7 @@ const std::unordered_set<std::string>& functionWords() {
 const std::unordered_set<std::string>& determiners() {
   static const std::unordered_set<std::string> kWords = {
       "the",  "this", "that", "these", "those", "each", "every", "all", "another", "my",
-      "your", "our",  "its",  "their", "his",   "her",  "no",    "any", "other"};
+      "your", "our",  "its",  "their", "his",   "her",  "no",    "any", "other", "both"};
   return kWords;
 }
 
@@ -245,6 +245,9 @@ class Chunker {
         items_.back().entry = *verb;
         return end;
       }
+      // "can you add ...": a filler of several words is no noun phrase ("can").
+      if (phrase->length > 1 && hasKind(entries, PhraseKind::Filler) && !hasKind(entries, PhraseKind::Quantity))
+        return end;
       const bool starts_np = hasKind(entries, PhraseKind::Quantity) || npAble(i, false);
       if (!starts_np) {
         if (const PhraseEntry* e = entryOf(entries, PhraseKind::Spatial)) {
@@ -333,7 +336,9 @@ class Chunker {
       const int n = static_cast<int>(phrase.size());
       bool match = true;
       for (int k = 0; k < n && match; ++k) match = w(i + k) == phrase[k];
-      if (match && !npAble(i + n, false) && !isDigits(w(i + n))) return n;
+      // "both of the lamps" is a noun phrase; "both of them" is matched by its own entry.
+      const bool of_phrase = w(i + n) == "of" && determiners().count(w(i + n + 1)) > 0;
+      if (match && !npAble(i + n, false) && !isDigits(w(i + n)) && !of_phrase) return n;
     }
     return 0;
   }
@@ -410,6 +415,17 @@ class Chunker {
         np.each = d != "all";
       }
       if (d == "another" || d == "other") np.definite = false;
+      // "each of the two tables", "both of the lamps", "all of the chairs": "of" is no relation.
+      if ((d == "each" || d == "both" || d == "all" || d == "every") && w(i + 1) == "of" &&
+          determiners().count(w(i + 2)) && w(i + 2) != "of") {
+        ++i;
+      }
+      // "both desks": the two named before, each on its own.
+      if (d == "both") {
+        np.all = np.definite = np.each = true;
+        np.explicit_count = true;
+        np.count = Count{2, false};
+      }
       ++i;
     }
     // Quantity: words of the lexicon or digits.

@@ -14,6 +14,7 @@ void Extractor::finish() {
   for (size_t k = 0; k < objects_.size(); ++k) {
     if (in_template_[k]) out_.scene.objects.push_back(objects_[k]);
   }
+  seatPeople();
   for (auto& op : out_.operations) {
     for (auto& target : op.targets) refresh(target);
     for (auto& reference : op.references) refresh(reference);
@@ -50,9 +51,12 @@ bool Extractor::compatible(const ObjectSpec& existing, const NounPhrase& np) con
 
 // The object a noun phrase denotes: an earlier one for definite phrases that match one,
 // else a new one. `in_template`: a new object belongs to the description.
-std::string Extractor::materialise(const NounPhrase& np, bool definite, bool in_template) {
+std::string Extractor::materialise(const NounPhrase& np, bool definite, bool in_template,
+                                   const std::string& exclude) {
   if (definite) {
     for (auto it = recent_.rbegin(); it != recent_.rend(); ++it) {
+      // A relation's object is never its subject: "a crib next to the bed" is two objects.
+      if (*it == exclude) continue;
       ObjectSpec* existing = object(*it);
       if (existing && compatible(*existing, np)) {
         // A more specific name refines the object ("a table ... the dining table").
@@ -178,7 +182,7 @@ std::string Extractor::resolve(Mention& m, const Context& context, bool in_templ
     return "";
   }
   if (m.np.category.empty()) return "";
-  m.id = materialise(m.np, m.np.definite || force_definite, in_template);
+  m.id = materialise(m.np, m.np.definite || force_definite, in_template, context.exclude);
   recordItem(m);
   return m.id;
 }
