@@ -37,6 +37,8 @@ set(GENERATE_PIPELINE_SOURCES
   count_limits.cpp
   inference.cpp
   model_selection.cpp
+  appearance.cpp
+  credits.cpp
   layout.cpp
   generator.cpp
   evaluation.cpp

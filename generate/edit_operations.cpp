@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <set>
 
+#include "generate/appearance.h"
 #include "generate/camera.h"
 #include "generate/inference.h"
 #include "generate/layout.h"
@@ -137,6 +139,9 @@ kb::Result<Laid> runLayout(const Scene& before, const ScenePlan& plan, Operation
   for (SceneObject& o : out.scene.objects) {
     if (const SceneObject* old = before.find(o.id)) {
       o.attributes = old->attributes;
+      o.tint_colour = old->tint_colour;
+      o.tint_rgb = old->tint_rgb;
+      o.tint_material = old->tint_material;
       o.label = old->label;
       o.has_front = old->has_front;
     }
@@ -199,10 +204,19 @@ int goalsHeld(const Operation& op, OperationContext& ctx, const Scene& scene, in
   return held;
 }
 
-/// A new planned object for a spec: support by the KB's priors (a one-object inference) and a
-/// model honouring its attributes.
+/// Where a new object will go, when the command already says: its support, and for an object
+/// parent that parent's category. The model is chosen for it (a lamp replacing a bowl on a
+/// table is a table lamp, not a pendant).
+struct NewPlacement {
+  PlannedSupport support = PlannedSupport::Floor;
+  std::string parent_category;
+};
+
+/// A new planned object for a spec: support by the KB's priors (a one-object inference) unless
+/// `where` gives it, and a model honouring its attributes and that support.
 kb::Result<PlannedObject> newObject(const ObjectSpec& spec, const Scene& scene,
-                                    OperationContext& ctx, std::string* inferred_parent_category) {
+                                    OperationContext& ctx, std::string* inferred_parent_category,
+                                    const std::optional<NewPlacement>& where = std::nullopt) {
   SceneTemplate t;
   t.scene_type = scene.scene_type;
   ObjectSpec one = spec;
@@ -213,6 +227,23 @@ kb::Result<PlannedObject> newObject(const ObjectSpec& spec, const Scene& scene,
   inference.condition = Condition::Full;
   auto plan = inferPlan(t, ctx.kb, inference, ctx.rng);
   if (!plan) return plan.error();
+  if (where) {
+    for (size_t k = 0; k < plan->objects.size(); ++k) {
+      PlannedObject& o = plan->objects[k];
+      if (o.spec_id != spec.id) continue;
+      o.support = where->support;
+      o.parent = -1;
+      if (where->support == PlannedSupport::Object) {
+        PlannedObject parent;
+        parent.category = where->parent_category;
+        parent.word = where->parent_category;
+        parent.inferred = true;
+        plan->objects.push_back(parent);
+        plan->objects[k].parent = static_cast<int>(plan->objects.size()) - 1;
+      }
+      break;
+    }
+  }
   if (kb::Status s = selectModels(plan.value(), ctx.kb, ModelSelectionOptions{}, ctx.rng); !s)
     return s.error();
   for (const PlannedObject& o : plan->objects) {
@@ -312,7 +343,11 @@ kb::Status insertOp(const Operation& op, OperationContext& ctx, EditState& state
   for (const ObjectSpec& target : op.targets) {
     const int n = std::max(1, target.count.n);
     std::string hint;
-    auto o = newObject(target, state.scene, ctx, &hint);
+    std::optional<NewPlacement> where;
+    if (!op.support.empty()) {
+      if (const SceneObject* on = state.scene.find(op.support)) where = NewPlacement{PlannedSupport::Object, on->category};
+    }
+    auto o = newObject(target, state.scene, ctx, &hint, where);
     if (!o) return o.error();
     for (int k = 0; k < n; ++k) {
       made[target.id].push_back(static_cast<int>(plan.objects.size()));
@@ -439,7 +474,12 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
     ScenePlan plan = std::move(base).value();
     std::map<std::string, int> index = planIndex(plan);
     const int i = index.at(old_id);
-    auto made = newObject(*op.replacement, state.scene, ctx, nullptr);
+    const PlannedObject& replaced = plan.objects[i];
+    NewPlacement where{replaced.support, ""};
+    if (replaced.support == PlannedSupport::Object && replaced.parent >= 0) {
+      where.parent_category = plan.objects[replaced.parent].category;
+    }
+    auto made = newObject(*op.replacement, state.scene, ctx, nullptr, where);
     if (!made) return made.error();
     PlannedObject& o = plan.objects[i];
     const kb::OrientedBox old_box = *o.fixed;
@@ -731,6 +771,28 @@ kb::Status moveOp(const Operation& op, OperationContext& ctx, EditState& state, 
   return kb::ok();
 }
 
+// Per-axis factors of a scale command. "bigger", "smaller", "twice as big" keep the height
+// of a category whose height serves a use (a table stays 0.75 m tall, a bed's mattress at
+// sitting height); "taller", "higher", "shorter", "lower" change only the height, "wider",
+// "longer", "narrower" only the footprint.
+kb::Vec3 scaleFactors(const Operation& op, const SceneObject& o, const kb::Taxonomy& taxonomy) {
+  std::string text = op.text;
+  for (char& ch : text) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  auto says = [&](std::initializer_list<const char*> words) {
+    for (const char* w : words) {
+      if (text.find(w) != std::string::npos) return true;
+    }
+    return false;
+  };
+  const double k = op.factor;
+  const bool height = says({"taller", "higher", "shorter", "lower", "as tall", "as high"});
+  const bool footprint = says({"wider", "longer", "narrower", "as wide", "as long"});
+  if (height && !footprint) return {1, 1, k};
+  if (footprint && !height) return {k, k, 1};
+  if (!height && functionalHeight(o.category, taxonomy)) return {k, k, 1};
+  return {k, k, k};
+}
+
 kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
                    const SceneGeometry& g) {
   if (!(op.factor > 0.05 && op.factor < 20))
@@ -741,12 +803,13 @@ kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state,
     Scene scaled = state.scene;
     SceneObject* o = scaled.find(id);
     const kb::OrientedBox old_box = o->box();
-    o->size_m = o->size_m * op.factor;
-    o->scale *= op.factor;
+    const kb::Vec3 f = scaleFactors(op, *o, ctx.kb.taxonomy());
+    o->size_m = {o->size_m.x * f.x, o->size_m.y * f.y, o->size_m.z * f.z};
+    o->scale *= std::cbrt(f.x * f.y * f.z);
     // Children keep their horizontal offsets and rise or sink with the surface they are on.
     for (const std::string& d : descendants(scaled, id)) {
       SceneObject* c = scaled.find(d);
-      c->position_m.z = old_box.bottom() + (c->position_m.z - old_box.bottom()) * op.factor;
+      c->position_m.z = old_box.bottom() + (c->position_m.z - old_box.bottom()) * f.z;
     }
     // Phase: an enlarged object that now pokes through a wall is pushed back in (with what
     // it carries) before anything else is considered.

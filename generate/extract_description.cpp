@@ -256,7 +256,7 @@ void Extractor::readLeftovers(int p, int e, std::vector<std::string>& ids) {
 void Extractor::mergeAttributes(Attributes& into, const Attributes& from) {
   if (!from.colour.empty()) into.colour = from.colour;
   if (!from.material.empty()) into.material = from.material;
-  if (!from.size.empty()) into.size = from.size;
+  if (!from.size.empty()) into.size = from.size, into.size_word = from.size_word;
   for (const auto& m : from.modifiers) {
     if (std::find(into.modifiers.begin(), into.modifiers.end(), m) == into.modifiers.end())
       into.modifiers.push_back(m);

@@ -65,7 +65,7 @@ std::string Extractor::materialise(const NounPhrase& np, bool definite, bool in_
         Attributes& a = existing->attributes;
         if (a.colour.empty()) a.colour = np.attributes.colour;
         if (a.material.empty()) a.material = np.attributes.material;
-        if (a.size.empty()) a.size = np.attributes.size;
+        if (a.size.empty()) a.size = np.attributes.size, a.size_word = np.attributes.size_word;
         for (const auto& m : np.attributes.modifiers) {
           if (std::find(a.modifiers.begin(), a.modifiers.end(), m) == a.modifiers.end())
             a.modifiers.push_back(m);

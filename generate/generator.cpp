@@ -1,6 +1,9 @@
 // The generation pipeline and its outputs.
 #include "generate/generator.h"
 
+#include "generate/atomic_file.h"
+#include "generate/credits.h"
+
 #include <filesystem>
 #include <random>
 
@@ -76,6 +79,10 @@ kb::Result<std::vector<std::string>> stageSceneOutputs(const Scene& scene, const
     auto bytes = sceneGlbBytes(scene, &kb, glb);
     if (!bytes) return bytes.error();
     if (kb::Status s = staged.stage((base / (options.stem + ".glb")).string(), *bytes); !s) return s.error();
+  }
+  if (options.credits) {
+    const std::string name = options.stem == "scene" ? "CREDITS.txt" : options.stem + "-CREDITS.txt";
+    if (kb::Status s = staged.stage((base / name).string(), creditsText(scene)); !s) return s.error();
   }
   if (options.png) {
     const std::string name = options.stem == "scene" ? "preview.png" : options.stem + "-preview.png";

@@ -40,7 +40,7 @@ class Folder {
       case OperationKind::Scale:
         for (const auto& t : op.targets) {
           add(t);
-          if (ObjectSpec* o = find(t.id)) o->attributes.size = op.factor >= 1 ? "big" : "small";
+          if (ObjectSpec* o = find(t.id)) o->attributes.size = op.factor >= 1 ? "big" : "small", o->attributes.size_word.clear();
         }
         break;
       case OperationKind::Replace:

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 
@@ -15,6 +16,31 @@ namespace generate {
 namespace {
 
 bool isPlacementSupport(Relation r) { return r == Relation::On || r == Relation::Inside; }
+
+// Parents the support prior gives under this share are odd (a mouse on a keyboard) and are
+// never sampled; walls and ceilings need the share the metrics ask of wall pieces.
+constexpr double kMinParentShare = 0.01;
+constexpr double kMinHangingShare = 0.2;
+
+// A category that can be a support: it has models, and it is a kind of thing rather than an
+// inner node of the taxonomy ("computer peripheral" is no object on a desk): either a leaf,
+// or some model is of exactly this category. Remembered per KB and category.
+bool realCategory(const std::string& category, const kb::KnowledgeBase& kb) {
+  static std::mutex mutex;
+  static std::map<std::pair<const kb::KnowledgeBase*, std::string>, bool> known;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto key = std::make_pair(&kb, category);
+  if (auto it = known.find(key); it != known.end()) return it->second;
+  bool real = false;
+  if (kb.taxonomy().contains(category)) {
+    auto models = kb.modelsOfCategory(category);
+    if (models && !models->empty()) {
+      real = kb.taxonomy().children(category).empty();
+      for (const kb::ModelRecord& m : *models) real = real || m.category == category;
+    }
+  }
+  return known[key] = real;
+}
 
 // The scene type under which the objects are most likely, from P_occ; "unknown" without data.
 std::string likeliestSceneType(const std::vector<PlannedObject>& objects,
@@ -140,10 +166,10 @@ class Inferrer {
 
   // Gives object i a support parent, adding parents that are missing.
   void inferSupport(int i, int depth) {
-    PlannedObject& o = plan_.objects[i];
-    if (o.support_stated) return;
+    if (plan_.objects[i].support_stated) return;
     // An object placed beside another ("a plant to the right of the sofa", "a lamp behind the
     // monitor") stands on what that one stands on.
+    bool beside_hung = false;  // beside a door, window or painting it does not hang beside
     for (const PlannedConstraint& c : plan_.constraints) {
       if (c.a != i || c.b < 0 || !c.stated || !besideRelation(c.relation)) continue;
       if (visiting_.count(c.b)) continue;
@@ -156,11 +182,20 @@ class Inferrer {
       // that hang there themselves (a picture next to the window).
       if ((ref.support == PlannedSupport::Wall || ref.support == PlannedSupport::Ceiling) &&
           !hangsFrom(self.category, ref.support == PlannedSupport::Wall ? "wall" : "ceiling")) {
+        beside_hung = true;
         continue;
       }
       self.support = ref.support;
       self.parent = ref.parent;
       self.support_stated = true;
+      return;
+    }
+    PlannedObject& o = plan_.objects[i];  // after the recursion above: the vector may have grown
+    // Beside a door, a window or a painting, and not hanging there itself: on the floor.
+    if (beside_hung) {
+      o.support = PlannedSupport::Floor;
+      o.parent = -1;
+      o.support_stated = true;
       return;
     }
     if (!priors_ || !usesSupportPriors(options_.condition)) {
@@ -175,6 +210,22 @@ class Inferrer {
       o.support = PlannedSupport::Wall;
       return;
     }
+    // A backoff says what the category's relatives rest on. When the corpora saw the category
+    // itself a couple of times (two ovens, both on the floor), or the backoff went as far as a
+    // top-level group, its own observations say more; with none, a big thing stands.
+    if (parents.backoff.level > 0) {
+      const kb::PriorAnswer own = priors_->ownSupportParents(o.category);
+      const bool too_far = depthOf(parents.backoff.used) <= 1;
+      if (own.backoff.observations >= 2 || (too_far && own.backoff.observations >= 1)) {
+        parents = own;
+      } else if (too_far) {
+        auto size = priors_->size(o.category);
+        if (size && size->p50 >= 0.6) {
+          o.support = PlannedSupport::Floor;
+          return;
+        }
+      }
+    }
     if (parents.items.empty()) {
       o.support = PlannedSupport::Floor;
       return;
@@ -185,13 +236,20 @@ class Inferrer {
     std::vector<std::string> names;
     for (const kb::WeightedItem& item : parents.items) {
       double w = item.probability;
+      if (w < kMinParentShare) continue;
+      if (item.name == "wall" || item.name == "ceiling") {
+        // Only categories the KB sees hanging there often enough are hung.
+        if (w < kMinHangingShare) continue;
+        if (item.name == "wall" && backShare(o.category) < kMinHangingShare) continue;
+      }
       if (item.name == "floor" || item.name == "wall" || item.name == "ceiling") {
         names.push_back(item.name);
         weights.push_back(w);
         continue;
       }
       if (item.name == "object" || kb_.taxonomy().isA(item.name, o.category) ||
-          kb_.taxonomy().isA(o.category, item.name)) {
+          kb_.taxonomy().isA(o.category, item.name) || !realCategory(item.name, kb_) ||
+          !fitsOn(o.category, item.name)) {
         continue;
       }
       if (presentInstance(item.name, i) >= 0) {
@@ -263,6 +321,31 @@ class Inferrer {
       if (kb_.taxonomy().isA(plan_.objects[j].category, category)) return static_cast<int>(j);
     }
     return -1;
+  }
+
+  // Depth below the root (1 for the top-level groups).
+  int depthOf(const std::string& category) const {
+    return static_cast<int>(kb_.taxonomy().lineage(category).size()) - 1;
+  }
+
+  // The child fits its parent: a typical child's footprint is not larger than a typical
+  // parent's (no sink on a pan), from the mean extents of their size priors.
+  bool fitsOn(const std::string& child, const std::string& parent) const {
+    if (!priors_) return true;
+    auto c = priors_->size(child), p = priors_->size(parent);
+    if (!c || !p) return true;
+    const double c_long = std::max(c->width_m, c->depth_m), c_short = std::min(c->width_m, c->depth_m);
+    const double p_long = std::max(p->width_m, p->depth_m), p_short = std::min(p->width_m, p->depth_m);
+    return c_long <= 1.25 * p_long && c_short <= 1.25 * p_short;
+  }
+
+  // P_surf_att(back | category): how often the category touches its support with its back.
+  double backShare(const std::string& category) const {
+    if (!priors_) return 1;
+    for (const kb::WeightedItem& item : priors_->attachmentSides(category).items) {
+      if (item.name == "back") return item.probability;
+    }
+    return 0;
   }
 
   bool plausibleInScene(const std::string& category) const {
@@ -411,12 +494,13 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
       kb::PriorAnswer direct = priors->supportParents(plan.objects[i].category);
       if (direct.items.empty() || direct.backoff.level > 0) continue;
       const kb::WeightedItem& top = direct.items.front();
-      if (top.probability < 0.5 || top.name == "floor" || top.name == "wall" ||
-          top.name == "ceiling")
-        continue;
-      if (kb.taxonomy().isA(parent_category, top.name) ||
-          kb.taxonomy().isA(top.name, parent_category))
-        continue;
+      if (top.probability < 0.5 || top.name == "floor" || top.name == "wall" || top.name == "ceiling") continue;
+      if (!realCategory(top.name, kb)) continue;  // never an inner taxonomy node or a category without models
+      if (auto c = priors->size(plan.objects[i].category), m = priors->size(top.name); c && m &&
+          std::max(c->width_m, c->depth_m) > 1.25 * std::max(m->width_m, m->depth_m)) {
+        continue;  // the child must fit on what is put under it
+      }
+      if (kb.taxonomy().isA(parent_category, top.name) || kb.taxonomy().isA(top.name, parent_category)) continue;
       double via = 0;
       for (const auto& item : priors->supportParents(top.name).items) {
         if (kb.taxonomy().isA(parent_category, item.name)) via += item.probability;

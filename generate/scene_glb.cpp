@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "generate/atomic_file.h"
+#include "generate/credits.h"
 #include "generate/scene_instances.h"
 
 namespace generate {
@@ -103,6 +104,7 @@ class GlbBuilder {
     return static_cast<int>(gltf_["nodes"].size()) - 1;
   }
   Json& node(int index) { return gltf_["nodes"][static_cast<size_t>(index)]; }
+  void setCopyright(const std::string& text) { gltf_["asset"]["copyright"] = text; }
 
   /// Adds a perspective camera and returns its index.
   int addCamera(Json camera) {
@@ -333,6 +335,11 @@ kb::Result<std::string> sceneGlbBytes(const Scene& scene, const kb::KnowledgeBas
     if (!o.attributes.empty()) extras["attributes"] = o.attributes;
     if (o.support_surface >= 0) extras["surface"] = o.support_surface;
     if (Json model = modelExtras(kb, o.model_id, model_cache); !model.is_null()) extras.update(model);
+    // The scene's own record of the model (it holds without a KB), and the tint chosen.
+    if (!o.creator.empty()) extras["creator"] = o.creator;
+    if (!o.license.empty()) extras["license"] = o.license;
+    if (!o.model_name.empty()) extras["model_name"] = o.model_name;
+    if (!o.tint_colour.empty()) extras["tint"] = o.tint_colour;
     const int mesh_node = glb.addNode({{"name", o.id + "-mesh"},
                                        {"mesh", mesh_of_instance[i]},
                                        {"scale", {inst.scale.x, inst.scale.z, inst.scale.y}},
@@ -396,6 +403,7 @@ kb::Result<std::string> sceneGlbBytes(const Scene& scene, const kb::KnowledgeBas
                  {"generator", scene.provenance.generator},
                  {"room_height_m", scene.room.height_m},
                  {"up", "+Y (scene +Z); scene (x, y, z) is glTF (x, z, -y); metres"}};
+  glb.setCopyright(creditsLine(scene));
   return glb.finish(roots, std::move(extras));
 }
 

@@ -35,11 +35,14 @@ set(KBUILD_ANALYSIS_SOURCES
   support_surfaces.cpp
   attachment.cpp
   colour_naming.cpp
+  visible_colours.cpp
 )
 # Categories, words and the project's procedural models.
 set(KBUILD_LEXICON_SOURCES
 
   category_mapper.cpp
+  category_shapes.cpp
+  model_check.cpp
   material_words.cpp
   procedural_models.cpp
 )

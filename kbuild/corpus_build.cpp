@@ -13,6 +13,7 @@
 #include "kb/knowledge_base.h"
 #include "kb/utf8.h"
 #include "kbuild/category_mapper.h"
+#include "kbuild/category_shapes.h"
 #include "kbuild/content_hash.h"
 #include "kbuild/kb_lock.h"
 #include "kbuild/kb_writer.h"
@@ -301,7 +302,7 @@ void readInput(const std::string& input, const CorpusBuildOptions& options, Buil
 
 // Phase: categories, then what the corpora leave out (support, scene type).
 void completeScenes(std::vector<CorpusScene>& scenes, const kb::Taxonomy& taxonomy, LabelMapper& label_mapper,
-                    std::map<std::string, int>& unmapped) {
+                    const ShapeRules& shapes, std::map<std::string, int>& unmapped) {
   for (CorpusScene& scene : scenes) {
     std::vector<std::string> categories;
     for (CorpusObject& o : scene.objects) {
@@ -319,6 +320,13 @@ void completeScenes(std::vector<CorpusScene>& scenes, const kb::Taxonomy& taxono
       } else {
         scene.scene_type = "unknown";
       }
+    }
+    // Broad labels made specific by size and placement, as models are ("lamp" 1.7 m tall).
+    for (CorpusObject& o : scene.objects) {
+      if (o.category.empty()) continue;
+      ShapeFacts facts{o.size_m, o.position_m.z, o.support == SupportKind::Wall,
+                       o.support == SupportKind::Ceiling, scene.scene_type};
+      if (auto specific = shapes.refine(o.category, facts)) o.category = *specific;
     }
   }
 }
@@ -372,6 +380,9 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
   if (!overrides) return overrides.error();
   const WordNet* wordnet = nullptr;
   if (auto wn = WordNet::instance()) wordnet = wn.value();
+  auto loaded_shapes = ShapeRules::load((data_dir / "category_shapes.tsv").string());
+  if (!loaded_shapes) return loaded_shapes.error();
+  const ShapeRules shapes = loaded_shapes->restrictedTo(taxonomy);  // the KB's taxonomy may be smaller
   CategoryMapper mapper(taxonomy, overrides.value(), wordnet);
   LabelMapper label_mapper(std::move(labels).value(), mapper);
 
@@ -383,7 +394,7 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
   std::vector<CorpusScene>& scenes = state.scenes;
   const int scenes_read = static_cast<int>(scenes.size());
   if (kb::Status s = checkNothingLost(summary, options, scenes_read); !s) return s.error();
-  completeScenes(scenes, taxonomy, label_mapper, summary.unmapped_labels);
+  completeScenes(scenes, taxonomy, label_mapper, shapes, summary.unmapped_labels);
   if (options.replicate > 1) {
     const size_t original = scenes.size();
     scenes.reserve(original * options.replicate);
@@ -395,7 +406,9 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
 
   // Phase: mine.
   const auto mine_start = Clock::now();
-  MinedPriors priors = minePriors(scenes);
+  MiningOptions mining;
+  mining.taxonomy = &taxonomy;
+  MinedPriors priors = minePriors(scenes, mining);
   summary.mine_seconds = secondsSince(mine_start);
   summary.scenes = static_cast<int>(scenes.size());
   for (const CorpusScene& s : scenes) summary.objects += static_cast<int>(s.objects.size());
@@ -410,6 +423,7 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
   contents.priors = &priors;
   contents.corpus_inputs = state.provenance;
   contents.carry_models = true;
+  contents.check_counts = &summary.check;
   contents.carry_from = options.kb_path;
   contents.issues = summary.issues;
   contents.issue_stage = "corpus";

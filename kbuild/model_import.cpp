@@ -20,6 +20,7 @@
 #include "kbuild/canonical_frame.h"
 #include "kbuild/catalog_entry.h"
 #include "kbuild/category_mapper.h"
+#include "kbuild/category_shapes.h"
 #include "kbuild/colour_naming.h"
 #include "kbuild/content_hash.h"
 #include "kbuild/file_source.h"
@@ -45,7 +46,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bump when the analysis changes so that cached results are recomputed.
-constexpr const char* kAnalysisVersion = "analysis-1";
+constexpr const char* kAnalysisVersion = "analysis-2";  // 2: colours by UV area, materials by evidence
 
 // The curated tables the import reads from the data folder.
 struct Vocabularies {
@@ -53,6 +54,7 @@ struct Vocabularies {
   std::unordered_map<std::string, std::string> name_overrides;
   ColourVocabulary colours = ColourVocabulary::builtin();
   std::optional<MaterialVocabulary> materials;
+  ShapeRules shapes;
   std::string analysis_key;  // hash of what the analysis depends on besides the model
 };
 
@@ -79,6 +81,10 @@ kb::Result<Vocabularies> loadVocabularies(const std::string& data_dir) {
   auto materials = MaterialVocabulary::load((dir / "materials.tsv").string());
   if (!materials) return materials.error();
   v.materials = std::move(materials).value();
+  auto shapes = ShapeRules::load((dir / "category_shapes.tsv").string());
+  if (!shapes) return shapes.error();
+  if (kb::Status s = shapes->check(v.taxonomy); !s) return s.error();
+  v.shapes = std::move(shapes).value();
 
   ContentHash key;
   key.add(std::string_view(kAnalysisVersion));
@@ -133,7 +139,8 @@ std::string modelId(const CatalogEntry& e) {
 // people hang (pictures, mirrors, wall lamps, switches).
 bool isWallPiece(const CatalogEntry& e, const std::string& category, const kb::Taxonomy& taxonomy) {
   if (e.door_or_window) return true;
-  for (const char* group : {"painting", "picture frame", "mirror", "wall lamp", "light switch",
+  // (Not picture frames: most stand on desks and shelves; a raised flat one is caught below.)
+  for (const char* group : {"painting", "mirror", "wall lamp", "light switch",
                             "electrical fitting", "whiteboard", "radiator", "opening", "curtain",
                             "window blind", "wall cabinet"}) {
     auto resolved = taxonomy.resolve(group);
@@ -144,6 +151,21 @@ bool isWallPiece(const CatalogEntry& e, const std::string& category, const kb::T
   if (lower.rfind("wall ", 0) == 0) return true;
   double largest = std::max({e.width_m, e.height_m});
   return e.elevation_m >= 0.5 && e.depth_m > 0 && e.depth_m <= 0.25 * largest;
+}
+
+// A broad category ("lamp") made specific by the entry's size and elevation (a 1.6 m lamp is
+// a floor lamp). Returns true when a shape rule changed the category.
+bool refineByShape(CategoryMatch& match, const CatalogEntry& e, const Vocabularies& vocab) {
+  ShapeFacts facts;
+  facts.size_m = {e.width_m, e.depth_m, e.height_m};
+  facts.bottom_m = e.elevation_m;
+  facts.on_wall = isWallPiece(e, match.category, vocab.taxonomy);
+  facts.scene_type = e.category;
+  auto specific = vocab.shapes.refine(match.category, facts);
+  if (!specific || *specific == match.category) return false;
+  match.note += "; made specific by its shape: '" + *specific + "'";
+  match.category = *specific;
+  return true;
 }
 
 // Archive members by normalised path (no leading '/'), sorted, with their CRCs: the cheap
@@ -260,10 +282,9 @@ WorkResult analyse(const WorkItem& item, const Vocabularies& vocab, const kb::Ta
   r.surfaces = std::move(surfaces).value();
   r.wall_piece = isWallPiece(e, item.category, taxonomy);
   r.attachment = guessAttachment(r.size_m, r.wall_piece);
-  r.colours = nameColours(mesh, vocab.colours);
-  std::vector<std::string> material_names;
-  for (const Material& m : mesh.materials) material_names.push_back(m.name);
-  r.materials = materialWords(*vocab.materials, e.name, e.tags, material_names);
+  r.colours = nameVisibleColours(mesh, vocab.colours);
+  const bool living = taxonomy.isA(item.category, "plant") || taxonomy.isA(item.category, "food");
+  r.materials = materialWords(*vocab.materials, e.name, e.tags, mesh, living);
 
   const fs::path glb = store_dir / (safeFileName(r.id) + ".glb");
   if (kb::Status s = writeGlb(mesh, glb.string()); !s) return issue(s.error().message);
@@ -402,13 +423,15 @@ void addEntries(std::vector<CatalogEntry>& entries, const ResolvedInput& input, 
       ++in.excluded;
       continue;
     }
+    const bool refined = refineByShape(match, e, vocab);
     if (match.how != CategoryMatch::How::Override && match.how != CategoryMatch::How::Curated) {
       state.summary.notes.push_back({input.path, e.id + " (" + e.name + ")", e.line,
                                      "category '" + match.category + "': " + match.note, false});
     }
     WorkItem item;
     item.category = match.category;
-    item.category_how = howName(match.how);
+    const bool chosen = match.how == CategoryMatch::How::Override || match.how == CategoryMatch::How::Curated;
+    item.category_how = refined && chosen ? "shape" : howName(match.how);
     item.content_hash = entryHash(e, vocab.analysis_key, files.get(), input.is_folder ? nullptr : &members);
     item.entry = std::move(e);
     item.files = files;
@@ -600,12 +623,13 @@ kb::Status checkNothingLost(const ModelImportSummary& summary, const ModelImport
   return kb::fail(message + "\nFix the inputs, or pass --allow-shrink to replace the library anyway.");
 }
 
-KbContents kbContents(std::vector<kb::ModelRecord> models, const ImportState& state, Vocabularies& vocab,
+KbContents kbContents(std::vector<kb::ModelRecord> models, ImportState& state, Vocabularies& vocab,
                       const ModelImportOptions& options, const fs::path& store_dir, const std::string& data_dir) {
   KbContents contents;
   contents.taxonomy = &vocab.taxonomy;
   contents.models = std::move(models);
   contents.inputs = state.provenance;
+  contents.check_counts = &state.summary.check;
   contents.issues = state.summary.issues;
   contents.issues.insert(contents.issues.end(), state.summary.notes.begin(), state.summary.notes.end());
   contents.meta.push_back({"model_store", store_dir.string()});

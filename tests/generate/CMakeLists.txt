@@ -30,6 +30,7 @@ add_executable(generate_tests
   real_kb.cpp
   model_fixture.cpp
   generation_test.cpp
+  model_choice_test.cpp
   ../kb/kb_fixture.cpp
 )
 find_package(TinyGLTF REQUIRED)

@@ -49,7 +49,7 @@ TEST(Constructions, InvertedLocatives) {
   EXPECT_EQ(summary("In the corner stands a plant."),
             R"j({"objects":["1 plant {region=corner}"],"relations":["against_wall(plant)"]})j");
   EXPECT_EQ(summary("In the center of the room is a large rectangular area rug."),
-            R"j({"objects":["1 rug {size=big, mods=rectangular, region=center}"]})j");
+            R"j({"objects":["1 area rug {size=big, mods=rectangular, region=center}"]})j");
 }
 
 TEST(Constructions, RoomRegions) {

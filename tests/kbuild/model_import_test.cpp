@@ -230,7 +230,10 @@ TEST_F(ModelImport, AManifestCategoryTheTaxonomyKnowsIsUsed) {
   ASSERT_TRUE(kb.ok());
   auto lamp = (*kb)->model("folder:x1");
   ASSERT_TRUE(lamp.ok() && lamp->has_value());
-  EXPECT_EQ(lamp->value().category, "lamp");
+  // The manifest's "lamp" is used, and made specific by its shape as a catalog's would be
+  // (data/category_shapes.tsv: a lamp under 1 m tall, not on a wall or ceiling, is a table lamp).
+  EXPECT_EQ(lamp->value().category, "table lamp");
+  EXPECT_EQ(lamp->value().category_how, "shape");
   auto table = (*kb)->model("folder:nan1");
   ASSERT_TRUE(table.ok() && table->has_value()) << "an id that WordNet reads as a person is not excluded";
   EXPECT_EQ(table->value().category, "table");

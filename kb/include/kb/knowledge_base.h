@@ -60,9 +60,9 @@ class KnowledgeBase {
 
   /// One model by id; nullopt when there is none.
   Result<std::optional<ModelRecord>> model(const std::string& id) const;
-  /// Every model, ordered by id.
+  /// Every model, ordered by id, kept-out ones included.
   Result<std::vector<ModelRecord>> models() const;
-  /// Models whose category is `category` or lies below it, ordered by id.
+  /// Models whose category is `category` or lies below it, ordered by id; not kept-out ones.
   Result<std::vector<ModelRecord>> modelsOfCategory(const std::string& category) const;
 
   /// Keyword search over names, tags, categories, colours and materials (FTS5). Words that
@@ -80,7 +80,7 @@ class KnowledgeBase {
   /// line; empty when the KB is sound. Errors: no such file, not a KB of this schema.
   static Result<std::vector<std::string>> checkFile(const std::string& path);
 
-  /// Every category in taxonomy order with its model counts.
+  /// Every category in taxonomy order with its model counts (kept-out models not counted).
   Result<std::vector<CategoryCount>> categoryCounts() const;
   /// Everything the import recorded.
   Result<std::vector<RecordedIssue>> importIssues() const;

@@ -90,6 +90,16 @@ class Priors {
   /// P_support(parent | child): parents are categories or floor, wall, ceiling. With a scene
   /// type, only observations from scenes of that type count (backoff still applies).
   PriorAnswer supportParents(const std::string& child, const std::string& scene_type = "") const;
+  /// P_support(parent | child) from the observations of exactly this category (not its
+  /// subcategories), without any threshold or backoff: what little the corpora say of it.
+  PriorAnswer ownSupportParents(const std::string& child) const;
+  /// Which kinds of `ancestor` the corpora put on `parent`: support observations whose child
+  /// is `ancestor` or below it and whose parent is `parent` (or a category above or below
+  /// it; "floor", "wall", "ceiling" match themselves), counted by the child category exactly
+  /// as observed. With a scene type, only scenes of that type. "Of the computers on the
+  /// floor, which are towers?" No backoff.
+  std::map<std::string, int> kindsOn(const std::string& parent, const std::string& ancestor,
+                                     const std::string& scene_type = "") const;
   /// P_surf_sup(s | child): s in up-exterior, up-interior, vertical, down.
   PriorAnswer supportSurfaces(const std::string& child) const;
   /// P_surf_att(s | child): the child's side that touches its support.
@@ -103,7 +113,10 @@ class Priors {
   CountPrior objectCounts(const std::string& category, const std::string& scene_type) const;
   /// How many children of a category one parent instance carries.
   CountPrior childCounts(const std::string& parent, const std::string& child) const;
-  /// Size distribution from the corpora, else from the model library.
+  /// Size distribution of a category and everything below it: from the corpora with at
+  /// least k objects, backing off to parents but not into a top-level group (whose members
+  /// differ too much in size); else from the model library (the category's own models, then
+  /// its parents'); else from the groups and the root. nullopt when nothing is known.
   std::optional<SizePrior> size(const std::string& category) const;
   /// Categories that occur in the same scenes, most often first.
   PriorAnswer cooccurring(const std::string& category, int limit = 10) const;
