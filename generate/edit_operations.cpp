@@ -333,15 +333,34 @@ kb::Status selectOp(const Operation& op, OperationContext& ctx, EditState& state
   return kb::ok();
 }
 
+kb::Status insertOnce(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
+                      const SceneGeometry& g, bool smaller);
+
+constexpr const char* kNoRoomForNew = "could not find room for the new object without a collision or overhang";
+
+// Inserts; when there is no room for objects of the usual size and the command gave no size,
+// tries small ones once ("add a rug" beside the room's big rug) and says so.
 kb::Status insertOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
                     const SceneGeometry& g) {
+  kb::Status first = insertOnce(op, ctx, state, step, g, false);
+  if (first || first.error().message != kNoRoomForNew) return first;
+  const bool sized = std::all_of(op.targets.begin(), op.targets.end(),
+                                 [](const ObjectSpec& t) { return !t.attributes.size.empty(); });
+  if (sized || !insertOnce(op, ctx, state, step, g, true)) return first;
+  step.messages.push_back("there was no room for one of the usual size, so it is a small one");
+  return kb::ok();
+}
+
+kb::Status insertOnce(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
+                      const SceneGeometry& g, bool smaller) {
   auto base = planFromScene(state.scene, ctx.kb);
   if (!base) return base.error();
   std::map<std::string, std::vector<int>> made;  // parse id -> plan indices
   std::map<std::string, std::string> parent_hint;
   ScenePlan plan = std::move(base).value();
-  for (const ObjectSpec& target : op.targets) {
+  for (ObjectSpec target : op.targets) {
     const int n = std::max(1, target.count.n);
+    if (smaller && target.attributes.size.empty()) target.attributes.size = "small";
     std::string hint;
     std::optional<NewPlacement> where;
     if (!op.support.empty()) {
@@ -421,8 +440,7 @@ kb::Status insertOp(const Operation& op, OperationContext& ctx, EditState& state
     }
     if (held == total) break;
   }
-  if (!best)
-    return kb::fail("could not find room for the new object without a collision or overhang");
+  if (!best) return kb::fail(kNoRoomForNew);
   std::vector<std::string> added;
   for (auto& [spec_id, indices] : made) {
     std::vector<std::string> ids;

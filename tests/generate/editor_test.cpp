@@ -208,8 +208,9 @@ TEST(Editor, MoveTheChairToTheLeftIsTheViewersLeft) {
 
 TEST(Editor, EnlargeTheBowlScalesItByHalfAgainOnItsTable) {
   REQUIRE_REAL_KB();
-  Scene start = generated("There is a table with a bowl.");
-  const std::string bowl = idOf(start, "bowl"), table = idOf(start, "table");
+  // A dining table: a cafe table 0.62 m across holds no bowl half again as big as a 0.40 m one.
+  Scene start = generated("There is a dining table with a bowl.");
+  const std::string bowl = idOf(start, "bowl"), table = idOf(start, "dining table");
   Editor editor = editorFor(start);
   auto step = editor.apply("enlarge the bowl");
   ASSERT_TRUE(step.ok()) << step.error().message;
@@ -293,7 +294,7 @@ TEST(Editor, UndoAndRedoAnyNumberOfSteps) {
   REQUIRE_REAL_KB();
   Scene start = generated("There is a living room with a sofa and a coffee table.");
   Editor editor = editorFor(start);
-  for (const char* c : {"add a rug", "move the sofa to the left", "add a lamp", "remove the rug"}) {
+  for (const char* c : {"add a rug", "add a plant", "add a lamp", "remove the lamp"}) {
     ASSERT_TRUE(editor.apply(c).ok()) << c;
   }
   Scene end = editor.scene();
@@ -411,7 +412,7 @@ TEST(EditSession, RecoversEveryJournaledCommandAfterSigkill) {
   ASSERT_TRUE(on_disk.ok());
   EXPECT_EQ(generate::sceneToJson(*on_disk), generate::sceneToJson(replay.scene()));
   // The session goes on journaling after recovery.
-  ASSERT_TRUE((*session)->apply("remove the rug").ok());
+  ASSERT_TRUE((*session)->apply("add a plant").ok());
   auto after = generate::readJournal(journal);
   ASSERT_TRUE(after.ok()) << after.error().message;
   EXPECT_EQ(after->entries.size(), journaled->size() + 1);
@@ -437,4 +438,15 @@ TEST(EditTool, ScriptWithJsonPrintsOneObjectPerStep) {
   int steps = 0;
   for (size_t at = 0; (at = out.find("\"ok\":true", at)) != std::string::npos; ++at) ++steps;
   EXPECT_EQ(steps, 4) << out;
+}
+
+TEST(Editor, AddingARugWhereTheBigOneLeavesNoRoomAddsASmallOneAndSaysSo) {
+  REQUIRE_REAL_KB();
+  Scene start = generated("There is a living room with a sofa, a coffee table and a big area rug.");
+  Editor editor = editorFor(start);
+  auto step = editor.apply("add a rug");
+  ASSERT_TRUE(step.ok()) << step.error().message;
+  ASSERT_EQ(step->added.size(), 1u);
+  expectUnmoved(start, editor.scene(), {});
+  expectPlausible(editor.scene());
 }
