@@ -185,8 +185,18 @@ class Inferrer {
         beside_hung = true;
         continue;
       }
-      self.support = ref.support;
-      self.parent = ref.parent;
+      // A sofa in front of the television on its stand stands where the stand stands: up the
+      // reference's support chain to the first support the object fits on.
+      int base = c.b;
+      for (size_t steps = 0; steps < plan_.objects.size(); ++steps) {
+        const PlannedObject& b = plan_.objects[base];
+        if (b.support != PlannedSupport::Object || b.parent < 0 ||
+            smallerThan(self.category, plan_.objects[b.parent].category))
+          break;
+        base = b.parent;
+      }
+      self.support = plan_.objects[base].support;
+      self.parent = plan_.objects[base].parent;
       self.support_stated = true;
       return;
     }
@@ -330,6 +340,17 @@ class Inferrer {
 
   // The child fits its parent: a typical child's footprint is not larger than a typical
   // parent's (no sink on a pan), from the mean extents of their size priors.
+  // A typical child's footprint well inside a typical parent's (a cup on a table, not a coffee
+  // table on a tv stand), for sharing a neighbour's support.
+  bool smallerThan(const std::string& child, const std::string& parent) const {
+    if (!priors_) return true;
+    auto c = priors_->size(child), p = priors_->size(parent);
+    if (!c || !p) return true;
+    const double c_long = std::max(c->width_m, c->depth_m), c_short = std::min(c->width_m, c->depth_m);
+    const double p_long = std::max(p->width_m, p->depth_m), p_short = std::min(p->width_m, p->depth_m);
+    return c_long <= 0.8 * p_long && c_short <= 0.8 * p_short;
+  }
+
   bool fitsOn(const std::string& child, const std::string& parent) const {
     if (!priors_) return true;
     auto c = priors_->size(child), p = priors_->size(parent);

@@ -1,6 +1,8 @@
 // Where inferred supports come from, on the real KB (real_kb.h): a door or window is in a wall
 // even when the KB has seen none in that scene type, an object beside a window stands on the
-// floor while a picture beside it hangs, and no object of the text disappears without a word.
+// floor while a picture beside it hangs, an object beside another shares its support only when
+// it is small enough for it (a cup by the plate on the table, not a sofa on the tv stand), and
+// no object of the text disappears without a word.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -60,6 +62,30 @@ TEST(SupportInference, APictureBesideTheWindowHangsOnTheWallToo) {
   auto support = supportByCategory(generateFrom("A picture next to the window."));
   EXPECT_EQ(support["window"], "wall");
   EXPECT_EQ(support["painting"], "wall");
+}
+
+TEST(SupportInference, ASofaInFrontOfTheTvStandsOnTheFloorNotOnTheTvStand) {
+  REQUIRE_REAL_KB();
+  const std::string text = "a sofa in front of the tv";
+  auto parsed = realKb().parser->parse(text);
+  ASSERT_TRUE(parsed.ok());
+  for (long long seed : {1, 2, 3}) {
+    generate::GenerateOptions options;
+    options.seed = seed;
+    auto scene = generate::generateScene(*parsed, text, *realKb().kb, options);
+    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    EXPECT_EQ(supportByCategory(*scene)["sofa"], "floor") << "seed " << seed;
+  }
+}
+
+TEST(SupportInference, ACupNextToThePlateOnTheTableIsOnTheTableToo) {
+  REQUIRE_REAL_KB();
+  auto scene = generateFrom("A cup next to the plate on the table.");
+  for (const auto& o : scene.objects) {
+    if (o.category == "cup") {
+      EXPECT_EQ(o.support_parent.rfind("table", 0), 0u) << o.support_parent;
+    }
+  }
 }
 
 TEST(SupportInference, EveryObjectOfTheTextIsInTheSceneOrNamedInAWarning) {
