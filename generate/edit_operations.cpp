@@ -2,9 +2,14 @@
 #include "generate/edit_operations.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <set>
 
+#include "generate/appearance.h"
 #include "generate/camera.h"
 #include "generate/inference.h"
 #include "generate/layout.h"
@@ -134,6 +139,9 @@ kb::Result<Laid> runLayout(const Scene& before, const ScenePlan& plan, Operation
   for (SceneObject& o : out.scene.objects) {
     if (const SceneObject* old = before.find(o.id)) {
       o.attributes = old->attributes;
+      o.tint_colour = old->tint_colour;
+      o.tint_rgb = old->tint_rgb;
+      o.tint_material = old->tint_material;
       o.label = old->label;
       o.has_front = old->has_front;
     }
@@ -196,10 +204,19 @@ int goalsHeld(const Operation& op, OperationContext& ctx, const Scene& scene, in
   return held;
 }
 
-/// A new planned object for a spec: support by the KB's priors (a one-object inference) and a
-/// model honouring its attributes.
+/// Where a new object will go, when the command already says: its support, and for an object
+/// parent that parent's category. The model is chosen for it (a lamp replacing a bowl on a
+/// table is a table lamp, not a pendant).
+struct NewPlacement {
+  PlannedSupport support = PlannedSupport::Floor;
+  std::string parent_category;
+};
+
+/// A new planned object for a spec: support by the KB's priors (a one-object inference) unless
+/// `where` gives it, and a model honouring its attributes and that support.
 kb::Result<PlannedObject> newObject(const ObjectSpec& spec, const Scene& scene,
-                                    OperationContext& ctx, std::string* inferred_parent_category) {
+                                    OperationContext& ctx, std::string* inferred_parent_category,
+                                    const std::optional<NewPlacement>& where = std::nullopt) {
   SceneTemplate t;
   t.scene_type = scene.scene_type;
   ObjectSpec one = spec;
@@ -210,6 +227,23 @@ kb::Result<PlannedObject> newObject(const ObjectSpec& spec, const Scene& scene,
   inference.condition = Condition::Full;
   auto plan = inferPlan(t, ctx.kb, inference, ctx.rng);
   if (!plan) return plan.error();
+  if (where) {
+    for (size_t k = 0; k < plan->objects.size(); ++k) {
+      PlannedObject& o = plan->objects[k];
+      if (o.spec_id != spec.id) continue;
+      o.support = where->support;
+      o.parent = -1;
+      if (where->support == PlannedSupport::Object) {
+        PlannedObject parent;
+        parent.category = where->parent_category;
+        parent.word = where->parent_category;
+        parent.inferred = true;
+        plan->objects.push_back(parent);
+        plan->objects[k].parent = static_cast<int>(plan->objects.size()) - 1;
+      }
+      break;
+    }
+  }
   if (kb::Status s = selectModels(plan.value(), ctx.kb, ModelSelectionOptions{}, ctx.rng); !s)
     return s.error();
   for (const PlannedObject& o : plan->objects) {
@@ -261,7 +295,7 @@ std::vector<std::string> colliders(const Scene& scene, const SceneGeometry& g,
   const std::vector<std::string> below = descendants(scene, self);
   for (const BoxObject& o : g.objects) {
     if (o.id == self || contains(below, o.id) || restsOn(scene, self, o.id)) continue;
-    if (!boxesCollide(box, o.box)) continue;
+    if (!boxesCollide(box, o.box, kPlacementShrink_m)) continue;
     if (auto low = lowestRaisedSurface(o); low && fitsBeneath(box, o.box, *low)) continue;
     out.push_back(o.id);
   }
@@ -299,17 +333,40 @@ kb::Status selectOp(const Operation& op, OperationContext& ctx, EditState& state
   return kb::ok();
 }
 
+kb::Status insertOnce(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
+                      const SceneGeometry& g, bool smaller);
+
+constexpr const char* kNoRoomForNew = "could not find room for the new object without a collision or overhang";
+
+// Inserts; when there is no room for objects of the usual size and the command gave no size,
+// tries small ones once ("add a rug" beside the room's big rug) and says so.
 kb::Status insertOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
                     const SceneGeometry& g) {
+  kb::Status first = insertOnce(op, ctx, state, step, g, false);
+  if (first || first.error().message != kNoRoomForNew) return first;
+  const bool sized = std::all_of(op.targets.begin(), op.targets.end(),
+                                 [](const ObjectSpec& t) { return !t.attributes.size.empty(); });
+  if (sized || !insertOnce(op, ctx, state, step, g, true)) return first;
+  step.messages.push_back("there was no room for one of the usual size, so it is a small one");
+  return kb::ok();
+}
+
+kb::Status insertOnce(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
+                      const SceneGeometry& g, bool smaller) {
   auto base = planFromScene(state.scene, ctx.kb);
   if (!base) return base.error();
   std::map<std::string, std::vector<int>> made;  // parse id -> plan indices
   std::map<std::string, std::string> parent_hint;
   ScenePlan plan = std::move(base).value();
-  for (const ObjectSpec& target : op.targets) {
+  for (ObjectSpec target : op.targets) {
     const int n = std::max(1, target.count.n);
+    if (smaller && target.attributes.size.empty()) target.attributes.size = "small";
     std::string hint;
-    auto o = newObject(target, state.scene, ctx, &hint);
+    std::optional<NewPlacement> where;
+    if (!op.support.empty()) {
+      if (const SceneObject* on = state.scene.find(op.support)) where = NewPlacement{PlannedSupport::Object, on->category};
+    }
+    auto o = newObject(target, state.scene, ctx, &hint, where);
     if (!o) return o.error();
     for (int k = 0; k < n; ++k) {
       made[target.id].push_back(static_cast<int>(plan.objects.size()));
@@ -383,8 +440,7 @@ kb::Status insertOp(const Operation& op, OperationContext& ctx, EditState& state
     }
     if (held == total) break;
   }
-  if (!best)
-    return kb::fail("could not find room for the new object without a collision or overhang");
+  if (!best) return kb::fail(kNoRoomForNew);
   std::vector<std::string> added;
   for (auto& [spec_id, indices] : made) {
     std::vector<std::string> ids;
@@ -436,7 +492,12 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
     ScenePlan plan = std::move(base).value();
     std::map<std::string, int> index = planIndex(plan);
     const int i = index.at(old_id);
-    auto made = newObject(*op.replacement, state.scene, ctx, nullptr);
+    const PlannedObject& replaced = plan.objects[i];
+    NewPlacement where{replaced.support, ""};
+    if (replaced.support == PlannedSupport::Object && replaced.parent >= 0) {
+      where.parent_category = plan.objects[replaced.parent].category;
+    }
+    auto made = newObject(*op.replacement, state.scene, ctx, nullptr, where);
     if (!made) return made.error();
     PlannedObject& o = plan.objects[i];
     const kb::OrientedBox old_box = *o.fixed;
@@ -728,6 +789,28 @@ kb::Status moveOp(const Operation& op, OperationContext& ctx, EditState& state, 
   return kb::ok();
 }
 
+// Per-axis factors of a scale command. "bigger", "smaller", "twice as big" keep the height
+// of a category whose height serves a use (a table stays 0.75 m tall, a bed's mattress at
+// sitting height); "taller", "higher", "shorter", "lower" change only the height, "wider",
+// "longer", "narrower" only the footprint.
+kb::Vec3 scaleFactors(const Operation& op, const SceneObject& o, const kb::Taxonomy& taxonomy) {
+  std::string text = op.text;
+  for (char& ch : text) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  auto says = [&](std::initializer_list<const char*> words) {
+    for (const char* w : words) {
+      if (text.find(w) != std::string::npos) return true;
+    }
+    return false;
+  };
+  const double k = op.factor;
+  const bool height = says({"taller", "higher", "shorter", "lower", "as tall", "as high"});
+  const bool footprint = says({"wider", "longer", "narrower", "as wide", "as long"});
+  if (height && !footprint) return {1, 1, k};
+  if (footprint && !height) return {k, k, 1};
+  if (!height && functionalHeight(o.category, taxonomy)) return {k, k, 1};
+  return {k, k, k};
+}
+
 kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
                    const SceneGeometry& g) {
   if (!(op.factor > 0.05 && op.factor < 20))
@@ -738,12 +821,13 @@ kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state,
     Scene scaled = state.scene;
     SceneObject* o = scaled.find(id);
     const kb::OrientedBox old_box = o->box();
-    o->size_m = o->size_m * op.factor;
-    o->scale *= op.factor;
+    const kb::Vec3 f = scaleFactors(op, *o, ctx.kb.taxonomy());
+    o->size_m = {o->size_m.x * f.x, o->size_m.y * f.y, o->size_m.z * f.z};
+    o->scale *= std::cbrt(f.x * f.y * f.z);
     // Children keep their horizontal offsets and rise or sink with the surface they are on.
     for (const std::string& d : descendants(scaled, id)) {
       SceneObject* c = scaled.find(d);
-      c->position_m.z = old_box.bottom() + (c->position_m.z - old_box.bottom()) * op.factor;
+      c->position_m.z = old_box.bottom() + (c->position_m.z - old_box.bottom()) * f.z;
     }
     // Phase: an enlarged object that now pokes through a wall is pushed back in (with what
     // it carries) before anything else is considered.
@@ -845,6 +929,187 @@ kb::Status applyOperation(const Operation& operation, OperationContext& context,
       return scaleOp(operation, context, state, step, g);
   }
   return kb::fail("unknown operation");
+}
+
+// --- Direct placement (the studio's drag and rotate handle) ------------------------------------
+
+std::string placementCommand(const Placement& placement) {
+  char numbers[96];
+  std::snprintf(numbers, sizeof numbers, " %.4f %.4f %.4f", placement.x_m, placement.y_m,
+                placement.yaw_rad);
+  return "@place " + placement.id + numbers;
+}
+
+std::optional<kb::Result<Placement>> parsePlacementCommand(const std::string& command) {
+  size_t b = 0;
+  while (b < command.size() && std::isspace(static_cast<unsigned char>(command[b]))) ++b;
+  if (command.compare(b, 6, "@place") != 0) return std::nullopt;
+  if (command.size() > b + 6 && !std::isspace(static_cast<unsigned char>(command[b + 6])))
+    return std::nullopt;
+  std::vector<std::string> words;
+  std::string word;
+  for (size_t i = b + 6; i <= command.size(); ++i) {
+    if (i == command.size() || std::isspace(static_cast<unsigned char>(command[i]))) {
+      if (!word.empty()) words.push_back(word);
+      word.clear();
+    } else {
+      word += command[i];
+    }
+  }
+  const char* usage = "@place takes an object id, x and y in metres and a yaw in radians";
+  if (words.size() != 4) return kb::Result<Placement>(kb::fail(usage));
+  Placement p;
+  p.id = words[0];
+  double* fields[] = {&p.x_m, &p.y_m, &p.yaw_rad};
+  for (int i = 0; i < 3; ++i) {
+    const std::string& w = words[static_cast<size_t>(i) + 1];
+    char* end = nullptr;
+    const double v = std::strtod(w.c_str(), &end);
+    if (end == w.c_str() || *end != '\0' || !std::isfinite(v) || std::abs(v) > 1e4)
+      return kb::Result<Placement>(kb::fail(std::string(usage) + "; '" + w + "' is not one"));
+    *fields[i] = v;
+  }
+  return kb::Result<Placement>(p);
+}
+
+std::string selectionCommand(const std::vector<std::string>& ids) {
+  std::string out = "@select";
+  for (const std::string& id : ids) out += " " + id;
+  return out;
+}
+
+std::optional<std::vector<std::string>> parseSelectionCommand(const std::string& command) {
+  size_t b = 0;
+  while (b < command.size() && std::isspace(static_cast<unsigned char>(command[b]))) ++b;
+  if (command.compare(b, 7, "@select") != 0) return std::nullopt;
+  if (command.size() > b + 7 && !std::isspace(static_cast<unsigned char>(command[b + 7]))) return std::nullopt;
+  std::vector<std::string> ids;
+  std::string word;
+  for (size_t i = b + 7; i <= command.size(); ++i) {
+    if (i == command.size() || std::isspace(static_cast<unsigned char>(command[i]))) {
+      if (!word.empty()) ids.push_back(word);
+      word.clear();
+    } else {
+      word += command[i];
+    }
+  }
+  return ids;
+}
+
+namespace {
+
+struct ChosenSupport {
+  std::string parent = "floor";
+  int surface = -1;
+  double z_m = 0;
+  kb::Polygon2 outline;  ///< What the footprint must stay over (the room for the floor).
+};
+
+// The support under (x, y) for object `id` (see placeObject).
+ChosenSupport supportUnder(const Scene& scene, const SceneGeometry& g, const SceneObject& o,
+                           kb::Vec2 at) {
+  ChosenSupport floor;
+  floor.outline = scene.room.polygon;
+  if (o.support_parent == "floor") return floor;
+  const std::vector<std::string> below = descendants(scene, o.id);
+  std::optional<ChosenSupport> best;
+  bool best_is_parent = false;
+  for (const BoxObject& b : g.objects) {
+    if (b.id == o.id || contains(below, b.id)) continue;
+    const bool is_parent = b.id == o.support_parent;
+    // An object without analysed surfaces (a stand-in box) offers its top.
+    std::vector<SupportLevel> top;
+    if (b.surfaces.empty()) {
+      const auto f = b.box.footprint();
+      top.push_back(SupportLevel{b.box.top(), std::vector<kb::Vec2>(f.begin(), f.end()), false});
+    }
+    const std::vector<SupportLevel>& levels = b.surfaces.empty() ? top : b.surfaces;
+    for (size_t s = 0; s < levels.size(); ++s) {
+      const SupportLevel& level = levels[s];
+      if (level.interior && !is_parent) continue;
+      if (level.polygon.size() < 3 || !polygonContains(level.polygon, at)) continue;
+      // The parent's surfaces first (the one it is on before the others), then the highest.
+      const int index = b.surfaces.empty() ? -1 : static_cast<int>(s);
+      const bool current = is_parent && index == o.support_surface;
+      const bool better = !best || (is_parent && !best_is_parent) ||
+                          (is_parent == best_is_parent && (current || level.z_m > best->z_m));
+      if (!better) continue;
+      best = ChosenSupport{b.id, index, level.z_m,
+                           kb::Polygon2(level.polygon.begin(), level.polygon.end())};
+      best_is_parent = is_parent;
+      if (current) return *best;
+    }
+  }
+  return best ? *best : floor;
+}
+
+std::string metres(double x, double y) {
+  char text[64];
+  std::snprintf(text, sizeof text, "(%.2f, %.2f)", x, y);
+  return text;
+}
+
+}  // namespace
+
+kb::Status placeObject(const Placement& placement, const kb::KnowledgeBase& kb, EditState& state,
+                       EditStep& step) {
+  SceneObject* o = state.scene.find(placement.id);
+  if (!o) return kb::fail("there is no object '" + placement.id + "' in the scene");
+  if (o->support_parent == "wall" || o->support_parent == "ceiling") {
+    return kb::fail(o->id + " hangs on the " + o->support_parent +
+                    "; say where to put it (\"move the " + o->category + " to ...\")");
+  }
+  auto geometry = sceneGeometry(state.scene, &kb);
+  if (!geometry) return geometry.error();
+  const SceneGeometry& g = *geometry;
+  const std::string old_parent = o->support_parent;
+  const kb::OrientedBox old_box = o->box();
+  const ChosenSupport support = supportUnder(state.scene, g, *o, {placement.x_m, placement.y_m});
+
+  kb::OrientedBox box = old_box;
+  box.bottom_centre = {placement.x_m, placement.y_m, support.z_m};
+  box.yaw_rad = placement.yaw_rad;
+  if (!insideRoom(box, state.scene.room)) return kb::fail(o->id + " would leave the room there");
+  if (support.parent != "floor" && footprintShareOutside(box, support.outline) > 0.1)
+    return kb::fail(o->id + " would hang over the edge of " + support.parent);
+
+  // Phase: move it with what rests on it, then look for collisions of all of them.
+  o->position_m = box.bottom_centre;
+  o->yaw_rad = placement.yaw_rad;
+  o->support_parent = support.parent;
+  o->support_surface = support.surface;
+  carryChildren(state.scene, placement.id, old_box);
+  auto moved = sceneGeometry(state.scene, &kb);
+  if (!moved) return moved.error();
+  std::vector<std::string> group = descendants(state.scene, placement.id);
+  group.insert(group.begin(), placement.id);
+  for (const std::string& id : group) {
+    const SceneObject* m = state.scene.find(id);
+    std::vector<std::string> hit = colliders(state.scene, *moved, id, m->box());
+    std::erase_if(hit, [&](const std::string& h) { return contains(group, h); });
+    if (!hit.empty()) {
+      return kb::fail((id == placement.id ? id : id + " (on " + placement.id + ")") +
+                      " would collide with " + joinIds(hit));
+    }
+  }
+
+  // Phase: say what was done.
+  const double turned =
+      std::remainder(placement.yaw_rad - old_box.yaw_rad, 2 * 3.14159265358979323846);
+  std::string message = "moved " + placement.id + " to " + metres(placement.x_m, placement.y_m);
+  if (support.parent != old_parent)
+    message += ", from " + old_parent + " onto " + (support.parent == "floor" ? "the floor" : support.parent);
+  else if (support.parent != "floor")
+    message += " on " + support.parent;
+  if (std::abs(turned) > 1e-4) {
+    char degrees[48];
+    std::snprintf(degrees, sizeof degrees, ", turned %+.0f degrees", turned * 180 / 3.14159265358979323846);
+    message += degrees;
+  }
+  if (group.size() > 1) message += "; " + joinIds({group.begin() + 1, group.end()}) + " moved with it";
+  step.messages.push_back(message);
+  state.selection = {placement.id};
+  return kb::ok();
 }
 
 }  // namespace generate

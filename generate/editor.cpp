@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "generate/count_limits.h"
 #include "generate/edit_operations.h"
 #include "generate/layout.h"
 #include "generate/metrics.h"
@@ -80,6 +81,29 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
   const std::string word = trimmedLower(command);
   if (word == "undo") return undo();
   if (word == "redo") return redo();
+  if (auto ids = parseSelectionCommand(command)) {
+    // A click: the selection only, not an undoable step (edit_operations.h).
+    for (const std::string& id : *ids) {
+      if (!state_.scene.find(id)) return kb::fail("there is no object '" + id + "' in the scene");
+    }
+    EditStep step;
+    step.command = command;
+    state_.selection = *ids;
+    step.selection = *ids;
+    std::string list;
+    for (const std::string& id : *ids) list += (list.empty() ? "" : ", ") + id;
+    step.messages.push_back(ids->empty() ? "selection cleared" : "selected " + list);
+    return step;
+  }
+  if (auto placement = parsePlacementCommand(command)) {
+    if (!*placement) return placement->error();
+    EditState next = state_;
+    EditStep step;
+    step.command = command;
+    if (kb::Status s = placeObject(**placement, kb_, next, step); !s)
+      return kb::fail(s.error().message + "; nothing changed");
+    return commit(std::move(next), std::move(step));
+  }
   auto parsed = parser_.parse(command);
   if (!parsed) return parsed.error();
   if (!parsed->isCommand()) {
@@ -92,6 +116,10 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
     std::string message = "did not understand '" + w.word + "'";
     if (!w.suggestions.empty()) message += "; did you mean " + w.suggestions.front() + "?";
     return kb::fail(message + "; nothing changed");
+  }
+  if (kb::Status s = checkCounts(*parsed, command, static_cast<int>(state_.scene.objects.size()));
+      !s) {
+    return kb::fail(s.error().message + "; nothing changed");
   }
   // Phase: operations in order on a copy; the first failure discards the copy.
   EditState next = state_;
@@ -108,6 +136,11 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
       return kb::fail(s.error().message + what + "; nothing changed");
     }
   }
+  return commit(std::move(next), std::move(step));
+}
+
+kb::Result<EditStep> Editor::commit(EditState next, EditStep step) {
+  const std::string command = step.command;
   // Phase: the safety net. No command may leave more objects colliding, floating or outside
   // the room than there were.
   auto before_bad = implausible(state_.scene, kb_), after_bad = implausible(next.scene, kb_);
@@ -122,10 +155,37 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
   next.scene.provenance.commands.push_back(command);
   step.selection = next.selection;
   undo_.push_back(std::move(state_));
+  rolled_redo_ = std::move(redo_);
   redo_.clear();
   state_ = std::move(next);
   ++steps_;
+  last_ = LastChange::Command;
   return step;
+}
+
+void Editor::rollback() {
+  switch (last_) {
+    case LastChange::None:
+      return;
+    case LastChange::Command:
+      state_ = std::move(undo_.back());
+      undo_.pop_back();
+      redo_ = std::move(rolled_redo_);
+      break;
+    case LastChange::Undo:
+      undo_.push_back(std::move(state_));
+      state_ = std::move(redo_.back());
+      redo_.pop_back();
+      break;
+    case LastChange::Redo:
+      redo_.push_back(std::move(state_));
+      state_ = std::move(undo_.back());
+      undo_.pop_back();
+      break;
+  }
+  rolled_redo_.clear();
+  --steps_;
+  last_ = LastChange::None;
 }
 
 kb::Result<EditStep> Editor::undo() {
@@ -139,6 +199,7 @@ kb::Result<EditStep> Editor::undo() {
   undo_.pop_back();
   step.selection = state_.selection;
   ++steps_;
+  last_ = LastChange::Undo;
   return step;
 }
 
@@ -153,6 +214,7 @@ kb::Result<EditStep> Editor::redo() {
   step.messages.push_back("redid \"" + state_.scene.provenance.commands.back() + "\"");
   step.selection = state_.selection;
   ++steps_;
+  last_ = LastChange::Redo;
   return step;
 }
 
@@ -166,7 +228,7 @@ std::string editStepJson(const EditStep& step) {
   j["changed"] = step.changed;
   j["selection"] = step.selection;
   j["camera_changed"] = step.camera_changed;
-  return j.dump();
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string editErrorJson(const std::string& command, const std::string& error) {
@@ -174,7 +236,7 @@ std::string editErrorJson(const std::string& command, const std::string& error) 
   j["ok"] = false;
   j["command"] = command;
   j["error"] = error;
-  return j.dump();
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace generate

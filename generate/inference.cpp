@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
+#include <optional>
 #include <set>
 
 #include "kb/priors.h"
@@ -15,8 +17,31 @@ namespace {
 
 bool isPlacementSupport(Relation r) { return r == Relation::On || r == Relation::Inside; }
 
-/// Parents the support prior gives a child less often than this are not drawn.
-constexpr double kMinParentShare = 0.05;
+// Parents the support prior gives under this share are odd (a mouse on a keyboard) and are
+// never sampled; walls and ceilings need the share the metrics ask of wall pieces.
+constexpr double kMinParentShare = 0.01;
+constexpr double kMinHangingShare = 0.2;
+
+// A category that can be a support: it has models, and it is a kind of thing rather than an
+// inner node of the taxonomy ("computer peripheral" is no object on a desk): either a leaf,
+// or some model is of exactly this category. Remembered per KB and category.
+bool realCategory(const std::string& category, const kb::KnowledgeBase& kb) {
+  static std::mutex mutex;
+  static std::map<std::pair<const kb::KnowledgeBase*, std::string>, bool> known;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto key = std::make_pair(&kb, category);
+  if (auto it = known.find(key); it != known.end()) return it->second;
+  bool real = false;
+  if (kb.taxonomy().contains(category)) {
+    auto models = kb.modelsOfCategory(category);
+    if (models && !models->empty()) {
+      real = kb.taxonomy().children(category).empty();
+      for (const kb::ModelRecord& m : *models) real = real || m.category == category;
+    }
+  }
+  return known[key] = real;
+}
+
 
 bool isA(const kb::KnowledgeBase& kb, const std::string& category, const char* group) {
   return kb.taxonomy().contains(group) && kb.taxonomy().isA(category, group);
@@ -27,9 +52,9 @@ bool floorOnly(const kb::KnowledgeBase& kb, const std::string& category) {
   return isA(kb, category, "rug") || isA(kb, category, "fireplace") || isA(kb, category, "door");
 }
 
-
 // The scene type under which the objects are most likely, from P_occ; "unknown" without data.
-std::string likeliestSceneType(const std::vector<PlannedObject>& objects, const kb::Priors& priors) {
+std::string likeliestSceneType(const std::vector<PlannedObject>& objects,
+                               const kb::Priors& priors) {
   std::map<std::string, double> score;
   for (const kb::SceneTypeCount& t : priors.sceneTypes()) {
     if (t.name != "unknown") score[t.name] = 0;
@@ -55,6 +80,94 @@ std::string likeliestSceneType(const std::vector<PlannedObject>& objects, const 
   return objects.empty() ? std::string("unknown") : best;
 }
 
+// How many more than its lower bound to make of an object counted "some", "a stack of",
+// "full of": from how many such children one parent of the stated support category carries
+// (a bookcase full of books), else from how many a scene of the type holds, else the default.
+int atLeastExtra(const ObjectSpec& spec, const SceneTemplate& scene_template,
+                 const kb::Priors* priors, const InferenceOptions& options) {
+  const int n = std::max(1, spec.count.n);
+  int extra = options.at_least_default_extra;
+  if (priors) {
+    for (const Constraint& c : scene_template.constraints) {
+      if (c.a != spec.id || !isPlacementSupport(c.relation)) continue;
+      const ObjectSpec* parent = scene_template.find(c.b);
+      if (!parent) continue;
+      // Over the parents that carry any: the zeros say how often, not how many.
+      const kb::CountPrior children = priors->childCounts(parent->category, spec.category);
+      double sum = 0, parents = 0;
+      for (const auto& [count, seen] : children.histogram) {
+        if (count <= 0) continue;
+        sum += static_cast<double>(count) * seen;
+        parents += seen;
+      }
+      if (children.backoff.level <= 1 && parents > 0)
+        return std::clamp(static_cast<int>(std::lround(sum / parents)) - n, 0, 8);
+    }
+    if (!scene_template.scene_type.empty()) {
+      kb::CountPrior c = priors->objectCounts(spec.category, scene_template.scene_type);
+      if (c.backoff.observations > 0)
+        extra = std::max(0, static_cast<int>(std::lround(c.mean)) - n);
+    }
+  }
+  return std::min(extra, 4);
+}
+
+// The objects of a room the text names without its contents ("a cozy bedroom"): what at least
+// furnish_occurrence of the KB's scenes of the type hold, with their most common count.
+void furnish(ScenePlan& plan, const kb::Priors& priors, const InferenceOptions& options) {
+  std::string type = plan.scene_type;
+  int scenes = 0;
+  for (const kb::SceneTypeCount& t : priors.sceneTypes()) {
+    if (t.name == type) scenes = t.scenes;
+  }
+  std::string why;
+  if (scenes == 0) {
+    // No scene of the type: the nearest kind of room, else the living room, else the type
+    // with most scenes.
+    static const std::map<std::string, std::string> kNearest = {
+        {"conference room", "office"}, {"classroom", "office"}, {"laundry room", "bathroom"}};
+    const auto nearest = kNearest.find(type);
+    const std::string preferred = nearest != kNearest.end() ? nearest->second : "living room";
+    std::optional<kb::SceneTypeCount> fallback;
+    for (const kb::SceneTypeCount& t : priors.sceneTypes()) {
+      if (t.name == "unknown") continue;
+      if (!fallback || t.name == preferred ||
+          (fallback->name != preferred && t.scenes > fallback->scenes))
+        fallback = t;
+    }
+    if (!fallback) return;
+    why = type == "room" ? "no room type is named, so it is furnished as a " + fallback->name + ": "
+                         : "the KB has no " + type + " scenes, so it is furnished as a " +
+                               fallback->name + ": ";
+    type = fallback->name;
+    scenes = fallback->scenes;
+  }
+  std::string chosen;
+  int added = 0;
+  for (const kb::WeightedItem& item : priors.occurrence(type).items) {
+    if (item.probability < options.furnish_occurrence || added >= options.furnish_max) break;
+    const kb::CountPrior count = priors.objectCounts(item.name, type);
+    const int n = count.backoff.level == 0 ? std::clamp(count.most_common, 1, 4) : 1;
+    for (int k = 0; k < n; ++k) {
+      PlannedObject o;
+      o.category = item.name;
+      o.word = item.name;
+      o.inferred = true;
+      plan.objects.push_back(o);
+    }
+    chosen += (chosen.empty() ? "" : ", ") + (n > 1 ? std::to_string(n) + " " : "") + item.name +
+              " (" + std::to_string(static_cast<int>(std::lround(100 * item.probability))) + "%)";
+    ++added;
+  }
+  if (added == 0) return;
+  plan.warnings.push_back(
+      "the text names a " + plan.scene_type + " and nothing in it; " + why + "furnished with " +
+      chosen + ": the categories in at least " +
+      std::to_string(static_cast<int>(std::lround(100 * options.furnish_occurrence))) +
+      "% of the KB's " + std::to_string(scenes) + " " + type +
+      " scenes, each with its most common count");
+}
+
 class Inferrer {
  public:
   Inferrer(const kb::KnowledgeBase& kb, const kb::Priors* priors, const InferenceOptions& options,
@@ -63,10 +176,10 @@ class Inferrer {
 
   // Gives object i a support parent, adding parents that are missing.
   void inferSupport(int i, int depth) {
-    PlannedObject& o = plan_.objects[i];
-    if (o.support_stated) return;
+    if (plan_.objects[i].support_stated) return;
     // An object placed beside another ("a plant to the right of the sofa", "a lamp behind the
     // monitor") stands on what that one stands on.
+    bool beside_hung = false;  // beside a door, window or painting it does not hang beside
     for (const PlannedConstraint& c : plan_.constraints) {
       if (c.a != i || c.b < 0 || !c.stated || !besideRelation(c.relation)) continue;
       if (visiting_.count(c.b)) continue;
@@ -75,17 +188,64 @@ class Inferrer {
       visiting_.erase(i);
       PlannedObject& self = plan_.objects[i];
       const PlannedObject& ref = plan_.objects[c.b];
-      self.support = ref.support;
-      self.parent = ref.parent;
+      // A desk by the window stands on the floor: a wall or ceiling is shared only by things
+      // that hang there themselves (a picture next to the window).
+      if ((ref.support == PlannedSupport::Wall || ref.support == PlannedSupport::Ceiling) &&
+          !hangsFrom(self.category, ref.support == PlannedSupport::Wall ? "wall" : "ceiling")) {
+        beside_hung = true;
+        continue;
+      }
+      // A sofa in front of the television on its stand stands where the stand stands: up the
+      // reference's support chain to the first support the object fits on.
+      int base = c.b;
+      for (size_t steps = 0; steps < plan_.objects.size(); ++steps) {
+        const PlannedObject& b = plan_.objects[base];
+        if (b.support != PlannedSupport::Object || b.parent < 0 ||
+            smallerThan(self.category, plan_.objects[b.parent].category))
+          break;
+        base = b.parent;
+      }
+      self.support = plan_.objects[base].support;
+      self.parent = plan_.objects[base].parent;
       self.support_stated = true;
+      return;
+    }
+    PlannedObject& o = plan_.objects[i];  // after the recursion above: the vector may have grown
+    // Beside a door, a window or a painting, and not hanging there itself: on the floor.
+    if (beside_hung) {
+      o.support = PlannedSupport::Floor;
+      o.parent = -1;
+      o.support_stated = true;
       return;
     }
     if (!priors_ || !usesSupportPriors(options_.condition) || floorOnly(kb_, o.category)) {
       o.support = PlannedSupport::Floor;
       return;
     }
-    kb::PriorAnswer parents = priors_->supportParents(o.category, plan_.scene_type);
-    if (parents.items.empty()) parents = priors_->supportParents(o.category);
+    kb::PriorAnswer parents = supportParentsOf(o.category);
+    // Doors and windows are openings in a wall; a KB that has seen none of them says nothing
+    // better than what "objects" stand on.
+    if (kb_.taxonomy().contains("opening") && kb_.taxonomy().isA(o.category, "opening") &&
+        (parents.items.empty() || parents.backoff.level > 0)) {
+      o.support = PlannedSupport::Wall;
+      return;
+    }
+    // A backoff says what the category's relatives rest on. When the corpora saw the category
+    // itself a couple of times (two ovens, both on the floor), or the backoff went as far as a
+    // top-level group, its own observations say more; with none, a big thing stands.
+    if (parents.backoff.level > 0) {
+      const kb::PriorAnswer own = priors_->ownSupportParents(o.category);
+      const bool too_far = depthOf(parents.backoff.used) <= 1;
+      if (own.backoff.observations >= 2 || (too_far && own.backoff.observations >= 1)) {
+        parents = own;
+      } else if (too_far) {
+        auto size = priors_->size(o.category);
+        if (size && size->p50 >= 0.6) {
+          o.support = PlannedSupport::Floor;
+          return;
+        }
+      }
+    }
     if (parents.items.empty()) {
       o.support = PlannedSupport::Floor;
       return;
@@ -96,18 +256,22 @@ class Inferrer {
     std::vector<std::string> names;
     for (const kb::WeightedItem& item : parents.items) {
       double w = item.probability;
+      if (w < kMinParentShare) continue;
+      if (item.name == "wall" || item.name == "ceiling") {
+        // Only categories the KB sees hanging there often enough are hung.
+        if (w < kMinHangingShare) continue;
+        if (item.name == "wall" && backShare(o.category) < kMinHangingShare) continue;
+      }
       if (item.name == "floor" || item.name == "wall" || item.name == "ceiling") {
         names.push_back(item.name);
         weights.push_back(w);
         continue;
       }
       if (item.name == "object" || kb_.taxonomy().isA(item.name, o.category) ||
-          kb_.taxonomy().isA(o.category, item.name)) {
+          kb_.taxonomy().isA(o.category, item.name) || !realCategory(item.name, kb_) ||
+          !fitsOn(o.category, item.name)) {
         continue;
       }
-      // Corpus noise (an armchair once seen on a tv stand) and parents smaller than the child
-      // make odd supports: leave them out.
-      if (item.probability < kMinParentShare || smallerThan(item.name, o.category)) continue;
       if (presentInstance(item.name, i) >= 0) {
         w *= 1.5;
       } else if (depth >= options_.max_chain) {
@@ -139,13 +303,34 @@ class Inferrer {
         added.inferred = true;
         plan_.objects.push_back(added);
         parent = static_cast<int>(plan_.objects.size()) - 1;
-        plan_.warnings.push_back("added a " + chosen + " to support the " + plan_.objects[i].category);
+        plan_.warnings.push_back("added a " + chosen + " to support the " +
+                                 plan_.objects[i].category);
         inferSupport(parent, depth + 1);
       }
       PlannedObject& child = plan_.objects[i];  // the vector may have grown
       child.support = PlannedSupport::Object;
       child.parent = parent;
     }
+  }
+
+  // Support parents of a category, from its own scene type's observations unless those back off
+  // further up the taxonomy than the observations of all scene types do (153 windows on walls
+  // outweigh "objects in offices" standing on desks).
+  kb::PriorAnswer supportParentsOf(const std::string& category) const {
+    kb::PriorAnswer typed = priors_->supportParents(category, plan_.scene_type);
+    kb::PriorAnswer any = priors_->supportParents(category);
+    if (typed.items.empty()) return any;
+    if (!any.items.empty() && typed.backoff.level > any.backoff.level) return any;
+    return typed;
+  }
+
+  // Whether this category is seen on the wall (or ceiling) in at least a fifth of its observations.
+  bool hangsFrom(const std::string& category, const std::string& where) const {
+    if (!priors_) return false;
+    for (const kb::WeightedItem& item : supportParentsOf(category).items) {
+      if (item.name == where) return item.probability >= 0.2;
+    }
+    return false;
   }
 
   // An instance of a category (or one below it) other than `except`, not supported by it.
@@ -158,12 +343,40 @@ class Inferrer {
     return -1;
   }
 
-  /// The parent's typical footprint is smaller than the child's (by the size priors).
-  bool smallerThan(const std::string& parent, const std::string& child) const {
-    if (!priors_) return false;
-    const std::optional<kb::SizePrior> p = priors_->size(parent), c = priors_->size(child);
-    if (!p || !c || p->n == 0 || c->n == 0) return false;
-    return p->width_m * p->depth_m < 0.8 * c->width_m * c->depth_m;
+  // Depth below the root (1 for the top-level groups).
+  int depthOf(const std::string& category) const {
+    return static_cast<int>(kb_.taxonomy().lineage(category).size()) - 1;
+  }
+
+  // The child fits its parent: a typical child's footprint is not larger than a typical
+  // parent's (no sink on a pan), from the mean extents of their size priors.
+  // A typical child's footprint well inside a typical parent's (a cup on a table, not a coffee
+  // table on a tv stand), for sharing a neighbour's support.
+  bool smallerThan(const std::string& child, const std::string& parent) const {
+    if (!priors_) return true;
+    auto c = priors_->size(child), p = priors_->size(parent);
+    if (!c || !p) return true;
+    const double c_long = std::max(c->width_m, c->depth_m), c_short = std::min(c->width_m, c->depth_m);
+    const double p_long = std::max(p->width_m, p->depth_m), p_short = std::min(p->width_m, p->depth_m);
+    return c_long <= 0.8 * p_long && c_short <= 0.8 * p_short;
+  }
+
+  bool fitsOn(const std::string& child, const std::string& parent) const {
+    if (!priors_) return true;
+    auto c = priors_->size(child), p = priors_->size(parent);
+    if (!c || !p) return true;
+    const double c_long = std::max(c->width_m, c->depth_m), c_short = std::min(c->width_m, c->depth_m);
+    const double p_long = std::max(p->width_m, p->depth_m), p_short = std::min(p->width_m, p->depth_m);
+    return c_long <= 1.25 * p_long && c_short <= 1.25 * p_short;
+  }
+
+  // P_surf_att(back | category): how often the category touches its support with its back.
+  double backShare(const std::string& category) const {
+    if (!priors_) return 1;
+    for (const kb::WeightedItem& item : priors_->attachmentSides(category).items) {
+      if (item.name == "back") return item.probability;
+    }
+    return 0;
   }
 
   bool plausibleInScene(const std::string& category) const {
@@ -176,8 +389,8 @@ class Inferrer {
 
  private:
   static bool besideRelation(Relation r) {
-    return r == Relation::LeftOf || r == Relation::RightOf || r == Relation::NextTo || r == Relation::InFrontOf ||
-           r == Relation::Behind || r == Relation::Near;
+    return r == Relation::LeftOf || r == Relation::RightOf || r == Relation::NextTo ||
+           r == Relation::InFrontOf || r == Relation::Behind || r == Relation::Near;
   }
 
   std::set<int> visiting_;
@@ -194,20 +407,31 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
                                 const InferenceOptions& options, std::mt19937_64& rng) {
   ScenePlan plan;
   const kb::Priors* priors = nullptr;
-  if (auto loaded = kb.priors(); loaded && !loaded.value()->empty()) priors = loaded.value();
-  else if (!loaded) return loaded.error();
+  if (auto loaded = kb.priors(); loaded && !loaded.value()->empty())
+    priors = loaded.value();
+  else if (!loaded)
+    return loaded.error();
 
   // Phase: instances.
   std::map<std::string, std::vector<int>> instances;  // spec id -> plan indices
+  // Distributive objects ("each with a monitor") last: their count follows the instances of
+  // the object they are distributed over.
+  std::vector<const ObjectSpec*> order;
   for (const ObjectSpec& spec : scene_template.objects) {
+    if (spec.each_of.empty() || !scene_template.find(spec.each_of)) order.push_back(&spec);
+  }
+  for (const ObjectSpec& spec : scene_template.objects) {
+    if (!spec.each_of.empty() && scene_template.find(spec.each_of)) order.push_back(&spec);
+  }
+  for (const ObjectSpec* spec_pointer : order) {
+    const ObjectSpec& spec = *spec_pointer;
     int n = std::max(1, spec.count.n);
-    if (spec.count.at_least) {
-      int extra = options.at_least_default_extra;
-      if (priors && !scene_template.scene_type.empty()) {
-        kb::CountPrior c = priors->objectCounts(spec.category, scene_template.scene_type);
-        if (c.backoff.observations > 0) extra = std::max(0, static_cast<int>(std::lround(c.mean)) - n);
-      }
-      n += std::min(extra, 4);
+    if (!spec.each_of.empty() && instances.count(spec.each_of)) {
+      const ObjectSpec* over = scene_template.find(spec.each_of);
+      const int per = std::max(1, spec.count.n / std::max(1, over->count.n));
+      n = per * static_cast<int>(instances[spec.each_of].size());
+    } else if (spec.count.at_least) {
+      n += atLeastExtra(spec, scene_template, priors, options);
     }
     for (int k = 0; k < n; ++k) {
       PlannedObject o;
@@ -257,9 +481,20 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
       }
       continue;
     }
+    // "two desks, each with a monitor": instance k of a goes with instance k / per of b.
+    const ObjectSpec* spec_a = scene_template.find(c.a);
+    const bool each = spec_a && spec_a->each_of == c.b && bs.size() > 1;
+    const size_t per = each ? std::max<size_t>(1, a->second.size() / bs.size()) : a->second.size();
+    const auto partner = [&](size_t k) {
+      return each ? bs[std::min(bs.size() - 1, k / per)] : bs.front();
+    };
     if (c.relation == Relation::Around) {
-      PlannedConstraint pc{c.relation, a->second.front(), bs.front(), true, a->second};
-      plan.constraints.push_back(pc);
+      for (size_t k = 0; k < a->second.size(); k += per) {
+        std::vector<int> members(a->second.begin() + k,
+                                 a->second.begin() + std::min(a->second.size(), k + per));
+        plan.constraints.push_back(
+            PlannedConstraint{c.relation, members.front(), partner(k), true, members});
+      }
       for (int i : a->second) {
         plan.objects[i].support = PlannedSupport::Floor;
         plan.objects[i].support_stated = true;
@@ -272,7 +507,8 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
         plan.objects[i].support_stated = true;
       }
     }
-    for (int i : a->second) plan.constraints.push_back({c.relation, i, bs.front(), true, {}});
+    for (size_t k = 0; k < a->second.size(); ++k)
+      plan.constraints.push_back({c.relation, a->second[k], partner(k), true, {}});
   }
 
   // Phase: what usually comes between a stated child and parent ("a table with a cake": the
@@ -282,13 +518,19 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
     const size_t stated_count = plan.objects.size();
     std::map<std::pair<int, std::string>, int> inserted;  // (parent, category) -> new index
     for (size_t i = 0; i < stated_count; ++i) {
-      if (!plan.objects[i].support_stated || plan.objects[i].support != PlannedSupport::Object) continue;
+      if (!plan.objects[i].support_stated || plan.objects[i].support != PlannedSupport::Object)
+        continue;
       const int parent = plan.objects[i].parent;
       const std::string parent_category = plan.objects[parent].category;
       kb::PriorAnswer direct = priors->supportParents(plan.objects[i].category);
       if (direct.items.empty() || direct.backoff.level > 0) continue;
       const kb::WeightedItem& top = direct.items.front();
       if (top.probability < 0.5 || top.name == "floor" || top.name == "wall" || top.name == "ceiling") continue;
+      if (!realCategory(top.name, kb)) continue;  // never an inner taxonomy node or a category without models
+      if (auto c = priors->size(plan.objects[i].category), m = priors->size(top.name); c && m &&
+          std::max(c->width_m, c->depth_m) > 1.25 * std::max(m->width_m, m->depth_m)) {
+        continue;  // the child must fit on what is put under it
+      }
       if (kb.taxonomy().isA(parent_category, top.name) || kb.taxonomy().isA(top.name, parent_category)) continue;
       double via = 0;
       for (const auto& item : priors->supportParents(top.name).items) {
@@ -311,13 +553,17 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
         plan.objects.push_back(added);
         middle = static_cast<int>(plan.objects.size()) - 1;
         inserted[key] = middle;
-        plan.warnings.push_back("added a " + top.name + " under the " + plan.objects[i].category + " (" +
-                                std::to_string(static_cast<int>(std::lround(100 * top.probability))) +
-                                "% of them rest on one)");
+        plan.warnings.push_back(
+            "added a " + top.name + " under the " + plan.objects[i].category + " (" +
+            std::to_string(static_cast<int>(std::lround(100 * top.probability))) +
+            "% of them rest on one)");
       }
       plan.objects[i].parent = middle;
     }
   }
+
+  // Phase: a room type alone is furnished.
+  if (scene_template.objects.empty() && priors) furnish(plan, *priors, options);
 
   // Phase: supports the text leaves out, adding parents where needed.
   Inferrer inferrer(kb, priors, options, rng, plan);
@@ -331,7 +577,8 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
       if (item.probability < options.implied_occurrence || added >= 6) break;
       bool present = false;
       for (const PlannedObject& o : plan.objects) {
-        present = present || kb.taxonomy().isA(o.category, item.name) || kb.taxonomy().isA(item.name, o.category);
+        present = present || kb.taxonomy().isA(o.category, item.name) ||
+                  kb.taxonomy().isA(item.name, o.category);
       }
       if (present) continue;
       kb::CountPrior count = priors->objectCounts(item.name, plan.scene_type);

@@ -9,6 +9,8 @@
 // what normally binds, so a seed gives the same scene on a busy machine as on an idle one.
 #include "generate/layout.h"
 
+#include "generate/appearance.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +18,7 @@
 #include <set>
 #include <ctime>
 
+#include "generate/appearance.h"
 #include "generate/box_tests.h"
 #include "layout_internal.h"
 
@@ -99,6 +102,7 @@ Scene Layout::run() {
 
   std::vector<std::string> warnings = plan_.warnings;
   for (int r : rootOrder()) placeTree(r, warnings);
+  reportUnreached(warnings);
   unmetWarnings(warnings);
   if (debug_) {
     std::fprintf(stderr, "layout time: %.0f ms: shapes %.0f, proposals and scores %.0f, mesh %.0f, floor %.0f\n", spentMs(),
@@ -107,7 +111,17 @@ Scene Layout::run() {
   return output(std::move(warnings));
 }
 
+// Objects no tree reached (their support parents form a loop) are never dropped unsaid.
+void Layout::reportUnreached(std::vector<std::string>& warnings) const {
+  for (size_t i = 0; i < plan_.objects.size(); ++i) {
+    if (reached_.count(static_cast<int>(i)) || placed_[i]) continue;
+    warnings.push_back("could not place " + named(plan_.objects[i]) +
+                       ": what it would stand on is not in the scene; left it out");
+  }
+}
+
 void Layout::placeTree(int i, std::vector<std::string>& warnings) {
+  reached_.insert(i);
   if (!placed_[static_cast<size_t>(i)] && !place(i)) {
     const PlannedObject& o = plan_.objects[static_cast<size_t>(i)];
     int lost = 0;
@@ -115,6 +129,7 @@ void Layout::placeTree(int i, std::vector<std::string>& warnings) {
     while (!stack.empty()) {
       const int c = stack.back();
       stack.pop_back();
+      reached_.insert(c);
       ++lost;
       --objects_left_;
       for (int g : children_[static_cast<size_t>(c)]) stack.push_back(g);
@@ -193,6 +208,9 @@ bool Layout::place(int i) {
     }
     if (o.support == PlannedSupport::Object) {
       if (!on) continue;
+      // A printer deeper than a narrow cabinet top fits across it: a quarter turn, then the
+      // middle of the surface, before giving up on this sample.
+      if (footprintShareOutside(p->box, on->world) > 0.05) fitAcross(p->box, *on);
       if (footprintShareOutside(p->box, on->world) > 0.05) continue;
       if (p->box.size.z > on->clearance + 1e-6) continue;
     }
@@ -306,10 +324,15 @@ Scene Layout::output(std::vector<std::string> warnings) const {
     s.label = o.word != o.category ? o.word : "";
     if (o.fixed && o.word == o.category) s.label.clear();
     s.model_id = o.model_id;
-    if (!o.attributes.colour.empty()) s.attributes.push_back(o.attributes.colour);
-    if (!o.attributes.material.empty()) s.attributes.push_back(o.attributes.material);
-    if (!o.attributes.size.empty()) s.attributes.push_back(o.attributes.size);
-    for (const std::string& m : o.attributes.modifiers) s.attributes.push_back(m);
+    s.attributes = o.shown_attributes;  // only what the object shows (model_selection.h)
+    s.tint_colour = o.tint_colour;
+    s.tint_material = o.tint_material;
+    if (auto rgb = o.tint_colour.empty() ? materialRgb(o.tint_material) : colourRgb(o.tint_colour)) s.tint_rgb = *rgb;
+    if (!o.model_id.empty()) {
+      s.model_name = o.model.name;
+      s.creator = o.model.creator;
+      s.license = o.model.license;
+    }
     s.position_m = placed_[i]->box.bottom_centre;
     s.yaw_rad = kb::wrapAngle(placed_[i]->box.yaw_rad);
     s.size_m = items_[i].size;

@@ -22,6 +22,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -161,6 +162,7 @@ class Layout {
 
   // --- layout.cpp: search and output ----------------------------------------------------------
   void placeTree(int i, std::vector<std::string>& warnings);
+  void reportUnreached(std::vector<std::string>& warnings) const;
   bool place(int i);
   bool overBudget() const;
   double spentMs() const;
@@ -189,6 +191,7 @@ class Layout {
   std::optional<Placement> propose(int i, const std::vector<Surface>& surfaces);
   std::optional<kb::OrientedBox> floorProposal(int i);
   std::optional<Placement> wallProposal(int i);
+  void fitAcross(kb::OrientedBox& box, const Surface& s) const;
   std::optional<kb::OrientedBox> constraintProposal(int i, double z);
   std::optional<kb::OrientedBox> inverseProposal(int i, double z);
   std::optional<kb::OrientedBox> priorProposal(int i, double z);
@@ -245,8 +248,8 @@ class Layout {
   const LayoutOptions& options_;
   std::mt19937_64& rng_;
   const kb::Priors* priors_ = nullptr;
-  bool functional_ = false;
-  bool debug_ = false;  ///< SCENESEER_LAYOUT_DEBUG: say on stderr why candidates fail.  ///< Zones and functional rules (placement-prior conditions).
+  bool functional_ = false;  ///< Zones and functional rules (placement-prior conditions).
+  bool debug_ = false;  ///< SCENESEER_LAYOUT_DEBUG: say on stderr why candidates fail.
   Room room_;
   std::vector<Wall> walls_;
   Camera camera_;
@@ -255,6 +258,7 @@ class Layout {
   std::vector<Zone> zones_;
   std::vector<std::optional<Placement>> placed_;
   std::vector<std::vector<int>> children_;
+  std::set<int> reached_;  ///< Objects a support tree reached, placed or reported.
   std::vector<Reserve> reserves_;
   std::vector<double> p_interior_;  ///< Per object: P_surf_sup(up-interior), -1 until read.
   std::map<std::string, RelPosPrior> relpos_;
@@ -267,8 +271,8 @@ class Layout {
   double start_ms_ = 0;  ///< CPU time at the start. [ms]
   long proposals_used_ = 0;
   int objects_left_ = 0;
-  int left_out_ = 0;
-  double time_shapes_ = 0, time_propose_ = 0, time_mesh_ = 0, time_floor_ = 0;  ///< [ms] for debugging  ///< Floor objects that found no room (not for lack of time).
+  int left_out_ = 0;  ///< Floor objects that found no room (not for lack of time).
+  double time_shapes_ = 0, time_propose_ = 0, time_mesh_ = 0, time_floor_ = 0;  ///< [ms] for debugging
 };
 
 }  // namespace generate::layout_detail

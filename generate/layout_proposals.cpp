@@ -269,6 +269,25 @@ std::optional<kb::OrientedBox> Layout::floorProposal(int i) {
   return box;
 }
 
+// Tries the box turned by a quarter (either way) where it stands, then at the surface's middle
+// in both turns; keeps the first that lies on the surface, else leaves the box as it was.
+void Layout::fitAcross(kb::OrientedBox& box, const Surface& s) const {
+  kb::Vec2 middle{0, 0};
+  for (const kb::Vec2& v : s.world) middle = {middle.x + v.x / s.world.size(), middle.y + v.y / s.world.size()};
+  for (const kb::Vec2 at : {kb::Vec2{box.bottom_centre.x, box.bottom_centre.y}, middle}) {
+    for (const double turn : {0.0, kPi / 2, -kPi / 2}) {
+      kb::OrientedBox tried = box;
+      tried.bottom_centre.x = at.x;
+      tried.bottom_centre.y = at.y;
+      tried.yaw_rad = kb::wrapAngle(box.yaw_rad + turn);
+      if (footprintShareOutside(tried, s.world) <= 0.05) {
+        box = tried;
+        return;
+      }
+    }
+  }
+}
+
 std::optional<Placement> Layout::wallProposal(int i) {
   const PlannedObject& o = plan_.objects[static_cast<size_t>(i)];
   const Item& it = items_[static_cast<size_t>(i)];
@@ -280,6 +299,8 @@ std::optional<Placement> Layout::wallProposal(int i) {
     bottom = o.model.elevation_m >= 0.6 && o.model.elevation_m <= 1.1 ? o.model.elevation_m : 0.9;
   }
   if (it.role == FurnitureRole::Television) bottom = std::max(0.3, 1.15 - size.z / 2);
+  // Fixed to a wall but standing on the floor: a door, a radiator, a fireplace.
+  if (it.role == FurnitureRole::Door || it.role == FurnitureRole::Radiator || it.role == FurnitureRole::Fireplace) bottom = 0;
   if (bottom + size.z > room_.height_m) bottom = std::max(0.11, room_.height_m - size.z - 0.05);
   const double lo = size.x / 2 + 0.02;
   double u = uniform(lo, walls_[static_cast<size_t>(k)].length - size.x / 2 - 0.02);

@@ -50,8 +50,11 @@ std::shared_ptr<const RelPosIndex> sharedIndex(const kb::Priors* priors, const s
 
 // --- Constraints ------------------------------------------------------------------------------
 
+// Bounded by the object count, so a support cycle cannot hang it.
 bool Layout::descendantOf(int d, int i) const {
-  for (int p = d; p >= 0 && plan_.objects[static_cast<size_t>(p)].support == PlannedSupport::Object;) {
+  size_t steps = 0;
+  for (int p = d; p >= 0 && plan_.objects[static_cast<size_t>(p)].support == PlannedSupport::Object &&
+                  steps++ <= plan_.objects.size();) {
     p = plan_.objects[static_cast<size_t>(p)].parent;
     if (p == i) return true;
   }

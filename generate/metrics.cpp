@@ -270,6 +270,7 @@ kb::Result<CaseFigures> evaluateCase(const GoldCase& gold, const Scene& scene,
     }
   }
   f.plausibility = plausibility(*geometry, context);
+  f.functional = functionalFigures(*geometry, &kb.taxonomy());
   const CategoryMatcher matcher(kb.taxonomy());
   CaseState s{gold, scene, *geometry, kb, matcher, std::vector<std::vector<int>>(gold.objects.size()), f};
   for (size_t k = 0; k < gold.objects.size(); ++k)

@@ -20,6 +20,9 @@ kb::Result<ScenePlan> planFromScene(const Scene& scene, const kb::KnowledgeBase&
     o.model_id = s.model_id;
     o.size_m = s.size_m;
     o.scale = s.scale;
+    o.shown_attributes = s.attributes;
+    o.tint_colour = s.tint_colour;
+    o.tint_material = s.tint_material;
     o.fixed = s.box();
     o.fixed_surface = s.support_surface;
     o.fixed_wall = s.wall_index;
@@ -29,10 +32,10 @@ kb::Result<ScenePlan> planFromScene(const Scene& scene, const kb::KnowledgeBase&
       if (m->has_value()) o.model = m->value();
     }
     if (o.model.id.empty()) {
-      // A stand-in, or a model this KB lacks: its box is all there is.
+      // A stand-in, or a model this KB lacks: its box is all there is. The id stays, so that
+      // the scene keeps naming its model when it is saved again.
       o.model.category = s.category;
       o.model.size_m = s.size_m;
-      o.model_id.clear();
     }
     if (s.support_parent == "floor") {
       o.support = PlannedSupport::Floor;

@@ -14,6 +14,7 @@
 #include "kb/schema.h"
 #include "kb/sqlite_db.h"
 #include "kb/json_lists.h"
+#include "kbuild/kb_lock.h"
 
 namespace kbuild {
 
@@ -86,8 +87,8 @@ kb::Status writeModels(kb::Database& db, const KbContents& c) {
       "INSERT INTO models(id, name, category, category_how, catalog_category, tags, creator, "
       "license, source, source_path, content_hash, width_m, depth_m, height_m, elevation_m, "
       "door_or_window, wall_piece, attachment, colours, materials, mesh_path, bbox_min_x, "
-      "bbox_min_y, bbox_min_z, bbox_max_x, bbox_max_y, bbox_max_z, triangle_count) VALUES "
-      "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "bbox_min_y, bbox_min_z, bbox_max_x, bbox_max_y, bbox_max_z, triangle_count, named_category) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   if (!model) return model.error();
   auto surface = db.prepare(
       "INSERT INTO model_surfaces(model_id, surface_order, height_m, area_m2, clearance_m, "
@@ -130,6 +131,7 @@ kb::Status writeModels(kb::Database& db, const KbContents& c) {
     real(m.bbox.max.y);
     real(m.bbox.max.z);
     model->bind(++i, m.triangle_count);
+    text(m.category);  // what the name gave; the check may change `category` later
     if (kb::Status s = model->run(); !s) return s;
 
     for (const kb::SupportSurface& sf : m.surfaces) {
@@ -196,9 +198,7 @@ kb::Status writeSizes(kb::Database& db, const std::string& source,
 kb::Status writeModelSizes(kb::Database& db, const KbContents& c) {
   std::map<std::string, std::vector<kb::Vec3>> extents;
   for (const kb::ModelRecord& m : c.models) extents[m.category].push_back(m.size_m);
-  std::map<std::string, SizeStats> sizes;
-  for (const auto& [category, list] : extents) sizes[category] = sizeStats(list);
-  return writeSizes(db, "models", sizes);
+  return writeSizes(db, "models", subtreeSizes(extents, *c.taxonomy));
 }
 
 kb::Status writePriors(kb::Database& db, const MinedPriors& p, const std::vector<CorpusInputRecord>& inputs) {
@@ -322,7 +322,9 @@ kb::Status carryTables(kb::Database& db, const std::string& from, bool models) {
           "SELECT id, name, category, lineage, tags, colours, materials FROM old.model_search;"
           "INSERT INTO inputs SELECT * FROM old.inputs;"
           "INSERT INTO import_issues SELECT * FROM old.import_issues WHERE stage = 'models';"
-          "INSERT INTO sizes SELECT * FROM old.sizes WHERE source = 'models';";
+          "INSERT INTO sizes SELECT * FROM old.sizes WHERE source = 'models';"
+          "INSERT OR IGNORE INTO meta SELECT * FROM old.meta "
+          "WHERE key IN ('model_store', 'data_dir', 'options');";
   } else {
     sql = "INSERT INTO corpus_inputs SELECT * FROM old.corpus_inputs;"
           "INSERT INTO scene_types SELECT * FROM old.scene_types;"
@@ -370,17 +372,28 @@ kb::Status writeAll(const std::string& path, const KbContents& contents) {
   } else if (!contents.carry_models && !contents.carry_from.empty()) {
     if (kb::Status s = carryTables(d, contents.carry_from, /*models=*/false); !s) return s;
   }
+  auto checked = applyModelChecks(d, *contents.taxonomy);
+  if (!checked) return checked.error();
+  if (contents.check_counts != nullptr) *contents.check_counts = *checked;
   if (kb::Status s = writeProvenance(d, contents); !s) return s;
   if (kb::Status s = d.exec("COMMIT"); !s) return s;
   if (!contents.carry_from.empty()) return d.exec("DETACH DATABASE old");
   return kb::ok();
 }
 
+// The permission bits the new file takes: those of the KB it replaces, else the default.
+void keepPermissions(const fs::path& target, const fs::path& temporary) {
+  std::error_code ec;
+  const fs::file_status old = fs::status(target, ec);
+  if (ec || !fs::exists(old)) return;
+  fs::permissions(temporary, old.permissions(), fs::perm_options::replace, ec);
+}
+
 }  // namespace
 
 kb::Status writeKb(const std::string& kb_path, const KbContents& contents) {
   if (kb::Status s = validate(contents); !s) return kb::fail(kb_path + ": not written: " + s.error().message);
-  const fs::path target = fs::absolute(kb_path);
+  const fs::path target = kbFileTarget(kb_path);  // a symlink is replaced where it points
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
   if (ec) return kb::fail(target.parent_path().string() + ": cannot create folder: " + ec.message());
@@ -398,6 +411,7 @@ kb::Status writeKb(const std::string& kb_path, const KbContents& contents) {
     fsync(fileno(f));
     std::fclose(f);
   }
+  keepPermissions(target, temporary);
   fs::rename(temporary, target, ec);
   if (ec) {
     fs::remove(temporary, ec);

@@ -36,6 +36,7 @@ set(KBUILD_LEXICON_TESTS
   kbuild/wordnet_test.cpp
   kbuild/taxonomy_file_test.cpp
   kbuild/category_mapper_test.cpp
+  kbuild/category_shapes_test.cpp
   kbuild/material_words_test.cpp
   kbuild/procedural_models_test.cpp
 )
@@ -53,6 +54,7 @@ set(KBUILD_CORE_TESTS
   kbuild/tools_test.cpp
   kbuild/priors_test.cpp
   kbuild/corpus_build_test.cpp
+  kbuild/model_check_test.cpp
 )
 add_executable(kbuild_tests
   ${KBUILD_IO_TESTS} ${KBUILD_ANALYSIS_TESTS} ${KBUILD_LEXICON_TESTS} ${KBUILD_CORPUS_TESTS}
@@ -69,3 +71,22 @@ target_compile_definitions(kbuild_tests PRIVATE
 gtest_discover_tests(kbuild_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(generate)
+add_subdirectory(serve)
+
+# The studio in Debian's chromium, driven by playwright-core from the page's npm packages
+# (tests/browser/studio_test.mjs); needs the page built and the default KB (skipped otherwise).
+if(SCENESEER_STUDIO_PAGE_BUILT AND EXISTS /usr/bin/chromium)
+  find_program(SCENESEER_NODE_FOR_TESTS node)
+  add_test(NAME StudioBrowser.DescribeClickEditUndoScreenshot
+           COMMAND ${SCENESEER_NODE_FOR_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/browser/studio_test.mjs
+                   --generate ${CMAKE_BINARY_DIR}/bin/generate --kb ${SCENESEER_DEFAULT_KB}
+                   --modules ${SCENESEER_STUDIO_NODE_MODULES} --out ${CMAKE_BINARY_DIR}/studio-shots)
+  set_tests_properties(StudioBrowser.DescribeClickEditUndoScreenshot PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
+# The scene GLB through the Khronos glTF validator (npm gltf-validator): 0 errors, 0 warnings.
+if(SCENESEER_STUDIO_PAGE_BUILT)
+  add_test(NAME SceneGlb.PassesTheKhronosValidator
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/validate_scene_glb.sh ${CMAKE_BINARY_DIR}/bin/generate
+                   ${SCENESEER_DEFAULT_KB} ${SCENESEER_STUDIO_NODE_MODULES})
+  set_tests_properties(SceneGlb.PassesTheKhronosValidator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

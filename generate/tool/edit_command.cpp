@@ -1,22 +1,24 @@
-// `generate edit SCENE.json`: a prompt (libedit's line editing when the build found it, else plain
-// lines) or --script/--command; each applied command is journaled, then the scene files are
+// `generate edit SCENE.json`: a prompt on a terminal (line_reader.h), plain lines from a pipe,
+// or --script/--command; each applied command is journaled, then the scene files are
 // rewritten. Meta-commands: undo, redo, show, save AS, help, quit.
+// Every line is checked as UTF-8 before it is used: a bad byte is reported with its position
+// and the line is not applied.
 #include "edit_command.h"
+
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
 
-#ifdef SCENESEER_HAVE_READLINE
-#include <editline/readline.h>
-#endif
-
 #include "generate/editor_session.h"
 #include "generate/lexicon.h"
 #include "generate/text_parser.h"
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
+#include "kb/utf8.h"
+#include "line_reader.h"
 
 namespace {
 
@@ -57,6 +59,14 @@ void printStep(const generate::EditStep& step, bool json) {
 // One line: a meta-command or an edit. Returns false when the line was not applied.
 bool handle(generate::EditSession& session, const std::string& line, const EditSettings& settings,
             bool* quit) {
+  if (kb::Status s = kb::checkUtf8(line, "the line"); !s) {
+    if (settings.json)
+      std::printf("%s\n", generate::editErrorJson(kb::printableUtf8(line), s.error().message).c_str());
+    else
+      std::printf("not done: %s\n", s.error().message.c_str());
+    std::fflush(stdout);
+    return false;
+  }
   std::string word = line.substr(0, line.find(' '));
   if (line.empty()) return true;
   if (word == "quit" || word == "exit") {
@@ -99,6 +109,25 @@ bool handle(generate::EditSession& session, const std::string& line, const EditS
   return true;
 }
 
+// The prompt on a terminal (line_reader.h). A line with bytes that are not UTF-8 is refused
+// with the position of the first one.
+void readPrompted(generate::EditSession& session, const EditSettings& settings) {
+  if (!lineEditing()) std::printf("(no line editing: built without readline)\n");
+  bool quit = false;
+  while (!quit) {
+    std::optional<PromptLine> line = readPromptLine("edit> ");
+    if (!line) break;
+    if (line->bad_byte >= 0) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", line->bad_value);
+      std::printf("not done: the line is not valid UTF-8: byte %ld (%s) starts no UTF-8 character; use UTF-8 text\n",
+                  line->bad_byte + 1, hex);
+      continue;
+    }
+    handle(session, line->text, settings, &quit);
+  }
+}
+
 }  // namespace
 
 int runEdit(EditSettings settings) {
@@ -137,10 +166,10 @@ int runEdit(EditSettings settings) {
       if (!line.empty() && line[0] != '#') lines.push_back(line);
     }
   }
-  bool all = true, quit = false;
   if (!settings.commands.empty() || !settings.script_path.empty()) {
+    bool all = true, quit = false;
     for (const std::string& line : lines) {
-      if (!settings.json) std::printf("> %s\n", line.c_str());
+      if (!settings.json) std::printf("> %s\n", kb::printableUtf8(line).c_str());
       all = handle(**session, line, settings, &quit) && all;
       if (quit) break;
     }
@@ -149,24 +178,13 @@ int runEdit(EditSettings settings) {
   // Interactive.
   std::printf("editing %s (%zu objects); type help for commands\n", settings.scene_path.c_str(),
               (*session)->editor().scene().objects.size());
-#ifdef SCENESEER_HAVE_READLINE
-  while (!quit) {
-    char* raw = readline("edit> ");
-    if (!raw) break;
-    std::string line(raw);
-    std::free(raw);
-    if (!line.empty()) add_history(line.c_str());
-    handle(**session, line, settings, &quit);
+  if (::isatty(STDIN_FILENO)) {
+    readPrompted(**session, settings);
+    return 0;
   }
-#else
-  std::printf("(no line editing: built without readline)\n");
+  // A pipe: plain lines, no prompt.
   std::string line;
-  while (!quit) {
-    std::printf("edit> ");
-    std::fflush(stdout);
-    if (!std::getline(std::cin, line)) break;
-    handle(**session, line, settings, &quit);
-  }
-#endif
+  bool quit = false;
+  while (!quit && std::getline(std::cin, line)) handle(**session, line, settings, &quit);
   return 0;
 }

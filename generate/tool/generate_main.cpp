@@ -5,6 +5,7 @@
 //   generate eval CASES.jsonl... the metrics tables of ../shared/design/metrics.md
 //   generate check SCENE.json the plausibility figures of one scene, every offence in words
 //   generate edit SCENE.json  edit a scene with commands (edit_command.h, docs/editing.md)
+//   generate serve            the studio: page and JSON API (serve_command.h, docs/api.md)
 // Exit codes: 0 done (check: no defect); 1 the KB or lexicon could not be loaded, or files could not be
 // written; 2 bad flags; 3 the text could not be used (the message says which words and why);
 // 4 check found defects.
@@ -16,14 +17,17 @@
 
 #include "edit_command.h"
 #include "judge_commands.h"
+#include "serve_command.h"
 #include "generate/evaluation.h"
 #include "generate/generator.h"
 #include "generate/lexicon.h"
+#include "generate/imperatives.h"
 #include "generate/parse_output.h"
 #include "kb/taxonomy_file.h"
 #include "generate/text_parser.h"
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
+#include "kb/utf8.h"
 
 namespace {
 
@@ -34,6 +38,7 @@ struct ParseSettings {
   bool json = false;
   bool summary = false;
   bool no_syntax = false;
+  bool description = false;
 };
 
 int runParse(const ParseSettings& settings) {
@@ -82,6 +87,7 @@ int runParse(const ParseSettings& settings) {
     std::fprintf(stderr, "generate: %s\n", parsed.error().message.c_str());
     return 3;
   }
+  if (settings.description) *parsed = generate::foldOperations(std::move(*parsed));
   if (settings.summary) {
     std::cout << generate::summarize(*parsed) << "\n";
   } else if (settings.json) {
@@ -153,6 +159,8 @@ int runGenerate(GenerateSettings settings) {
     }
     generate::OutputOptions out;
     out.png = !settings.no_preview;
+    std::vector<std::string> box_warnings;
+    out.warnings = &box_warnings;
     if (settings.samples > 1) out.stem = "scene-" + std::to_string(k + 1);
     auto written = generate::writeSceneOutputs(*scene, *kb, settings.out_dir, out);
     if (!written) {
@@ -167,6 +175,7 @@ int runGenerate(GenerateSettings settings) {
                     o.support_parent.c_str());
       }
       for (const std::string& w : scene->warnings) std::printf("  warning: %s\n", w.c_str());
+      for (const std::string& w : box_warnings) std::printf("  warning: %s\n", w.c_str());
       for (const std::string& path : *written) std::printf("  wrote %s\n", path.c_str());
     }
   }
@@ -214,6 +223,8 @@ int main(int argc, char** argv) {
   parse_command->add_option("--kb", parse.kb_path, "KB whose taxonomy names the categories (default: $SCENESEER_KB or the built KB)");
   parse_command->add_option("--taxonomy", parse.taxonomy_path, "Use a taxonomy TSV instead of a KB");
   parse_command->add_flag("--no-syntax", parse.no_syntax, "Do not use Link Grammar (lexicon and WordNet only)");
+  parse_command->add_flag("--description", parse.description,
+                          "Read commands as a description, as `generate TEXT` does (\"put a lamp on the desk\")");
   EditSettings edit;
   CLI::App* edit_command = app.add_subcommand("edit", "Edit a scene with text commands (a prompt, or --script/--command)");
   edit_command->add_option("scene", edit.scene_path, "The scene JSON to edit")->required();
@@ -223,6 +234,22 @@ int main(int argc, char** argv) {
   edit_command->add_flag("--json", edit.json, "Print one JSON object per step");
   edit_command->add_flag("--preview", edit.preview, "Rewrite the PNG preview after each command");
   edit_command->add_option("--seed", edit.seed, "Random seed of the session")->capture_default_str();
+  if (kb::Status s = kb::checkArgumentsUtf8(argc, argv); !s) {
+    std::fprintf(stderr, "generate: %s\n", s.error().message.c_str());
+    return 2;
+  }
+  ServeSettings serve;
+  CLI::App* serve_command = app.add_subcommand("serve", "The studio: a web page and JSON API to make and edit scenes (docs/api.md)");
+  serve_command->add_option("--kb", serve.kb_path, "KB file");
+  serve_command->add_option("--host", serve.host, "Address to listen on (anything but loopback is warned about)")->capture_default_str();
+  serve_command->add_option("--port", serve.port, "Port (0: any free one, printed)")->capture_default_str();
+  serve_command->add_option("--scenes", serve.scenes_dir, "Folder the scenes and their journals are kept in")->capture_default_str();
+  serve_command->add_option("--page", serve.page_dir, "Folder of the built page (default: the build's, or $SCENESEER_STUDIO_PAGE)");
+  serve_command->add_option("--engines", serve.engines, "KB connections, so many commands run at once")->capture_default_str();
+  serve_command->add_option("--threads", serve.threads, "Requests served at once")->capture_default_str();
+  serve_command->add_option("--rate", serve.rate, "Requests per second per client (0: no limit)")->capture_default_str();
+  serve_command->add_option("--heavy-rate", serve.heavy_rate, "Generated samples and previews per second per client (0: no limit)")->capture_default_str();
+  serve_command->add_flag("--quiet,-q", serve.quiet, "Print only the address line");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -232,6 +259,7 @@ int main(int argc, char** argv) {
   if (*eval_command) return runEval(eval);
   if (*check_command) return runCheck(check);
   if (*edit_command) return runEdit(edit);
+  if (*serve_command) return runServe(serve);
   if (gen.text.empty()) {
     std::fprintf(stderr, "generate: give a description, e.g. generate \"There is a desk with a lamp.\" -o out/\n%s",
                  app.help().c_str());

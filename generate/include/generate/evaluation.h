@@ -47,6 +47,9 @@ struct ConditionSummary {
          collision_rate = 0, box_overlap_rate = 0, unsupported_rate = 0, out_of_room_rate = 0,
          overhang_rate = 0, wall_misuse_rate = 0, odd_support_rate = 0, size_outlier_rate = 0,
          stand_in_rate = 0, navigability = 0, accessibility_rate = 0, ms_per_scene = 0;
+  /// The functional checks pooled over the generated scenes, in functionalFigureKeys() order:
+  /// met and total summed over the scenes (a share of the instances each check applies to).
+  std::vector<Figure> functional;
 };
 
 /// One table: a gold file's cases, or all cases ("total").

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "generate/functional_checks.h"
 #include "generate/gold_case.h"
 #include "generate/plausibility.h"
 #include "generate/scene.h"
@@ -31,6 +32,7 @@ struct CaseFigures {
   Figure placed;        ///< Instances the parse names that are in the scene / named.
   bool no_scene = false;
   Plausibility plausibility;
+  FunctionalFigures functional;  ///< How the room is arranged (functional_checks.h).
   /// What was not met, in words ("no instance of lamp", "on(cake, table) does not hold").
   std::vector<std::string> failed;
 };

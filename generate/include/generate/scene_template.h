@@ -52,10 +52,15 @@ struct Count {
 struct Attributes {
   std::string colour;
   std::string material;
-  std::string size;
+  std::string size;       ///< "big" or "small"
+  /// The size word as written ("long", "tall", "wide", "low"): which axes it means. Not
+  /// part of equality ("a large table" and "a big table" ask for the same thing).
+  std::string size_word;
   std::vector<std::string> modifiers;
   bool empty() const { return colour.empty() && material.empty() && size.empty() && modifiers.empty(); }
-  bool operator==(const Attributes&) const = default;
+  bool operator==(const Attributes& o) const {
+    return colour == o.colour && material == o.material && size == o.size && modifiers == o.modifiers;
+  }
 };
 
 /// One object the text names. Repeated mentions ("a plate ... the plate", "it") are one object.
@@ -68,6 +73,10 @@ struct ObjectSpec {
   bool definite = false;  ///< First mentioned with "the"/"this"/a pronoun: may exist already.
   std::string region;     ///< Room-relative place when said: "corner", "center", or empty.
   std::string contents;   ///< What it holds when that is not an object: "wine" in "a bottle of wine".
+  /// Distributive quantity: the id of the object each of whose instances has its share of this
+  /// one ("two desks, each with a monitor": the monitors' each_of is the desks). `count` is the
+  /// total; inference makes count / each_of's count per instance of each_of.
+  std::string each_of;
   int sentence = 0;       ///< 0-based index of the sentence of first mention.
 };
 
