@@ -74,6 +74,7 @@ add_library(generate
   ${GENERATE_PIPELINE_SOURCES}
   scene_template.cpp
   edit_distance.cpp
+  english.cpp
   lexicon.cpp
   tokenizer.cpp
   link_grammar_parser.cpp

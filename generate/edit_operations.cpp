@@ -279,6 +279,9 @@ void addGoal(ScenePlan& plan, Relation relation, int a, int b) {
   plan.constraints.push_back(c);
 }
 
+/// Floor coverings are at most this thick (layout flattens them to 8 mm). [m]
+constexpr double kFloorLayerThickness_m = 0.03;
+
 bool insideRoom(const kb::OrientedBox& box, const Room& room) {
   for (const kb::Vec2& p : box.footprint()) {
     if (!polygonContains(room.polygon, p) && polygonBoundaryDistance(room.polygon, p) > 0.01)
@@ -287,14 +290,20 @@ bool insideRoom(const kb::OrientedBox& box, const Room& room) {
   return box.top() <= room.height_m + 0.01;
 }
 
+/// A rug, mat or carpet as layout lays it: a layer on the floor that things stand on.
+bool floorLayer(const kb::OrientedBox& box) {
+  return box.bottom() <= 1e-3 && box.size.z <= kFloorLayerThickness_m;
+}
+
 /// Objects of `scene` (other than `self`, its ancestors and what rests on it) whose boxes
-/// collide with `box`.
+/// collide with `box`. Floor layers collide only with each other (rugs do not pile up).
 std::vector<std::string> colliders(const Scene& scene, const SceneGeometry& g,
                                    const std::string& self, const kb::OrientedBox& box) {
   std::vector<std::string> out;
   const std::vector<std::string> below = descendants(scene, self);
   for (const BoxObject& o : g.objects) {
     if (o.id == self || contains(below, o.id) || restsOn(scene, self, o.id)) continue;
+    if (floorLayer(box) != floorLayer(o.box)) continue;
     if (!boxesCollide(box, o.box, kPlacementShrink_m)) continue;
     if (auto low = lowestRaisedSurface(o); low && fitsBeneath(box, o.box, *low)) continue;
     out.push_back(o.id);

@@ -2,6 +2,8 @@
 // implied objects), using the KB's priors with backoff.
 #include "generate/inference.h"
 
+#include "generate/english.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -48,6 +50,11 @@ bool isA(const kb::KnowledgeBase& kb, const std::string& category, const char* g
 }
 
 /// Rugs lie on the floor and fireplaces stand on it, whatever the priors' noise says.
+/// Furniture people sit, sleep or eat at is never hung: "a couch on the wall" is against it.
+bool neverHung(const kb::KnowledgeBase& kb, const std::string& category) {
+  return isA(kb, category, "seating") || isA(kb, category, "bed") || isA(kb, category, "table");
+}
+
 bool floorOnly(const kb::KnowledgeBase& kb, const std::string& category) {
   return isA(kb, category, "rug") || isA(kb, category, "fireplace") || isA(kb, category, "door");
 }
@@ -136,9 +143,9 @@ void furnish(ScenePlan& plan, const kb::Priors& priors, const InferenceOptions& 
         fallback = t;
     }
     if (!fallback) return;
-    why = type == "room" ? "no room type is named, so it is furnished as a " + fallback->name + ": "
-                         : "the KB has no " + type + " scenes, so it is furnished as a " +
-                               fallback->name + ": ";
+    why = type == "room" ? "no room type is named, so it is furnished as " + withIndefiniteArticle(fallback->name) + ": "
+                         : "the KB has no " + type + " scenes, so it is furnished as " +
+                               withIndefiniteArticle(fallback->name) + ": ";
     type = fallback->name;
     scenes = fallback->scenes;
   }
@@ -161,7 +168,7 @@ void furnish(ScenePlan& plan, const kb::Priors& priors, const InferenceOptions& 
   }
   if (added == 0) return;
   plan.warnings.push_back(
-      "the text names a " + plan.scene_type + " and nothing in it; " + why + "furnished with " +
+      "the text names " + withIndefiniteArticle(plan.scene_type) + " and nothing in it; " + why + "furnished with " +
       chosen + ": the categories in at least " +
       std::to_string(static_cast<int>(std::lround(100 * options.furnish_occurrence))) +
       "% of the KB's " + std::to_string(scenes) + " " + type +
@@ -303,7 +310,7 @@ class Inferrer {
         added.inferred = true;
         plan_.objects.push_back(added);
         parent = static_cast<int>(plan_.objects.size()) - 1;
-        plan_.warnings.push_back("added a " + chosen + " to support the " +
+        plan_.warnings.push_back("added " + withIndefiniteArticle(chosen) + " to support the " +
                                  plan_.objects[i].category);
         inferSupport(parent, depth + 1);
       }
@@ -459,11 +466,13 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
     auto b = instances.find(c.b);
     if (c.relation == Relation::OnWall || c.relation == Relation::AgainstWall) {
       for (int i : a->second) {
-        if (c.relation == Relation::OnWall && !floorOnly(kb, plan.objects[i].category)) {
+        const std::string& category = plan.objects[i].category;
+        const bool hung = c.relation == Relation::OnWall && !floorOnly(kb, category) && !neverHung(kb, category);
+        if (hung) {
           plan.objects[i].support = PlannedSupport::Wall;
           plan.objects[i].support_stated = true;
         }
-        plan.constraints.push_back({c.relation, i, -1, true, {}});
+        plan.constraints.push_back({hung || c.relation == Relation::AgainstWall ? c.relation : Relation::AgainstWall, i, -1, true, {}});
       }
       continue;
     }
@@ -554,7 +563,7 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
         middle = static_cast<int>(plan.objects.size()) - 1;
         inserted[key] = middle;
         plan.warnings.push_back(
-            "added a " + top.name + " under the " + plan.objects[i].category + " (" +
+            "added " + withIndefiniteArticle(top.name) + " under the " + plan.objects[i].category + " (" +
             std::to_string(static_cast<int>(std::lround(100 * top.probability))) +
             "% of them rest on one)");
       }

@@ -28,6 +28,8 @@ namespace layout_detail {
 
 namespace {
 constexpr int kMinProposals = 16;
+constexpr int kSpreadRetries = 12;      ///< Validations past max_validations, spread out.
+constexpr double kSpreadRetry_m = 0.15;  ///< How far those are from every failed candidate.
 constexpr int kValidationCost = 4;  ///< A mesh and floor test counts as this many proposals.
 constexpr double kGridCell = 0.04;
 constexpr double kWalkerRadius = 0.1;
@@ -231,15 +233,22 @@ bool Layout::place(int i) {
   const int max_tests = overBudget() ? 8 : options_.max_validations;
   std::optional<Placement> fallback;
   std::vector<kb::OrientedBox> failed;  // near repeats of a failed candidate are not retried
+  // Past max_tests, a few more candidates well away from every failed one: the best ones often
+  // crowd round one spot (the middle of a small rug, a desk's free corner).
+  auto repeats = [&](const kb::OrientedBox& b, bool spread) {
+    return std::any_of(failed.begin(), failed.end(), [&](const kb::OrientedBox& f) {
+      const double d = std::hypot(f.bottom_centre.x - b.bottom_centre.x, f.bottom_centre.y - b.bottom_centre.y);
+      if (spread) return d < kSpreadRetry_m;
+      return d < 0.04 && std::abs(f.bottom_centre.z - b.bottom_centre.z) < 0.02 &&
+             std::abs(kb::wrapAngle(f.yaw_rad - b.yaw_rad)) < 0.15;
+    });
+  };
   int tests = 0;
   for (const Candidate& c : candidates) {
     const kb::OrientedBox& b = c.placement.box;
-    const bool repeat = std::any_of(failed.begin(), failed.end(), [&](const kb::OrientedBox& f) {
-      return std::hypot(f.bottom_centre.x - b.bottom_centre.x, f.bottom_centre.y - b.bottom_centre.y) < 0.04 &&
-             std::abs(f.bottom_centre.z - b.bottom_centre.z) < 0.02 && std::abs(kb::wrapAngle(f.yaw_rad - b.yaw_rad)) < 0.15;
-    });
-    if (repeat) continue;
-    if (tests++ >= max_tests) break;
+    const bool spread = tests >= max_tests;
+    if (repeats(b, spread)) continue;
+    if (tests++ >= max_tests + kSpreadRetries) break;
     proposals_used_ += kValidationCost;
     t0 = cpuMs();
     const bool free = meshFree(i, c.placement.box);

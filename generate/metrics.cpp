@@ -4,6 +4,8 @@
 // placed rate over what the parse named.
 #include "generate/metrics.h"
 
+#include "generate/english.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -83,7 +85,7 @@ void recall(CaseState& s) {
     const GoldObject& go = s.gold.objects[k];
     std::string labelled;
     for (const BoxObject& b : s.g.objects)
-      if (s.matcher.matches(b.category, go.category) && !b.stand_in) labelled = b.id + " (a " + b.model_category + " model)";
+      if (s.matcher.matches(b.category, go.category) && !b.stand_in) labelled = b.id + " (" + withIndefiniteArticle(b.model_category) + " model)";
     s.f.failed.push_back("no instance of " + go.name + " (" + go.category + ")" +
                          (labelled.empty() ? "" : "; " + labelled + " is labelled so"));
   }

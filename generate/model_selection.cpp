@@ -236,10 +236,18 @@ double sceneFit(const kb::ModelRecord& m, const std::string& scene_type, const k
 }
 
 // The key under which instances share a model: the category, the attributes and where it
-// goes (a lamp on a nightstand and one beside the sofa are different kinds of lamp).
-std::string styleKey(const PlannedObject& o, const ScenePlan& plan) {
+// goes (a lamp on a nightstand and one beside the sofa are different kinds of lamp). A rug,
+// mat or carpet on the floor is floor here: a chair on the rug matches the one beside it.
+std::string styleKey(const PlannedObject& o, const ScenePlan& plan, const kb::Taxonomy& taxonomy) {
   std::string key = o.category + "|" + o.attributes.colour + "|" + o.attributes.material + "|" + o.attributes.size;
   for (const std::string& m : o.attributes.modifiers) key += "|" + m;
+  if (o.support == PlannedSupport::Object && o.parent >= 0) {
+    const PlannedObject& p = plan.objects[o.parent];
+    const bool layer = p.support == PlannedSupport::Floor && taxonomy.contains("floor covering") &&
+                       taxonomy.isA(p.category, "floor covering");
+    const bool rug = p.support == PlannedSupport::Floor && taxonomy.contains("rug") && taxonomy.isA(p.category, "rug");
+    if (layer || rug) return key + "|floor";
+  }
   return key + "|" + parentName(o, plan);
 }
 
@@ -424,7 +432,7 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
         room_b = std::min(size->width_m, size->depth_m);
       }
     }
-    const std::string key = styleKey(o, plan);
+    const std::string key = styleKey(o, plan, kb.taxonomy());
     auto done = chosen.find(key);
     if (done == chosen.end()) {
       // Phase: candidates of the category, else of its parent (never a top-level group: a

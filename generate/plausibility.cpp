@@ -3,6 +3,8 @@
 // judged is what a viewer of the GLB sees; prior-based figures read the KB's priors once.
 #include "generate/plausibility.h"
 
+#include "generate/english.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -249,8 +251,8 @@ void priorFigures(const SceneGeometry& g, const PlausibilityContext& ctx, Plausi
     const double prob = probabilityOf(priors.supportParents(a.model_category), parent.model_category, t);
     if (prob < Tol::kOddSupport && !asked(ctx, t, a, parent)) {
       ++p.odd_support.met;
-      p.findings.push_back(a.id + " stands on " + parent.id + ": the KB gives a " + a.model_category +
-                           " on a " + parent.model_category + " " + percent(prob));
+      p.findings.push_back(a.id + " stands on " + parent.id + ": the KB gives " + withIndefiniteArticle(a.model_category) +
+                           " on " + withIndefiniteArticle(parent.model_category) + " " + percent(prob));
     }
   }
   // Size outliers against the corpus size prior of the model's category.

@@ -30,6 +30,7 @@ add_executable(generate_tests
   real_kb.cpp
   model_fixture.cpp
   generation_test.cpp
+  english_test.cpp
   layout_test.cpp
   model_choice_test.cpp
   ../kb/kb_fixture.cpp

@@ -289,7 +289,10 @@ TEST_F(SessionFaults, EditToolRefusesInvalidBytesFromAPipeWithoutCrashing) {
   kbtest::ToolRun r = kbtest::runTool(cmd);
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("not valid UTF-8: byte 1 (0xFD)"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("2 objects"), std::string::npos) << "the session went on: " << r.output;
+  // "show" ran after the bad line: the desk, the lamp, the room's door and window.
+  const size_t objects = generated("There is a desk with a lamp.").objects.size();
+  EXPECT_NE(r.output.find(std::to_string(objects) + " objects; selection"), std::string::npos)
+      << "the session went on: " << r.output;
 }
 
 TEST_F(SessionFaults, EditToolRefusesInvalidBytesOnATerminalWithoutCrashing) {

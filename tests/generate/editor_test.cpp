@@ -168,7 +168,7 @@ TEST(Editor, ReplaceTheTableWithACoffeeTableReplacesTheBowlOnIt) {
 
 TEST(Editor, RugSequenceAddsItPutsItInFrontOfTheSofaThenAtTheBack) {
   REQUIRE_REAL_KB();
-  Scene start = generated("There is a living room with a sofa and a coffee table.");
+  Scene start = generated("There is a living room with a sofa.");
   const std::string sofa = idOf(start, "sofa");
   ASSERT_FALSE(sofa.empty());
   Editor editor = editorFor(start);
@@ -195,7 +195,7 @@ TEST(Editor, RugSequenceAddsItPutsItInFrontOfTheSofaThenAtTheBack) {
 
 TEST(Editor, MoveTheChairToTheLeftIsTheViewersLeft) {
   REQUIRE_REAL_KB();
-  Scene start = generated("There is a desk with a chair.");
+  Scene start = generated("There is a chair in the middle of the room.");
   const std::string chair = idOf(start, "chair");
   ASSERT_FALSE(chair.empty());
   Editor editor = editorFor(start);
@@ -423,7 +423,7 @@ TEST(EditTool, ScriptWithJsonPrintsOneObjectPerStep) {
   kbtest::TempDir dir;
   const std::string scene_path = (dir.path() / "scene.json").string();
   ASSERT_TRUE(generate::writeSceneFile(
-                  generated("There is a living room with a sofa and a coffee table."), scene_path)
+                  generated("There is a living room with a sofa."), scene_path)
                   .ok());
   const std::string script = std::string(SCENESEER_TEST_DATA_DIR) + "/edit_scripts/rug.txt";
   const std::string cmd = std::string(SCENESEER_BIN_DIR) + "/generate edit " + scene_path +

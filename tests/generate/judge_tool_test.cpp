@@ -55,8 +55,11 @@ TEST(EvalTool, PrintsATablePerFileAndTheMetricsKeysInJson) {
       "cases", "object_recall", "count_accuracy", "attribute_accuracy", "relation_satisfaction", "absent_accuracy",
       "command_rate", "no_scene_rate", "placed_rate", "collision_rate", "box_overlap_rate", "unsupported_rate",
       "out_of_room_rate", "overhang_rate", "wall_misuse_rate", "odd_support_rate", "size_outlier_rate",
-      "stand_in_rate", "navigability", "accessibility_rate", "ms_per_scene"};
+      "stand_in_rate", "navigability", "accessibility_rate", "ms_per_scene", "functional"};
   EXPECT_EQ(full.size(), keys.size());
+  EXPECT_TRUE(full["functional"].contains("bed_head_to_wall"));
+  EXPECT_TRUE(full["functional"].contains("door_clear"));
+  EXPECT_NE(text.output.find("bed_head_to_wall"), std::string::npos);
   for (const std::string& k : keys) EXPECT_TRUE(full.contains(k)) << k;
   EXPECT_EQ(report["files"].size(), 2u);
   EXPECT_DOUBLE_EQ(full["no_scene_rate"].get<double>(), 0.5);  // the nonsense text gives no scene

@@ -2,6 +2,8 @@
 // coverings as layers, functional placement, rooms fitted to their content, the bounded
 // search, and the pieces under it (PosedMeshCollider, RelPosIndex, the functional checks), on a
 // small KB of multi-part meshes (a table with a top and legs, a chair with a seat and a back).
+#include <ctime>
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -408,9 +410,15 @@ TEST(Layout, TwoHundredChairsEndWithinTheBudgetAndSayWhatIsLeftOut) {
   LayoutOptions options;
   options.time_budget_ms = 1000;
   std::mt19937_64 rng(1);
-  const auto t0 = std::chrono::steady_clock::now();
+  // The budget is this thread's CPU time (a busy machine does not eat it), so is the check.
+  auto cpu_ms = [] {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+  };
+  const double t0 = cpu_ms();
   auto s = layoutScene(plan, layoutKb().kb(), options, rng);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double ms = cpu_ms() - t0;
   ASSERT_TRUE(s.ok());
   EXPECT_LT(ms, 3 * options.time_budget_ms + 1500);
   EXPECT_GT(s->objects.size(), 20u);

@@ -42,16 +42,20 @@ TEST(SupportInference, ADeskByTheWindowStandsOnTheFloorAndTheWindowIsInTheWall) 
   EXPECT_EQ(support["desk"], "floor");
   EXPECT_EQ(support["window"], "wall");
   EXPECT_EQ(support["bookcase"], "floor");
-  EXPECT_EQ(scene.objects.size(), 4u);
+  // The four named objects and the room's door (room_elements.h); nothing else is added.
+  EXPECT_EQ(scene.objects.size(), 5u);
+  EXPECT_EQ(support["door"], "floor");
 }
 
-TEST(SupportInference, AWindowIsInTheWallWhateverTheSceneType) {
+TEST(SupportInference, AWindowIsInTheWallAndADoorStandsOnTheFloorAgainstItWhateverTheSceneType) {
   REQUIRE_REAL_KB();
   for (const char* text : {"A desk and a window.", "An office with a window.", "A kitchen with a door."}) {
     auto scene = generateFrom(text);
     for (const auto& o : scene.objects) {
-      if (o.category == "window" || o.category == "door") {
-        EXPECT_EQ(o.support_parent, "wall") << text;
+      if (o.category == "window") EXPECT_EQ(o.support_parent, "wall") << text;
+      if (o.category == "door") {
+        EXPECT_EQ(o.support_parent, "floor") << text;
+        EXPECT_NEAR(o.position_m.z, 0, 1e-6) << text;
       }
     }
   }
