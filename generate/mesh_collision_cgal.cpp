@@ -249,8 +249,9 @@ Buckets bucketSamples(const std::vector<Point>& samples, const kb::Box3& bounds)
 }
 
 struct Shape {
-  Body body;  // in the shape's own frame
+  Body body;  // in the shape's own frame: bounds at once, the rest on first use (built)
   Buckets buckets;
+  std::once_flag built;  // triangles, samples and buckets: most shapes never meet a mesh test
   std::optional<RayCrossingCounter> counter;  // Embree parity, built with the tree
   bool counter_tried = false;
   std::mutex mutex;  // guards the tree and the cells
@@ -283,8 +284,6 @@ class ShapeCache {
     local.yaw_rad = 0;
     auto shape = std::make_shared<Shape>();
     shape->body = makeBody(local);
-    buildBody(shape->body);  // a shape is posed many times: its triangles and samples at once
-    shape->buckets = bucketSamples(shape->body.samples, shape->body.bounds);
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = index_.find(key);
     if (it != index_.end()) return it->second->shape;
@@ -311,6 +310,14 @@ class ShapeCache {
 ShapeCache& shapeCache() {
   static ShapeCache cache;
   return cache;
+}
+
+/// The shape's triangles, surface samples and their buckets, made once (thread-safe).
+void ensureBuilt(Shape& s) {
+  std::call_once(s.built, [&s] {
+    buildBody(s.body);
+    s.buckets = bucketSamples(s.body.samples, s.body.bounds);
+  });
 }
 
 Tree& treeOf(Body& b) {
@@ -428,6 +435,7 @@ size_t PosedMeshCollider::shapeCount() const { return impl_->shapes.size(); }
 kb::Box3 PosedMeshCollider::shapeBounds(size_t shape) const { return impl_->shapes[shape]->body.bounds; }
 
 size_t PosedMeshCollider::triangleCount(size_t shape) const {
+  ensureBuilt(*impl_->shapes[shape]);
   return impl_->shapes[shape]->body.triangles.size();
 }
 
@@ -435,6 +443,8 @@ double PosedMeshCollider::depthInside(size_t a, const MeshPose& pa, size_t b, co
                                       std::optional<IgnoredLayer> ignore, double stop_above_m) {
   const Shape& A = *impl_->shapes[a];
   Shape& B = *impl_->shapes[b];
+  ensureBuilt(*impl_->shapes[a]);
+  ensureBuilt(B);
   if (A.body.triangles.empty() || B.body.triangles.empty()) return 0;
   std::lock_guard<std::mutex> lock(B.mutex);
   Tree& tree = treeOf(B.body);
