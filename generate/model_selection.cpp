@@ -449,10 +449,18 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
         if (level > 0 && priors) {
           auto size = priors->size(o.category);
           if (size && size->source == "corpus") {
-            std::erase_if(models, [&](const kb::ModelRecord& m) {
-              const double l = largestExtent(m.size_m);
-              return l < 0.5 * size->p10 || l > 2 * size->p90;
-            });
+            // Within the evaluator's outlier bounds, and where some are, within the usual
+            // range of the category itself (a side table is no 1.6 m table).
+            auto outside = [&](double lo, double hi) {
+              return [&, lo, hi](const kb::ModelRecord& m) {
+                const double l = largestExtent(m.size_m);
+                return l < lo * size->p10 || l > hi * size->p90;
+              };
+            };
+            std::erase_if(models, outside(0.5, 2));
+            auto usual = outside(0.8, 1.25);
+            if (std::any_of(models.begin(), models.end(), [&](const kb::ModelRecord& m) { return !usual(m); }))
+              std::erase_if(models, usual);
           }
         }
         if (!models.empty()) break;
