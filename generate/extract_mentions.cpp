@@ -13,6 +13,19 @@ bool Extractor::isMentionStart(int p, int e) const {
                    items_[p].kind == ItemKind::Pronoun);
 }
 
+namespace {
+
+/// One word ending in -ed or -ing: "mounted", "scattered", "hanging" (not "stands", "is set").
+bool participle(const std::string& word) {
+  auto ends = [&](const char* suffix) {
+    const size_t n = std::char_traits<char>::length(suffix);
+    return word.size() > n + 2 && word.compare(word.size() - n, n, suffix) == 0;
+  };
+  return word.find(' ') == std::string::npos && (ends("ed") || ends("ing"));
+}
+
+}  // namespace
+
 std::optional<Mention> Extractor::mention(int& p, int e, bool allow_with, bool allow_spatial) {
   if (!isMentionStart(p, e)) return std::nullopt;
   Mention m;
@@ -43,6 +56,14 @@ std::optional<Mention> Extractor::mention(int& p, int e, bool allow_with, bool a
         mergeAttributes(m.np.attributes, items_[p].np.attributes);
         consumed_[p++] = true;
       }
+      continue;
+    }
+    // A participle after the noun, then where: "a TV mounted on the wall", "books scattered on
+    // the bed". ("is mounted" belongs to the sentence's predicate, not to the noun.)
+    if (kind == ItemKind::Pose && allow_spatial && !m.pronoun && p + 1 < e &&
+        items_[p + 1].kind == ItemKind::Spatial && participle(items_[p].text)) {
+      consumed_[p++] = true;
+      m.placed_by_participle = true;
       continue;
     }
     if (kind == ItemKind::Spatial && allow_spatial) {
@@ -96,9 +117,18 @@ std::vector<Mention> Extractor::list(int& p, int e, bool allow_with, bool allow_
     // A "with" list inside a "with" list ends at a comma: "a room with a tv stand with a
     // television, a bookcase ..." puts the bookcase in the room.
     if (comma && with_depth_ >= 2) break;
+    const std::vector<bool> consumed_before = consumed_;
+    const int p_before = p;
     for (int j = p; j < q; ++j) consumed_[j] = true;
     p = q;
     auto next = mention(p, e, allow_with, allow_spatial);
+    // After a comma, an item of a "with" list that is put somewhere of its own is no part of
+    // it: "a couch with a blanket and two pillows, and a TV mounted on the wall in front of it".
+    if (comma && with_depth_ >= 1 && next->placed_by_participle) {
+      consumed_ = consumed_before;
+      p = p_before;
+      break;
+    }
     out.push_back(std::move(*next));
   }
   return out;

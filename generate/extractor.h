@@ -41,6 +41,7 @@ struct Mention {
   bool pronoun = false;
   std::string pronoun_word;
   std::vector<Attach> attaches;
+  bool placed_by_participle = false;  ///< "a TV mounted on the wall": put somewhere of its own.
   std::vector<Mention> with_items;
   bool with_each = false;  // ", each with Y": one Y (or the count given) per instance
   std::vector<Mention> of_items;
