@@ -1,10 +1,11 @@
 # kbuild: the offline library that imports model catalogs and corpora into a KB, and the
-# `kbuild` tool. Each dependency lives behind one wrapper .cpp (Embree, CGAL, libzip,
+# `kbuild` tool. Each dependency lives behind one wrapper .cpp (Embree, CGAL, OpenMesh, libzip,
 # tinyobjloader, tinygltf, stb); public headers name none of their types.
 
 find_package(PkgConfig REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(embree 3 REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)  # its own config: CGAL puts a FindOpenMesh module first
 find_package(TinyGLTF REQUIRED)
 find_package(tinyobjloader REQUIRED)
 # libzip-dev's CMake config needs zipcmp/zipmerge/ziptool binaries (Debian bug); use pkg-config.
@@ -32,6 +33,8 @@ set(KBUILD_ANALYSIS_SOURCES
   raycast_embree.cpp
   polygon_hull_cgal.cpp
   mesh_parts.cpp
+  mesh_repair_steps.cpp
+  mesh_repair_openmesh.cpp
   support_surfaces.cpp
   attachment.cpp
   colour_naming.cpp
@@ -77,7 +80,7 @@ target_include_directories(kbuild PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURC
 target_compile_definitions(kbuild PRIVATE SCENESEER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(kbuild
   PUBLIC kb
-  PRIVATE CGAL::CGAL embree TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::LIBZIP
+  PRIVATE CGAL::CGAL embree OpenMeshTools OpenMeshCore TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::LIBZIP
           pugixml::pugixml ZLIB::ZLIB TBB::tbb PkgConfig::STB SQLite::SQLite3
           nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 

@@ -27,6 +27,7 @@ set(KBUILD_IO_TESTS
 )
 set(KBUILD_ANALYSIS_TESTS
   kbuild/raycast_test.cpp
+  kbuild/mesh_repair_test.cpp
   kbuild/polygon_hull_test.cpp
   kbuild/support_surfaces_test.cpp
   kbuild/attachment_test.cpp
