@@ -14,10 +14,12 @@ namespace kb {
 
 namespace {
 constexpr const char* kModelColumns =
-    "id, name, category, category_how, catalog_category, tags, creator, license, source, source_path, "
-    "content_hash, width_m, depth_m, height_m, elevation_m, door_or_window, wall_piece, "
-    "attachment, colours, materials, mesh_path, bbox_min_x, bbox_min_y, bbox_min_z, "
-    "bbox_max_x, bbox_max_y, bbox_max_z, triangle_count, named_category, fit, fit_note";
+    "id, name, category, category_how, catalog_category, tags, creator, license, source, "
+    "source_path, content_hash, width_m, depth_m, height_m, elevation_m, door_or_window, "
+    "wall_piece, attachment, colours, materials, mesh_path, bbox_min_x, bbox_min_y, bbox_min_z, "
+    "bbox_max_x, bbox_max_y, bbox_max_z, triangle_count, named_category, fit, fit_note, "
+    "source_triangle_count, vertices_welded, faces_dropped, faces_flipped, nonmanifold_faces, "
+    "collision_mesh_path, collision_triangle_count";
 
 ModelSource sourceFromName(const std::string& name) {
   if (name == "folder") return ModelSource::Folder;
@@ -59,6 +61,13 @@ ModelRecord modelFromRow(const Statement& s) {
   m.named_category = s.text(c++);
   m.fit = s.text(c++);
   m.fit_note = s.text(c++);
+  m.source_triangle_count = static_cast<int>(s.integer(c++));
+  m.vertices_welded = static_cast<int>(s.integer(c++));
+  m.faces_dropped = static_cast<int>(s.integer(c++));
+  m.faces_flipped = static_cast<int>(s.integer(c++));
+  m.nonmanifold_faces = static_cast<int>(s.integer(c++));
+  m.collision_mesh_path = s.text(c++);
+  m.collision_triangle_count = static_cast<int>(s.integer(c++));
   return m;
 }
 // The rows of a PRAGMA or query whose first column is text, at most `limit` of them.
@@ -260,7 +269,11 @@ Result<std::vector<std::string>> KnowledgeBase::checkRules() const {
     if (!rows) return rows.error();
     problems.insert(problems.end(), rows->begin(), rows->end());
   }
-  auto meshes = textRows(*db_, "SELECT id || char(9) || mesh_path FROM models WHERE mesh_path != ''", SIZE_MAX);
+  auto meshes = textRows(
+      *db_,
+      "SELECT id || char(9) || mesh_path FROM models WHERE mesh_path != '' UNION ALL "
+      "SELECT id || char(9) || collision_mesh_path FROM models WHERE collision_mesh_path != ''",
+      SIZE_MAX);
   if (!meshes) return meshes.error();
   const std::filesystem::path here = folder();
   for (const std::string& row : *meshes) {

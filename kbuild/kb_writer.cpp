@@ -87,8 +87,11 @@ kb::Status writeModels(kb::Database& db, const KbContents& c) {
       "INSERT INTO models(id, name, category, category_how, catalog_category, tags, creator, "
       "license, source, source_path, content_hash, width_m, depth_m, height_m, elevation_m, "
       "door_or_window, wall_piece, attachment, colours, materials, mesh_path, bbox_min_x, "
-      "bbox_min_y, bbox_min_z, bbox_max_x, bbox_max_y, bbox_max_z, triangle_count, named_category) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "bbox_min_y, bbox_min_z, bbox_max_x, bbox_max_y, bbox_max_z, triangle_count, named_category, "
+      "source_triangle_count, vertices_welded, faces_dropped, faces_flipped, nonmanifold_faces, "
+      "collision_mesh_path, collision_triangle_count) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+      "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   if (!model) return model.error();
   auto surface = db.prepare(
       "INSERT INTO model_surfaces(model_id, surface_order, height_m, area_m2, clearance_m, "
@@ -132,6 +135,12 @@ kb::Status writeModels(kb::Database& db, const KbContents& c) {
     real(m.bbox.max.z);
     model->bind(++i, m.triangle_count);
     text(m.category);  // what the name gave; the check may change `category` later
+    for (int count : {m.source_triangle_count, m.vertices_welded, m.faces_dropped, m.faces_flipped,
+                      m.nonmanifold_faces}) {
+      model->bind(++i, count);
+    }
+    text(m.collision_mesh_path);
+    model->bind(++i, m.collision_triangle_count);
     if (kb::Status s = model->run(); !s) return s;
 
     for (const kb::SupportSurface& sf : m.surfaces) {

@@ -15,7 +15,9 @@
 
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
+#include "kb/taxonomy_file.h"
 #include "kb/utf8.h"
+#include "kb/wordnet.h"
 #include "kbuild/attachment.h"
 #include "kbuild/canonical_frame.h"
 #include "kbuild/catalog_entry.h"
@@ -27,16 +29,15 @@
 #include "kbuild/folder_manifest.h"
 #include "kbuild/folder_source.h"
 #include "kbuild/glb_writer.h"
-#include "kbuild/kb_lock.h"
 #include "kbuild/gltf_loader.h"
+#include "kbuild/kb_lock.h"
 #include "kbuild/kb_writer.h"
 #include "kbuild/material_words.h"
+#include "kbuild/mesh_repair.h"
 #include "kbuild/obj_loader.h"
 #include "kbuild/procedural_models.h"
 #include "kbuild/properties.h"
 #include "kbuild/support_surfaces.h"
-#include "kb/taxonomy_file.h"
-#include "kb/wordnet.h"
 #include "kbuild/zip_archive.h"
 
 namespace kbuild {
@@ -46,7 +47,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bump when the analysis changes so that cached results are recomputed.
-constexpr const char* kAnalysisVersion = "analysis-2";  // 2: colours by UV area, materials by evidence
+// 2: colours by UV area, materials by evidence; 3: meshes repaired, collision meshes (OpenMesh).
+constexpr const char* kAnalysisVersion = "analysis-3";
 
 // The curated tables the import reads from the data folder.
 struct Vocabularies {
@@ -109,6 +111,8 @@ struct WorkItem {
 struct WorkResult {
   std::optional<kb::ModelRecord> record;
   ImportIssues issues;
+  std::optional<ImportIssue> repair;  ///< What the mesh repair did, when it did anything.
+  MeshRepairCounts repair_counts;
   bool reused = false;
 };
 
@@ -245,7 +249,62 @@ kb::ModelRecord recordFromEntry(const WorkItem& item) {
   return r;
 }
 
-// Loads, canonicalises and analyses one model and writes its GLB. Runs on a worker thread.
+// The repair's counts in the record; the collision mesh is filled in by storeMeshes.
+void recordRepair(const MeshRepairCounts& c, kb::ModelRecord& r) {
+  r.source_triangle_count = c.triangles_before;
+  r.triangle_count = c.triangles_after;
+  r.vertices_welded = c.vertices_welded;
+  r.faces_dropped = c.facesDropped();
+  r.faces_flipped = c.faces_flipped;
+  r.nonmanifold_faces = c.nonmanifold_faces;
+  r.collision_triangle_count = c.triangles_after;
+}
+
+// A path in the model store as the KB records it: relative to the KB's folder when inside it.
+std::string storePath(const fs::path& file, const fs::path& kb_folder) {
+  std::error_code ec;
+  fs::path relative = fs::relative(file, kb_folder, ec);
+  return (!ec && !relative.empty() && relative.native().rfind("..", 0) != 0) ? relative.string()
+                                                                             : file.string();
+}
+
+// Writes the model's GLB and, for a heavy mesh, its decimated collision GLB beside it. A
+// collision mesh that cannot be made is a warning: the full mesh serves.
+kb::Status storeMeshes(const Mesh& mesh, kb::ModelRecord& r, const fs::path& store_dir,
+                       const fs::path& kb_folder, ImportIssues& warnings) {
+  const fs::path glb = store_dir / (safeFileName(r.id) + ".glb");
+  if (kb::Status s = writeGlb(mesh, glb.string()); !s) return s;
+  r.mesh_path = storePath(glb, kb_folder);
+  auto collision = collisionMesh(mesh);
+  if (!collision) {
+    warnings.push_back(
+        {r.source_path, r.id, 0, collision.error().message + "; the full mesh serves", false});
+    return kb::ok();
+  }
+  if (!collision->has_value()) return kb::ok();
+  const fs::path collision_glb = store_dir / (safeFileName(r.id) + ".collision.glb");
+  if (kb::Status s = writeGlb(**collision, collision_glb.string()); !s) return s;
+  r.collision_mesh_path = storePath(collision_glb, kb_folder);
+  r.collision_triangle_count = static_cast<int>((*collision)->triangleCount());
+  return kb::ok();
+}
+
+// "mesh repair: 1200 -> 1180 triangles (...); collision mesh 2000 triangles".
+std::string repairNote(const MeshRepairCounts& c, const kb::ModelRecord& r) {
+  std::string note =
+      "mesh repair: " + std::to_string(c.triangles_before) + " -> " +
+      std::to_string(c.triangles_after) + " triangles (" + std::to_string(c.degenerate_faces) +
+      " degenerate and " + std::to_string(c.duplicate_faces) + " duplicate faces dropped), " +
+      std::to_string(c.vertices_welded) + " vertices welded, " + std::to_string(c.faces_flipped) +
+      " faces flipped, " + std::to_string(c.nonmanifold_faces) + " non-manifold faces kept apart";
+  if (!r.collision_mesh_path.empty()) {
+    note += "; collision mesh " + std::to_string(r.collision_triangle_count) + " triangles";
+  }
+  return note;
+}
+
+// Loads, canonicalises, repairs and analyses one model and writes its GLB (and collision
+// GLB). Runs on a worker thread.
 WorkResult analyse(const WorkItem& item, const Vocabularies& vocab, const kb::Taxonomy& taxonomy,
                    const fs::path& store_dir, const fs::path& kb_folder) {
   WorkResult result;
@@ -273,10 +332,12 @@ WorkResult analyse(const WorkItem& item, const Vocabularies& vocab, const kb::Ta
     if (kb::Status s = canonicalise(mesh, e); !s) return issue(s.error().message);
   }
 
+  result.repair_counts = repairMesh(mesh);
+  if (mesh.triangleCount() == 0) return issue("the mesh has only faces without area");
   kb::ModelRecord r = recordFromEntry(item);
   r.bbox = mesh.bounds();
   giveThickness(r);
-  r.triangle_count = static_cast<int>(mesh.triangleCount());
+  recordRepair(result.repair_counts, r);
   auto surfaces = findSupportSurfaces(mesh);
   if (!surfaces) return issue("geometry analysis failed: " + surfaces.error().message);
   r.surfaces = std::move(surfaces).value();
@@ -286,12 +347,13 @@ WorkResult analyse(const WorkItem& item, const Vocabularies& vocab, const kb::Ta
   const bool living = taxonomy.isA(item.category, "plant") || taxonomy.isA(item.category, "food");
   r.materials = materialWords(*vocab.materials, e.name, e.tags, mesh, living);
 
-  const fs::path glb = store_dir / (safeFileName(r.id) + ".glb");
-  if (kb::Status s = writeGlb(mesh, glb.string()); !s) return issue(s.error().message);
-  std::error_code ec;
-  fs::path relative = fs::relative(glb, kb_folder, ec);
-  r.mesh_path = (!ec && !relative.empty() && relative.native().rfind("..", 0) != 0)
-                    ? relative.string() : glb.string();
+  if (kb::Status s = storeMeshes(mesh, r, store_dir, kb_folder, result.issues); !s) {
+    return issue(s.error().message);
+  }
+  if (result.repair_counts.anything() || !r.collision_mesh_path.empty()) {
+    result.repair = ImportIssue{e.source_path, e.id + " (" + e.name + ")", e.line,
+                                repairNote(result.repair_counts, r), false};
+  }
   result.record = std::move(r);
   return result;
 }
@@ -501,8 +563,12 @@ std::unordered_map<std::string, kb::ModelRecord> previousAnalyses(const std::str
   auto models = (*old)->models();
   if (!models) return by_hash;
   for (kb::ModelRecord& m : models.value()) {
-    fs::path mesh = fs::path(m.mesh_path).is_absolute() ? fs::path(m.mesh_path) : kb_folder / m.mesh_path;
-    if (fs::exists(mesh, ec)) by_hash.emplace(m.content_hash, std::move(m));
+    auto stored = [&](const std::string& path) {
+      return fs::exists(fs::path(path).is_absolute() ? fs::path(path) : kb_folder / path, ec);
+    };
+    if (stored(m.mesh_path) && (m.collision_mesh_path.empty() || stored(m.collision_mesh_path))) {
+      by_hash.emplace(m.content_hash, std::move(m));
+    }
   }
   return by_hash;
 }
@@ -547,6 +613,21 @@ std::vector<WorkResult> analyseAll(const ImportState& state, const ModelImportOp
   return results;
 }
 
+void addRepair(MeshRepairTotals& t, const MeshRepairCounts& c, const kb::ModelRecord& r) {
+  ++t.models;
+  t.changed += c.anything() ? 1 : 0;
+  t.triangles_before += c.triangles_before;
+  t.triangles_after += c.triangles_after;
+  t.vertices_welded += c.vertices_welded;
+  t.faces_dropped += c.facesDropped();
+  t.faces_flipped += c.faces_flipped;
+  t.nonmanifold_faces += c.nonmanifold_faces;
+  if (r.collision_mesh_path.empty()) return;
+  ++t.decimated;
+  t.decimated_before += r.triangle_count;
+  t.decimated_after += r.collision_triangle_count;
+}
+
 // Phase: gather the results in input order; an input that gave entries but no model fails.
 std::vector<kb::ModelRecord> gatherResults(std::vector<WorkResult>& results, ImportState& state) {
   ModelImportSummary& summary = state.summary;
@@ -560,6 +641,8 @@ std::vector<kb::ModelRecord> gatherResults(std::vector<WorkResult>& results, Imp
       ++in.skipped;
       continue;
     }
+    if (r.repair) summary.repairs.push_back(std::move(*r.repair));
+    if (!r.reused) addRepair(summary.repair, r.repair_counts, *r.record);
     if (r.reused) { ++summary.reused; ++in.reused; } else { ++summary.analysed; }
     if (r.record->source == kb::ModelSource::Procedural) ++summary.procedural;
     ++in.imported;
@@ -632,6 +715,8 @@ KbContents kbContents(std::vector<kb::ModelRecord> models, ImportState& state, V
   contents.check_counts = &state.summary.check;
   contents.issues = state.summary.issues;
   contents.issues.insert(contents.issues.end(), state.summary.notes.begin(), state.summary.notes.end());
+  contents.issues.insert(contents.issues.end(), state.summary.repairs.begin(),
+                         state.summary.repairs.end());
   contents.meta.push_back({"model_store", store_dir.string()});
   contents.meta.push_back({"data_dir", fs::absolute(data_dir).string()});
   contents.meta.push_back({"options", std::string("{\"keep_excluded\": ") +

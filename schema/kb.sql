@@ -3,7 +3,7 @@
 -- version it was built for and refuses any other. Change a table: bump the version.
 -- docs/kb_schema.md explains each table. Lengths are metres, areas square metres, in a
 -- model's canonical frame (+Z up, front towards -Y, origin at the bottom centre).
-PRAGMA user_version = 2;
+PRAGMA user_version = 3;
 
 -- Build facts: project_version, built_at (UTC, ISO 8601), options (JSON), model_store.
 CREATE TABLE meta (
@@ -59,7 +59,20 @@ CREATE TABLE models (
   -- hangs: never selected); fit_note says why.
   named_category   TEXT NOT NULL DEFAULT '',
   fit              TEXT NOT NULL DEFAULT '',
-  fit_note         TEXT NOT NULL DEFAULT ''
+  fit_note         TEXT NOT NULL DEFAULT '',
+  -- The mesh repair at import (schema 3): triangles as loaded (triangle_count is after the
+  -- repair), vertices welded, degenerate and duplicate faces dropped, faces flipped to agree
+  -- with their component, non-manifold faces kept as separate geometry.
+  source_triangle_count INTEGER NOT NULL DEFAULT 0,
+  vertices_welded       INTEGER NOT NULL DEFAULT 0,
+  faces_dropped         INTEGER NOT NULL DEFAULT 0,
+  faces_flipped         INTEGER NOT NULL DEFAULT 0,
+  nonmanifold_faces     INTEGER NOT NULL DEFAULT 0,
+  -- The decimated collision mesh (GLB, relative to the KB file's folder) of a heavy model,
+  -- '' when the mesh serves itself; collision_triangle_count is that of the mesh collision
+  -- tests use (triangle_count when there is no separate one).
+  collision_mesh_path      TEXT NOT NULL DEFAULT '',
+  collision_triangle_count INTEGER NOT NULL DEFAULT 0
 );
 CREATE INDEX models_by_category ON models(category);
 CREATE INDEX models_by_hash ON models(content_hash);

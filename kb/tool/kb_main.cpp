@@ -92,6 +92,14 @@ json modelJson(const kb::ModelRecord& m, const kb::KnowledgeBase& kb) {
           {"bbox_min", {m.bbox.min.x, m.bbox.min.y, m.bbox.min.z}},
           {"bbox_max", {m.bbox.max.x, m.bbox.max.y, m.bbox.max.z}},
           {"triangle_count", m.triangle_count},
+          {"source_triangle_count", m.source_triangle_count},
+          {"repair",
+           {{"vertices_welded", m.vertices_welded},
+            {"faces_dropped", m.faces_dropped},
+            {"faces_flipped", m.faces_flipped},
+            {"nonmanifold_faces", m.nonmanifold_faces}}},
+          {"collision_mesh_path", m.collision_mesh_path},
+          {"collision_triangle_count", m.collision_triangle_count},
           {"content_hash", m.content_hash},
           {"surfaces", surfaces}};
 }
@@ -112,7 +120,17 @@ void printModel(const kb::ModelRecord& m, const kb::KnowledgeBase& kb) {
               m.door_or_window ? ", door or window" : "");
   std::printf("  colours      %s\n", joined(m.colours).c_str());
   std::printf("  materials    %s\n", joined(m.materials).c_str());
-  std::printf("  mesh         %s, %d triangles\n", m.mesh_path.c_str(), m.triangle_count);
+  std::printf(
+      "  mesh         %s, %d triangles (%d before repair: %d faces dropped, %d flipped, "
+      "%d non-manifold kept apart, %d vertices welded)\n",
+      m.mesh_path.c_str(), m.triangle_count, m.source_triangle_count, m.faces_dropped,
+      m.faces_flipped, m.nonmanifold_faces, m.vertices_welded);
+  if (m.collision_mesh_path.empty()) {
+    std::printf("  collision    the mesh itself, %d triangles\n", m.collision_triangle_count);
+  } else {
+    std::printf("  collision    %s, %d triangles (decimated)\n", m.collision_mesh_path.c_str(),
+                m.collision_triangle_count);
+  }
   std::printf("  surfaces     %zu (bottom to top)\n", m.surfaces.size());
   for (const auto& s : m.surfaces) {
     double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;

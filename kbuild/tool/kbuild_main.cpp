@@ -22,6 +22,27 @@ void printFailedInputs(const std::vector<kbuild::FailedInput>& failed) {
   for (const kbuild::FailedInput& f : failed) std::printf("  %s: %s\n", f.path.c_str(), f.reason.c_str());
 }
 
+void printRepair(const kbuild::ModelImportSummary& s, bool verbose) {
+  const kbuild::MeshRepairTotals& t = s.repair;
+  if (t.models == 0) return;
+  std::printf(
+      "  mesh repair of %d models (%d changed): %lld -> %lld triangles, %lld vertices welded, "
+      "%lld faces dropped, %lld flipped, %lld non-manifold kept apart%s\n",
+      t.models, t.changed, static_cast<long long>(t.triangles_before),
+      static_cast<long long>(t.triangles_after), static_cast<long long>(t.vertices_welded),
+      static_cast<long long>(t.faces_dropped), static_cast<long long>(t.faces_flipped),
+      static_cast<long long>(t.nonmanifold_faces), verbose ? ":" : "; --verbose lists them");
+  if (verbose) {
+    for (const kbuild::ImportIssue& r : s.repairs)
+      std::printf("    %s\n", kbuild::formatIssue(r).c_str());
+  }
+  if (t.decimated > 0) {
+    std::printf("  collision meshes for %d heavy models: %lld -> %lld triangles\n", t.decimated,
+                static_cast<long long>(t.decimated_before),
+                static_cast<long long>(t.decimated_after));
+  }
+}
+
 void printSummary(const kbuild::ModelImportSummary& s, const std::string& kb_path, bool verbose) {
   std::printf("kbuild models: %d models in %s (%d analysed, %d reused, %d procedural), "
               "%d skipped, %d excluded (people, vehicles, exterior), %.1f s\n",
@@ -31,6 +52,7 @@ void printSummary(const kbuild::ModelImportSummary& s, const std::string& kb_pat
     std::printf("  model check against the priors: %d ok, %d recategorised, %d kept out, %d unchecked\n",
                 s.check.ok, s.check.recategorised, s.check.kept_out, s.check.unchecked);
   }
+  printRepair(s, verbose);
   for (const kbuild::InputSummary& in : s.inputs) {
     std::printf("  %-60s %4d entries, %4d imported, %4d reused, %3d excluded, %3d skipped\n",
                 in.path.c_str(), in.entries, in.imported, in.reused, in.excluded, in.skipped);

@@ -8,12 +8,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "kb/kb_fixture.h"
 #include "kb/knowledge_base.h"
 #include "kb/priors.h"
 #include "kbuild/corpus_build.h"
 #include "kbuild/kb_lock.h"
+#include "kbuild/mesh_repair.h"
 #include "kbuild/sh3f_fixture.h"
 
 namespace {
@@ -255,6 +257,74 @@ TEST_F(ModelImport, AFlatMeshWithoutASizeGetsAThicknessSoNoExtentIsZero) {
   EXPECT_GT(size.x, 0);
   EXPECT_GT(size.y, 0);
   EXPECT_GT(size.z, 0) << "a zero extent gives scenes that the scene reader refuses";
+}
+
+// A 30 x 30 tessellated cube (10,800 triangles, each face with its own vertices) with its
+// first triangle wound the wrong way and its second given twice: a heavy, flawed model.
+std::string flawedHeavyPoufObj() {
+  std::string obj = kbtest::tessellatedCubeObj(30);
+  const size_t first = obj.find("\nf ") + 1, end = obj.find('\n', first);
+  std::istringstream corners(obj.substr(first + 2, end - first - 2));
+  std::string a, b, c;
+  corners >> a >> b >> c;
+  obj.replace(first, end - first, "f " + a + " " + c + " " + b);
+  const size_t second = obj.find('\n', first) + 1;
+  obj += obj.substr(second, obj.find('\n', second) + 1 - second);
+  return obj;
+}
+
+TEST_F(ModelImport, RepairsEveryMeshAndGivesAHeavyOneACollisionMesh) {
+  std::string p =
+      kbtest::propertiesEntry(1, "Test#pouf", "Pouf", "Living room", "/pouf/model.obj", 50, 50, 45);
+  p += kbtest::propertiesEntry(2, "Test#table", "Table", "Living room", "/table/model.obj", 120, 80,
+                               75);
+  kbtest::writeZip(catalog_, {{"PluginFurnitureCatalog.properties", p},
+                              {"pouf/model.obj", flawedHeavyPoufObj()},
+                              {"pouf/model.mtl", kMtl},
+                              {"table/model.obj", kbtest::tableObj()},
+                              {"table/model.mtl", kMtl}});
+  auto summary = kbuild::importModels(options_);
+  ASSERT_TRUE(summary.ok()) << summary.error().message;
+  EXPECT_TRUE(mentions(summary->repairs, "Test#pouf", "1 faces flipped"))
+      << kbuild::listIssues(summary->repairs, 5);
+  EXPECT_TRUE(mentions(summary->repairs, "Test#pouf", "collision mesh"));
+  EXPECT_EQ(summary->repair.models, 2);
+  EXPECT_EQ(summary->repair.decimated, 1);
+  EXPECT_EQ(summary->repair.faces_flipped, 1);
+
+  auto kb = kb::KnowledgeBase::open(options_.kb_path);
+  ASSERT_TRUE(kb.ok()) << kb.error().message;
+  const fs::path folder = fs::path(options_.kb_path).parent_path();
+  auto pouf = (*kb)->model("sh3f:Test#pouf");
+  ASSERT_TRUE(pouf.ok() && pouf->has_value());
+  const kb::ModelRecord& m = pouf->value();
+  EXPECT_EQ(m.source_triangle_count, 10801);
+  EXPECT_EQ(m.triangle_count, 10800);
+  EXPECT_EQ(m.faces_dropped, 1);
+  EXPECT_EQ(m.faces_flipped, 1);
+  EXPECT_EQ(m.nonmanifold_faces, 0);
+  EXPECT_EQ(m.vertices_welded, 6 * 31 * 31 - (6 * 30 * 30 + 2)) << "the cube's edges and corners";
+  ASSERT_FALSE(m.collision_mesh_path.empty());
+  EXPECT_TRUE(fs::exists(folder / m.collision_mesh_path)) << m.collision_mesh_path;
+  EXPECT_LE(m.collision_triangle_count, kbuild::kCollisionMeshTarget);
+  EXPECT_GT(m.collision_triangle_count, 0);
+
+  auto table = (*kb)->model("sh3f:Test#table");
+  ASSERT_TRUE(table.ok() && table->has_value());
+  EXPECT_TRUE(table->value().collision_mesh_path.empty())
+      << "a light model is its own collision mesh";
+  EXPECT_EQ(table->value().collision_triangle_count, table->value().triangle_count);
+
+  // Reused next time, collision mesh and counts included.
+  auto again = kbuild::importModels(options_);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->reused, 2);
+  auto reopened = kb::KnowledgeBase::open(options_.kb_path);
+  ASSERT_TRUE(reopened.ok());
+  auto kept = (*reopened)->model("sh3f:Test#pouf");
+  ASSERT_TRUE(kept.ok() && kept->has_value());
+  EXPECT_EQ(kept->value().collision_mesh_path, m.collision_mesh_path);
+  EXPECT_EQ(kept->value().source_triangle_count, 10801);
 }
 
 TEST_F(ModelImport, ASecondImportOfTheSameKbIsRefusedWhileTheFirstRuns) {

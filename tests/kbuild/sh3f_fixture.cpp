@@ -35,6 +35,33 @@ std::string tableObj() {
   return boxesObj(boxes, "oak");
 }
 
+std::string tessellatedCubeObj(int n) {
+  std::ostringstream obj;
+  obj << "mtllib model.mtl\nusemtl oak\n";
+  // Each face: a corner and two axes whose cross product points outwards.
+  const int faces[6][9] = {{1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0, 0, 0, 1, 0, 1, 0},
+                           {0, 1, 0, 0, 0, 1, 1, 0, 0}, {0, 0, 0, 1, 0, 0, 0, 0, 1},
+                           {0, 0, 1, 1, 0, 0, 0, 1, 0}, {0, 0, 0, 0, 1, 0, 1, 0, 0}};
+  int base = 1;
+  for (const auto& f : faces) {
+    for (int j = 0; j <= n; ++j) {
+      for (int i = 0; i <= n; ++i) {
+        const double a = static_cast<double>(i) / n, b = static_cast<double>(j) / n;
+        obj << "v " << f[0] + a * f[3] + b * f[6] << " " << f[1] + a * f[4] + b * f[7] << " "
+            << f[2] + a * f[5] + b * f[8] << "\n";
+      }
+    }
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        const int a = base + j * (n + 1) + i, b = a + 1, c = b + n + 1, d = c - 1;
+        obj << "f " << a << " " << b << " " << c << "\nf " << a << " " << c << " " << d << "\n";
+      }
+    }
+    base += (n + 1) * (n + 1);
+  }
+  return obj.str();
+}
+
 void writeZip(const std::string& path, const std::map<std::string, std::string>& members) {
   int error = 0;
   zip_t* archive = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &error);

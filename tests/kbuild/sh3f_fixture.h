@@ -15,6 +15,10 @@ std::string boxesObj(const std::vector<std::vector<double>>& boxes, const std::s
 /// A table: a top slab over four legs, 1 x 1 x 0.75 units (Y up).
 std::string tableObj();
 
+/// A unit cube (OBJ units, Y up) whose faces are n x n grids of quads split into two
+/// triangles each (12 n^2 triangles, outward), every face with its own vertices, material oak.
+std::string tessellatedCubeObj(int n);
+
 /// Writes a zip archive with the given members (name -> bytes). Aborts the test on failure.
 void writeZip(const std::string& path, const std::map<std::string, std::string>& members);
 

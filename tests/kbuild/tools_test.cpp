@@ -132,6 +132,46 @@ TEST(Tools, ACorruptedKbIsAnErrorAndKbCheckListsTheProblems) {
   EXPECT_NE(models.output.find("corrupted"), std::string::npos) << models.output;
 }
 
+TEST(Tools, KbModelShowsTrianglesBeforeAndAfterRepairAndOfTheCollisionMesh) {
+  kbtest::TempDir dir;
+  const std::string catalog = (dir.path() / "c.sh3f").string();
+  std::string p =
+      kbtest::propertiesEntry(1, "T#pouf", "Pouf", "Living room", "/p/model.obj", 50, 50, 45);
+  std::string obj = kbtest::tessellatedCubeObj(30);
+  obj += obj.substr(obj.find("\nf ") + 1, obj.find('\n', obj.find("\nf ") + 1) - obj.find("\nf "));
+  kbtest::writeZip(catalog, {{"PluginFurnitureCatalog.properties", p},
+                             {"p/model.obj", obj},
+                             {"p/model.mtl", "newmtl oak\nKd 0.5 0.3 0.1\n"}});
+  const std::string kb = (dir.path() / "s.kb").string();
+  ToolRun built =
+      run(bin("kbuild") + " models " + catalog + " --kb " + kb + " --no-procedural --quiet");
+  ASSERT_EQ(built.status, 0) << built.output;
+  EXPECT_NE(built.output.find("collision meshes for 1 heavy models: 10800 ->"), std::string::npos)
+      << built.output;
+
+  ToolRun shown = run(bin("kb") + " --kb " + kb + " model 'sh3f:T#pouf'");
+  ASSERT_EQ(shown.status, 0) << shown.output;
+  EXPECT_NE(shown.output.find("10800 triangles (10801 before repair: 1 faces dropped"),
+            std::string::npos)
+      << shown.output;
+  EXPECT_NE(shown.output.find("(decimated)"), std::string::npos) << shown.output;
+
+  ToolRun json = run(bin("kb") + " --kb " + kb + " model 'sh3f:T#pouf' --json");
+  ASSERT_EQ(json.status, 0) << json.output;
+  auto m = nlohmann::json::parse(json.output, nullptr, false);
+  ASSERT_TRUE(m.is_object()) << json.output.substr(0, 400);
+  EXPECT_EQ(m["source_triangle_count"], 10801);
+  EXPECT_EQ(m["triangle_count"], 10800);
+  EXPECT_EQ(m["repair"]["faces_dropped"], 1);
+  EXPECT_LE(m["collision_triangle_count"].get<int>(), 2000);
+  EXPECT_TRUE(fs::exists(dir.path() / m["collision_mesh_path"].get<std::string>()));
+  ToolRun check = run(bin("kb") + " --kb " + kb + " check");
+  EXPECT_EQ(check.status, 0) << check.output;
+  fs::remove(dir.path() / m["collision_mesh_path"].get<std::string>());
+  ToolRun broken = run(bin("kb") + " --kb " + kb + " check");
+  EXPECT_EQ(broken.status, 1) << "a missing collision mesh is a problem: " << broken.output;
+}
+
 TEST(Tools, ImportOfARealCatalogAnswersModelQueries) {
   const std::string catalog = "/usr/share/sweethome3d/furniture/KatorLegaz.sh3f";
   if (!fs::exists(catalog)) GTEST_SKIP() << "SKIPPED: " << catalog << " absent (install sweethome3d-furniture)";

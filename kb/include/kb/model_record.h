@@ -69,7 +69,22 @@ struct ModelRecord {
 
   std::string mesh_path;  ///< GLB in the model store, relative to the KB file's folder.
   Box3 bbox;              ///< Bounding box of the canonical mesh. [Units: m]
-  int triangle_count = 0;
+  int triangle_count = 0;  ///< Of the stored mesh, after repair.
+
+  /// The mesh repair at import (kbuild/mesh_repair.h): triangles as loaded, vertices welded,
+  /// degenerate and duplicate faces dropped, faces flipped to agree with their neighbours,
+  /// and faces kept as separate geometry because the halfedge structure refused them.
+  int source_triangle_count = 0;
+  int vertices_welded = 0;
+  int faces_dropped = 0;
+  int faces_flipped = 0;
+  int nonmanifold_faces = 0;
+
+  /// The decimated GLB collision tests use, relative to the KB file's folder; empty when the
+  /// mesh is light enough to serve itself. Its bounds equal the mesh's.
+  std::string collision_mesh_path;
+  /// Triangles of the mesh collision tests use (triangle_count when there is no separate one).
+  int collision_triangle_count = 0;
 
   /// The check of the model against its category's corpus priors (kbuild, model_check.h):
   /// the category its name gave, the verdict ("" unchecked, "ok", "recategorised", "kept

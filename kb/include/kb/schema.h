@@ -5,7 +5,7 @@
 namespace kb {
 
 /// Must equal the PRAGMA user_version in schema/kb.sql (a test checks it).
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 
 /// The full text of schema/kb.sql.
 const char* schemaSql();

@@ -1,6 +1,7 @@
 // `kbuild models`: the model-library import. Reads Sweet Home 3D catalogs and user folders,
-// gives every model a category, analyses its geometry, converts its mesh to GLB in the model
-// store, adds the project's procedural models, and writes the KB atomically.
+// gives every model a category, repairs its mesh (mesh_repair.h), analyses its geometry,
+// converts its mesh to GLB in the model store (with a decimated collision GLB when it is
+// heavy), adds the project's procedural models, and writes the KB atomically.
 //
 // Work is spread over threads, one model at a time. A model whose inputs (catalog entry, mesh,
 // material and texture bytes, analysis vocabularies and version) hash as before reuses the
@@ -10,6 +11,7 @@
 // unless allow_shrink says to go ahead.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -44,6 +46,17 @@ struct InputSummary {
   int entries = 0, imported = 0, reused = 0, excluded = 0, skipped = 0;
 };
 
+/// The mesh repair and collision meshes of the models analysed in one run (reused models
+/// keep what their earlier run recorded in the KB).
+struct MeshRepairTotals {
+  int models = 0;   ///< Analysed, so repaired.
+  int changed = 0;  ///< Whose mesh the repair changed.
+  int64_t triangles_before = 0, triangles_after = 0;
+  int64_t vertices_welded = 0, faces_dropped = 0, faces_flipped = 0, nonmanifold_faces = 0;
+  int decimated = 0;                                  ///< Models given a collision mesh.
+  int64_t decimated_before = 0, decimated_after = 0;  ///< Their triangles, full and collision.
+};
+
 struct ModelImportSummary {
   int imported = 0;    ///< Models in the KB (including reused and procedural).
   int analysed = 0;    ///< Loaded and analysed this run.
@@ -56,6 +69,9 @@ struct ModelImportSummary {
   std::vector<FailedInput> failed_inputs;
   ImportIssues issues;  ///< Problems (skipped = true when a model was left out).
   ImportIssues notes;   ///< Category reports: names the curated table does not know.
+  /// One per analysed model the mesh repair changed or gave a collision mesh: the counts.
+  ImportIssues repairs;
+  MeshRepairTotals repair;
   ModelCheckCounts check;  ///< Models against the priors carried over (none: all unchecked).
   double seconds = 0;
 };
