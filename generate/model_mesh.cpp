@@ -485,14 +485,28 @@ std::array<float, 3> categoryColour(const std::string& category) {
 
 kb::Result<std::shared_ptr<const ModelMesh>> ModelMeshCache::get(const kb::KnowledgeBase& kb,
                                                                  const std::string& model_id) {
-  const std::string key = kb.path() + "\n" + model_id;
+  return load(kb, model_id, /*collision=*/false);
+}
+
+kb::Result<std::shared_ptr<const ModelMesh>> ModelMeshCache::collisionMesh(
+    const kb::KnowledgeBase& kb, const std::string& model_id) {
+  return load(kb, model_id, /*collision=*/true);
+}
+
+kb::Result<std::shared_ptr<const ModelMesh>> ModelMeshCache::load(const kb::KnowledgeBase& kb,
+                                                                  const std::string& model_id,
+                                                                  bool collision) {
+  const std::string key = kb.path() + "\n" + model_id + (collision ? "\ncollision" : "");
   std::lock_guard<std::mutex> lock(mutex_);
   if (auto it = meshes_.find(key); it != meshes_.end()) return it->second;
   kb::Result<std::optional<kb::ModelRecord>> record = kb.model(model_id);
   if (!record) return record.error();
   if (!*record) return kb::fail("model '" + model_id + "' is not in the KB");
   if ((*record)->mesh_path.empty()) return kb::fail("model '" + model_id + "' has no mesh");
-  const std::string path = (std::filesystem::path(kb.folder()) / (*record)->mesh_path).string();
+  const std::string& file = collision && !(*record)->collision_mesh_path.empty()
+                                ? (*record)->collision_mesh_path
+                                : (*record)->mesh_path;
+  const std::string path = (std::filesystem::path(kb.folder()) / file).string();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     return kb::fail("its mesh " + path + " is missing: the model store beside the KB is gone or moved; "

@@ -1,6 +1,8 @@
 // The plausibility rates: one pass per figure over the instances, each in its own function.
 // Meshes come from the same placed instances the renderer draws (sceneInstances), so what is
-// judged is what a viewer of the GLB sees; prior-based figures read the KB's priors once.
+// judged is what a viewer of the GLB sees, except that heavy models are judged by their
+// decimated collision meshes (within 5 mm of the full surface, the same bounds); prior-based
+// figures read the KB's priors once.
 #include "generate/plausibility.h"
 
 #include <algorithm>
@@ -39,6 +41,7 @@ std::vector<RayInstance> placedMeshes(const SceneGeometry& g, const Plausibility
   if (ctx.scene != nullptr && ctx.kb != nullptr && ctx.scene->objects.size() == g.objects.size()) {
     InstanceOptions options;
     options.floor = options.walls = false;
+    options.collision_meshes = true;  // decimated meshes of heavy models, same bounds
     ModelMeshCache& cache = ctx.meshes != nullptr ? *ctx.meshes : sharedModelMeshCache();
     SceneInstances si = sceneInstances(*ctx.scene, ctx.kb, cache, options);
     for (size_t k = 0; k < si.instances.size(); ++k) {

@@ -115,7 +115,9 @@ SceneInstances sceneInstances(const Scene& scene, const kb::KnowledgeBase* kb,
     const SceneObject& o = scene.objects[i];
     std::shared_ptr<const ModelMesh> mesh;
     if (!o.model_id.empty() && kb != nullptr) {
-      kb::Result<std::shared_ptr<const ModelMesh>> loaded = cache.get(*kb, o.model_id);
+      kb::Result<std::shared_ptr<const ModelMesh>> loaded =
+          options.collision_meshes ? cache.collisionMesh(*kb, o.model_id)
+                                   : cache.get(*kb, o.model_id);
       if (loaded) {
         mesh = *loaded;
       } else {
@@ -123,7 +125,7 @@ SceneInstances sceneInstances(const Scene& scene, const kb::KnowledgeBase* kb,
       }
     }
     if (!mesh) mesh = standInBox(o.category);
-    if (!o.tint_colour.empty() || !o.tint_material.empty()) {
+    if (!options.collision_meshes && (!o.tint_colour.empty() || !o.tint_material.empty())) {
       auto& t = tinted[{mesh.get(), o.tint_rgb}];
       if (!t) t = tintedMesh(*mesh, o.tint_rgb);
       mesh = t;

@@ -9,6 +9,7 @@
 
 #include "generate/metrics.h"
 #include "generate/model_fixture.h"
+#include "generate/model_mesh.h"
 #include "kb/sqlite_db.h"
 
 namespace generate {
@@ -20,15 +21,22 @@ struct Part {
   std::vector<gentest::BoxPart> parts;
   kb::Vec3 size;
   double surface_m;  ///< Top support surface height, or 0 for none.
+  /// A separate collision mesh (as kbuild writes for heavy models), or none.
+  std::vector<gentest::BoxPart> collision_parts = {};
 };
+
+/// A desk's top and four legs, 1.2 x 0.6 x 0.75.
+std::vector<gentest::BoxPart> deskParts() {
+  return {{{0, 0, 0.71}, {1.2, 0.6, 0.04}},
+          {{-0.55, -0.25, 0}, {0.05, 0.05, 0.71}},
+          {{0.55, -0.25, 0}, {0.05, 0.05, 0.71}},
+          {{-0.55, 0.25, 0}, {0.05, 0.05, 0.71}},
+          {{0.55, 0.25, 0}, {0.05, 0.05, 0.71}}};
+}
 
 const std::vector<Part>& parts() {
   static const std::vector<Part> p = {
-      {"t:desk", "desk",
-       {{{0, 0, 0.71}, {1.2, 0.6, 0.04}}, {{-0.55, -0.25, 0}, {0.05, 0.05, 0.71}},
-        {{0.55, -0.25, 0}, {0.05, 0.05, 0.71}}, {{-0.55, 0.25, 0}, {0.05, 0.05, 0.71}},
-        {{0.55, 0.25, 0}, {0.05, 0.05, 0.71}}},
-       {1.2, 0.6, 0.75}, 0.75},
+      {"t:desk", "desk", deskParts(), {1.2, 0.6, 0.75}, 0.75},
       {"t:bed", "bed", {{{0, 0, 0}, {1.6, 2.0, 0.5}}}, {1.6, 2.0, 0.5}, 0.5},
       {"t:nightstand", "nightstand", {{{0, 0, 0}, {0.45, 0.4, 0.55}}}, {0.45, 0.4, 0.55}, 0.55},
       {"t:bin", "bin", {{{0, 0, 0}, {0.3, 0.3, 0.4}}}, {0.3, 0.3, 0.4}, 0},
@@ -39,6 +47,8 @@ const std::vector<Part>& parts() {
       {"t:monitor", "monitor", {{{0, 0, 0}, {0.5, 0.2, 0.4}}}, {0.5, 0.2, 0.4}, 0},
       {"t:chair", "chair", {{{0, 0, 0}, {0.45, 0.45, 0.9}}}, {0.45, 0.45, 0.9}, 0},
       {"t:table", "table", {{{0, 0, 0}, {1.2, 0.8, 0.75}}}, {1.2, 0.8, 0.75}, 0.75},
+      // Its full mesh a solid block, its collision mesh the desk's top and legs.
+      {"t:heavydesk", "desk", {{{0, 0, 0}, {1.2, 0.6, 0.75}}}, {1.2, 0.6, 0.75}, 0.75, deskParts()},
   };
   return p;
 }
@@ -77,6 +87,16 @@ class StrictKb {
       st->bind(5, -p.size.x / 2).bind(6, -p.size.y / 2).bind(7, p.size.x / 2).bind(8, p.size.y / 2);
       st->bind(9, p.size.z).bind(10, std::string(p.id));
       ASSERT_TRUE(st->run().ok());
+      if (!p.collision_parts.empty()) {
+        const std::string collision = std::string(p.id).substr(2) + ".collision.glb";
+        gentest::writePartsGlb(dir + "/models/" + collision, p.collision_parts, {0.5, 0.5, 0.5});
+        auto c = (*db)->prepare(
+            "UPDATE models SET collision_mesh_path = ?, collision_triangle_count = ? WHERE id = ?");
+        ASSERT_TRUE(c.ok());
+        c->bind(1, "models/" + collision).bind(2, static_cast<int>(12 * p.collision_parts.size()));
+        c->bind(3, std::string(p.id));
+        ASSERT_TRUE(c->run().ok());
+      }
       if (p.surface_m > 0) {
         const double x = p.size.x / 2, y = p.size.y / 2;
         char sql[512];
@@ -171,6 +191,27 @@ TEST(MeshCollision, BinUnderADeskIsFreeUnlessItTouchesTheTop) {
   s.objects[1].size_m.z = 0.8;
   const Plausibility through = judge(s);
   EXPECT_EQ(through.collision.met, 2);
+}
+
+TEST(MeshCollision, TheCollisionLoadPrefersTheCollisionMeshAndFallsBackToTheFullOne) {
+  ModelMeshCache cache;
+  auto heavy = cache.collisionMesh(strictKb().kb(), "t:heavydesk");
+  ASSERT_TRUE(heavy.ok()) << heavy.error().message;
+  EXPECT_EQ((*heavy)->triangleCount(), 60u) << "the five boxes of the collision mesh";
+  auto full = cache.get(strictKb().kb(), "t:heavydesk");
+  ASSERT_TRUE(full.ok());
+  EXPECT_EQ((*full)->triangleCount(), 12u) << "the picture still shows the full mesh";
+  auto light = cache.collisionMesh(strictKb().kb(), "t:bin");
+  ASSERT_TRUE(light.ok());
+  EXPECT_EQ(light->get(), cache.get(strictKb().kb(), "t:bin")->get())
+      << "no collision mesh: the full one";
+}
+
+TEST(MeshCollision, TheEvaluatorJudgesAHeavyModelByItsCollisionMesh) {
+  // The full mesh is a solid block; the collision mesh leaves room under the top for a bin.
+  const Plausibility p = judge(
+      room({placed("desk-1", "t:heavydesk", {2, 2, 0}), placed("bin-1", "t:bin", {2, 2, 0})}));
+  EXPECT_EQ(p.collision.met, 0) << (p.findings.empty() ? "" : p.findings[0]);
 }
 
 TEST(MeshCollision, ChildOnItsDirectParentIsExemptOnlyAtTheContact) {

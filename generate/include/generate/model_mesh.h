@@ -74,9 +74,17 @@ class ModelMeshCache {
   /// cannot be loaded. A failure is not cached (a later call tries again).
   kb::Result<std::shared_ptr<const ModelMesh>> get(const kb::KnowledgeBase& kb,
                                                    const std::string& model_id);
+  /// The mesh collision tests use: the model's decimated collision mesh when the KB has one
+  /// (a heavy model; its bounds equal the full mesh's, so it is placed the same way), else
+  /// the full mesh, as get(). Errors as get(), for whichever file is loaded.
+  kb::Result<std::shared_ptr<const ModelMesh>> collisionMesh(const kb::KnowledgeBase& kb,
+                                                             const std::string& model_id);
   void clear();
 
  private:
+  kb::Result<std::shared_ptr<const ModelMesh>> load(const kb::KnowledgeBase& kb,
+                                                    const std::string& model_id, bool collision);
+
   std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const ModelMesh>> meshes_;
 };

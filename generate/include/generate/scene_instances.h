@@ -31,6 +31,9 @@ struct InstanceOptions {
   std::optional<kb::Vec3> cull_walls_facing;
   bool floor = true;
   bool walls = true;
+  /// Place each model's collision mesh (ModelMeshCache::collisionMesh: decimated for heavy
+  /// models) rather than its full mesh, untinted: for collision tests, not for pictures.
+  bool collision_meshes = false;
 };
 
 /// Floor colour and wall colour used by the renderer and the GLB writer (linear RGB).
