@@ -490,7 +490,10 @@ kb::Result<std::shared_ptr<const ModelMesh>> ModelMeshCache::get(const kb::Knowl
 
 kb::Result<std::shared_ptr<const ModelMesh>> ModelMeshCache::collisionMesh(
     const kb::KnowledgeBase& kb, const std::string& model_id) {
-  return load(kb, model_id, /*collision=*/true);
+  // Without a collision mesh of its own a model collides by its full mesh: the same entry.
+  kb::Result<std::optional<kb::ModelRecord>> record = kb.model(model_id);
+  const bool own = record && *record && !(*record)->collision_mesh_path.empty();
+  return load(kb, model_id, /*collision=*/own);
 }
 
 kb::Result<std::shared_ptr<const ModelMesh>> ModelMeshCache::load(const kb::KnowledgeBase& kb,
