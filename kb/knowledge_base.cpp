@@ -198,40 +198,44 @@ Result<ModelRecord> KnowledgeBase::readModel(const std::string& id) const {
   return m;
 }
 
-Result<std::optional<ModelRecord>> KnowledgeBase::model(const std::string& id) const {
-  auto m = readModel(id);
-  if (!m) {
-    auto probe = db_->prepare("SELECT 1 FROM models WHERE id = ?");
-    if (!probe) return probe.error();
-    probe->bind(1, id);
-    auto row = probe->step();
-    if (!row) return row.error();
-    if (!row.value()) return std::optional<ModelRecord>();
-    return m.error();
-  }
-  return std::optional<ModelRecord>(std::move(m).value());
-}
-
-Result<std::vector<ModelRecord>> KnowledgeBase::models() const {
+Result<std::shared_ptr<const ModelSnapshot>> KnowledgeBase::snapshot() const {
+  std::lock_guard<std::mutex> lock(snapshot_mutex_);
+  if (snapshot_) return snapshot_;
   auto stmt = db_->prepare("SELECT id FROM models ORDER BY id");
   if (!stmt) return stmt.error();
-  std::vector<ModelRecord> out;
+  auto built = std::make_shared<ModelSnapshot>();
   for (auto row = stmt->step(); ; row = stmt->step()) {
     if (!row) return row.error();
     if (!row.value()) break;
     auto m = readModel(stmt->text(0));
     if (!m) return m.error();
-    out.push_back(std::move(m).value());
+    built->by_id.emplace(m->id, built->records.size());
+    built->records.push_back(std::move(m).value());
   }
-  return out;
+  snapshot_ = std::move(built);
+  return snapshot_;
+}
+
+Result<std::optional<ModelRecord>> KnowledgeBase::model(const std::string& id) const {
+  auto all = snapshot();
+  if (!all) return all.error();
+  const auto it = (*all)->by_id.find(id);
+  if (it == (*all)->by_id.end()) return std::optional<ModelRecord>();
+  return std::optional<ModelRecord>((*all)->records[it->second]);
+}
+
+Result<std::vector<ModelRecord>> KnowledgeBase::models() const {
+  auto all = snapshot();
+  if (!all) return all.error();
+  return (*all)->records;
 }
 
 Result<std::vector<ModelRecord>> KnowledgeBase::modelsOfCategory(const std::string& category) const {
-  auto all = models();
+  auto all = snapshot();
   if (!all) return all.error();
   std::vector<ModelRecord> out;
-  for (auto& m : all.value()) {
-    if (!m.keptOut() && taxonomy_.isA(m.category, category)) out.push_back(std::move(m));
+  for (const ModelRecord& m : (*all)->records) {
+    if (!m.keptOut() && taxonomy_.isA(m.category, category)) out.push_back(m);
   }
   return out;
 }

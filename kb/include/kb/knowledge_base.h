@@ -6,8 +6,10 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "kb/model_record.h"
@@ -39,6 +41,12 @@ struct RecordedIssue {
   std::string file, entry, message;
   int line = 0;
   bool skipped = false;
+};
+
+/// The model library as read once: records ordered by id and an index by id.
+struct ModelSnapshot {
+  std::vector<ModelRecord> records;
+  std::unordered_map<std::string, size_t> by_id;
 };
 
 class KnowledgeBase {
@@ -94,11 +102,16 @@ class KnowledgeBase {
   Status loadTaxonomy();
   Result<ModelRecord> readModel(const std::string& id) const;
   Result<std::vector<std::string>> checkRules() const;
+  /// Every model record, read from the file once (the KB is open read-only, so the snapshot
+  /// holds for the object's life); later calls share it.
+  Result<std::shared_ptr<const ModelSnapshot>> snapshot() const;
 
   std::string path_;
   std::unique_ptr<Database> db_;
   Taxonomy taxonomy_;
   mutable std::unique_ptr<Priors> priors_;
+  mutable std::mutex snapshot_mutex_;
+  mutable std::shared_ptr<const ModelSnapshot> snapshot_;
 };
 
 }  // namespace kb
