@@ -71,7 +71,7 @@ void Layout::loadShapes() {
     const PlannedObject& o = plan_.objects[i];
     std::shared_ptr<const ModelMesh> mesh;
     if (!o.model_id.empty()) {
-      if (auto loaded = cache.get(kb_, o.model_id)) mesh = *loaded;
+      if (auto loaded = cache.collisionMesh(kb_, o.model_id)) mesh = *loaded;
     }
     if (!mesh) mesh = unitBox();
     const kb::Vec3 extent = mesh->bounds.size();
