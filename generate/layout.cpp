@@ -109,6 +109,10 @@ Scene Layout::run() {
   if (debug_) {
     std::fprintf(stderr, "layout time: %.0f ms: shapes %.0f, proposals and scores %.0f, mesh %.0f, floor %.0f\n", spentMs(),
                  time_shapes_, time_propose_, time_mesh_, time_floor_);
+    std::vector<std::pair<double, std::string>> pairs;
+    for (const auto& [name, tests] : mesh_pairs_) pairs.push_back({tests.second, name + " (" + std::to_string(tests.first) + " tests)"});
+    std::sort(pairs.rbegin(), pairs.rend());
+    for (size_t k = 0; k < pairs.size() && k < 4; ++k) std::fprintf(stderr, "  mesh %.1f ms: %s\n", pairs[k].first, pairs[k].second.c_str());
   }
   return output(std::move(warnings));
 }

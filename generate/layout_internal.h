@@ -273,6 +273,7 @@ class Layout {
   int objects_left_ = 0;
   int left_out_ = 0;  ///< Floor objects that found no room (not for lack of time).
   double time_shapes_ = 0, time_propose_ = 0, time_mesh_ = 0, time_floor_ = 0;  ///< [ms] for debugging
+  std::map<std::string, std::pair<int, double>> mesh_pairs_;  ///< debug: tests and [ms] by category pair
 };
 
 }  // namespace generate::layout_detail

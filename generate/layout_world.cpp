@@ -7,6 +7,7 @@
 // contact layer of a child on its direct parent skipped as the evaluator skips it. A floor
 // covering at most kCoveringThickness thick cannot be reached into by anything standing on the
 // floor by more than that, so rugs and what stands on them are not tested against each other.
+#include <chrono>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -126,8 +127,15 @@ bool Layout::meshFree(int i, const kb::OrientedBox& box) {
       if (debug_) std::fprintf(stderr, "  deep: %s through %s\n", plan_.objects[static_cast<size_t>(i)].category.c_str(), plan_.objects[j].category.c_str());
       return false;
     }
-    if (collider_.penetrates(static_cast<size_t>(it.shape), pose, static_cast<size_t>(items_[j].shape),
-                             {other.bottom_centre, other.yaw_rad}, kMeshTolerance, layer)) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool through = collider_.penetrates(static_cast<size_t>(it.shape), pose, static_cast<size_t>(items_[j].shape),
+                                              {other.bottom_centre, other.yaw_rad}, kMeshTolerance, layer);
+    if (debug_) {
+      auto& pair = mesh_pairs_[plan_.objects[static_cast<size_t>(i)].category + " / " + plan_.objects[j].category];
+      ++pair.first;
+      pair.second += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+    if (through) {
       if (debug_) {
         std::fprintf(stderr, "  mesh: %s at (%.2f %.2f %.2f yaw %.2f) through %s\n", plan_.objects[static_cast<size_t>(i)].category.c_str(),
                      box.bottom_centre.x, box.bottom_centre.y, box.bottom_centre.z, box.yaw_rad, plan_.objects[j].category.c_str());
