@@ -6,6 +6,9 @@
 #
 #   scripts/sanitized_build.sh [cmake --build targets...]   (default: everything)
 #
+# Optimised at -O1 with line tables only (as ASan advises; quicker to compile and link than
+# -O2 -g, and stack traces still name lines).
+#
 # Environment: BUILD_DIR (default build-san), JOBS (default: the number of cores),
 # CXX / CC (default clang++ / clang).
 set -euo pipefail
@@ -24,6 +27,7 @@ FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefin
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER="$CXX_COMPILER" -DCMAKE_C_COMPILER="$C_COMPILER" \
   -DCMAKE_CXX_FLAGS="$FLAGS" -DCMAKE_C_FLAGS="$FLAGS" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DSCENESEER_BUILD_TESTS=ON -DSCENESEER_BUILD_FUZZER=ON -DSCENESEER_BUILD_BENCH=OFF >/dev/null
 if (($#)); then
