@@ -32,10 +32,11 @@ struct Mean {
   double value() const { return n ? sum / n : std::nan(""); }
 };
 
-/// Generates the case's scene and applies its commands; fills result.error on failure.
+/// Generates the case's scene and applies its commands; fills result.error on failure. An edit
+/// case's scene as generated, before its commands, is kept in `generated`.
 std::optional<Scene> makeScene(const GoldCase& gold, const ParsedText& parsed, const TextParser& parser,
                                const kb::KnowledgeBase& kb, const EvalOptions& options, Condition condition,
-                               EvalCaseResult& result, CaseInputs& inputs) {
+                               EvalCaseResult& result, CaseInputs& inputs, std::optional<Scene>& generated) {
   GenerateOptions g;
   g.condition = condition;
   g.seed = options.seed;
@@ -46,6 +47,7 @@ std::optional<Scene> makeScene(const GoldCase& gold, const ParsedText& parsed, c
     return std::nullopt;
   }
   if (gold.commands.empty()) return std::move(made).value();
+  generated = *made;
   EditorOptions editing;
   editing.seed = options.seed;
   editing.ray_visibility = false;
@@ -69,12 +71,13 @@ kb::Result<EvalCaseResult> runCase(const GoldCase& gold, const TextParser& parse
   kb::Result<ParsedText> parsed = parser.parse(gold.text);
   CaseInputs inputs;
   inputs.walkable = options.walkable;
-  std::optional<Scene> scene;
+  std::optional<Scene> scene, generated;
   if (!parsed) result.error = parsed.error().message;
-  else scene = makeScene(gold, *parsed, parser, kb, options, condition, result, inputs);
+  else scene = makeScene(gold, *parsed, parser, kb, options, condition, result, inputs, generated);
   const SceneTemplate* parse = parsed ? &parsed->scene : nullptr;
   if (scene) {
     inputs.parsed = parse;
+    if (generated) inputs.generated = &*generated;
     kb::Result<CaseFigures> figures = evaluateCase(gold, *scene, kb, inputs);
     if (!figures) return figures.error();
     result.figures = std::move(figures).value();

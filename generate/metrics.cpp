@@ -235,13 +235,13 @@ void absent(CaseState& s) {
 }
 
 /// Instances the parse named (with counts) that made it into the scene, by label category.
-void placed(CaseState& s, const SceneTemplate& parsed) {
-  std::vector<char> used(s.g.objects.size(), 0);
+void placed(CaseState& s, const SceneTemplate& parsed, const std::vector<std::string>& categories) {
+  std::vector<char> used(categories.size(), 0);
   for (const ObjectSpec& spec : parsed.objects) {
     const int want = std::max(1, spec.count.n);
     int found = 0;
-    for (size_t i = 0; i < s.g.objects.size() && found < want; ++i) {
-      if (used[i] || !s.matcher.matches(s.g.objects[i].category, spec.category)) continue;
+    for (size_t i = 0; i < categories.size() && found < want; ++i) {
+      if (used[i] || !s.matcher.matches(categories[i], spec.category)) continue;
       used[i] = 1;
       ++found;
     }
@@ -284,7 +284,15 @@ kb::Result<CaseFigures> evaluateCase(const GoldCase& gold, const Scene& scene,
   counts(s);
   relations(s);
   absent(s);
-  if (inputs.parsed != nullptr) placed(s, *inputs.parsed);
+  if (inputs.parsed != nullptr) {
+    std::vector<std::string> categories;
+    if (inputs.generated != nullptr) {
+      for (const SceneObject& o : inputs.generated->objects) categories.push_back(o.category);
+    } else {
+      for (const auto& o : geometry->objects) categories.push_back(o.category);
+    }
+    placed(s, *inputs.parsed, categories);
+  }
   const int commands = static_cast<int>(gold.commands.size());
   if (commands > 0) {
     f.command_rate = {std::min(inputs.commands_applied, commands), commands};

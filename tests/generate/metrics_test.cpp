@@ -351,6 +351,34 @@ TEST(GoldCase, MatchesDescendantsAndSynonymsAndChecksEverything) {
   EXPECT_NE(f->failed[1].find("sofa-1"), std::string::npos) << f->failed[1];
 }
 
+TEST(GoldCase, AnEditCasesPlacedRateIsJudgedOnTheSceneBeforeItsCommands) {
+  gentest::ModelKb fixture;
+  ASSERT_TRUE(fixture.kb);
+  kb::Result<GoldCase> c = parseGoldCase(
+      R"({"id": "e", "commands": ["remove the lamp"], "objects": [{"name": "table", "category": "table", "count": 1}],
+          "relations": [], "absent": ["lamp"]})",
+      "e");
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  SceneTemplate parsed;
+  ObjectSpec table, lamp;
+  table.id = "o1", table.category = "table", table.count.n = 1;
+  lamp.id = "o2", lamp.category = "lamp", lamp.count.n = 1;
+  parsed.objects = {table, lamp};
+  const Scene before = room({kTable, object("lamp-1", "lamp", {2, 1.5, 0.75}, {0.3, 0.3, 0.5}, 0, "table")});
+  const Scene after = room({kTable});
+  CaseInputs inputs;
+  inputs.parsed = &parsed;
+  kb::Result<CaseFigures> judged_after = evaluateCase(*c, after, *fixture.kb, inputs);
+  ASSERT_TRUE(judged_after.ok());
+  EXPECT_EQ(judged_after->placed.met, 1);  // without the scene before, the removed lamp counts against it
+  inputs.generated = &before;
+  kb::Result<CaseFigures> judged = evaluateCase(*c, after, *fixture.kb, inputs);
+  ASSERT_TRUE(judged.ok());
+  EXPECT_EQ(judged->placed.met, 2);
+  EXPECT_EQ(judged->placed.total, 2);
+  EXPECT_EQ(judged->absent_accuracy.met, 1);  // the rest is judged on the scene after the commands
+}
+
 TEST(GoldCase, CountsAssignMostSpecificCategoryFirst) {
   gentest::ModelKb fixture;
   ASSERT_TRUE(fixture.kb);

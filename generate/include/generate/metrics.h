@@ -41,6 +41,9 @@ struct CaseFigures {
 /// the supports the text asked for) and how the edit commands went.
 struct CaseInputs {
   const SceneTemplate* parsed = nullptr;
+  /// For an edit case, the scene as generated from the text, before its commands: the placed
+  /// rate is judged on it (what a command removed or replaced was placed all the same).
+  const Scene* generated = nullptr;
   int commands_applied = 0;
   std::vector<std::string> command_failures;  ///< One line per refused command.
   bool walkable = true;  ///< Compute navigability and accessibility.
