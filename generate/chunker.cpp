@@ -185,7 +185,7 @@ class Chunker {
     // Pose verbs ("stands", "is placed") before copulas: the longer phrase wins.
     // ("Hang a painting" at the start of a clause is the command.)
     // ("stacked" after a noun is a pose, before one a modifier: "stacked books".)
-    if (phrase && hasKind(phrase->entries, PhraseKind::Pose) &&
+    if (phrase && hasKind(phrase->entries, PhraseKind::Pose) && !participleModifier(i) &&
         !(hasKind(phrase->entries, PhraseKind::Verb) && atClauseStart()) &&
         !(std::any_of(phrase->entries.begin(), phrase->entries.end(),
                       [](const PhraseEntry& x) { return isAttributeKind(x.kind); }) &&
@@ -305,6 +305,19 @@ class Chunker {
            });
   }
 
+  // A participle between a determiner and a noun modifies the noun: "a tucked chair", "the
+  // mounted tv" (after the noun it is a pose: "a tv mounted on the wall").
+  bool participleModifier(int i) const {
+    const std::string& word = w(i);
+    if (i == 0 || word.size() < 4 || word.compare(word.size() - 2, 2, "ed") != 0) return false;
+    if (i + 1 >= static_cast<int>(words_.size())) return false;
+    auto before = lexicon_.phraseAt(words_, i - 1);
+    const bool quantity = isDigits(w(i - 1)) || (before && before->length == 1 && hasKind(before->entries, PhraseKind::Quantity));
+    if (!determiners().count(w(i - 1)) && !quantity) return false;
+    if (lexicon_.category(words_, i + 1, i + 2)) return true;
+    return i + 1 < static_cast<int>(tags_.size()) && tags_[i + 1].tag == WordTag::Noun;
+  }
+
   bool afterMention() const {
     return !items_.empty() &&
            (items_.back().kind == ItemKind::NounPhrase || items_.back().kind == ItemKind::Pronoun);
@@ -379,6 +392,7 @@ class Chunker {
         return i > 0 && lexicon_.category(words_, i - 1, i + 1).has_value();
       if (category_word) return true;
       if (after_noun && hasKind(entries, PhraseKind::Pose)) return false;  // "books scattered on"
+      if (!after_noun && hasKind(entries, PhraseKind::Pose) && participleModifier(i)) return true;
       if (attribute) {
         if (after_noun && only_attribute) return false;
         if (after_noun && hasKind(entries, PhraseKind::Spatial)) return false;

@@ -20,6 +20,16 @@ TEST(Constructions, AttributesSplitByCommasKeepTheCount) {
   EXPECT_EQ(summary("There is a sleek and white laptop."), R"j({"objects":["1 laptop {color=white, mods=sleek}"]})j");
 }
 
+// Before its noun a participle describes it; after the noun it says where the noun is.
+TEST(Constructions, AParticipleBeforeTheNounIsAModifier) {
+  EXPECT_EQ(summary("a sleek desk with a tucked chair"),
+            R"j({"objects":["1 desk {mods=sleek}","1 chair {mods=tucked}"],"relations":["next_to(chair, desk)"]})j");
+  EXPECT_EQ(summary("There is a mounted TV on the wall."),
+            R"j({"objects":["1 television {mods=mounted}"],"relations":["on_wall(television)"]})j");
+  EXPECT_EQ(summary("the chair is tucked under the desk"),
+            R"j({"objects":["1 chair","1 desk"],"relations":["under(chair, desk)"]})j");
+}
+
 // (An L-shaped sofa is a corner sofa.)
 TEST(Constructions, ShapeWords) {
   EXPECT_EQ(summary("There is a round table, a rectangular rug, a square mirror and an L-shaped sofa."),
