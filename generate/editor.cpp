@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -37,19 +38,42 @@ bool placementChanged(const SceneObject& a, const SceneObject& b) {
          far(a.size_m.z, b.size_m.z) || a.support_parent != b.support_parent;
 }
 
-// Ids that collide, float or leave the room (metrics.md plausibility).
-kb::Result<std::vector<std::string>> implausible(const Scene& scene, const kb::KnowledgeBase& kb) {
+// The safety net's verdict (metrics.md plausibility). With `only`, collisions are tested only
+// for pairs with one of those ids, and `before`'s other pairs are carried over (an edit
+// changes nothing between objects it did not touch); floating and outside are judged whole.
+kb::Result<SceneVerdict> judge(const Scene& scene, const kb::KnowledgeBase& kb, const std::set<std::string>* only,
+                               const SceneVerdict* before, const std::set<std::string>& removed) {
   auto g = sceneGeometry(scene, &kb);
   if (!g) return g.error();
   PlausibilityContext context;
   context.scene = &scene;
   context.kb = &kb;
   context.walkable = false;
+  context.collide_only_with = before ? only : nullptr;
   Plausibility p = plausibility(*g, context);
+  SceneVerdict v;
+  for (const Penetration& x : p.penetrations) v.colliding_pairs.push_back({x.a, x.b});
+  if (before && only) {
+    for (const auto& [a, b] : before->colliding_pairs) {
+      if (only->count(a) || only->count(b) || removed.count(a) || removed.count(b)) continue;
+      v.colliding_pairs.push_back({a, b});
+    }
+  }
+  v.unsupported = p.unsupported_ids;
+  v.outside = p.out_of_room_ids;
+  return v;
+}
+
+// Ids that collide, float or leave the room, in scene order, as the refusal names them.
+std::vector<std::string> implausibleIds(const Scene& scene, const SceneVerdict& v) {
+  std::set<std::string> colliding;
+  for (const auto& [a, b] : v.colliding_pairs) colliding.insert(a), colliding.insert(b);
   std::vector<std::string> ids;
-  for (const std::string& id : p.colliding_ids) ids.push_back(id + " (colliding)");
-  for (const std::string& id : p.unsupported_ids) ids.push_back(id + " (unsupported)");
-  for (const std::string& id : p.out_of_room_ids) ids.push_back(id + " (outside the room)");
+  for (const SceneObject& o : scene.objects) {
+    if (colliding.count(o.id)) ids.push_back(o.id + " (colliding)");
+  }
+  for (const std::string& id : v.unsupported) ids.push_back(id + " (unsupported)");
+  for (const std::string& id : v.outside) ids.push_back(id + " (outside the room)");
   return ids;
 }
 
@@ -142,15 +166,34 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
 kb::Result<EditStep> Editor::commit(EditState next, EditStep step) {
   const std::string command = step.command;
   // Phase: the safety net. No command may leave more objects colliding, floating or outside
-  // the room than there were.
-  auto before_bad = implausible(state_.scene, kb_), after_bad = implausible(next.scene, kb_);
-  if (!after_bad) return after_bad.error();
-  if (before_bad && after_bad->size() > before_bad->size()) {
-    std::string ids;
-    for (const std::string& id : *after_bad) ids += (ids.empty() ? "" : ", ") + id;
-    return kb::fail("that would leave " + ids + "; nothing changed");
-  }
+  // the room than there were. Only what the command touched is tested again.
   diff(state_.scene, next.scene, step);
+  if (!state_.verdict) {
+    if (auto v = judge(state_.scene, kb_, nullptr, nullptr, {})) state_.verdict = std::make_shared<const SceneVerdict>(std::move(*v));
+  }
+  std::set<std::string> touched(step.added.begin(), step.added.end());
+  touched.insert(step.changed.begin(), step.changed.end());
+  for (const SceneObject& o : next.scene.objects) {
+    const SceneObject* old = state_.scene.find(o.id);
+    if (old && old->model_id != o.model_id) touched.insert(o.id);  // a new model, a new mesh
+  }
+  const std::set<std::string> removed(step.removed.begin(), step.removed.end());
+  if (touched.empty() && removed.empty() && state_.verdict) {
+    next.verdict = state_.verdict;
+  } else {
+    auto after = judge(next.scene, kb_, &touched, state_.verdict.get(), removed);
+    if (!after) return after.error();
+    next.verdict = std::make_shared<const SceneVerdict>(std::move(*after));
+  }
+  if (state_.verdict) {
+    const std::vector<std::string> before_bad = implausibleIds(state_.scene, *state_.verdict);
+    const std::vector<std::string> after_bad = implausibleIds(next.scene, *next.verdict);
+    if (after_bad.size() > before_bad.size()) {
+      std::string ids;
+      for (const std::string& id : after_bad) ids += (ids.empty() ? "" : ", ") + id;
+      return kb::fail("that would leave " + ids + "; nothing changed");
+    }
+  }
   std::erase_if(next.selection, [&](const std::string& id) { return !next.scene.find(id); });
   next.scene.provenance.commands.push_back(command);
   step.selection = next.selection;

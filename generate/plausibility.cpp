@@ -84,6 +84,7 @@ void collisions(const SceneGeometry& g, const PlausibilityContext& ctx, Plausibi
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = i + 1; j < n; ++j) {
       const BoxObject &a = g.objects[i], &b = g.objects[j];
+      if (ctx.collide_only_with && !ctx.collide_only_with->count(a.id) && !ctx.collide_only_with->count(b.id)) continue;
       const bool a_on_b = a.parent_index == static_cast<int>(j);
       const bool b_on_a = b.parent_index == static_cast<int>(i);
       if (!a_on_b && !b_on_a && boxesCollide(a.box, b.box)) overlapping[i] = overlapping[j] = 1;

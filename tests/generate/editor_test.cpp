@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "generate/camera.h"
+#include "generate/edit_operations.h"
 #include "generate/editor_session.h"
 #include "generate/generator.h"
 #include "generate/journal.h"
@@ -232,6 +233,36 @@ TEST(Editor, RemoveTheLampLeavesTheRest) {
   EXPECT_EQ(idOf(editor.scene(), "lamp"), "");
   EXPECT_EQ(step->removed, std::vector<std::string>{lamp});
   expectUnmoved(start, editor.scene(), {lamp});
+}
+
+// The safety net tests again only what a command touched, and carries the rest over: a
+// collision the scene already had is neither blamed on an unrelated edit nor forgotten.
+TEST(Editor, ACommandIsJudgedByWhatItTouchedWithEarlierCollisionsCarriedOver) {
+  REQUIRE_REAL_KB();
+  Scene start = generated("There is a desk and a bookcase.");
+  const std::string desk = idOf(start, "desk"), bookcase = idOf(start, "bookcase");
+  ASSERT_FALSE(desk.empty());
+  ASSERT_FALSE(bookcase.empty());
+  generate::SceneObject* b = start.find(bookcase);
+  b->position_m = start.find(desk)->position_m;  // the bookcase through the desk, before any edit
+  Editor editor = editorFor(start);
+  auto away = editor.apply("add a plant");
+  ASSERT_TRUE(away.ok()) << away.error().message;
+  const std::string plant = idOf(editor.scene(), "plant");
+  ASSERT_FALSE(plant.empty());
+  ASSERT_TRUE(editor.state().verdict);
+  const auto& pairs = editor.state().verdict->colliding_pairs;
+  const bool kept = std::any_of(pairs.begin(), pairs.end(), [&](const auto& p) {
+    return (p.first == desk && p.second == bookcase) || (p.first == bookcase && p.second == desk);
+  });
+  EXPECT_TRUE(kept) << "the desk and bookcase collision was not carried over";
+  for (const auto& p : pairs) EXPECT_TRUE(p.first != plant && p.second != plant) << p.first << " " << p.second;
+  // Removing the bookcase takes its pair with it.
+  auto apart = editor.apply("remove the bookcase");
+  ASSERT_TRUE(apart.ok()) << apart.error().message;
+  for (const auto& p : editor.state().verdict->colliding_pairs) {
+    EXPECT_FALSE((p.first == desk && p.second == bookcase) || (p.first == bookcase && p.second == desk));
+  }
 }
 
 TEST(Editor, RemovingATableRemovesWhatRestsOnIt) {

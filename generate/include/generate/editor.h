@@ -7,6 +7,7 @@
 // seeded by (seed, step number), so replaying the same commands (a journal, journal.h) gives
 // the same scene. "undo" and "redo" typed as commands are honoured too.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,10 +19,19 @@
 namespace generate {
 
 /// Z: what a command acts on.
+/// What the editor's safety net found in a scene (metrics.md plausibility): the colliding
+/// pairs, and the objects floating or outside the room.
+struct SceneVerdict {
+  std::vector<std::pair<std::string, std::string>> colliding_pairs;
+  std::vector<std::string> unsupported, outside;
+};
+
 struct EditState {
   Scene scene;
   std::vector<std::string> selection;  ///< Scene ids.
   Camera camera;                       ///< The viewer's camera (also scene.camera).
+  /// The safety net's verdict on `scene`, once judged (shared by the states of undo and redo).
+  std::shared_ptr<const SceneVerdict> verdict;
 };
 
 struct EditorOptions {

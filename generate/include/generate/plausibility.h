@@ -9,6 +9,7 @@
 // Every offence is also given in words, with its numbers, for `generate check` and the report.
 #pragma once
 
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -71,6 +72,9 @@ struct PlausibilityContext {
   /// (child, parent) categories the text asked to stand on each other: never odd.
   std::vector<std::pair<std::string, std::string>> asked_supports;
   bool walkable = true;  ///< Compute navigability and accessibility (a 1 cm raster).
+  /// When set, collisions are tested only for pairs with at least one of these ids (what an
+  /// edit changed); the other pairs are neither tested nor reported.
+  const std::set<std::string>* collide_only_with = nullptr;
 };
 
 /// The rates of metrics.md over a scene. Errors never: a KB read failure leaves the figures
