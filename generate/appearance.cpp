@@ -2,10 +2,13 @@
 // small table of material colours, and the functional-height groups.
 #include "generate/appearance.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <vector>
 
 #include "kb/default_paths.h"
 
@@ -13,9 +16,12 @@ namespace generate {
 
 namespace {
 
-const std::map<std::string, std::array<double, 3>>& colourTable() {
-  static const std::map<std::string, std::array<double, 3>> table = [] {
-    std::map<std::string, std::array<double, 3>> out;
+using Rgb = std::array<double, 3>;
+
+/// Every reference point of data/colours.tsv, in file order.
+const std::vector<std::pair<std::string, Rgb>>& referencePoints() {
+  static const std::vector<std::pair<std::string, Rgb>> points = [] {
+    std::vector<std::pair<std::string, Rgb>> out;
     std::ifstream in(kb::dataDir() + "/colours.tsv");
     std::string line;
     while (std::getline(in, line)) {
@@ -24,11 +30,34 @@ const std::map<std::string, std::array<double, 3>>& colourTable() {
       std::string word;
       int r = 0, g = 0, b = 0;
       if (!std::getline(fields, word, '\t') || !(fields >> r >> g >> b)) continue;
-      out.emplace(word, std::array<double, 3>{r / 255.0, g / 255.0, b / 255.0});  // first wins
+      out.emplace_back(word, Rgb{r / 255.0, g / 255.0, b / 255.0});
     }
     return out;
   }();
+  return points;
+}
+
+const std::map<std::string, Rgb>& colourTable() {
+  static const std::map<std::string, Rgb> table = [] {
+    std::map<std::string, Rgb> out;
+    for (const auto& [word, rgb] : referencePoints()) out.emplace(word, rgb);  // first wins
+    return out;
+  }();
   return table;
+}
+
+/// sRGB in [0, 1] to CIELAB (D65).
+Rgb lab(const Rgb& srgb) {
+  auto linear = [](double c) {
+    c = std::clamp(c, 0.0, 1.0);
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+  };
+  const double r = linear(srgb[0]), g = linear(srgb[1]), b = linear(srgb[2]);
+  const double x = (0.4124 * r + 0.3576 * g + 0.1805 * b) / 0.95047;
+  const double y = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+  const double z = (0.0193 * r + 0.1192 * g + 0.9505 * b) / 1.08883;
+  auto f = [](double t) { return t > 0.008856 ? std::cbrt(t) : 7.787 * t + 16.0 / 116; };
+  return {116 * f(y) - 16, 500 * (f(x) - f(y)), 200 * (f(y) - f(z))};
 }
 
 }  // namespace
@@ -38,6 +67,18 @@ std::optional<std::array<double, 3>> colourRgb(const std::string& word) {
   std::string key = word == "grey" ? "gray" : word;
   if (auto it = table.find(key); it != table.end()) return it->second;
   return std::nullopt;
+}
+
+std::string colourWordOf(const std::array<double, 3>& rgb) {
+  const Rgb target = lab(rgb);
+  std::string best;
+  double best_d = 1e300;
+  for (const auto& [word, point] : referencePoints()) {
+    const Rgb l = lab(point);
+    const double d = std::pow(l[0] - target[0], 2) + std::pow(l[1] - target[1], 2) + std::pow(l[2] - target[2], 2);
+    if (d < best_d) best_d = d, best = word;
+  }
+  return best;
 }
 
 std::optional<std::array<double, 3>> materialRgb(const std::string& word) {

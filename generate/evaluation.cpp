@@ -10,10 +10,12 @@
 #include <iterator>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "generate/editor.h"
 #include "generate/generator.h"
+#include "generate/imperatives.h"
 
 namespace generate {
 
@@ -72,7 +74,11 @@ kb::Result<EvalCaseResult> runCase(const GoldCase& gold, const TextParser& parse
   std::optional<Scene> scene;
   if (!parsed) result.error = parsed.error().message;
   else scene = makeScene(gold, *parsed, parser, kb, options, condition, result, inputs);
-  const SceneTemplate* parse = parsed ? &parsed->scene : nullptr;
+  // What the scene was generated from: the description with its commands read into it
+  // ("Put a vase on the coffee table." asks for that support as much as "a vase on ...").
+  std::optional<ParsedText> folded;
+  if (parsed) folded = parsed->operations.empty() ? *parsed : foldOperations(*parsed);
+  const SceneTemplate* parse = folded ? &folded->scene : nullptr;
   if (scene) {
     inputs.parsed = parse;
     kb::Result<CaseFigures> figures = evaluateCase(gold, *scene, kb, inputs);

@@ -276,7 +276,7 @@ class Inferrer {
       }
       if (item.name == "object" || kb_.taxonomy().isA(item.name, o.category) ||
           kb_.taxonomy().isA(o.category, item.name) || !realCategory(item.name, kb_) ||
-          !fitsOn(o.category, item.name)) {
+          !fitsOn(o.category, item.name) || overallShare(o.category, item.name) < kMinParentShare) {
         continue;
       }
       if (presentInstance(item.name, i) >= 0) {
@@ -329,6 +329,20 @@ class Inferrer {
     if (typed.items.empty()) return any;
     if (!any.items.empty() && typed.backoff.level > any.backoff.level) return any;
     return typed;
+  }
+
+  // P_support(parent | child) over all scene types, counting parents related to `parent` in
+  // the taxonomy either way: a parent common in one scene type's few observations but odd
+  // over all of them (a chair on an area rug) is not drawn.
+  double overallShare(const std::string& child, const std::string& parent) const {
+    const kb::Taxonomy& t = kb_.taxonomy();
+    double sum = 0;
+    for (const kb::WeightedItem& item : priors_->supportParents(child).items) {
+      const bool related = item.name == parent || (t.contains(item.name) && t.contains(parent) &&
+                                                   (t.isA(parent, item.name) || t.isA(item.name, parent)));
+      if (related) sum += item.probability;
+    }
+    return sum;
   }
 
   // Whether this category is seen on the wall (or ceiling) in at least a fifth of its observations.

@@ -12,6 +12,7 @@
 #include <map>
 #include <optional>
 
+#include "generate/appearance.h"
 #include "generate/relations.h"
 #include "kb/priors.h"
 
@@ -91,6 +92,26 @@ void recall(CaseState& s) {
   }
 }
 
+/// The colour or material words an instance shows: its model's analysed words, except that a
+/// tint replaces the colour of every opaque material, so a tinted instance shows the colour
+/// its tint's RGB is named by (never the word the scene records), and a material tint shows
+/// its material when the RGB applied is that material's colour (a colour tint wins the RGB),
+/// except glass.
+std::vector<std::string> shownWords(const std::string& kind, const kb::ModelRecord& model, const SceneObject& o) {
+  const bool tinted = !o.tint_colour.empty() || !o.tint_material.empty();
+  if (kind == "color") return tinted ? std::vector<std::string>{colourWordOf(o.tint_rgb)} : model.colours;
+  std::vector<std::string> words = model.materials;
+  // Glass is seen through, which no tint makes.
+  if (tinted && !o.tint_material.empty() && o.tint_material != "glass") {
+    if (const auto rgb = materialRgb(o.tint_material)) {
+      double d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs((*rgb)[c] - o.tint_rgb[c]));
+      if (d < 0.01) words.push_back(o.tint_material);
+    }
+  }
+  return words;
+}
+
 /// Why a colour/material/size attribute is not met by instance i, or "" when it is.
 std::string attributeMiss(CaseState& s, const std::string& kind, const std::string& value, int i,
                           const std::optional<kb::SizePrior>& size) {
@@ -104,7 +125,9 @@ std::string attributeMiss(CaseState& s, const std::string& kind, const std::stri
   if (b.model_id.empty()) return "no model to read colours and materials from";
   kb::Result<std::optional<kb::ModelRecord>> m = s.kb.model(b.model_id);
   if (!m || !*m) return "no model to read colours and materials from";
-  const std::vector<std::string>& words = kind == "color" ? (*m)->colours : (*m)->materials;
+  static const SceneObject kUntinted;
+  const size_t k = static_cast<size_t>(i);  // geometry objects are in the scene's order
+  const std::vector<std::string> words = shownWords(kind, **m, k < s.scene.objects.size() ? s.scene.objects[k] : kUntinted);
   const std::string wanted = normalWord(value);
   const bool met = std::any_of(words.begin(), words.end(),
                                [&wanted](const std::string& w) { return normalWord(w) == wanted; });
@@ -267,7 +290,8 @@ kb::Result<CaseFigures> evaluateCase(const GoldCase& gold, const Scene& scene,
   if (inputs.parsed != nullptr) {
     for (const Constraint& c : inputs.parsed->constraints) {
       const ObjectSpec *a = inputs.parsed->find(c.a), *b = inputs.parsed->find(c.b);
-      if (c.relation == Relation::On && a != nullptr && b != nullptr)
+      // "a vase on the table" and "toys in the box" both ask for that support.
+      if ((c.relation == Relation::On || c.relation == Relation::Inside) && a != nullptr && b != nullptr)
         context.asked_supports.emplace_back(a->category, b->category);
     }
   }

@@ -212,12 +212,16 @@ double supportFit(const kb::ModelRecord& m, const PlannedObject& o, const SceneP
   if (parents.backoff.observations < priors->k() || depthOf(parents.backoff.used, t) < 2) return score;
   const std::string parent = parentName(o, plan);
   const bool object_parent = o.support == PlannedSupport::Object;
-  double p = 0;
+  double p = 0, on_things = 0;
   for (const kb::WeightedItem& item : parents.items) {
     if (item.name == parent || (object_parent && t.contains(item.name) && t.isA(parent, item.name))) {
       p += item.probability;
     }
+    if (item.name != "floor" && item.name != "wall" && item.name != "ceiling") on_things += item.probability;
   }
+  // A parent the prior does not name: how often the kind stands on furniture at all (a table
+  // lamp on a sideboard rather than a floor lamp), at a third of the weight of a named one.
+  if (object_parent && p == 0) p = on_things / 3;
   return score + kSupportWeight * std::log(p + 0.03);
 }
 

@@ -20,6 +20,11 @@ namespace generate {
 /// or nullopt for a word the vocabulary lacks or an unreadable file.
 std::optional<std::array<double, 3>> colourRgb(const std::string& word);
 
+/// The colour word a viewer would give an sRGB colour (each in [0, 1]): the word of the
+/// nearest reference point of data/colours.tsv in CIELAB (D65), "" when the vocabulary cannot
+/// be read. For a tint this names what the tinted model shows, whatever the scene claims.
+std::string colourWordOf(const std::array<double, 3>& rgb);
+
 /// A typical colour of a material word (wood, metal, glass, stone, leather, fabric, plastic,
 /// ceramic, wicker, paper), or nullopt.
 std::optional<std::array<double, 3>> materialRgb(const std::string& word);
