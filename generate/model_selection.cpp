@@ -512,8 +512,9 @@ kb::Status selectModels(ScenePlan& plan, const kb::KnowledgeBase& kb, const Mode
             colourRgb(o.attributes.colour)) {
           choice.tint_colour = o.attributes.colour;
         }
-        if (!o.attributes.material.empty() && !contains(choice.model.materials, o.attributes.material) &&
-            materialRgb(o.attributes.material)) {
+        // A material tint only colours the model: over an asked colour it would hide it.
+        if (!o.attributes.material.empty() && o.attributes.colour.empty() &&
+            !contains(choice.model.materials, o.attributes.material) && materialRgb(o.attributes.material)) {
           choice.tint_material = o.attributes.material;
         }
       } else {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "generate/appearance.h"
 #include "generate/model_fixture.h"
 #include "generate/box_tests.h"
 #include "generate/relations.h"
@@ -386,6 +387,39 @@ TEST(GoldCase, BigAndSmallUseTheSizePercentiles) {
   EXPECT_EQ(evaluateCase(*big, s, *fixture.kb)->attribute_accuracy.met, 1);
   s.objects[2].size_m.z = 0.8;
   EXPECT_EQ(evaluateCase(*small, s, *fixture.kb)->attribute_accuracy.met, 1);
+}
+
+TEST(GoldCase, ATintedInstanceShowsTheColourOfItsTintsRgbNotTheWordItRecords) {
+  gentest::ModelKb fixture;
+  ASSERT_TRUE(fixture.kb);
+  auto lampCase = [](const char* colour) {
+    return parseGoldCase(std::string(R"({"id": "g", "objects": [{"name": "lamp", "category": "lamp", "count": 1,
+        "attributes": {"color": ")") + colour + R"("}}]})", "g");
+  };
+  Scene s = goldScene();  // the lamp's model is red
+  s.objects[3].tint_colour = "red";  // the word recorded, while the RGB applied is green
+  s.objects[3].tint_rgb = {0.16, 0.59, 0.24};
+  EXPECT_EQ(evaluateCase(*lampCase("red"), s, *fixture.kb)->attribute_accuracy.met, 0);
+  EXPECT_EQ(evaluateCase(*lampCase("green"), s, *fixture.kb)->attribute_accuracy.met, 1);
+}
+
+TEST(GoldCase, AMaterialTintShowsItsMaterialExceptGlass) {
+  gentest::ModelKb fixture;
+  ASSERT_TRUE(fixture.kb);
+  auto chairCase = [](const char* material) {
+    return parseGoldCase(std::string(R"({"id": "g", "objects": [{"name": "chair", "category": "chair", "count": 2,
+        "attributes": {"material": ")") + material + R"("}}]})", "g");
+  };
+  Scene s = goldScene();
+  EXPECT_EQ(evaluateCase(*chairCase("leather"), s, *fixture.kb)->attribute_accuracy.met, 0);
+  s.objects[1].tint_material = "leather";
+  s.objects[1].tint_rgb = *materialRgb("leather");
+  EXPECT_EQ(evaluateCase(*chairCase("leather"), s, *fixture.kb)->attribute_accuracy.met, 1);
+  s.objects[1].tint_rgb = {0.16, 0.59, 0.24};  // a colour tint took the RGB: no leather shows
+  EXPECT_EQ(evaluateCase(*chairCase("leather"), s, *fixture.kb)->attribute_accuracy.met, 0);
+  s.objects[1].tint_material = "glass";
+  s.objects[1].tint_rgb = *materialRgb("glass");
+  EXPECT_EQ(evaluateCase(*chairCase("glass"), s, *fixture.kb)->attribute_accuracy.met, 0);
 }
 
 }  // namespace

@@ -257,6 +257,28 @@ TEST(Plausibility, MouseOnAKeyboardIsAnOddSupportUnlessAsked) {
   EXPECT_EQ(plausibility(*g, ctx).odd_support.met, 0);
 }
 
+TEST(Plausibility, AMouseTheTextPutsInsideTheKeyboardIsNoOddSupport) {
+  Scene s = room({placed("desk-1", "t:desk", {2, 2, 0}),
+                  placed("keyboard-1", "t:keyboard", {2, 2, 0.75}, 0, "desk-1"),
+                  placed("mouse-1", "t:mouse", {2, 2, 0.78}, 0, "keyboard-1")});
+  s.objects[2].support_surface = -1;
+  kb::Result<GoldCase> gold = parseGoldCase(R"({"id": "g", "objects": [{"name": "desk", "category": "desk"}]})", "g");
+  ASSERT_TRUE(gold.ok());
+  SceneTemplate parsed;
+  for (const char* c : {"keyboard", "computer mouse"}) {
+    ObjectSpec o;
+    o.id = c;
+    o.category = c;
+    parsed.objects.push_back(o);
+  }
+  CaseInputs inputs;
+  inputs.parsed = &parsed;
+  inputs.walkable = false;
+  EXPECT_EQ(evaluateCase(*gold, s, strictKb().kb(), inputs)->plausibility.odd_support.met, 1);
+  parsed.constraints.push_back({Relation::Inside, "computer mouse", "keyboard", ""});
+  EXPECT_EQ(evaluateCase(*gold, s, strictKb().kb(), inputs)->plausibility.odd_support.met, 0);
+}
+
 TEST(Plausibility, StandInsAreCounted) {
   Scene s = room({placed("desk-1", "t:desk", {2, 2, 0})});
   SceneObject box;
