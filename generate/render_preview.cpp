@@ -14,6 +14,7 @@
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <thread>
 
@@ -28,6 +29,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kAmbient = 0.38, kDiffuse = 0.70, kShadowKeep = 0.35;
 constexpr double kLightRadius = 0.12;  // of the light disc, per unit of distance: soft shadows
+
+/// A fixed turn in [0, 1) per pixel (an integer hash), so that renders stay deterministic.
+double pixelTurn(int x, int y) {
+  uint32_t h = static_cast<uint32_t>(x) * 73856093u ^ static_cast<uint32_t>(y) * 19349663u;
+  h ^= h >> 16, h *= 0x7feb352du, h ^= h >> 15, h *= 0x846ca68bu, h ^= h >> 16;
+  return (h & 0xffffff) / static_cast<double>(0x1000000);
+}
 
 double srgbToLinear(double c) {
   c = std::clamp(c, 0.0, 1.0);
@@ -168,10 +176,13 @@ kb::Result<std::vector<unsigned char>> renderToRgb(const Scene& scene, const kb:
           dirs[3 * static_cast<size_t>(x) + 2] = static_cast<float>(d.z);
         }
         caster->firstHits(f.origin, dirs, max_distance, hits);
-        const double angle = 2 * kPi * (k + 0.5) / samples, radius = kLightRadius * std::sqrt((k + 0.5) / samples);
-        const kb::Vec3 to_light =
-            normalised(light + light_u * (radius * std::cos(angle)) + light_v * (radius * std::sin(angle)));
+        const double radius = kLightRadius * std::sqrt((k + 0.5) / samples);
         for (int x = 0; x < width; ++x) {
+          // The light-disc pattern turned by a fixed per-pixel angle: with the same few points
+          // in every pixel a shadow edge would show as that many stepped copies.
+          const double angle = 2 * kPi * ((k + 0.5) / samples + pixelTurn(x, y));
+          const kb::Vec3 to_light =
+              normalised(light + light_u * (radius * std::cos(angle)) + light_v * (radius * std::sin(angle)));
           const SceneRayHit& hit = hits[static_cast<size_t>(x)];
           const kb::Vec3 d =
               normalised({dirs[3 * static_cast<size_t>(x)], dirs[3 * static_cast<size_t>(x) + 1],
