@@ -47,7 +47,8 @@ struct CaseInputs {
 };
 
 /// Judges a scene against a gold case. Colour and material come from the instance's model
-/// record; big and small from the KB's size prior of the gold category (p60 and p40 of the
+/// record, or for a tinted instance from its tint's RGB (scene.objects must be in the order
+/// sceneGeometry gives, as it does); big and small from the KB's size prior of the gold category (p60 and p40 of the
 /// largest extent). Errors: a KB read failure.
 kb::Result<CaseFigures> evaluateCase(const GoldCase& gold, const Scene& scene,
                                      const kb::KnowledgeBase& kb, const CaseInputs& inputs = {});
