@@ -79,6 +79,17 @@ kb::Result<EvalCaseResult> runCase(const GoldCase& gold, const TextParser& parse
   std::optional<ParsedText> folded;
   if (parsed) folded = parsed->operations.empty() ? *parsed : foldOperations(*parsed);
   const SceneTemplate* parse = folded ? &folded->scene : nullptr;
+  // The supports the case's commands ask for, each command read as a description.
+  for (const std::string& command : gold.commands) {
+    kb::Result<ParsedText> asked = parser.parse(command);
+    if (!asked) continue;
+    const ParsedText read = foldOperations(std::move(asked).value());
+    for (const Constraint& c : read.scene.constraints) {
+      const ObjectSpec *a = read.scene.find(c.a), *b = read.scene.find(c.b);
+      if ((c.relation == Relation::On || c.relation == Relation::Inside) && a != nullptr && b != nullptr)
+        inputs.commanded_supports.emplace_back(a->category, b->category);
+    }
+  }
   if (scene) {
     inputs.parsed = parse;
     kb::Result<CaseFigures> figures = evaluateCase(gold, *scene, kb, inputs);

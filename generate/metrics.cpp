@@ -295,6 +295,7 @@ kb::Result<CaseFigures> evaluateCase(const GoldCase& gold, const Scene& scene,
         context.asked_supports.emplace_back(a->category, b->category);
     }
   }
+  for (const auto& asked : inputs.commanded_supports) context.asked_supports.push_back(asked);
   f.plausibility = plausibility(*geometry, context);
   f.functional = functionalFigures(*geometry, &kb.taxonomy());
   const CategoryMatcher matcher(kb.taxonomy());

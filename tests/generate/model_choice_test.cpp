@@ -140,6 +140,32 @@ TEST(ModelChoice, ALampNextToTheSofaIsAFloorLampOnTheFloor) {
   }
 }
 
+TEST(ModelChoice, LampsOnASideboardAreTableLampsNotFloorLamps) {
+  REQUIRE_REAL_CORPORA();
+  for (long long seed : kSeeds) {
+    Scene s = generated("There are two lamps on the sideboard.", seed);
+    auto lamps = objectsOf(s, "lamp");
+    ASSERT_EQ(lamps.size(), 2u) << describe(s);
+    for (const SceneObject* lamp : lamps) {
+      const kb::ModelRecord m = modelOf(*lamp);
+      EXPECT_FALSE(isA(m.category, "floor lamp")) << m.name << "\n" << describe(s);
+      EXPECT_LT(m.size_m.z, 0.9) << m.name << "\n" << describe(s);
+    }
+  }
+}
+
+TEST(ModelChoice, ChairsOfADiningRoomStandOnTheFloorNotOnAnAddedRug) {
+  REQUIRE_REAL_CORPORA();
+  for (long long seed : kSeeds) {
+    Scene s = generated("There is a dining room with a table and six chairs.", seed);
+    ASSERT_FALSE(objectsOf(s, "chair").empty()) << describe(s);
+    for (const SceneObject* chair : objectsOf(s, "chair")) {
+      EXPECT_EQ(chair->support_parent, "floor") << describe(s);
+    }
+    EXPECT_TRUE(objectsOf(s, "rug").empty() && objectsOf(s, "mat").empty()) << "no rug was asked for\n" << describe(s);
+  }
+}
+
 TEST(ModelChoice, CeilingLampsHangOnlyFromTheCeiling) {
   REQUIRE_REAL_CORPORA();
   for (long long seed : kSeeds) {

@@ -257,7 +257,7 @@ TEST(Plausibility, MouseOnAKeyboardIsAnOddSupportUnlessAsked) {
   EXPECT_EQ(plausibility(*g, ctx).odd_support.met, 0);
 }
 
-TEST(Plausibility, AMouseTheTextPutsInsideTheKeyboardIsNoOddSupport) {
+TEST(Plausibility, AMouseTheTextOrACommandPutsOnTheKeyboardIsNoOddSupport) {
   Scene s = room({placed("desk-1", "t:desk", {2, 2, 0}),
                   placed("keyboard-1", "t:keyboard", {2, 2, 0.75}, 0, "desk-1"),
                   placed("mouse-1", "t:mouse", {2, 2, 0.78}, 0, "keyboard-1")});
@@ -275,6 +275,9 @@ TEST(Plausibility, AMouseTheTextPutsInsideTheKeyboardIsNoOddSupport) {
   inputs.parsed = &parsed;
   inputs.walkable = false;
   EXPECT_EQ(evaluateCase(*gold, s, strictKb().kb(), inputs)->plausibility.odd_support.met, 1);
+  inputs.commanded_supports = {{"computer mouse", "keyboard"}};  // "put the mouse on the keyboard"
+  EXPECT_EQ(evaluateCase(*gold, s, strictKb().kb(), inputs)->plausibility.odd_support.met, 0);
+  inputs.commanded_supports.clear();
   parsed.constraints.push_back({Relation::Inside, "computer mouse", "keyboard", ""});
   EXPECT_EQ(evaluateCase(*gold, s, strictKb().kb(), inputs)->plausibility.odd_support.met, 0);
 }

@@ -41,6 +41,9 @@ struct CaseFigures {
 /// the supports the text asked for) and how the edit commands went.
 struct CaseInputs {
   const SceneTemplate* parsed = nullptr;
+  /// Supports the case's edit commands ask for, (child category, parent category), besides
+  /// those of `parsed`: "put the printer on the cabinet" makes that support no odd one.
+  std::vector<std::pair<std::string, std::string>> commanded_supports;
   int commands_applied = 0;
   std::vector<std::string> command_failures;  ///< One line per refused command.
   bool walkable = true;  ///< Compute navigability and accessibility.
