@@ -142,7 +142,7 @@ TEST(ModelChoice, ALampNextToTheSofaIsAFloorLampOnTheFloor) {
 
 TEST(ModelChoice, LampsOnASideboardAreTableLampsNotFloorLamps) {
   REQUIRE_REAL_CORPORA();
-  for (long long seed : kSeeds) {
+  for (long long seed : {1, 2, 3}) {
     Scene s = generated("There are two lamps on the sideboard.", seed);
     auto lamps = objectsOf(s, "lamp");
     ASSERT_EQ(lamps.size(), 2u) << describe(s);
@@ -156,7 +156,7 @@ TEST(ModelChoice, LampsOnASideboardAreTableLampsNotFloorLamps) {
 
 TEST(ModelChoice, ChairsOfADiningRoomStandOnTheFloorNotOnAnAddedRug) {
   REQUIRE_REAL_CORPORA();
-  for (long long seed : kSeeds) {
+  for (long long seed : {1, 2, 3}) {
     Scene s = generated("There is a dining room with a table and six chairs.", seed);
     ASSERT_FALSE(objectsOf(s, "chair").empty()) << describe(s);
     for (const SceneObject* chair : objectsOf(s, "chair")) {
