@@ -6,7 +6,8 @@
 // with N the winding normal turned towards the viewer (catalog windings are not consistent)
 // and the albedo as a glTF viewer takes it: the base colour (linear) times the base-colour
 // texture (sRGB) at the hit's UV. Each pixel averages stratified sub-pixel samples (4 by
-// default), each with its shadow ray to another point of a disc-shaped light, so edges are
+// default), each with its shadow ray to another point of a disc-shaped light (the
+// pattern turned by a fixed angle per pixel, so a penumbra is fine noise, not stepped copies), so edges are
 // smooth and shadows soft. The light comes from above, behind and left of the camera so that
 // the faces one sees are lit.
 #include "generate/render_preview.h"
