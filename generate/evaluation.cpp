@@ -10,10 +10,12 @@
 #include <iterator>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "generate/editor.h"
 #include "generate/generator.h"
+#include "generate/imperatives.h"
 
 namespace generate {
 
@@ -74,7 +76,22 @@ kb::Result<EvalCaseResult> runCase(const GoldCase& gold, const TextParser& parse
   std::optional<Scene> scene, generated;
   if (!parsed) result.error = parsed.error().message;
   else scene = makeScene(gold, *parsed, parser, kb, options, condition, result, inputs, generated);
-  const SceneTemplate* parse = parsed ? &parsed->scene : nullptr;
+  // What the scene was generated from: the description with its commands read into it
+  // ("Put a vase on the coffee table." asks for that support as much as "a vase on ...").
+  std::optional<ParsedText> folded;
+  if (parsed) folded = parsed->operations.empty() ? *parsed : foldOperations(*parsed);
+  const SceneTemplate* parse = folded ? &folded->scene : nullptr;
+  // The supports the case's commands ask for, each command read as a description.
+  for (const std::string& command : gold.commands) {
+    kb::Result<ParsedText> asked = parser.parse(command);
+    if (!asked) continue;
+    const ParsedText read = foldOperations(std::move(asked).value());
+    for (const Constraint& c : read.scene.constraints) {
+      const ObjectSpec *a = read.scene.find(c.a), *b = read.scene.find(c.b);
+      if ((c.relation == Relation::On || c.relation == Relation::Inside) && a != nullptr && b != nullptr)
+        inputs.commanded_supports.emplace_back(a->category, b->category);
+    }
+  }
   if (scene) {
     inputs.parsed = parse;
     if (generated) inputs.generated = &*generated;

@@ -44,13 +44,17 @@ struct CaseInputs {
   /// For an edit case, the scene as generated from the text, before its commands: the placed
   /// rate is judged on it (what a command removed or replaced was placed all the same).
   const Scene* generated = nullptr;
+  /// Supports the case's edit commands ask for, (child category, parent category), besides
+  /// those of `parsed`: "put the printer on the cabinet" makes that support no odd one.
+  std::vector<std::pair<std::string, std::string>> commanded_supports;
   int commands_applied = 0;
   std::vector<std::string> command_failures;  ///< One line per refused command.
   bool walkable = true;  ///< Compute navigability and accessibility.
 };
 
 /// Judges a scene against a gold case. Colour and material come from the instance's model
-/// record; big and small from the KB's size prior of the gold category (p60 and p40 of the
+/// record, or for a tinted instance from its tint's RGB (scene.objects must be in the order
+/// sceneGeometry gives, as it does); big and small from the KB's size prior of the gold category (p60 and p40 of the
 /// largest extent). Errors: a KB read failure.
 kb::Result<CaseFigures> evaluateCase(const GoldCase& gold, const Scene& scene,
                                      const kb::KnowledgeBase& kb, const CaseInputs& inputs = {});
