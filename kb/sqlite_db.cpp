@@ -82,6 +82,10 @@ bool Statement::isNull(int column) const {
   return sqlite3_column_type(stmt_, column) == SQLITE_NULL;
 }
 
+int Statement::columnCount() const { return sqlite3_column_count(stmt_); }
+
+bool Statement::isReal(int column) const { return sqlite3_column_type(stmt_, column) == SQLITE_FLOAT; }
+
 Result<std::unique_ptr<Database>> Database::open(const std::string& path, Mode mode) {
   if (mode == Mode::ReadOnly && !std::filesystem::exists(path)) {
     return fail(path + ": no such KB file (build one with `kbuild models`, or pass --kb)");

@@ -66,9 +66,13 @@ set(KBUILD_CORE_SOURCES
   progress.cpp
   kb_lock.cpp
   kb_writer.cpp
+  kb_dump.cpp
   model_import.cpp
   corpus_build.cpp
+  corpus_mining.cpp
   prior_miner.cpp
+  prior_accumulator.cpp
+  prior_accumulator_merge.cpp
 )
 
 add_library(kbuild

@@ -12,6 +12,7 @@
 #include "kb/default_paths.h"
 #include "kb/utf8.h"
 #include "kbuild/corpus_build.h"
+#include "kbuild/kb_dump.h"
 #include "kbuild/model_import.h"
 
 namespace {
@@ -161,6 +162,14 @@ int main(int argc, char** argv) {
   build->add_flag("--allow-shrink", build_options.allow_shrink,
                   "Write the KB even when an input failed or fewer scenes were read than before");
   build->add_flag("--verbose,-v", build_verbose, "List every problem and unmapped label");
+  build->add_option("--threads", build_options.threads, "Mining threads (default: one per core)");
+  build->add_option("--relpos-cap", build_options.mining.relpos_cap,
+                    "Relative-position samples kept per (object, reference, relation); totals stay exact")
+      ->capture_default_str();
+
+  std::string dump_kb;
+  CLI::App* dump = app.add_subcommand("dump", "Print a KB's tables as sorted text lines (to compare builds)");
+  dump->add_option("kb", dump_kb, "KB file")->required();
 
   if (kb::Status s = kb::checkArgumentsUtf8(argc, argv); !s) {
     std::fprintf(stderr, "kbuild: %s\n", s.error().message.c_str());
@@ -174,6 +183,15 @@ int main(int argc, char** argv) {
 
   if (build_verbose) build_options.problems_listed = SIZE_MAX;
   if (verbose) options.problems_listed = SIZE_MAX;
+  if (*dump) {
+    auto text = kbuild::canonicalDump(dump_kb);
+    if (!text) {
+      std::fprintf(stderr, "kbuild: %s\n", text.error().message.c_str());
+      return 1;
+    }
+    std::fwrite(text->data(), 1, text->size(), stdout);
+    return 0;
+  }
   if (*build) {
     auto built = kbuild::buildPriors(build_options);
     if (!built) {

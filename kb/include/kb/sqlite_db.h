@@ -45,6 +45,10 @@ class Statement {
   double real(int column) const;
   int64_t integer(int column) const;
   bool isNull(int column) const;
+  /// Columns in the result rows.
+  int columnCount() const;
+  /// True when the column's value in this row is stored as a floating-point number.
+  bool isReal(int column) const;
 
  private:
   friend class Database;

@@ -13,6 +13,7 @@
 #include "kbuild/corpus.h"
 #include "kbuild/import_issue.h"
 #include "kbuild/model_check.h"
+#include "kbuild/prior_miner.h"
 #include "kbuild/progress.h"
 
 namespace kbuild {
@@ -31,6 +32,13 @@ struct CorpusBuildOptions {
   /// Write the KB even when an input failed or fewer scenes were read than the priors being
   /// replaced were mined from.
   bool allow_shrink = false;
+  /// Mining threads; 0 means one per core. The KB is the same whatever the count.
+  int threads = 0;
+  /// Mine only the files whose ordinal in the input list is shard_index-1 modulo shard_count
+  /// (1-based K of N); see buildPartial().
+  int shard_index = 1, shard_count = 1;
+  /// Reservoir caps and seed (relpos_cap is --relpos-cap); the taxonomy field is ignored.
+  MiningOptions mining;
   /// How many problems an error lists when nothing could be imported (the rest are counted).
   size_t problems_listed = 20;
 };
@@ -54,5 +62,13 @@ struct CorpusBuildSummary {
 /// another kbuild writing the same KB; a KB that cannot be written. The previous KB stays as
 /// it was in every error case.
 kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options);
+
+struct MiningRun;
+/// Writes the priors of a finished mining run (whole, or merged from shards or ranks) into
+/// options.kb_path, with the checks and summary of buildPriors(). `base_taxonomy` is the
+/// KB's own, before label mapping added to it (the run carries those additions). The caller
+/// holds the KB lock.
+kb::Result<CorpusBuildSummary> writeMinedRun(MiningRun run, const CorpusBuildOptions& options,
+                                             const kb::Taxonomy& base_taxonomy, CorpusBuildSummary summary);
 
 }  // namespace kbuild

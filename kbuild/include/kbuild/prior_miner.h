@@ -9,6 +9,7 @@
 // deterministic: the same scenes in the same order give the same rows in the same order.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <tuple>
@@ -69,11 +70,31 @@ struct MiningOptions {
   /// holds desk, floor and ceiling lamps too), so that a query backing off to a parent sees
   /// the whole kind; without it, only objects labelled exactly that category.
   const kb::Taxonomy* taxonomy = nullptr;
+  /// Relative-position samples kept per (obj, ref, relation) by a seeded reservoir; counts and
+  /// bandwidth totals stay exact above it. The default keeps every sample of today's corpora
+  /// (the largest key, book-book siblings of the embedded corpus, has 2,988 samples; of
+  /// the three real corpora, 2,488).
+  size_t relpos_cap = kDefaultRelPosCap;
+  /// Observations kept per key for the statistics that need values (sizes per category, room
+  /// areas per scene type, gaps per relation word); totals stay exact. The default is above
+  /// the largest key of the real corpora (18,245 sizes of "object").
+  size_t stats_cap = kDefaultStatsCap;
+  /// Seed of the reservoirs' priorities.
+  uint64_t seed = 1;
+  static constexpr size_t kDefaultRelPosCap = 4096;
+  static constexpr size_t kDefaultStatsCap = 20000;
 };
 
-/// Mines every scene; objects with an empty category are ignored (and so are their
+/// Mines every scene (through PriorAccumulator, the scenes numbered in order); objects with an empty category are ignored (and so are their
 /// relations), objects whose parent has no category count as supported by "object".
 MinedPriors minePriors(const std::vector<CorpusScene>& scenes, const MiningOptions& options = {});
+
+/// Scott's-rule kernel bandwidths of relative-position samples for a key observed `total`
+/// times (the samples may be a reservoir of them): (total, bandwidth_m, bandwidth_rad).
+std::tuple<int, double, double> relPosBandwidth(const std::vector<const RelPosSample*>& samples, int64_t total);
+
+/// The q-quantile (0..1) of `v` by linear interpolation; 0 when empty.
+double percentile(std::vector<double> v, double q);
 
 /// Size statistics of a list of extents (width, depth, height), for the model library.
 SizeStats sizeStats(const std::vector<kb::Vec3>& extents);
