@@ -55,6 +55,8 @@ set(KBUILD_CORE_TESTS
   kbuild/tools_test.cpp
   kbuild/priors_test.cpp
   kbuild/corpus_build_test.cpp
+  kbuild/prior_accumulator_test.cpp
+  kbuild/build_determinism_test.cpp
   kbuild/model_check_test.cpp
 )
 add_executable(kbuild_tests
