@@ -2,7 +2,7 @@
 // the corpora as given and replicated 10x and 100x, each in its own process so that peak
 // memory (max RSS) is per run. Prints the median wall time of the repeats and the cost per
 // scene, which should stay flat as the corpus grows. Usage:
-//   bench_kb_build --kb MODELS.kb [--runs N] [--scales 1,10,100] CORPUS...
+//   bench_kb_build --kb MODELS.kb [--runs N] [--scales 1,10,100] [--threads N] [--relpos-cap N] CORPUS...
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -76,9 +76,13 @@ int main(int argc, char** argv) {
   int runs = 3;
   std::vector<int> scales = {1, 10, 100};
   std::vector<std::string> corpora;
+  int threads = 0;
+  size_t relpos_cap = kbuild::MiningOptions::kDefaultRelPosCap;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--kb") && i + 1 < argc) kb_path = argv[++i];
     else if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--relpos-cap") && i + 1 < argc) relpos_cap = std::strtoul(argv[++i], nullptr, 10);
     else if (!std::strcmp(argv[i], "--scales") && i + 1 < argc) {
       scales.clear();
       std::stringstream list(argv[++i]);
@@ -86,7 +90,7 @@ int main(int argc, char** argv) {
     } else corpora.push_back(argv[i]);
   }
   if (kb_path.empty()) {
-    std::fprintf(stderr, "usage: bench_kb_build --kb MODELS.kb [--runs N] [--scales 1,10,100] CORPUS...\n");
+    std::fprintf(stderr, "usage: bench_kb_build --kb MODELS.kb [--runs N] [--scales 1,10,100] [--threads N] [--relpos-cap N] CORPUS...\n");
     return 2;
   }
   // Work on a copy so that the given KB is never changed.
@@ -102,6 +106,8 @@ int main(int argc, char** argv) {
     options.inputs = corpora;
     options.kb_path = copy.string();
     options.replicate = scale;
+    options.threads = threads;
+    options.mining.relpos_cap = relpos_cap;
     options.allow_shrink = true;  // a copy: its priors may come from another corpus
     std::vector<double> total, read, mine, written;
     long rss = 0;

@@ -432,9 +432,12 @@ kb::Result<MiningRun> mineCorpora(const CorpusBuildOptions& options, kb::Taxonom
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
   worker(0);
   for (std::thread& t : pool) t.join();
-  for (unsigned t = 0; t < threads; ++t) {
-    if (kb::Status s = run.priors.merge(partial[t]); !s) return s.error();
+  for (unsigned t = 1; t < threads; ++t) {  // one at a time, freeing each
+    if (kb::Status s = partial[0].merge(partial[t]); !s) return s.error();
+    partial[t] = PriorAccumulator(mining);
   }
+  run.priors = std::move(partial[0]);
+  partial.clear();
 
   // Per-file results in file order.
   for (size_t j = 0; j < jobs.size(); ++j) {

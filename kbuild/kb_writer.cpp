@@ -266,7 +266,8 @@ kb::Status writePriors(kb::Database& db, const MinedPriors& p, const std::vector
     auto st = prepare("INSERT INTO relpos_samples(obj, ref, scene_type, relation, x_m, y_m, z_m, theta_rad) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
     if (!st) return st.error();
     for (const RelPosSample& r : p.relpos) {
-      st->bind(1, r.obj).bind(2, r.ref).bind(3, r.scene_type).bind(4, r.relation);
+      const std::vector<std::string>& name = p.relpos_names;
+      st->bind(1, name[r.obj]).bind(2, name[r.ref]).bind(3, name[r.scene_type]).bind(4, name[r.relation]);
       st->bind(5, r.x_m).bind(6, r.y_m).bind(7, r.z_m).bind(8, r.theta_rad);
       if (kb::Status s = st->run(); !s) return s;
     }

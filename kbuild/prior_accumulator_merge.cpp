@@ -80,19 +80,21 @@ void finishRelPos(const State& s, MinedPriors& p) {
   }
   std::sort(all.begin(), all.end(), [](const Kept& a, const Kept& b) { return a.row->order < b.row->order; });
   p.relpos.reserve(all.size());
+  for (size_t i = 0; i < s.strings.size(); ++i) p.relpos_names.push_back(s.strings.name(static_cast<int>(i)));
   for (const Kept& k : all) {
-    p.relpos.push_back({s.strings.name(std::get<0>(*k.key)), s.strings.name(std::get<1>(*k.key)),
-                        s.strings.name(k.row->scene_type), s.strings.name(std::get<2>(*k.key)), k.row->x_m,
-                        k.row->y_m, k.row->z_m, k.row->theta_rad});
+    p.relpos.push_back({std::get<0>(*k.key), std::get<1>(*k.key), k.row->scene_type, std::get<2>(*k.key),
+                        k.row->x_m, k.row->y_m, k.row->z_m, k.row->theta_rad});
   }
+  all.clear();
+  all.shrink_to_fit();
   // Bandwidths per (obj, ref, relation) over all scene types, from the kept samples in
   // corpus order, with the exact total.
-  std::map<std::tuple<std::string, std::string, std::string>, std::vector<const RelPosSample*>> grouped;
+  std::map<PriorAccumulator::Key3, std::vector<const RelPosSample*>> grouped;
   for (const RelPosSample& r : p.relpos) grouped[{r.obj, r.ref, r.relation}].push_back(&r);
   for (const auto& [key, r] : s.relpos) {
     std::tuple<std::string, std::string, std::string> names{
         s.strings.name(std::get<0>(key)), s.strings.name(std::get<1>(key)), s.strings.name(std::get<2>(key))};
-    p.bandwidths[names] = relPosBandwidth(grouped[names], r.total());
+    p.bandwidths[names] = relPosBandwidth(grouped[key], r.total());
   }
 }
 

@@ -104,7 +104,7 @@ TEST(PriorAccumulator, CappedSamplesKeepExactTotalsAndChildCountsIncludeNone) {
   // 40 scenes with 0, 1, 2, 3 cups in turn: 60 cups on tables in all.
   EXPECT_EQ(std::get<0>(p.bandwidths.at({"cup", "table", "child_parent"})), 60);
   int kept = 0;
-  for (const auto& r : p.relpos) kept += r.obj == "cup" && r.ref == "table" ? 1 : 0;
+  for (const auto& r : p.relpos) kept += p.relpos_names[r.obj] == "cup" && p.relpos_names[r.ref] == "table" ? 1 : 0;
   EXPECT_EQ(kept, 5);
   EXPECT_EQ(p.child_counts.at({"table", "cup", 0}), 10);
   EXPECT_EQ(p.child_counts.at({"table", "cup", 3}), 10);

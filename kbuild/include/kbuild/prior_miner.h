@@ -20,8 +20,10 @@
 
 namespace kbuild {
 
+/// One relative-position sample; the names are indices into MinedPriors::relpos_names (a
+/// sample is 48 bytes, not four strings: a KB's samples may number millions).
 struct RelPosSample {
-  std::string obj, ref, scene_type, relation;  ///< relation: "child_parent" or "sibling"
+  int obj = 0, ref = 0, scene_type = 0, relation = 0;  ///< relation: "child_parent" or "sibling"
   double x_m = 0, y_m = 0, z_m = 0, theta_rad = 0;
 };
 
@@ -54,6 +56,7 @@ struct MinedPriors {
   /// (parent, child, n) -> parents with exactly n such children
   std::map<std::tuple<std::string, std::string, int>, int> child_counts;
   std::vector<RelPosSample> relpos;
+  std::vector<std::string> relpos_names;  ///< the names RelPosSample's indices refer to
   /// (obj, ref, relation) -> (n, bandwidth_m, bandwidth_rad)
   std::map<std::tuple<std::string, std::string, std::string>, std::tuple<int, double, double>> bandwidths;
   std::map<std::string, SizeStats> sizes;  ///< from corpus objects
