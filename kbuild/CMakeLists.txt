@@ -70,6 +70,7 @@ set(KBUILD_CORE_SOURCES
   model_import.cpp
   corpus_build.cpp
   corpus_mining.cpp
+  partial_file.cpp
   prior_miner.cpp
   prior_accumulator.cpp
   prior_accumulator_merge.cpp

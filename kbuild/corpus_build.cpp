@@ -2,6 +2,8 @@
 // the accumulated state into tables and write them with the model library carried over.
 #include "kbuild/corpus_build.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -13,6 +15,7 @@
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
 #include "kbuild/corpus_mining.h"
+#include "kbuild/partial_file.h"
 #include "kbuild/kb_lock.h"
 #include "kbuild/kb_writer.h"
 #include "kbuild/prior_miner.h"
@@ -132,6 +135,81 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
   if (!run) return run.error();
   summary.read_seconds = secondsSince(read_start);
   return writeMinedRun(std::move(run).value(), options, taxonomy.value(), std::move(summary));
+}
+
+kb::Status buildPartial(const CorpusBuildOptions& options, const std::string& partial_path) {
+  if (partial_path.empty()) return kb::fail("no partial file given (--partial FILE)");
+  CorpusBuildSummary ignored;
+  auto taxonomy = openTarget(options, ignored);
+  if (!taxonomy) return taxonomy.error();
+  auto run = mineCorpora(options, taxonomy.value());
+  if (!run) return run.error();
+  PartialHeader header{options.shard_index, options.shard_count, options.inputs, std::max(1, options.replicate),
+                       options.mining};
+  const std::string text = encodePartial(header, run.value());
+  // Written beside the target and renamed, so a killed shard leaves no half partial.
+  const std::string temporary = partial_path + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    if (!out.flush()) return kb::fail(temporary + ": cannot write the partial");
+  }
+  std::error_code ec;
+  fs::rename(temporary, partial_path, ec);
+  if (ec) return kb::fail(partial_path + ": cannot write the partial: " + ec.message());
+  return kb::ok();
+}
+
+kb::Result<CorpusBuildSummary> mergeDecodedPartials(std::vector<PartialRun> parts, CorpusBuildOptions options) {
+  if (parts.empty()) return kb::fail("no partials to merge");
+  const PartialHeader& first = parts.front().header;
+  std::vector<int> seen(static_cast<size_t>(std::max(1, first.shard_count)), 0);
+  for (const PartialRun& p : parts) {
+    const PartialHeader& h = p.header;
+    if (h.shard_count != first.shard_count || h.inputs != first.inputs || h.replicate != first.replicate ||
+        h.mining.relpos_cap != first.mining.relpos_cap || h.mining.stats_cap != first.mining.stats_cap ||
+        h.mining.seed != first.mining.seed || h.mining.max_sibling_gap_m != first.mining.max_sibling_gap_m) {
+      return kb::fail("partials of different builds: shard " + std::to_string(h.shard_index) + "/" +
+                      std::to_string(h.shard_count) + " differs from the first in its inputs, shard count, "
+                      "replication or mining options; build every shard with the same command");
+    }
+    if (h.shard_index < 1 || h.shard_index > h.shard_count) return kb::fail("a partial names shard " + std::to_string(h.shard_index) + " of " + std::to_string(h.shard_count));
+    if (seen[static_cast<size_t>(h.shard_index - 1)]++) return kb::fail("shard " + std::to_string(h.shard_index) + " is given twice");
+  }
+  for (size_t k = 0; k < seen.size(); ++k) {
+    if (!seen[k]) return kb::fail("shard " + std::to_string(k + 1) + " of " + std::to_string(seen.size()) + " is missing: merge needs every shard");
+  }
+  options.inputs = first.inputs;
+  options.mining = first.mining;
+  if (options.kb_path.empty()) return kb::fail("no KB path given (--kb)");
+  auto lock = KbLock::acquire(options.kb_path);
+  if (!lock) return lock.error();
+  CorpusBuildSummary summary;
+  auto taxonomy = openTarget(options, summary);
+  if (!taxonomy) return taxonomy.error();
+  const auto merge_start = Clock::now();
+  MiningRun run = std::move(parts.front().run);
+  for (size_t i = 1; i < parts.size(); ++i) {
+    if (kb::Status s = mergeRuns(run, parts[i].run); !s) return s.error();
+    parts[i].run = MiningRun{PriorAccumulator{}};
+  }
+  summary.read_seconds = secondsSince(merge_start);
+  return writeMinedRun(std::move(run), options, taxonomy.value(), std::move(summary));
+}
+
+kb::Result<CorpusBuildSummary> mergePartials(const std::vector<std::string>& partial_paths,
+                                             const CorpusBuildOptions& options) {
+  std::vector<PartialRun> parts;
+  for (const std::string& path : partial_paths) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return kb::fail(path + ": cannot read the partial");
+    std::ostringstream text;
+    text << in.rdbuf();
+    auto part = decodePartial(text.str(), path);
+    if (!part) return part.error();
+    parts.push_back(std::move(part).value());
+  }
+  return mergeDecodedPartials(std::move(parts), options);
 }
 
 }  // namespace kbuild

@@ -167,6 +167,19 @@ int main(int argc, char** argv) {
                     "Relative-position samples kept per (object, reference, relation); totals stay exact")
       ->capture_default_str();
 
+  std::string shard, partial;
+  build->add_option("--shard", shard, "Mine only shard K of N of the input files (K/N, 1-based); needs --partial");
+  build->add_option("--partial", partial, "With --shard: write the shard's partial result here for `kbuild merge`");
+
+  std::vector<std::string> partials;
+  kbuild::CorpusBuildOptions merge_options;
+  merge_options.kb_path = kb::defaultKbPath();
+  CLI::App* merge = app.add_subcommand("merge", "Combine the partials of every shard into the KB (kbuild build --shard)");
+  merge->add_option("partials", partials, "Partial files, one per shard")->required();
+  merge->add_option("--kb", merge_options.kb_path, "KB file to update")->capture_default_str();
+  merge->add_flag("--allow-shrink", merge_options.allow_shrink,
+                  "Write the KB even when an input failed or fewer scenes were read than before");
+
   std::string dump_kb;
   CLI::App* dump = app.add_subcommand("dump", "Print a KB's tables as sorted text lines (to compare builds)");
   dump->add_option("kb", dump_kb, "KB file")->required();
@@ -190,6 +203,33 @@ int main(int argc, char** argv) {
       return 1;
     }
     std::fwrite(text->data(), 1, text->size(), stdout);
+    return 0;
+  }
+  if (*merge) {
+    auto merged = kbuild::mergePartials(partials, merge_options);
+    if (!merged) {
+      std::fprintf(stderr, "kbuild: %s\n", merged.error().message.c_str());
+      return 1;
+    }
+    printBuildSummary(merged.value(), merge_options.kb_path, false);
+    return 0;
+  }
+  if (*build && (!shard.empty() || !partial.empty())) {
+    int k = 0, n = 0;
+    char extra = 0;
+    if (shard.empty() || partial.empty() || std::sscanf(shard.c_str(), "%d/%d%c", &k, &n, &extra) != 2 || k < 1 ||
+        n < 1 || k > n) {
+      std::fprintf(stderr, "kbuild: --shard K/N (1 <= K <= N) and --partial FILE go together (got --shard '%s')\n",
+                   shard.c_str());
+      return 2;
+    }
+    build_options.shard_index = k;
+    build_options.shard_count = n;
+    if (kb::Status s = kbuild::buildPartial(build_options, partial); !s) {
+      std::fprintf(stderr, "kbuild: %s\n", s.error().message.c_str());
+      return 1;
+    }
+    std::printf("kbuild build: shard %d/%d -> %s\n", k, n, partial.c_str());
     return 0;
   }
   if (*build) {

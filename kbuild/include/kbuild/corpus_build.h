@@ -64,6 +64,24 @@ struct CorpusBuildSummary {
 kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options);
 
 struct MiningRun;
+struct PartialRun;
+
+/// `kbuild build --shard K/N --partial FILE`: mines this shard's files (options.shard_index
+/// of shard_count) and writes the run to `partial_path` (partial_file.h), atomically. The KB
+/// at kb_path is only read (its taxonomy). Errors: as buildPriors() for the KB and curated
+/// data; a bad shard; an unwritable partial.
+kb::Status buildPartial(const CorpusBuildOptions& options, const std::string& partial_path);
+
+/// `kbuild merge PARTIAL... --kb KB`: reads every shard's partial, checks they are the N
+/// shards of one build (same inputs, replication and mining options; each shard once), adds
+/// them up and writes the KB as buildPriors() would have. Only kb_path, allow_shrink and
+/// problems_listed of `options` are used. Errors: unreadable or malformed partials (named
+/// with file and line), a missing or repeated shard, partials of different builds, and the
+/// errors of buildPriors().
+kb::Result<CorpusBuildSummary> mergePartials(const std::vector<std::string>& partial_paths,
+                                             const CorpusBuildOptions& options);
+/// mergePartials() on partials already decoded (the MPI reduction).
+kb::Result<CorpusBuildSummary> mergeDecodedPartials(std::vector<PartialRun> parts, CorpusBuildOptions options);
 /// Writes the priors of a finished mining run (whole, or merged from shards or ranks) into
 /// options.kb_path, with the checks and summary of buildPriors(). `base_taxonomy` is the
 /// KB's own, before label mapping added to it (the run carries those additions). The caller

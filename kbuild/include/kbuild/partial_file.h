@@ -1,0 +1,41 @@
+// The partial result of a sharded build (`kbuild build --shard K/N --partial FILE`), as
+// `kbuild merge` and the MPI ranks exchange it: a mining run's whole state, exactly, so that
+// merged partials write the KB a single process would.
+//
+// Format (docs/tools.md has the full table): JSON Lines, UTF-8. Line 1 is the header
+// {"format":"sceneseer-kbuild-partial","version":1,"shard":[K,N],"inputs":[...],"replicate":R,
+// "relpos_cap":C,"stats_cap":S,"seed":E,"max_sibling_gap_m":G}; then one line per table or
+// reservoir key, each {"t":KIND,...}, with categories as indices into the "strings" line;
+// reals are written with enough digits to read back the same double; the last line is
+// {"t":"end","lines":L} with L the number of lines before it, so a truncated file is caught.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "kb/result.h"
+#include "kbuild/corpus_mining.h"
+
+namespace kbuild {
+
+struct PartialHeader {
+  int shard_index = 1, shard_count = 1;
+  std::vector<std::string> inputs;  ///< The build's corpus inputs, as given.
+  int replicate = 1;
+  MiningOptions mining;  ///< Caps, seed, sibling gap (taxonomy unused).
+};
+
+struct PartialRun {
+  PartialHeader header;
+  MiningRun run;
+};
+
+/// The partial's text.
+std::string encodePartial(const PartialHeader& header, const MiningRun& run);
+
+/// Reads a partial back. `name` is used in messages. Errors name `name:line` and what is
+/// wrong: not a partial, another format version, a line that is not JSON or lacks a field, an
+/// index out of range, a missing end line (a truncated file).
+kb::Result<PartialRun> decodePartial(const std::string& text, const std::string& name);
+
+}  // namespace kbuild
