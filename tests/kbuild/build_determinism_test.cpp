@@ -11,6 +11,10 @@
 #include "kbuild/corpus_build.h"
 #include "kbuild/kb_dump.h"
 #include "kbuild/kb_writer.h"
+#include "kbuild/partial_file.h"
+
+#include <fstream>
+#include <sstream>
 
 namespace {
 
@@ -84,6 +88,68 @@ TEST_F(BuildDeterminism, TheCapBoundsSampleRowsKeepsTotalsAndIsRecorded) {
   auto meta = (*db)->prepare("SELECT value FROM meta WHERE key = 'corpus_relpos_cap'");
   ASSERT_TRUE(meta.ok() && meta->step().value());
   EXPECT_EQ(meta->text(0), "10");
+}
+
+// Three shards of the embedded corpus, their partials' paths.
+std::vector<std::string> writeShards(const kbuild::CorpusBuildOptions& base, const fs::path& dir) {
+  std::vector<std::string> paths;
+  for (int k = 1; k <= 3; ++k) {
+    kbuild::CorpusBuildOptions o = base;
+    o.shard_index = k;
+    o.shard_count = 3;
+    paths.push_back((dir / ("shard" + std::to_string(k) + ".part")).string());
+    kb::Status s = kbuild::buildPartial(o, paths.back());
+    EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
+  }
+  return paths;
+}
+
+TEST_F(BuildDeterminism, MergedShardsGiveTheSingleProcessKb) {
+  auto single = options(freshKb("single.kb"));
+  single.mining.relpos_cap = 50;  // below some keys' counts: the reservoirs must merge exactly
+  ASSERT_TRUE(kbuild::buildPriors(single).ok());
+  auto sharded = options(freshKb("sharded.kb"));
+  sharded.mining.relpos_cap = 50;
+  std::vector<std::string> parts = writeShards(sharded, dir_.path());
+  std::swap(parts[0], parts[2]);  // any order
+  auto merged = kbuild::mergePartials(parts, sharded);
+  ASSERT_TRUE(merged.ok()) << merged.error().message;
+  EXPECT_EQ(dump(single.kb_path), dump(sharded.kb_path));
+}
+
+TEST_F(BuildDeterminism, AMissingShardIsNamed) {
+  auto o = options(freshKb("missing.kb"));
+  std::vector<std::string> parts = writeShards(o, dir_.path());
+  parts.erase(parts.begin() + 1);
+  auto merged = kbuild::mergePartials(parts, o);
+  ASSERT_FALSE(merged.ok());
+  EXPECT_NE(merged.error().message.find("shard 2 of 3 is missing"), std::string::npos) << merged.error().message;
+}
+
+TEST(PartialFile, ADamagedOrTruncatedPartialIsRejectedNamingTheLine) {
+  kbuild::MiningRun run{kbuild::PriorAccumulator{}};
+  run.input_scenes = {0};
+  const std::string text = kbuild::encodePartial({}, run);
+  ASSERT_TRUE(kbuild::decodePartial(text, "p.part").ok());
+
+  auto not_partial = kbuild::decodePartial("{\"hello\": 1}\n", "x.part");
+  ASSERT_FALSE(not_partial.ok());
+  EXPECT_NE(not_partial.error().message.find("x.part:1: not a kbuild partial"), std::string::npos);
+
+  const std::string truncated = text.substr(0, text.rfind('\n', text.size() - 2) + 1);  // no end line
+  auto cut = kbuild::decodePartial(truncated, "cut.part");
+  ASSERT_FALSE(cut.ok());
+  EXPECT_NE(cut.error().message.find("truncated"), std::string::npos) << cut.error().message;
+
+  std::string out_of_range = text;
+  const size_t at = out_of_range.find("\"t\":\"scene_types\"");
+  ASSERT_NE(at, std::string::npos);
+  const size_t line_start = out_of_range.rfind('\n', at) + 1;
+  out_of_range.replace(line_start, out_of_range.find('\n', at) - line_start, "{\"t\":\"scene_types\",\"v\":[[99,1]]}");
+  auto range = kbuild::decodePartial(out_of_range, "range.part");
+  ASSERT_FALSE(range.ok());  // an index past the string table
+  EXPECT_NE(range.error().message.find("range.part:4: string index 99 out of range"), std::string::npos)
+      << range.error().message;
 }
 
 }  // namespace
