@@ -93,6 +93,15 @@ add_executable(kbuild_tool tool/kbuild_main.cpp)
 set_target_properties(kbuild_tool PROPERTIES OUTPUT_NAME kbuild RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 target_link_libraries(kbuild_tool PRIVATE kbuild kb CLI11::CLI11 sceneseer_warnings)
 
+# kbuild-mpi: the build divided across MPI ranks, when CMake finds MPI (scripts/setup.sh installs
+# Debian's libopenmpi-dev). mpi.h is included by kbuild/mpi/mpi_build.cpp only.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  add_executable(kbuild_mpi tool/kbuild_mpi_main.cpp mpi/mpi_build.cpp)
+  set_target_properties(kbuild_mpi PROPERTIES OUTPUT_NAME kbuild-mpi RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+  target_link_libraries(kbuild_mpi PRIVATE kbuild kb CLI11::CLI11 MPI::MPI_CXX sceneseer_warnings)
+endif()
+
 # libFuzzer targets of the corpus and catalog readers (scripts/fuzz.sh; clang only).
 if(SCENESEER_BUILD_FUZZER)
   foreach(fuzzer ssg_fuzzer sh3d_fuzzer procthor_fuzzer scene_json_fuzzer manifest_fuzzer obj_fuzzer)
