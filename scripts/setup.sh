@@ -11,6 +11,7 @@ packages=(
   clang libclang-rt-14-dev libedit-dev
   wordnet-dev wordnet-base liblink-grammar-dev link-grammar-dictionaries-en
   zlib1g-dev
+  libopenmpi-dev openmpi-bin
   sweethome3d-furniture
   libcpp-httplib-dev chromium
 )

@@ -73,6 +73,14 @@ target_compile_definitions(kbuild_tests PRIVATE
   SCENESEER_SHARED_DIR="${SCENESEER_SHARED_DIR}")
 gtest_discover_tests(kbuild_tests DISCOVERY_TIMEOUT 60)
 
+# kbuild-mpi on 2 ranks equals the single-process build (needs MPI at build time and the default KB).
+if(TARGET kbuild_mpi)
+  add_test(NAME KbuildMpi.TwoRanksGiveTheSingleProcessKb
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kbuild/mpi_build_test.sh ${CMAKE_BINARY_DIR}/bin/kbuild
+                   ${CMAKE_BINARY_DIR}/bin/kbuild-mpi ${MPIEXEC_EXECUTABLE} ${SCENESEER_DEFAULT_KB})
+  set_tests_properties(KbuildMpi.TwoRanksGiveTheSingleProcessKb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
+
 add_subdirectory(generate)
 add_subdirectory(serve)
 
