@@ -89,9 +89,9 @@ kb::Result<CorpusBuildSummary> writeMinedRun(MiningRun run, const CorpusBuildOpt
   run.priors.setTaxonomy(&taxonomy);
   const MiningOptions mining = run.priors.options();
   MinedPriors priors = run.priors.finish();
-  run.priors = PriorAccumulator(mining);  // its reservoirs are in `priors` now: free them before writing
   summary.mine_seconds += secondsSince(finish_start);
   summary.scenes = static_cast<int>(run.priors.scenes());
+  run.priors = PriorAccumulator(mining);  // its reservoirs are in `priors` now: free them before writing
   summary.objects = static_cast<int>(run.objects);
   summary.support_relations = priors.support_relations;
   summary.relpos_samples = static_cast<int>(priors.relpos.size());
