@@ -199,3 +199,24 @@ TEST(Tools, ImportOfARealCatalogAnswersModelQueries) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Tools, AShardWithoutAPartialOrOutOfRangeIsABadFlag) {
+  ToolRun no_partial = run(bin("kbuild") + " build --kb /nonexistent/x.kb --shard 1/2");
+  EXPECT_EQ(no_partial.status, 2) << no_partial.output;
+  EXPECT_NE(no_partial.output.find("--partial FILE"), std::string::npos) << no_partial.output;
+  ToolRun out_of_range = run(bin("kbuild") + " build --kb /nonexistent/x.kb --shard 3/2 --partial p.part");
+  EXPECT_EQ(out_of_range.status, 2) << out_of_range.output;
+}
+
+TEST(Tools, MergeOfAFileThatIsNoPartialNamesIt) {
+  kbtest::TempDir dir;
+  const std::string junk = (dir.path() / "junk.part").string();
+  std::ofstream(junk) << "not json\n";
+  ToolRun r = run(bin("kbuild") + " merge " + junk + " --kb " + (dir.path() / "x.kb").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find(junk + ":1: not a kbuild partial"), std::string::npos) << r.output;
+}
+
+}  // namespace
