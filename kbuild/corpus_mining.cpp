@@ -66,7 +66,8 @@ kb::Result<std::map<std::string, std::string>> loadLabelTable(const fs::path& pa
     if (line.empty() || line[0] == '#') continue;
     size_t tab = line.find('\t');
     if (tab == std::string::npos) {
-      return kb::fail(path.string() + ":" + std::to_string(number) + ": expected label<TAB>category");
+      return kb::fail(path.string() + ":" + std::to_string(number) +
+                      ": expected label<TAB>category");
     }
     table[line.substr(0, tab)] = line.substr(tab + 1);
   }
@@ -105,12 +106,16 @@ class LabelMapper {
     auto it = table_.find(label);
     if (it == table_.end()) it = table_.find(humanise(label));
     if (it != table_.end()) {
-      if (it->second == "-") dropped_.insert(label);
-      else category = it->second;
+      if (it->second == "-")
+        dropped_.insert(label);
+      else
+        category = it->second;
     } else {
       CategoryMatch match = mapper_.map(humanise(label), {}, "");
-      if (match.how != CategoryMatch::How::Unknown) category = match.category;
-      else ++unmapped[label];
+      if (match.how != CategoryMatch::How::Unknown)
+        category = match.category;
+      else
+        ++unmapped[label];
     }
     return cache_[label] = category;
   }
@@ -139,7 +144,8 @@ kb::Result<ReadInput> classify(const std::string& input) {
   }
   if (!fs::is_directory(path, ec)) return kb::fail(input + ": no such file or folder");
   if (fs::exists(path / "asset-database.json")) {
-    return ReadInput{"procthor", filesWithExtension(path, ".jsonl.gz"), path / "asset-database.json"};
+    return ReadInput{"procthor", filesWithExtension(path, ".jsonl.gz"),
+                     path / "asset-database.json"};
   }
   for (const auto& [reader, extension] : std::vector<std::pair<std::string, std::string>>{
            {"stanford-ssg", ".ssg"}, {"sh3d", ".sh3d"}, {"scene-json", ".json"}}) {
@@ -162,10 +168,13 @@ double ssgUnit(const ReadInput& in, const std::string& input, const CorpusBuildO
   for (const auto& f : in.files) paths.push_back(f.string());
   const double scale = estimateSsgUnitScale(paths);
   if (!(scale > 0)) {
-    if (report) failInput(run, input,
-              "cannot estimate the Stanford SSG unit: it needs 5 or more desks, dining tables or "
-              "kitchen counters standing on the floor in these " + std::to_string(paths.size()) +
-              " files; pass the unit with --ssg-unit M (metres per unit; the Stanford corpus uses about 0.0173)");
+    if (report)
+      failInput(run, input,
+                "cannot estimate the Stanford SSG unit: it needs 5 or more desks, dining tables or "
+                "kitchen counters standing on the floor in these " +
+                    std::to_string(paths.size()) +
+                    " files; pass the unit with --ssg-unit M (metres per unit; the Stanford corpus "
+                    "uses about 0.0173)");
     return scale;
   }
   run.ssg_metres_per_unit = scale;
@@ -174,24 +183,39 @@ double ssgUnit(const ReadInput& in, const std::string& input, const CorpusBuildO
 
 // Reads one corpus file with its reader; problems go to the summary's issues.
 std::vector<CorpusScene> readCorpusFile(const ReadInput& in, const fs::path& file, double scale,
-                                        const std::optional<ProcthorAssets>& assets, ImportIssues& issues) {
+                                        const std::optional<ProcthorAssets>& assets,
+                                        ImportIssues& issues) {
   std::vector<CorpusScene> read;
-  auto failed = [&](const kb::Error& e) { issues.push_back({file.string(), "", 0, e.message, true}); };
+  auto failed = [&](const kb::Error& e) {
+    issues.push_back({file.string(), "", 0, e.message, true});
+  };
   if (in.reader == "stanford-ssg") {
     auto scene = readSsgFile(file.string(), scale, issues);
-    if (scene) read.push_back(std::move(scene).value()); else failed(scene.error());
+    if (scene)
+      read.push_back(std::move(scene).value());
+    else
+      failed(scene.error());
   } else if (in.reader == "sh3d") {
     auto home = readSh3dHome(file.string(), issues);
-    if (home) read = std::move(home).value(); else failed(home.error());
+    if (home)
+      read = std::move(home).value();
+    else
+      failed(home.error());
   } else if (in.reader == "procthor") {
     auto houses = readProcthorHouses(file.string(), *assets, issues);
-    if (houses) read = std::move(houses).value(); else failed(houses.error());
+    if (houses)
+      read = std::move(houses).value();
+    else
+      failed(houses.error());
   } else {
     std::ifstream stream(file, std::ios::binary);
     std::ostringstream text;
     text << stream.rdbuf();
     auto scene = readSceneJson(text.str(), file.string(), issues);
-    if (scene) read.push_back(std::move(scene).value()); else failed(scene.error());
+    if (scene)
+      read.push_back(std::move(scene).value());
+    else
+      failed(scene.error());
   }
   return read;
 }
@@ -206,7 +230,8 @@ bool keepValidUtf8(CorpusScene& scene, ImportIssues& issues) {
     issues.push_back({scene.source_path, entry, 0, s.error().message + "; left out", true});
     return true;
   };
-  if (bad(scene.id, "the scene id", "") || bad(scene.room_name, "the room name", kb::printableUtf8(scene.id)) ||
+  if (bad(scene.id, "the scene id", "") ||
+      bad(scene.room_name, "the room name", kb::printableUtf8(scene.id)) ||
       bad(scene.scene_type, "the scene type", kb::printableUtf8(scene.id))) {
     return false;
   }
@@ -214,9 +239,11 @@ bool keepValidUtf8(CorpusScene& scene, ImportIssues& issues) {
   std::vector<CorpusObject> kept;
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const CorpusObject& o = scene.objects[i];
-    bool invalid = bad(o.label, "the object label", scene.id) || bad(o.model_id, "the model id", scene.id) ||
+    bool invalid = bad(o.label, "the object label", scene.id) ||
+                   bad(o.model_id, "the model id", scene.id) ||
                    bad(o.category, "the category", scene.id);
-    for (const std::string& a : o.attributes) invalid = invalid || bad(a, "the attribute", scene.id);
+    for (const std::string& a : o.attributes)
+      invalid = invalid || bad(a, "the attribute", scene.id);
     if (invalid) continue;
     new_index[i] = static_cast<int>(kept.size());
     kept.push_back(o);
@@ -230,7 +257,9 @@ bool keepValidUtf8(CorpusScene& scene, ImportIssues& issues) {
   }
   std::vector<CorpusRelation> relations;
   for (CorpusRelation r : scene.relations) {
-    if (r.a < 0 || r.b < 0 || static_cast<size_t>(r.a) >= new_index.size() || static_cast<size_t>(r.b) >= new_index.size()) continue;
+    if (r.a < 0 || r.b < 0 || static_cast<size_t>(r.a) >= new_index.size() ||
+        static_cast<size_t>(r.b) >= new_index.size())
+      continue;
     r.a = new_index[static_cast<size_t>(r.a)];
     r.b = new_index[static_cast<size_t>(r.b)];
     if (r.a >= 0 && r.b >= 0) relations.push_back(r);
@@ -241,8 +270,8 @@ bool keepValidUtf8(CorpusScene& scene, ImportIssues& issues) {
 }
 // Phase: categories. Label mapping may add WordNet categories to the taxonomy, so workers
 // take turns here (the mapper's answers do not depend on the order; docs of CategoryMapper).
-void assignCategories(std::vector<CorpusScene>& scenes, const kb::Taxonomy& taxonomy, LabelMapper& label_mapper,
-                      std::map<std::string, int64_t>& unmapped) {
+void assignCategories(std::vector<CorpusScene>& scenes, const kb::Taxonomy& taxonomy,
+                      LabelMapper& label_mapper, std::map<std::string, int64_t>& unmapped) {
   for (CorpusScene& scene : scenes) {
     for (CorpusObject& o : scene.objects) {
       // A category the corpus already gives in the taxonomy's words (scene JSON) is kept.
@@ -288,7 +317,8 @@ struct OpenedInput {
 
 // Opens every input; those that fail are reported (by shard 1 only) and left out.
 std::vector<std::optional<OpenedInput>> openInputs(const std::vector<std::string>& inputs,
-                                                   const CorpusBuildOptions& options, MiningRun& run) {
+                                                   const CorpusBuildOptions& options,
+                                                   MiningRun& run) {
   const bool report = options.shard_index == 1;
   std::vector<std::optional<OpenedInput>> opened(inputs.size());
   run.input_scenes.assign(inputs.size(), -1);
@@ -305,7 +335,8 @@ std::vector<std::optional<OpenedInput>> openInputs(const std::vector<std::string
     }
     OpenedInput in{classified.value(), 1.0, std::nullopt};
     run.counts[in.read.reader].reader = in.read.reader;
-    in.scale = in.read.reader == "stanford-ssg" ? ssgUnit(in.read, input, options, run, report) : 1.0;
+    in.scale =
+        in.read.reader == "stanford-ssg" ? ssgUnit(in.read, input, options, run, report) : 1.0;
     if (!(in.scale > 0)) continue;
     if (in.read.reader == "procthor") {
       auto loaded = ProcthorAssets::load(in.read.procthor_assets.string());
@@ -347,7 +378,8 @@ struct Shared {
 // Reads, checks, completes and mines one file.
 FileResult mineFile(const FileJob& job, Shared& shared, PriorAccumulator& priors) {
   FileResult out;
-  std::vector<CorpusScene> read = readCorpusFile(job.in->read, job.file, job.in->scale, job.in->assets, out.issues);
+  std::vector<CorpusScene> read =
+      readCorpusFile(job.in->read, job.file, job.in->scale, job.in->assets, out.issues);
   int skipped = 0;
   for (const ImportIssue& issue : out.issues) skipped += issue.skipped ? 1 : 0;
   out.record = {job.file.string(), job.in->read.reader, fileHash(job.file), 0, 0, 0, skipped};
@@ -356,7 +388,8 @@ FileResult mineFile(const FileJob& job, Shared& shared, PriorAccumulator& priors
     if (!keepValidUtf8(scene, out.issues)) continue;
     ++out.record.scenes;
     out.record.objects += static_cast<int>(scene.objects.size());
-    for (const CorpusObject& o : scene.objects) out.record.support_relations += o.support == SupportKind::Object ? 1 : 0;
+    for (const CorpusObject& o : scene.objects)
+      out.record.support_relations += o.support == SupportKind::Object ? 1 : 0;
     kept.push_back(std::move(scene));
   }
   {
@@ -374,17 +407,20 @@ FileResult mineFile(const FileJob& job, Shared& shared, PriorAccumulator& priors
 }
 
 unsigned threadCount(int threads) {
-  return threads > 0 ? static_cast<unsigned>(threads) : std::max(1u, std::thread::hardware_concurrency());
+  return threads > 0 ? static_cast<unsigned>(threads)
+                     : std::max(1u, std::thread::hardware_concurrency());
 }
 
 }  // namespace
 
 kb::Result<MiningRun> mineCorpora(const CorpusBuildOptions& options, kb::Taxonomy& taxonomy) {
-  if (options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count) {
-    return kb::fail("bad shard " + std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count) +
-                    ": expected K/N with 1 <= K <= N");
+  if (options.shard_count < 1 || options.shard_index < 1 ||
+      options.shard_index > options.shard_count) {
+    return kb::fail("bad shard " + std::to_string(options.shard_index) + "/" +
+                    std::to_string(options.shard_count) + ": expected K/N with 1 <= K <= N");
   }
-  const fs::path data_dir = options.data_dir.empty() ? fs::path(kb::dataDir()) : fs::path(options.data_dir);
+  const fs::path data_dir =
+      options.data_dir.empty() ? fs::path(kb::dataDir()) : fs::path(options.data_dir);
   auto table = loadLabelTable(data_dir / "corpus_labels.tsv");
   if (!table) return table.error();
   auto overrides = loadNameOverrides((data_dir / "model_names.tsv").string());
@@ -393,7 +429,8 @@ kb::Result<MiningRun> mineCorpora(const CorpusBuildOptions& options, kb::Taxonom
   if (auto wn = WordNet::instance()) wordnet = wn.value();
   auto loaded_shapes = ShapeRules::load((data_dir / "category_shapes.tsv").string());
   if (!loaded_shapes) return loaded_shapes.error();
-  const ShapeRules shapes = loaded_shapes->restrictedTo(taxonomy);  // the KB's taxonomy may be smaller
+  const ShapeRules shapes =
+      loaded_shapes->restrictedTo(taxonomy);  // the KB's taxonomy may be smaller
   CategoryMapper mapper(taxonomy, overrides.value(), wordnet);
   LabelMapper label_mapper(std::move(table).value(), mapper);
 
@@ -412,7 +449,8 @@ kb::Result<MiningRun> mineCorpora(const CorpusBuildOptions& options, kb::Taxonom
   for (size_t i = 0; i < inputs.size(); ++i) {
     if (!opened[i]) continue;
     for (const fs::path& file : opened[i]->read.files) {
-      if (static_cast<int>(ordinal % static_cast<uint32_t>(options.shard_count)) == options.shard_index - 1) {
+      if (static_cast<int>(ordinal % static_cast<uint32_t>(options.shard_count)) ==
+          options.shard_index - 1) {
         jobs.push_back({i, &*opened[i], file, ordinal});
       }
       ++ordinal;
@@ -422,11 +460,13 @@ kb::Result<MiningRun> mineCorpora(const CorpusBuildOptions& options, kb::Taxonom
   // Workers take files in turn, each into its own accumulator.
   Shared shared{taxonomy, shapes, label_mapper, {}, {}, std::max(1, options.replicate)};
   std::vector<FileResult> results(jobs.size());
-  const unsigned threads = std::min<unsigned>(threadCount(options.threads), std::max<size_t>(1, jobs.size()));
+  const unsigned threads =
+      std::min<unsigned>(threadCount(options.threads), std::max<size_t>(1, jobs.size()));
   std::vector<PriorAccumulator> partial(threads, PriorAccumulator(mining));
   std::atomic<size_t> next{0};
   auto worker = [&](unsigned t) {
-    for (size_t j = next++; j < jobs.size(); j = next++) results[j] = mineFile(jobs[j], shared, partial[t]);
+    for (size_t j = next++; j < jobs.size(); j = next++)
+      results[j] = mineFile(jobs[j], shared, partial[t]);
   };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
@@ -464,15 +504,19 @@ kb::Result<MiningRun> mineCorpora(const CorpusBuildOptions& options, kb::Taxonom
 
 kb::Status mergeRuns(MiningRun& into, const MiningRun& other) {
   if (into.input_scenes.size() != other.input_scenes.size()) {
-    return kb::fail("cannot merge runs over different inputs (" + std::to_string(into.input_scenes.size()) +
-                    " and " + std::to_string(other.input_scenes.size()) + " corpus inputs)");
+    return kb::fail("cannot merge runs over different inputs (" +
+                    std::to_string(into.input_scenes.size()) + " and " +
+                    std::to_string(other.input_scenes.size()) + " corpus inputs)");
   }
   if (kb::Status s = into.priors.merge(other.priors); !s) return s;
   // Provenance in the build's file order, as one run lists it.
   std::vector<std::pair<uint32_t, CorpusInputRecord>> files;
-  for (size_t i = 0; i < into.provenance.size(); ++i) files.push_back({into.file_ordinals[i], into.provenance[i]});
-  for (size_t i = 0; i < other.provenance.size(); ++i) files.push_back({other.file_ordinals[i], other.provenance[i]});
-  std::stable_sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (size_t i = 0; i < into.provenance.size(); ++i)
+    files.push_back({into.file_ordinals[i], into.provenance[i]});
+  for (size_t i = 0; i < other.provenance.size(); ++i)
+    files.push_back({other.file_ordinals[i], other.provenance[i]});
+  std::stable_sort(files.begin(), files.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   into.provenance.clear();
   into.file_ordinals.clear();
   for (auto& [ordinal, record] : files) {
@@ -489,7 +533,8 @@ kb::Status mergeRuns(MiningRun& into, const MiningRun& other) {
     rc.skipped += c.skipped;
   }
   into.issues.insert(into.issues.end(), other.issues.begin(), other.issues.end());
-  into.failed_inputs.insert(into.failed_inputs.end(), other.failed_inputs.begin(), other.failed_inputs.end());
+  into.failed_inputs.insert(into.failed_inputs.end(), other.failed_inputs.begin(),
+                            other.failed_inputs.end());
   for (const auto& [label, n] : other.unmapped_labels) into.unmapped_labels[label] += n;
   for (size_t i = 0; i < into.input_scenes.size(); ++i) {
     if (other.input_scenes[i] < 0) continue;

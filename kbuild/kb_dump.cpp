@@ -32,7 +32,7 @@ kb::Result<std::string> canonicalDump(const std::string& kb_path) {
         "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%' "
         "AND name NOT LIKE 'model_search%' ORDER BY name");
     if (!st) return st.error();
-    for (auto row = st->step(); ; row = st->step()) {
+    for (auto row = st->step();; row = st->step()) {
       if (!row) return row.error();
       if (!row.value()) break;
       tables.push_back(st->text(0));
@@ -42,7 +42,7 @@ kb::Result<std::string> canonicalDump(const std::string& kb_path) {
   for (const std::string& table : tables) {
     auto st = (*db)->prepare("SELECT * FROM \"" + table + "\"");
     if (!st) return st.error();
-    for (auto row = st->step(); ; row = st->step()) {
+    for (auto row = st->step();; row = st->step()) {
       if (!row) return row.error();
       if (!row.value()) break;
       std::string line = table;

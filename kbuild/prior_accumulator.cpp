@@ -19,30 +19,38 @@ kb::OrientedBox boxOf(const CorpusObject& o) { return {o.position_m, o.yaw_rad, 
 // The parent surface an object rests on, as the priors featurise it.
 std::string surfaceFeature(const CorpusObject& child, const CorpusObject* parent) {
   switch (child.support) {
-    case SupportKind::Floor: return "up-exterior";
-    case SupportKind::Wall: return "vertical";
-    case SupportKind::Ceiling: return "down";
+    case SupportKind::Floor:
+      return "up-exterior";
+    case SupportKind::Wall:
+      return "vertical";
+    case SupportKind::Ceiling:
+      return "down";
     case SupportKind::Object: {
       double top = parent->position_m.z + parent->size_m.z;
       // Resting at (or above) the parent's top is its exterior; lower is a shelf inside it.
       return child.position_m.z >= top - std::max(0.03, 0.05 * parent->size_m.z) ? "up-exterior"
-                                                                                   : "up-interior";
+                                                                                 : "up-interior";
     }
-    case SupportKind::Unknown: break;
+    case SupportKind::Unknown:
+      break;
   }
   return "";
 }
 
 std::string parentName(const CorpusObject& child, const CorpusScene& scene) {
   switch (child.support) {
-    case SupportKind::Floor: return "floor";
-    case SupportKind::Wall: return "wall";
-    case SupportKind::Ceiling: return "ceiling";
+    case SupportKind::Floor:
+      return "floor";
+    case SupportKind::Wall:
+      return "wall";
+    case SupportKind::Ceiling:
+      return "ceiling";
     case SupportKind::Object: {
       const std::string& c = scene.objects[child.support_parent].category;
       return c.empty() ? "object" : c;
     }
-    case SupportKind::Unknown: break;
+    case SupportKind::Unknown:
+      break;
   }
   return "";
 }
@@ -52,7 +60,9 @@ bool validParent(const CorpusObject& o, const CorpusScene& scene) {
          (o.support_parent >= 0 && o.support_parent < static_cast<int>(scene.objects.size()));
 }
 
-SampleOrder orderOf(const SceneOrdinal& at, uint32_t item) { return {at.replica, at.file, at.scene, item}; }
+SampleOrder orderOf(const SceneOrdinal& at, uint32_t item) {
+  return {at.replica, at.file, at.scene, item};
+}
 
 template <typename Row>
 Row placed(Row row, uint64_t seed, const SceneOrdinal& at, uint32_t item) {
@@ -75,7 +85,8 @@ int StringTable::id(const std::string& s) {
 PriorAccumulator::PriorAccumulator(const MiningOptions& options) : options_(options) {}
 
 void PriorAccumulator::addScene(const CorpusScene& scene, const SceneOrdinal& at) {
-  const int type = s_.strings.id(scene.scene_type.empty() ? std::string("unknown") : scene.scene_type);
+  const int type =
+      s_.strings.id(scene.scene_type.empty() ? std::string("unknown") : scene.scene_type);
   ++s_.scenes;
   ++s_.scene_types[type];
   addRoom(scene, type, at);
@@ -87,7 +98,8 @@ void PriorAccumulator::addScene(const CorpusScene& scene, const SceneOrdinal& at
   const int n = static_cast<int>(scene.objects.size());
   for (const CorpusRelation& r : scene.relations) {
     if (r.a < 0 || r.b < 0 || r.a >= n || r.b >= n) continue;
-    addGap(r.relation, kb::footprintGap(boxOf(scene.objects[r.a]), boxOf(scene.objects[r.b])), at, gap_item);
+    addGap(r.relation, kb::footprintGap(boxOf(scene.objects[r.a]), boxOf(scene.objects[r.b])), at,
+           gap_item);
   }
   // Nearest-sibling gaps were added by addSiblings under their own item numbers.
 }
@@ -97,7 +109,8 @@ void PriorAccumulator::addRoom(const CorpusScene& scene, int type, const SceneOr
   if (scene.room_polygon.size() < 3) return;
   double area = 0;
   for (size_t k = 0; k < scene.room_polygon.size(); ++k) {
-    const kb::Vec2 a = scene.room_polygon[k], b = scene.room_polygon[(k + 1) % scene.room_polygon.size()];
+    const kb::Vec2 a = scene.room_polygon[k],
+                   b = scene.room_polygon[(k + 1) % scene.room_polygon.size()];
     area += a.x * b.y - b.x * a.y;
   }
   area = std::abs(area) / 2;
@@ -137,7 +150,8 @@ void PriorAccumulator::addCounts(const CorpusScene& scene, int type) {
 }
 
 // Support, surfaces, attachment, child-parent positions, sizes, children per parent.
-void PriorAccumulator::addSupport(const CorpusScene& scene, int type, const SceneOrdinal& at, uint32_t& item) {
+void PriorAccumulator::addSupport(const CorpusScene& scene, int type, const SceneOrdinal& at,
+                                  uint32_t& item) {
   const int child_parent = s_.strings.id("child_parent");
   std::vector<std::map<int, int>> children(scene.objects.size());
   for (size_t i = 0; i < scene.objects.size(); ++i) {
@@ -151,7 +165,8 @@ void PriorAccumulator::addSupport(const CorpusScene& scene, int type, const Scen
     size.z_m = o.size_m.z;
     s_.sizes[c].add(placed(size, options_.seed, at, static_cast<uint32_t>(i)), options_.stats_cap);
     if (o.support == SupportKind::Unknown || !validParent(o, scene)) continue;
-    const CorpusObject* parent = o.support == SupportKind::Object ? &scene.objects[o.support_parent] : nullptr;
+    const CorpusObject* parent =
+        o.support == SupportKind::Object ? &scene.objects[o.support_parent] : nullptr;
     ++s_.support[{c, s_.strings.id(parentName(o, scene)), s_.strings.id(surfaceFeature(o, parent)),
                   s_.strings.id(kb::sideName(o.attachment)), type}];
     ++s_.support_relations;
@@ -170,7 +185,8 @@ void PriorAccumulator::addSupport(const CorpusScene& scene, int type, const Scen
 }
 
 // Sibling positions: objects on the same support, within the gap limit.
-void PriorAccumulator::addSiblings(const CorpusScene& scene, int type, const SceneOrdinal& at, uint32_t& item) {
+void PriorAccumulator::addSiblings(const CorpusScene& scene, int type, const SceneOrdinal& at,
+                                   uint32_t& item) {
   const int sibling = s_.strings.id("sibling");
   uint32_t gap_item = 1u << 31;  // after the annotated relations' gaps
   for (size_t i = 0; i < scene.objects.size(); ++i) {
@@ -189,14 +205,15 @@ void PriorAccumulator::addSiblings(const CorpusScene& scene, int type, const Sce
   }
 }
 
-void PriorAccumulator::addGap(const std::string& relation, double gap, const SceneOrdinal& at, uint32_t& item) {
+void PriorAccumulator::addGap(const std::string& relation, double gap, const SceneOrdinal& at,
+                              uint32_t& item) {
   ValueRow row;
   row.v[0] = gap;
   s_.gaps[s_.strings.id(relation)].add(placed(row, options_.seed, at, item++), options_.stats_cap);
 }
 
-void PriorAccumulator::addRelPos(const CorpusObject& obj, const CorpusObject& ref, int type, int relation,
-                                 const SceneOrdinal& at, uint32_t& item) {
+void PriorAccumulator::addRelPos(const CorpusObject& obj, const CorpusObject& ref, int type,
+                                 int relation, const SceneOrdinal& at, uint32_t& item) {
   kb::Vec3 local = boxOf(ref).toLocal(obj.position_m);
   RelPosRow row;
   row.scene_type = type;

@@ -25,9 +25,10 @@ kb::Status PriorAccumulator::merge(const PriorAccumulator& other) {
   if (a.relpos_cap != b.relpos_cap || a.stats_cap != b.stats_cap || a.seed != b.seed ||
       a.max_sibling_gap_m != b.max_sibling_gap_m) {
     return kb::fail("cannot merge priors mined with different options (relpos cap " +
-                    std::to_string(a.relpos_cap) + " and " + std::to_string(b.relpos_cap) + ", stats cap " +
-                    std::to_string(a.stats_cap) + " and " + std::to_string(b.stats_cap) + ", seed " +
-                    std::to_string(a.seed) + " and " + std::to_string(b.seed) + ")");
+                    std::to_string(a.relpos_cap) + " and " + std::to_string(b.relpos_cap) +
+                    ", stats cap " + std::to_string(a.stats_cap) + " and " +
+                    std::to_string(b.stats_cap) + ", seed " + std::to_string(a.seed) + " and " +
+                    std::to_string(b.seed) + ")");
   }
   const State& o = other.s_;
   const std::vector<int> to = remapping(s_.strings, o.strings);
@@ -40,12 +41,14 @@ kb::Status PriorAccumulator::merge(const PriorAccumulator& other) {
     into.first += v.first;
     into.second += v.second;
   }
-  for (const auto& [k, n] : o.object_counts) s_.object_counts[{m(std::get<0>(k)), m(std::get<1>(k)), std::get<2>(k)}] += n;
+  for (const auto& [k, n] : o.object_counts)
+    s_.object_counts[{m(std::get<0>(k)), m(std::get<1>(k)), std::get<2>(k)}] += n;
   for (const auto& [k, n] : o.support) {
     auto [c, p, sf, at, t] = k;
     s_.support[{m(c), m(p), m(sf), m(at), m(t)}] += n;
   }
-  for (const auto& [k, n] : o.child_counts) s_.child_counts[{m(std::get<0>(k)), m(std::get<1>(k)), std::get<2>(k)}] += n;
+  for (const auto& [k, n] : o.child_counts)
+    s_.child_counts[{m(std::get<0>(k)), m(std::get<1>(k)), std::get<2>(k)}] += n;
   for (const auto& [k, n] : o.instances) s_.instances[m(k)] += n;
   for (const auto& [k, n] : o.cooccurrence) s_.cooccurrence[{m(k.first), m(k.second)}] += n;
   for (const auto& [k, r] : o.relpos) {
@@ -53,7 +56,8 @@ kb::Status PriorAccumulator::merge(const PriorAccumulator& other) {
     std::vector<RelPosRow> rows = r.rows();
     for (RelPosRow& row : rows) row.scene_type = m(row.scene_type);
     remapped.restore(std::move(rows), r.total(), options_.relpos_cap);
-    s_.relpos[{m(std::get<0>(k)), m(std::get<1>(k)), m(std::get<2>(k))}].merge(remapped, options_.relpos_cap);
+    s_.relpos[{m(std::get<0>(k)), m(std::get<1>(k)), m(std::get<2>(k))}].merge(remapped,
+                                                                               options_.relpos_cap);
   }
   for (const auto& [k, r] : o.sizes) {
     SampleReservoir<SizeRow> remapped;
@@ -78,12 +82,14 @@ void finishRelPos(const State& s, MinedPriors& p) {
   for (const auto& [key, r] : s.relpos) {
     for (const RelPosRow& row : r.rows()) all.push_back({&row, &key});
   }
-  std::sort(all.begin(), all.end(), [](const Kept& a, const Kept& b) { return a.row->order < b.row->order; });
+  std::sort(all.begin(), all.end(),
+            [](const Kept& a, const Kept& b) { return a.row->order < b.row->order; });
   p.relpos.reserve(all.size());
-  for (size_t i = 0; i < s.strings.size(); ++i) p.relpos_names.push_back(s.strings.name(static_cast<int>(i)));
+  for (size_t i = 0; i < s.strings.size(); ++i)
+    p.relpos_names.push_back(s.strings.name(static_cast<int>(i)));
   for (const Kept& k : all) {
-    p.relpos.push_back({std::get<0>(*k.key), std::get<1>(*k.key), k.row->scene_type, std::get<2>(*k.key),
-                        k.row->x_m, k.row->y_m, k.row->z_m, k.row->theta_rad});
+    p.relpos.push_back({std::get<0>(*k.key), std::get<1>(*k.key), k.row->scene_type,
+                        std::get<2>(*k.key), k.row->x_m, k.row->y_m, k.row->z_m, k.row->theta_rad});
   }
   all.clear();
   all.shrink_to_fit();
@@ -92,8 +98,9 @@ void finishRelPos(const State& s, MinedPriors& p) {
   std::map<PriorAccumulator::Key3, std::vector<const RelPosSample*>> grouped;
   for (const RelPosSample& r : p.relpos) grouped[{r.obj, r.ref, r.relation}].push_back(&r);
   for (const auto& [key, r] : s.relpos) {
-    std::tuple<std::string, std::string, std::string> names{
-        s.strings.name(std::get<0>(key)), s.strings.name(std::get<1>(key)), s.strings.name(std::get<2>(key))};
+    std::tuple<std::string, std::string, std::string> names{s.strings.name(std::get<0>(key)),
+                                                            s.strings.name(std::get<1>(key)),
+                                                            s.strings.name(std::get<2>(key))};
     p.bandwidths[names] = relPosBandwidth(grouped[key], r.total());
   }
 }
@@ -138,10 +145,12 @@ MinedPriors PriorAccumulator::finish() const {
   auto name = [&s](int id) { return s.strings.name(id); };
   for (const auto& [t, n] : s.scene_types) p.scene_types[name(t)] = static_cast<int>(n);
   for (const auto& [k, v] : s.occurrence) {
-    p.occurrence[{name(k.first), name(k.second)}] = {static_cast<int>(v.first), static_cast<int>(v.second)};
+    p.occurrence[{name(k.first), name(k.second)}] = {static_cast<int>(v.first),
+                                                     static_cast<int>(v.second)};
   }
   for (const auto& [k, n] : s.object_counts) {
-    p.object_counts[{name(std::get<0>(k)), name(std::get<1>(k)), std::get<2>(k)}] = static_cast<int>(n);
+    p.object_counts[{name(std::get<0>(k)), name(std::get<1>(k)), std::get<2>(k)}] =
+        static_cast<int>(n);
   }
   for (const auto& [k, n] : s.support) {
     auto [c, par, sf, at, t] = k;
@@ -150,7 +159,8 @@ MinedPriors PriorAccumulator::finish() const {
   // Child counts, with the parents that had none of a child they are seen with elsewhere.
   std::map<std::pair<int, int>, int64_t> with_some;
   for (const auto& [k, n] : s.child_counts) {
-    p.child_counts[{name(std::get<0>(k)), name(std::get<1>(k)), std::get<2>(k)}] = static_cast<int>(n);
+    p.child_counts[{name(std::get<0>(k)), name(std::get<1>(k)), std::get<2>(k)}] =
+        static_cast<int>(n);
     with_some[{std::get<0>(k), std::get<1>(k)}] += n;
   }
   for (const auto& [k, n] : with_some) {
@@ -158,7 +168,8 @@ MinedPriors PriorAccumulator::finish() const {
     const int64_t none = (found == s.instances.end() ? 0 : found->second) - n;
     if (none > 0) p.child_counts[{name(k.first), name(k.second), 0}] = static_cast<int>(none);
   }
-  for (const auto& [k, n] : s.cooccurrence) p.cooccurrence[{name(k.first), name(k.second)}] = static_cast<int>(n);
+  for (const auto& [k, n] : s.cooccurrence)
+    p.cooccurrence[{name(k.first), name(k.second)}] = static_cast<int>(n);
   p.support_relations = static_cast<int>(s.support_relations);
   finishRelPos(s, p);
   finishSizes(s, options_, p);
@@ -174,8 +185,8 @@ MinedPriors PriorAccumulator::finish() const {
   }
   for (const auto& [relation, r] : s.gaps) {
     std::vector<double> list = column(r, 0);
-    p.relation_gaps[name(relation)] = {static_cast<int>(r.total()), percentile(list, 0.1), percentile(list, 0.5),
-                                       percentile(list, 0.9)};
+    p.relation_gaps[name(relation)] = {static_cast<int>(r.total()), percentile(list, 0.1),
+                                       percentile(list, 0.5), percentile(list, 0.9)};
   }
   return p;
 }

@@ -49,8 +49,8 @@ kb::Result<PartialRun> mineShard(const CorpusBuildOptions& options) {
   opened.value().reset();
   auto run = mineCorpora(options, taxonomy);
   if (!run) return run.error();
-  PartialHeader header{options.shard_index, options.shard_count, options.inputs, std::max(1, options.replicate),
-                       options.mining};
+  PartialHeader header{options.shard_index, options.shard_count, options.inputs,
+                       std::max(1, options.replicate), options.mining};
   return PartialRun{header, std::move(run).value()};
 }
 
@@ -66,7 +66,8 @@ kb::Result<MpiPlace> startMpi(int* argc, char*** argv) {
 
 void finishMpi() { MPI_Finalize(); }
 
-kb::Result<std::optional<CorpusBuildSummary>> mpiBuildPriors(const MpiPlace& place, CorpusBuildOptions options) {
+kb::Result<std::optional<CorpusBuildSummary>> mpiBuildPriors(const MpiPlace& place,
+                                                             CorpusBuildOptions options) {
   options.shard_index = place.rank + 1;
   options.shard_count = place.ranks;
   auto mined = mineShard(options);
@@ -83,7 +84,8 @@ kb::Result<std::optional<CorpusBuildSummary>> mpiBuildPriors(const MpiPlace& pla
     std::string text = receiveText(r);
     const std::string name = "rank " + std::to_string(r);
     if (text.empty() || text[0] != 'P') {
-      if (first_error.empty()) first_error = name + ": " + (text.empty() ? "sent nothing" : text.substr(1));
+      if (first_error.empty())
+        first_error = name + ": " + (text.empty() ? "sent nothing" : text.substr(1));
       continue;
     }
     auto part = decodePartial(text.substr(1), name);

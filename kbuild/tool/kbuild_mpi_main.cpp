@@ -2,7 +2,6 @@
 // Parses the same build flags, then calls mpiBuildPriors(); rank 0 prints the summary and
 // every rank exits 0 on success, 1 on a build error, 2 on bad flags.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 
 #include "kb/default_paths.h"
@@ -14,19 +13,25 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "kbuild-mpi: %s\n", place.error().message.c_str());
     return 1;
   }
-  CLI::App app{"kbuild-mpi: mines scene corpora into a KB across MPI ranks (mpirun -np N kbuild-mpi build ...)"};
+  CLI::App app{
+      "kbuild-mpi: mines scene corpora into a KB across MPI ranks (mpirun -np N kbuild-mpi build "
+      "...)"};
   app.require_subcommand(1);
   kbuild::CorpusBuildOptions options;
   options.kb_path = kb::defaultKbPath();
   options.threads = 1;  // one rank per core is the MPI way
-  CLI::App* build = app.add_subcommand("build", "Mine spatial priors; rank r mines shard r+1 of N, rank 0 writes the KB");
-  build->add_option("corpora", options.inputs, "Corpus folders or files (default: the embedded corpus)");
+  CLI::App* build = app.add_subcommand(
+      "build", "Mine spatial priors; rank r mines shard r+1 of N, rank 0 writes the KB");
+  build->add_option("corpora", options.inputs,
+                    "Corpus folders or files (default: the embedded corpus)");
   build->add_option("--kb", options.kb_path, "KB file to update")->capture_default_str();
   build->add_option("--data", options.data_dir, "Curated data folder");
   build->add_option("--ssg-unit", options.ssg_metres_per_unit, "Metres per Stanford SSG unit");
   build->add_option("--replicate", options.replicate, "Repeat every scene N times (benchmarks)");
   build->add_option("--threads", options.threads, "Mining threads per rank (default 1)");
-  build->add_option("--relpos-cap", options.mining.relpos_cap, "Relative-position samples kept per key")
+  build
+      ->add_option("--relpos-cap", options.mining.relpos_cap,
+                   "Relative-position samples kept per key")
       ->capture_default_str();
   build->add_flag("--allow-shrink", options.allow_shrink, "Write the KB even when an input failed");
   int code = 0;
@@ -43,8 +48,9 @@ int main(int argc, char** argv) {
     code = 1;
   } else if (built->has_value()) {
     const kbuild::CorpusBuildSummary& s = **built;
-    std::printf("kbuild-mpi build: %d ranks, %d scenes, %d objects, %d relative-position samples -> %s\n",
-                place->ranks, s.scenes, s.objects, s.relpos_samples, options.kb_path.c_str());
+    std::printf(
+        "kbuild-mpi build: %d ranks, %d scenes, %d objects, %d relative-position samples -> %s\n",
+        place->ranks, s.scenes, s.objects, s.relpos_samples, options.kb_path.c_str());
   }
   kbuild::finishMpi();
   return code;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "kb/kb_fixture.h"
 #include "kb/knowledge_base.h"
@@ -12,9 +14,6 @@
 #include "kbuild/kb_dump.h"
 #include "kbuild/kb_writer.h"
 #include "kbuild/partial_file.h"
-
-#include <fstream>
-#include <sstream>
 
 namespace {
 
@@ -82,7 +81,9 @@ TEST_F(BuildDeterminism, TheCapBoundsSampleRowsKeepsTotalsAndIsRecorded) {
       "SELECT MAX(c) FROM (SELECT COUNT(*) AS c FROM relpos_samples GROUP BY obj, ref, relation)");
   ASSERT_TRUE(most.ok() && most->step().value());
   EXPECT_EQ(most->integer(0), 10);
-  auto total = (*db)->prepare("SELECT n FROM relpos_bandwidth WHERE obj = 'book' AND ref = 'book' AND relation = 'sibling'");
+  auto total = (*db)->prepare(
+      "SELECT n FROM relpos_bandwidth WHERE obj = 'book' AND ref = 'book' AND relation = "
+      "'sibling'");
   ASSERT_TRUE(total.ok() && total->step().value());
   EXPECT_GT(total->integer(0), 1000);  // the embedded corpus's shelves of books, all counted
   auto meta = (*db)->prepare("SELECT value FROM meta WHERE key = 'corpus_relpos_cap'");
@@ -123,7 +124,8 @@ TEST_F(BuildDeterminism, AMissingShardIsNamed) {
   parts.erase(parts.begin() + 1);
   auto merged = kbuild::mergePartials(parts, o);
   ASSERT_FALSE(merged.ok());
-  EXPECT_NE(merged.error().message.find("shard 2 of 3 is missing"), std::string::npos) << merged.error().message;
+  EXPECT_NE(merged.error().message.find("shard 2 of 3 is missing"), std::string::npos)
+      << merged.error().message;
 }
 
 TEST(PartialFile, ADamagedOrTruncatedPartialIsRejectedNamingTheLine) {
@@ -136,7 +138,8 @@ TEST(PartialFile, ADamagedOrTruncatedPartialIsRejectedNamingTheLine) {
   ASSERT_FALSE(not_partial.ok());
   EXPECT_NE(not_partial.error().message.find("x.part:1: not a kbuild partial"), std::string::npos);
 
-  const std::string truncated = text.substr(0, text.rfind('\n', text.size() - 2) + 1);  // no end line
+  const std::string truncated =
+      text.substr(0, text.rfind('\n', text.size() - 2) + 1);  // no end line
   auto cut = kbuild::decodePartial(truncated, "cut.part");
   ASSERT_FALSE(cut.ok());
   EXPECT_NE(cut.error().message.find("truncated"), std::string::npos) << cut.error().message;
@@ -145,10 +148,12 @@ TEST(PartialFile, ADamagedOrTruncatedPartialIsRejectedNamingTheLine) {
   const size_t at = out_of_range.find("\"t\":\"scene_types\"");
   ASSERT_NE(at, std::string::npos);
   const size_t line_start = out_of_range.rfind('\n', at) + 1;
-  out_of_range.replace(line_start, out_of_range.find('\n', at) - line_start, "{\"t\":\"scene_types\",\"v\":[[99,1]]}");
+  out_of_range.replace(line_start, out_of_range.find('\n', at) - line_start,
+                       "{\"t\":\"scene_types\",\"v\":[[99,1]]}");
   auto range = kbuild::decodePartial(out_of_range, "range.part");
   ASSERT_FALSE(range.ok());  // an index past the string table
-  EXPECT_NE(range.error().message.find("range.part:4: string index 99 out of range"), std::string::npos)
+  EXPECT_NE(range.error().message.find("range.part:4: string index 99 out of range"),
+            std::string::npos)
       << range.error().message;
 }
 

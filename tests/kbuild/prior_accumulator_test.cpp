@@ -53,7 +53,8 @@ TEST(SampleReservoir, MergedPartsKeepTheSameRowsAsOnePass) {
   for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].order, b[i].order);
 }
 
-CorpusObject object(const std::string& category, double x, double y, SupportKind support, int parent = -1) {
+CorpusObject object(const std::string& category, double x, double y, SupportKind support,
+                    int parent = -1) {
   CorpusObject o;
   o.label = o.category = category;
   o.position_m = {x, y, support == SupportKind::Object ? 0.75 : 0};
@@ -67,8 +68,10 @@ CorpusObject object(const std::string& category, double x, double y, SupportKind
 CorpusScene scene(int i) {
   CorpusScene s;
   s.scene_type = i % 3 ? "kitchen" : "dining room";
-  s.objects = {object("table", 0, 0, SupportKind::Floor), object("chair", 0.9 + 0.01 * i, 0, SupportKind::Floor)};
-  for (int c = 0; c < i % 4; ++c) s.objects.push_back(object("cup", -0.3 + 0.2 * c, 0.01 * i, SupportKind::Object, 0));
+  s.objects = {object("table", 0, 0, SupportKind::Floor),
+               object("chair", 0.9 + 0.01 * i, 0, SupportKind::Floor)};
+  for (int c = 0; c < i % 4; ++c)
+    s.objects.push_back(object("cup", -0.3 + 0.2 * c, 0.01 * i, SupportKind::Object, 0));
   s.room_polygon = {{-2, -2}, {2 + 0.1 * i, -2}, {2 + 0.1 * i, 2}, {-2, 2}};
   return s;
 }
@@ -104,11 +107,14 @@ TEST(PriorAccumulator, CappedSamplesKeepExactTotalsAndChildCountsIncludeNone) {
   // 40 scenes with 0, 1, 2, 3 cups in turn: 60 cups on tables in all.
   EXPECT_EQ(std::get<0>(p.bandwidths.at({"cup", "table", "child_parent"})), 60);
   int kept = 0;
-  for (const auto& r : p.relpos) kept += p.relpos_names[r.obj] == "cup" && p.relpos_names[r.ref] == "table" ? 1 : 0;
+  for (const auto& r : p.relpos)
+    kept += p.relpos_names[r.obj] == "cup" && p.relpos_names[r.ref] == "table" ? 1 : 0;
   EXPECT_EQ(kept, 5);
   EXPECT_EQ(p.child_counts.at({"table", "cup", 0}), 10);
   EXPECT_EQ(p.child_counts.at({"table", "cup", 3}), 10);
-  EXPECT_EQ(p.occurrence.at({"kitchen", "cup"}).second + p.occurrence.at({"dining room", "cup"}).second, 60);
+  EXPECT_EQ(
+      p.occurrence.at({"kitchen", "cup"}).second + p.occurrence.at({"dining room", "cup"}).second,
+      60);
 }
 
 TEST(PriorAccumulator, AccumulatorsOfDifferentCapsDoNotMerge) {

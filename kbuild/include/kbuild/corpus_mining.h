@@ -26,8 +26,8 @@ struct CorpusBuildOptions;
 /// Everything one mining run (a whole build, a shard or an MPI rank) found.
 struct MiningRun {
   PriorAccumulator priors;
-  std::vector<CorpusInputRecord> provenance;  ///< Files mined, in input order.
-  std::vector<uint32_t> file_ordinals;  ///< Of each provenance record, in the whole build.
+  std::vector<CorpusInputRecord> provenance;   ///< Files mined, in input order.
+  std::vector<uint32_t> file_ordinals;         ///< Of each provenance record, in the whole build.
   std::map<std::string, ReaderCounts> counts;  ///< By reader.
   ImportIssues issues;  ///< Input-level ones (only in shard 1) and per file, in input order.
   std::vector<FailedInput> failed_inputs;  ///< Inputs that could not be opened (shard 1 only).

@@ -26,6 +26,7 @@ void finishMpi();
 /// Mines this rank's share and reduces to rank 0. On rank 0: the build's summary, or the
 /// first error of any rank (named "rank R: ..."); on other ranks: nullopt, or this rank's own
 /// error. Every rank must call it with the same options (as mpirun gives them).
-kb::Result<std::optional<CorpusBuildSummary>> mpiBuildPriors(const MpiPlace& place, CorpusBuildOptions options);
+kb::Result<std::optional<CorpusBuildSummary>> mpiBuildPriors(const MpiPlace& place,
+                                                             CorpusBuildOptions options);
 
 }  // namespace kbuild

@@ -87,14 +87,14 @@ class PriorAccumulator {
     std::map<int, int64_t> scene_types;
     std::map<Key2, std::pair<int64_t, int64_t>> occurrence;  ///< (type, category)
     std::map<Key3, int64_t> object_counts;                   ///< (type, category, n)
-    std::map<Key5, int64_t> support;  ///< (child, parent, surface, attachment, type)
+    std::map<Key5, int64_t> support;       ///< (child, parent, surface, attachment, type)
     std::map<Key3, int64_t> child_counts;  ///< (parent, child, n >= 1)
     std::map<int, int64_t> instances;      ///< category -> objects, over all scenes
     std::map<Key2, int64_t> cooccurrence;  ///< (a, b), a < b as strings
     std::map<Key3, SampleReservoir<RelPosRow>> relpos;  ///< (obj, ref, relation)
-    std::map<int, SampleReservoir<SizeRow>> sizes;       ///< observed category
-    std::map<int, SampleReservoir<ValueRow>> gaps;       ///< relation word
-    std::map<int, SampleReservoir<ValueRow>> rooms;      ///< scene type
+    std::map<int, SampleReservoir<SizeRow>> sizes;      ///< observed category
+    std::map<int, SampleReservoir<ValueRow>> gaps;      ///< relation word
+    std::map<int, SampleReservoir<ValueRow>> rooms;     ///< scene type
   };
   const State& state() const { return s_; }
   State& mutableState() { return s_; }

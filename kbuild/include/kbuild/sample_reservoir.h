@@ -20,10 +20,12 @@ namespace kbuild {
 struct SampleOrder {
   uint32_t replica = 0, file = 0, scene = 0, item = 0;
   friend bool operator<(const SampleOrder& a, const SampleOrder& b) {
-    return std::tie(a.replica, a.file, a.scene, a.item) < std::tie(b.replica, b.file, b.scene, b.item);
+    return std::tie(a.replica, a.file, a.scene, a.item) <
+           std::tie(b.replica, b.file, b.scene, b.item);
   }
   friend bool operator==(const SampleOrder& a, const SampleOrder& b) {
-    return std::tie(a.replica, a.file, a.scene, a.item) == std::tie(b.replica, b.file, b.scene, b.item);
+    return std::tie(a.replica, a.file, a.scene, a.item) ==
+           std::tie(b.replica, b.file, b.scene, b.item);
   }
 };
 
@@ -77,7 +79,8 @@ class SampleReservoir {
   }
   void offer(const Row& row, size_t cap) {
     if (rows_.size() < cap) {
-      if (rows_.size() == rows_.capacity()) rows_.reserve(std::min(cap, std::max<size_t>(4, 2 * rows_.size())));
+      if (rows_.size() == rows_.capacity())
+        rows_.reserve(std::min(cap, std::max<size_t>(4, 2 * rows_.size())));
       rows_.push_back(row);
       return;
     }
