@@ -2,7 +2,8 @@
 // the corpora as given and replicated 10x and 100x, each in its own process so that peak
 // memory (max RSS) is per run. Prints the median wall time of the repeats and the cost per
 // scene, which should stay flat as the corpus grows. Usage:
-//   bench_kb_build --kb MODELS.kb [--runs N] [--scales 1,10,100] [--threads N] [--relpos-cap N] CORPUS...
+//   bench_kb_build --kb MODELS.kb [--runs N] [--scales 1,10,100] [--threads N] [--relpos-cap N]
+//   CORPUS...
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -81,8 +82,10 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--kb") && i + 1 < argc) kb_path = argv[++i];
     else if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--relpos-cap") && i + 1 < argc) relpos_cap = std::strtoul(argv[++i], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--relpos-cap") && i + 1 < argc)
+      relpos_cap = std::strtoul(argv[++i], nullptr, 10);
     else if (!std::strcmp(argv[i], "--scales") && i + 1 < argc) {
       scales.clear();
       std::stringstream list(argv[++i]);
@@ -90,7 +93,9 @@ int main(int argc, char** argv) {
     } else corpora.push_back(argv[i]);
   }
   if (kb_path.empty()) {
-    std::fprintf(stderr, "usage: bench_kb_build --kb MODELS.kb [--runs N] [--scales 1,10,100] [--threads N] [--relpos-cap N] CORPUS...\n");
+    std::fprintf(stderr,
+                 "usage: bench_kb_build --kb MODELS.kb [--runs N] [--scales 1,10,100] [--threads "
+                 "N] [--relpos-cap N] CORPUS...\n");
     return 2;
   }
   // Work on a copy so that the given KB is never changed.

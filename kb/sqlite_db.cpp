@@ -84,7 +84,9 @@ bool Statement::isNull(int column) const {
 
 int Statement::columnCount() const { return sqlite3_column_count(stmt_); }
 
-bool Statement::isReal(int column) const { return sqlite3_column_type(stmt_, column) == SQLITE_FLOAT; }
+bool Statement::isReal(int column) const {
+  return sqlite3_column_type(stmt_, column) == SQLITE_FLOAT;
+}
 
 Result<std::unique_ptr<Database>> Database::open(const std::string& path, Mode mode) {
   if (mode == Mode::ReadOnly && !std::filesystem::exists(path)) {

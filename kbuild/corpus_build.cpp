@@ -15,9 +15,9 @@
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
 #include "kbuild/corpus_mining.h"
-#include "kbuild/partial_file.h"
 #include "kbuild/kb_lock.h"
 #include "kbuild/kb_writer.h"
+#include "kbuild/partial_file.h"
 #include "kbuild/prior_miner.h"
 
 namespace kbuild {
@@ -54,7 +54,8 @@ kb::Status checkNothingLost(const CorpusBuildSummary& summary, const CorpusBuild
 }
 
 // What the KB's previous priors were mined from, and its taxonomy.
-kb::Result<kb::Taxonomy> openTarget(const CorpusBuildOptions& options, CorpusBuildSummary& summary) {
+kb::Result<kb::Taxonomy> openTarget(const CorpusBuildOptions& options,
+                                    CorpusBuildSummary& summary) {
   auto opened = kb::KnowledgeBase::open(options.kb_path);
   if (!opened) {
     return kb::fail(opened.error().message + " (run `kbuild models` first: priors are added to a KB that holds the model library)");
@@ -69,12 +70,19 @@ kb::Result<kb::Taxonomy> openTarget(const CorpusBuildOptions& options, CorpusBui
 }  // namespace
 
 kb::Result<CorpusBuildSummary> writeMinedRun(MiningRun run, const CorpusBuildOptions& options,
-                                             const kb::Taxonomy& base_taxonomy, CorpusBuildSummary summary) {
-  failEmptyInputs(run, options.inputs.empty() ? std::vector<std::string>{(fs::path(options.data_dir.empty() ? kb::dataDir() : options.data_dir) / "scenes").string()}
-                                              : options.inputs);
+                                             const kb::Taxonomy& base_taxonomy,
+                                             CorpusBuildSummary summary) {
+  failEmptyInputs(
+      run, options.inputs.empty()
+               ? std::vector<std::string>{(fs::path(options.data_dir.empty() ? kb::dataDir()
+                                                                             : options.data_dir) /
+                                           "scenes")
+                                              .string()}
+               : options.inputs);
   summary.issues = run.issues;
   summary.failed_inputs = run.failed_inputs;
-  for (const auto& [label, n] : run.unmapped_labels) summary.unmapped_labels[label] = static_cast<int>(n);
+  for (const auto& [label, n] : run.unmapped_labels)
+    summary.unmapped_labels[label] = static_cast<int>(n);
   summary.ssg_metres_per_unit = run.ssg_metres_per_unit;
   const int scenes_read = static_cast<int>(run.scenes_read);
   if (kb::Status s = checkNothingLost(summary, options, scenes_read); !s) return s.error();
@@ -84,14 +92,16 @@ kb::Result<CorpusBuildSummary> writeMinedRun(MiningRun run, const CorpusBuildOpt
   kb::Taxonomy taxonomy = base_taxonomy;
   for (const kb::CategoryInfo& c : run.added_categories) {
     if (taxonomy.contains(c.name)) continue;
-    if (kb::Status s = taxonomy.add(c); !s) return kb::fail("category '" + c.name + "' from mining: " + s.error().message);
+    if (kb::Status s = taxonomy.add(c); !s)
+      return kb::fail("category '" + c.name + "' from mining: " + s.error().message);
   }
   run.priors.setTaxonomy(&taxonomy);
   const MiningOptions mining = run.priors.options();
   MinedPriors priors = run.priors.finish();
   summary.mine_seconds += secondsSince(finish_start);
   summary.scenes = static_cast<int>(run.priors.scenes());
-  run.priors = PriorAccumulator(mining);  // its reservoirs are in `priors` now: free them before writing
+  run.priors =
+      PriorAccumulator(mining);  // its reservoirs are in `priors` now: free them before writing
   summary.objects = static_cast<int>(run.objects);
   summary.support_relations = priors.support_relations;
   summary.relpos_samples = static_cast<int>(priors.relpos.size());
@@ -145,8 +155,8 @@ kb::Status buildPartial(const CorpusBuildOptions& options, const std::string& pa
   if (!taxonomy) return taxonomy.error();
   auto run = mineCorpora(options, taxonomy.value());
   if (!run) return run.error();
-  PartialHeader header{options.shard_index, options.shard_count, options.inputs, std::max(1, options.replicate),
-                       options.mining};
+  PartialHeader header{options.shard_index, options.shard_count, options.inputs,
+                       std::max(1, options.replicate), options.mining};
   const std::string text = encodePartial(header, run.value());
   // Written beside the target and renamed, so a killed shard leaves no half partial.
   const std::string temporary = partial_path + ".tmp-" + std::to_string(::getpid());
@@ -161,24 +171,32 @@ kb::Status buildPartial(const CorpusBuildOptions& options, const std::string& pa
   return kb::ok();
 }
 
-kb::Result<CorpusBuildSummary> mergeDecodedPartials(std::vector<PartialRun> parts, CorpusBuildOptions options) {
+kb::Result<CorpusBuildSummary> mergeDecodedPartials(std::vector<PartialRun> parts,
+                                                    CorpusBuildOptions options) {
   if (parts.empty()) return kb::fail("no partials to merge");
   const PartialHeader& first = parts.front().header;
   std::vector<int> seen(static_cast<size_t>(std::max(1, first.shard_count)), 0);
   for (const PartialRun& p : parts) {
     const PartialHeader& h = p.header;
-    if (h.shard_count != first.shard_count || h.inputs != first.inputs || h.replicate != first.replicate ||
-        h.mining.relpos_cap != first.mining.relpos_cap || h.mining.stats_cap != first.mining.stats_cap ||
-        h.mining.seed != first.mining.seed || h.mining.max_sibling_gap_m != first.mining.max_sibling_gap_m) {
+    if (h.shard_count != first.shard_count || h.inputs != first.inputs ||
+        h.replicate != first.replicate || h.mining.relpos_cap != first.mining.relpos_cap ||
+        h.mining.stats_cap != first.mining.stats_cap || h.mining.seed != first.mining.seed ||
+        h.mining.max_sibling_gap_m != first.mining.max_sibling_gap_m) {
       return kb::fail("partials of different builds: shard " + std::to_string(h.shard_index) + "/" +
-                      std::to_string(h.shard_count) + " differs from the first in its inputs, shard count, "
+                      std::to_string(h.shard_count) +
+                      " differs from the first in its inputs, shard count, "
                       "replication or mining options; build every shard with the same command");
     }
-    if (h.shard_index < 1 || h.shard_index > h.shard_count) return kb::fail("a partial names shard " + std::to_string(h.shard_index) + " of " + std::to_string(h.shard_count));
-    if (seen[static_cast<size_t>(h.shard_index - 1)]++) return kb::fail("shard " + std::to_string(h.shard_index) + " is given twice");
+    if (h.shard_index < 1 || h.shard_index > h.shard_count)
+      return kb::fail("a partial names shard " + std::to_string(h.shard_index) + " of " +
+                      std::to_string(h.shard_count));
+    if (seen[static_cast<size_t>(h.shard_index - 1)]++)
+      return kb::fail("shard " + std::to_string(h.shard_index) + " is given twice");
   }
   for (size_t k = 0; k < seen.size(); ++k) {
-    if (!seen[k]) return kb::fail("shard " + std::to_string(k + 1) + " of " + std::to_string(seen.size()) + " is missing: merge needs every shard");
+    if (!seen[k])
+      return kb::fail("shard " + std::to_string(k + 1) + " of " + std::to_string(seen.size()) +
+                      " is missing: merge needs every shard");
   }
   options.inputs = first.inputs;
   options.mining = first.mining;

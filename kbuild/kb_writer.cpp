@@ -267,7 +267,10 @@ kb::Status writePriors(kb::Database& db, const MinedPriors& p, const std::vector
     if (!st) return st.error();
     for (const RelPosSample& r : p.relpos) {
       const std::vector<std::string>& name = p.relpos_names;
-      st->bind(1, name[r.obj]).bind(2, name[r.ref]).bind(3, name[r.scene_type]).bind(4, name[r.relation]);
+      st->bind(1, name[r.obj])
+          .bind(2, name[r.ref])
+          .bind(3, name[r.scene_type])
+          .bind(4, name[r.relation]);
       st->bind(5, r.x_m).bind(6, r.y_m).bind(7, r.z_m).bind(8, r.theta_rad);
       if (kb::Status s = st->run(); !s) return s;
     }

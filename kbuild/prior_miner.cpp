@@ -2,10 +2,10 @@
 // single pass of a PriorAccumulator over a list of scenes.
 #include "kbuild/prior_miner.h"
 
-#include "kbuild/prior_accumulator.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "kbuild/prior_accumulator.h"
 
 namespace kbuild {
 
@@ -13,7 +13,8 @@ namespace {
 
 // Scott's rule on the pooled spread, with floors so that a handful of identical samples still
 // gives a usable kernel.
-std::tuple<int, double, double> bandwidthOf(const std::vector<const RelPosSample*>& samples, int64_t total) {
+std::tuple<int, double, double> bandwidthOf(const std::vector<const RelPosSample*>& samples,
+                                            int64_t total) {
   const double n = static_cast<double>(samples.size());
   double mx = 0, my = 0, sin_sum = 0, cos_sum = 0;
   for (const RelPosSample* s : samples) {
@@ -46,7 +47,8 @@ double percentile(std::vector<double> v, double q) {
   return v[lo] + (position - lo) * (v[hi] - v[lo]);
 }
 
-std::tuple<int, double, double> relPosBandwidth(const std::vector<const RelPosSample*>& samples, int64_t total) {
+std::tuple<int, double, double> relPosBandwidth(const std::vector<const RelPosSample*>& samples,
+                                                int64_t total) {
   if (samples.empty()) return {static_cast<int>(total), 0.05, M_PI};
   return bandwidthOf(samples, total);
 }

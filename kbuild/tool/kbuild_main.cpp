@@ -4,7 +4,6 @@
 // --allow-shrink, another kbuild on the same KB, an unwritable KB); 2 bad flags; 3 written,
 // but --strict and some model or input was skipped.
 #include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
@@ -163,25 +162,31 @@ int main(int argc, char** argv) {
                   "Write the KB even when an input failed or fewer scenes were read than before");
   build->add_flag("--verbose,-v", build_verbose, "List every problem and unmapped label");
   build->add_option("--threads", build_options.threads, "Mining threads (default: one per core)");
-  build->add_option("--relpos-cap", build_options.mining.relpos_cap,
-                    "Relative-position samples kept per (object, reference, relation); totals stay exact")
+  build
+      ->add_option(
+          "--relpos-cap", build_options.mining.relpos_cap,
+          "Relative-position samples kept per (object, reference, relation); totals stay exact")
       ->capture_default_str();
 
   std::string shard, partial;
-  build->add_option("--shard", shard, "Mine only shard K of N of the input files (K/N, 1-based); needs --partial");
-  build->add_option("--partial", partial, "With --shard: write the shard's partial result here for `kbuild merge`");
+  build->add_option("--shard", shard,
+                    "Mine only shard K of N of the input files (K/N, 1-based); needs --partial");
+  build->add_option("--partial", partial,
+                    "With --shard: write the shard's partial result here for `kbuild merge`");
 
   std::vector<std::string> partials;
   kbuild::CorpusBuildOptions merge_options;
   merge_options.kb_path = kb::defaultKbPath();
-  CLI::App* merge = app.add_subcommand("merge", "Combine the partials of every shard into the KB (kbuild build --shard)");
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Combine the partials of every shard into the KB (kbuild build --shard)");
   merge->add_option("partials", partials, "Partial files, one per shard")->required();
   merge->add_option("--kb", merge_options.kb_path, "KB file to update")->capture_default_str();
   merge->add_flag("--allow-shrink", merge_options.allow_shrink,
                   "Write the KB even when an input failed or fewer scenes were read than before");
 
   std::string dump_kb;
-  CLI::App* dump = app.add_subcommand("dump", "Print a KB's tables as sorted text lines (to compare builds)");
+  CLI::App* dump =
+      app.add_subcommand("dump", "Print a KB's tables as sorted text lines (to compare builds)");
   dump->add_option("kb", dump_kb, "KB file")->required();
 
   if (kb::Status s = kb::checkArgumentsUtf8(argc, argv); !s) {
@@ -217,10 +222,12 @@ int main(int argc, char** argv) {
   if (*build && (!shard.empty() || !partial.empty())) {
     int k = 0, n = 0;
     char extra = 0;
-    if (shard.empty() || partial.empty() || std::sscanf(shard.c_str(), "%d/%d%c", &k, &n, &extra) != 2 || k < 1 ||
-        n < 1 || k > n) {
-      std::fprintf(stderr, "kbuild: --shard K/N (1 <= K <= N) and --partial FILE go together (got --shard '%s')\n",
-                   shard.c_str());
+    if (shard.empty() || partial.empty() ||
+        std::sscanf(shard.c_str(), "%d/%d%c", &k, &n, &extra) != 2 || k < 1 || n < 1 || k > n) {
+      std::fprintf(
+          stderr,
+          "kbuild: --shard K/N (1 <= K <= N) and --partial FILE go together (got --shard '%s')\n",
+          shard.c_str());
       return 2;
     }
     build_options.shard_index = k;

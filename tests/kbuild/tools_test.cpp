@@ -206,7 +206,8 @@ TEST(Tools, AShardWithoutAPartialOrOutOfRangeIsABadFlag) {
   ToolRun no_partial = run(bin("kbuild") + " build --kb /nonexistent/x.kb --shard 1/2");
   EXPECT_EQ(no_partial.status, 2) << no_partial.output;
   EXPECT_NE(no_partial.output.find("--partial FILE"), std::string::npos) << no_partial.output;
-  ToolRun out_of_range = run(bin("kbuild") + " build --kb /nonexistent/x.kb --shard 3/2 --partial p.part");
+  ToolRun out_of_range =
+      run(bin("kbuild") + " build --kb /nonexistent/x.kb --shard 3/2 --partial p.part");
   EXPECT_EQ(out_of_range.status, 2) << out_of_range.output;
 }
 

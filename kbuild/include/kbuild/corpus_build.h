@@ -81,12 +81,14 @@ kb::Status buildPartial(const CorpusBuildOptions& options, const std::string& pa
 kb::Result<CorpusBuildSummary> mergePartials(const std::vector<std::string>& partial_paths,
                                              const CorpusBuildOptions& options);
 /// mergePartials() on partials already decoded (the MPI reduction).
-kb::Result<CorpusBuildSummary> mergeDecodedPartials(std::vector<PartialRun> parts, CorpusBuildOptions options);
+kb::Result<CorpusBuildSummary> mergeDecodedPartials(std::vector<PartialRun> parts,
+                                                    CorpusBuildOptions options);
 /// Writes the priors of a finished mining run (whole, or merged from shards or ranks) into
 /// options.kb_path, with the checks and summary of buildPriors(). `base_taxonomy` is the
 /// KB's own, before label mapping added to it (the run carries those additions). The caller
 /// holds the KB lock.
 kb::Result<CorpusBuildSummary> writeMinedRun(MiningRun run, const CorpusBuildOptions& options,
-                                             const kb::Taxonomy& base_taxonomy, CorpusBuildSummary summary);
+                                             const kb::Taxonomy& base_taxonomy,
+                                             CorpusBuildSummary summary);
 
 }  // namespace kbuild

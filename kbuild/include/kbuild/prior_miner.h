@@ -88,13 +88,15 @@ struct MiningOptions {
   static constexpr size_t kDefaultStatsCap = 20000;
 };
 
-/// Mines every scene (through PriorAccumulator, the scenes numbered in order); objects with an empty category are ignored (and so are their
-/// relations), objects whose parent has no category count as supported by "object".
+/// Mines every scene (through PriorAccumulator, the scenes numbered in order); objects with an
+/// empty category are ignored (and so are their relations), objects whose parent has no category
+/// count as supported by "object".
 MinedPriors minePriors(const std::vector<CorpusScene>& scenes, const MiningOptions& options = {});
 
 /// Scott's-rule kernel bandwidths of relative-position samples for a key observed `total`
 /// times (the samples may be a reservoir of them): (total, bandwidth_m, bandwidth_rad).
-std::tuple<int, double, double> relPosBandwidth(const std::vector<const RelPosSample*>& samples, int64_t total);
+std::tuple<int, double, double> relPosBandwidth(const std::vector<const RelPosSample*>& samples,
+                                                int64_t total);
 
 /// The q-quantile (0..1) of `v` by linear interpolation; 0 when empty.
 double percentile(std::vector<double> v, double q);
