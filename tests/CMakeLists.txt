@@ -55,6 +55,8 @@ set(KBUILD_CORE_TESTS
   kbuild/tools_test.cpp
   kbuild/priors_test.cpp
   kbuild/corpus_build_test.cpp
+  kbuild/prior_accumulator_test.cpp
+  kbuild/build_determinism_test.cpp
   kbuild/model_check_test.cpp
 )
 add_executable(kbuild_tests
@@ -70,6 +72,14 @@ target_compile_definitions(kbuild_tests PRIVATE
   SCENESEER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   SCENESEER_SHARED_DIR="${SCENESEER_SHARED_DIR}")
 gtest_discover_tests(kbuild_tests DISCOVERY_TIMEOUT 60)
+
+# kbuild-mpi on 2 ranks equals the single-process build (needs MPI at build time and the default KB).
+if(TARGET kbuild_mpi)
+  add_test(NAME KbuildMpi.TwoRanksGiveTheSingleProcessKb
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kbuild/mpi_build_test.sh ${CMAKE_BINARY_DIR}/bin/kbuild
+                   ${CMAKE_BINARY_DIR}/bin/kbuild-mpi ${MPIEXEC_EXECUTABLE} ${SCENESEER_DEFAULT_KB})
+  set_tests_properties(KbuildMpi.TwoRanksGiveTheSingleProcessKb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
 
 add_subdirectory(generate)
 add_subdirectory(serve)
