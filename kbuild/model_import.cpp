@@ -552,25 +552,35 @@ void addProcedural(Vocabularies& vocab, ImportState& state) {
   state.provenance.push_back({"procedural", "procedural", kAnalysisVersion, 0, 0});
 }
 
-// Previous analyses by content hash, from the KB being replaced.
-std::unordered_map<std::string, kb::ModelRecord> previousAnalyses(const std::string& kb_path,
-                                                                  const fs::path& kb_folder) {
+// What the KB being replaced knows: analyses by content hash, and the mesh-repair note of each
+// entry (a reused model keeps the note its analysis made).
+struct PreviousImport {
   std::unordered_map<std::string, kb::ModelRecord> by_hash;
+  std::unordered_map<std::string, std::string> repair_notes;  ///< entry -> message
+};
+
+PreviousImport previousAnalyses(const std::string& kb_path, const fs::path& kb_folder) {
+  PreviousImport previous;
   std::error_code ec;
-  if (!fs::exists(kb_path, ec)) return by_hash;
+  if (!fs::exists(kb_path, ec)) return previous;
   auto old = kb::KnowledgeBase::open(kb_path);
-  if (!old) return by_hash;  // another schema version or a broken file: analyse afresh
+  if (!old) return previous;  // another schema version or a broken file: analyse afresh
   auto models = (*old)->models();
-  if (!models) return by_hash;
+  if (!models) return previous;
   for (kb::ModelRecord& m : models.value()) {
     auto stored = [&](const std::string& path) {
       return fs::exists(fs::path(path).is_absolute() ? fs::path(path) : kb_folder / path, ec);
     };
     if (stored(m.mesh_path) && (m.collision_mesh_path.empty() || stored(m.collision_mesh_path))) {
-      by_hash.emplace(m.content_hash, std::move(m));
+      previous.by_hash.emplace(m.content_hash, std::move(m));
     }
   }
-  return by_hash;
+  if (auto issues = (*old)->importIssues()) {
+    for (const kb::RecordedIssue& i : *issues) {
+      if (i.message.rfind("mesh repair: ", 0) == 0) previous.repair_notes.emplace(i.entry, i.message);
+    }
+  }
+  return previous;
 }
 
 // Phase: reuse or analyse every work item, in parallel.
@@ -578,15 +588,15 @@ std::vector<WorkResult> analyseAll(const ImportState& state, const ModelImportOp
                                    const Vocabularies& vocab, const fs::path& store_dir,
                                    const fs::path& kb_folder) {
   const std::vector<WorkItem>& work = state.work;
-  std::unordered_map<std::string, kb::ModelRecord> previous;
+  PreviousImport previous;
   if (options.reuse) previous = previousAnalyses(options.kb_path, kb_folder);
   std::vector<WorkResult> results(work.size());
   std::atomic<size_t> next{0}, done{0};
   auto worker = [&] {
     for (size_t i = next++; i < work.size(); i = next++) {
       const WorkItem& item = work[i];
-      auto cached = previous.find(item.content_hash);
-      if (cached != previous.end()) {
+      auto cached = previous.by_hash.find(item.content_hash);
+      if (cached != previous.by_hash.end()) {
         kb::ModelRecord r = cached->second;
         kb::ModelRecord fresh = recordFromEntry(item);
         r.category = fresh.category;
@@ -595,6 +605,10 @@ std::vector<WorkResult> analyseAll(const ImportState& state, const ModelImportOp
         r.wall_piece = isWallPiece(item.entry, item.category, vocab.taxonomy);
         giveThickness(r);
         r.attachment = guessAttachment(r.size_m, r.wall_piece);
+        const std::string entry = item.entry.id + " (" + item.entry.name + ")";
+        if (auto note = previous.repair_notes.find(entry); note != previous.repair_notes.end()) {
+          results[i].repair = ImportIssue{item.entry.source_path, entry, item.entry.line, note->second, false};
+        }
         results[i].record = std::move(r);
         results[i].reused = true;
       } else {

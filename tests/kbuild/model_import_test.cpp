@@ -325,6 +325,13 @@ TEST_F(ModelImport, RepairsEveryMeshAndGivesAHeavyOneACollisionMesh) {
   ASSERT_TRUE(kept.ok() && kept->has_value());
   EXPECT_EQ(kept->value().collision_mesh_path, m.collision_mesh_path);
   EXPECT_EQ(kept->value().source_triangle_count, 10801);
+  // The repair's note stays with the reused model: nothing the KB recorded is lost.
+  EXPECT_TRUE(mentions(again->repairs, "Test#pouf", "1 faces flipped")) << kbuild::listIssues(again->repairs, 5);
+  auto notes = (*reopened)->importIssues();
+  ASSERT_TRUE(notes.ok());
+  EXPECT_TRUE(std::any_of(notes->begin(), notes->end(), [](const kb::RecordedIssue& i) {
+    return i.entry.find("Test#pouf") != std::string::npos && i.message.rfind("mesh repair: ", 0) == 0;
+  }));
 }
 
 TEST_F(ModelImport, ASecondImportOfTheSameKbIsRefusedWhileTheFirstRuns) {
