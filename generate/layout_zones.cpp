@@ -335,7 +335,9 @@ std::vector<int> Layout::rootOrder() const {
     const FurnitureRole role = items_[static_cast<size_t>(r)].role;
     if (o.fixed) u.rank = -1;
     else if (role == FurnitureRole::Door) u.rank = 0;
-    else if (role == FurnitureRole::Window) u.rank = 2;  // where tall furniture leaves the wall free
+    // Where tall furniture leaves the wall free, unless something is placed by it ("a desk next
+    // to the window"): then it goes first, with the furniture that refers to it.
+    else if (role == FurnitureRole::Window) u.rank = u.referenced ? 1 : 2;
     else if (o.support == PlannedSupport::Wall) u.rank = 3;
     else if (o.support == PlannedSupport::Ceiling) u.rank = 4;
     else u.rank = 1;

@@ -9,6 +9,7 @@
 
 #include "generate/count_limits.h"
 #include "generate/generator.h"
+#include "generate/layout.h"
 #include "generate/real_kb.h"
 #include "kb/kb_fixture.h"
 #include "kb/sqlite_db.h"
@@ -47,6 +48,39 @@ TEST(GenerationFaults, CountsPastTheLimitsOrBelowOneAreRefusedAtOnceNamingTheWor
   }
   auto fine = generateFrom("There are 3 chairs.");
   ASSERT_TRUE(fine.ok()) << fine.error().message;
+}
+
+// The sentence whose layout once never finished for some seeds: every seed of 50 ends within
+// the layout's budget (in this thread's CPU time) with the desk, the chair and a window.
+TEST(GenerationFaults, TheOnceHangingSentenceEndsForFiftySeeds) {
+  REQUIRE_REAL_KB();
+  const std::string text = "There is a desk next to the window and a chair.";
+  auto parsed = realKb().parser->parse(text);
+  ASSERT_TRUE(parsed.ok()) << parsed.error().message;
+  auto cpu_ms = [] {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+  };
+  const generate::LayoutOptions budget;
+  for (int seed = 1; seed <= 50; ++seed) {
+    generate::GenerateOptions options;
+    options.seed = seed;
+    const double t0 = cpu_ms();
+    auto scene = generate::generateScene(*parsed, text, *realKb().kb, options);
+    const double ms = cpu_ms() - t0;
+    ASSERT_TRUE(scene.ok()) << "seed " << seed << ": " << scene.error().message;
+    EXPECT_LT(ms, 3 * budget.time_budget_ms + 1500) << "seed " << seed;
+    int desks = 0, chairs = 0, windows = 0;
+    for (const generate::SceneObject& o : scene->objects) {
+      desks += realKb().kb->taxonomy().isA(o.category, "desk") ? 1 : 0;
+      chairs += realKb().kb->taxonomy().isA(o.category, "chair") ? 1 : 0;
+      windows += realKb().kb->taxonomy().isA(o.category, "window") ? 1 : 0;
+    }
+    EXPECT_EQ(desks, 1) << "seed " << seed;
+    EXPECT_EQ(chairs, 1) << "seed " << seed;
+    EXPECT_GE(windows, 1) << "seed " << seed;
+  }
 }
 
 // Overwrites the pages of a table with garbage, through SQLite's dbstat table of pages.
