@@ -63,6 +63,8 @@ set(GENERATE_PIPELINE_SOURCES
 set(GENERATE_EDIT_SOURCES
   object_resolution.cpp
   edit_operations.cpp
+  edit_in_place.cpp
+  edit_phrasing.cpp
   editor.cpp
   editor_session.cpp
   journal.cpp

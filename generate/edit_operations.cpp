@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 
+#include "edit_internal.h"
 #include "generate/appearance.h"
 #include "generate/camera.h"
 #include "generate/inference.h"
@@ -92,8 +93,10 @@ kb::Result<std::vector<std::string>> resolveTargets(const Operation& op, Operati
 /// The scene id a parse id means (bound earlier, or resolved without constraints).
 kb::Result<std::string> resolveReference(const std::string& parse_id, OperationContext& ctx,
                                          const EditState& state, const SceneGeometry& geometry) {
-  if (auto b = ctx.bound.find(parse_id); b != ctx.bound.end() && !b->second.empty())
-    return b->second.front();
+  if (auto b = ctx.bound.find(parse_id); b != ctx.bound.end()) {
+    for (const std::string& id : b->second)
+      if (state.scene.find(id)) return id;
+  }
   const ObjectSpec* spec = ctx.parsed.findObject(parse_id);
   if (!spec) return kb::fail("the command refers to an object it does not name");
   ResolutionContext rc{state.scene, geometry, ctx.kb, state.selection, ctx.bound};
@@ -137,7 +140,7 @@ kb::Result<Laid> runLayout(const Scene& before, const ScenePlan& plan, Operation
     }
   }
   for (SceneObject& o : out.scene.objects) {
-    if (const SceneObject* old = before.find(o.id)) {
+    if (const SceneObject* old = before.find(o.id); old && old->model_id == o.model_id) {
       o.attributes = old->attributes;
       o.tint_colour = old->tint_colour;
       o.tint_rgb = old->tint_rgb;
@@ -388,6 +391,7 @@ kb::Status insertOnce(const Operation& op, OperationContext& ctx, EditState& sta
     if (auto m = made.find(parse_id); m != made.end()) return m->second.front();
     auto id = resolveReference(parse_id, ctx, state, g);
     if (!id) return id.error();
+    if (!index.count(*id)) return kb::fail(*id + " is no longer in the scene");
     return index.at(*id);
   };
   // Phase: supports and goals.
@@ -778,6 +782,43 @@ kb::Status moveToGoal(const Operation& op, OperationContext& ctx, EditState& sta
   return kb::ok();
 }
 
+// Moves that are not a re-layout: facing only ("turn the chair to face the bed", "move the tv
+// to face the couch") turns in place; the middle of the room, a corner, the wall, or the middle
+// of a surface ("in the middle of the table") go straight to that spot, or as near as is free.
+// Returns nullopt when the move is none of these.
+std::optional<kb::Status> moveInPlace(const Operation& op, OperationContext& ctx, EditState& state,
+                                      EditStep& step, const SceneGeometry& g,
+                                      const std::string& id, const std::string& spec_id) {
+  std::string region;
+  for (const ObjectSpec& t : op.targets) {
+    if (t.id == spec_id) region = t.region;
+  }
+  std::vector<const Constraint*> mine;
+  for (const Constraint& c : op.constraints) {
+    if (c.a == spec_id) mine.push_back(&c);
+  }
+  const bool far = op.text.find("far wall") != std::string::npos ||
+                   op.text.find("back wall") != std::string::npos;
+  if (!op.direction.empty()) return std::nullopt;
+  if (!mine.empty() && std::all_of(mine.begin(), mine.end(), [](const Constraint* c) {
+        return c->relation == Relation::Facing && !c->b.empty();
+      })) {
+    auto ref = resolveReference(mine.front()->b, ctx, state, g);
+    if (!ref) return ref.error();
+    return edit_detail::faceObject(state, ctx.kb, id, *ref, step);
+  }
+  if (region == "center" && mine.size() == 1 && mine.front()->relation == Relation::On) {
+    auto ref = resolveReference(mine.front()->b, ctx, state, g);
+    if (!ref) return ref.error();
+    return edit_detail::moveToSurfaceCentre(state, ctx.kb, id, *ref, step);
+  }
+  if ((region == "center" || region == "corner") && mine.empty())
+    return edit_detail::moveToRoomPlace(state, ctx.kb, id, region, step);
+  if (mine.size() == 1 && mine.front()->relation == Relation::AgainstWall)
+    return edit_detail::moveToRoomPlace(state, ctx.kb, id, far ? "far wall" : "wall", step);
+  return std::nullopt;
+}
+
 kb::Status moveOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
                   const SceneGeometry& g) {
   auto ids = resolveTargets(op, ctx, state, g, step, false);
@@ -788,6 +829,10 @@ kb::Status moveOp(const Operation& op, OperationContext& ctx, EditState& state, 
     std::string spec = op.targets.empty() ? "" : op.targets.front().id;
     for (const ObjectSpec& t : op.targets) {
       if (contains(ctx.bound[t.id], id)) spec = t.id;
+    }
+    if (auto done = moveInPlace(op, ctx, state, step, *geometry, id, spec)) {
+      if (!*done) return *done;
+      continue;
     }
     kb::Status s = !op.direction.empty() && op.constraints.empty()
                        ? moveByDirection(op, ctx, state, step, *geometry, id)
@@ -1004,6 +1049,25 @@ std::optional<std::vector<std::string>> parseSelectionCommand(const std::string&
   }
   return ids;
 }
+
+namespace edit_detail {
+
+std::vector<std::string> descendantsOf(const Scene& scene, const std::string& id) {
+  return descendants(scene, id);
+}
+void carryChildrenOf(Scene& scene, const std::string& id, const kb::OrientedBox& old_box) {
+  carryChildren(scene, id, old_box);
+}
+bool freePlace(const Scene& scene, const SceneGeometry& g, const std::string& id,
+               const kb::OrientedBox& box) {
+  return validPlace(scene, g, id, box);
+}
+std::vector<std::string> collidersOf(const Scene& scene, const SceneGeometry& g,
+                                     const std::string& self, const kb::OrientedBox& box) {
+  return colliders(scene, g, self, box);
+}
+
+}  // namespace edit_detail
 
 namespace {
 

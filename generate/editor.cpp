@@ -8,7 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "edit_internal.h"
 #include "generate/count_limits.h"
+#include "generate/edit_phrasing.h"
+#include "generate/object_resolution.h"
 #include "generate/edit_operations.h"
 #include "generate/layout.h"
 #include "generate/metrics.h"
@@ -104,39 +107,158 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
       return kb::fail(s.error().message + "; nothing changed");
     return commit(std::move(next), std::move(step));
   }
-  auto parsed = parser_.parse(command);
-  if (!parsed) return parsed.error();
-  if (!parsed->isCommand()) {
-    return kb::fail(
-        "that reads as a description, not a command; say what to change (\"add a lamp\", \"move "
-        "the chair to the left\")");
+  // Phase: the line's commands, everyday phrasings rewritten; those the parser has no
+  // operation for (turn by an angle, colour, clearing a surface) are applied here.
+  std::vector<EditClause> clauses;
+  bool special = false;
+  for (const std::string& part : splitCommands(command)) {
+    clauses.push_back(readClause(part));
+    special = special || clauses.back().kind != EditClause::Kind::Parsed;
   }
-  if (!parsed->unused.empty()) {
-    const UnusedWord& w = parsed->unused.front();
-    std::string message = "did not understand '" + w.word + "'";
-    if (!w.suggestions.empty()) message += "; did you mean " + w.suggestions.front() + "?";
-    return kb::fail(message + "; nothing changed");
-  }
-  if (kb::Status s = checkCounts(*parsed, command, static_cast<int>(state_.scene.objects.size()));
-      !s) {
-    return kb::fail(s.error().message + "; nothing changed");
-  }
-  // Phase: operations in order on a copy; the first failure discards the copy.
   EditState next = state_;
   EditStep step;
   step.command = command;
   std::mt19937_64 rng(static_cast<uint64_t>(options_.seed) * 1000003ULL +
                       static_cast<uint64_t>(steps_) + 1);
+  if (!special) {
+    std::string text;
+    for (const EditClause& c : clauses) text += (text.empty() ? "" : ". ") + c.text;
+    if (text.empty()) text = command;
+    if (kb::Status s = applyParsed(text, next, step, rng, ""); !s) return s.error();
+    return commit(std::move(next), std::move(step));
+  }
+  for (const EditClause& c : clauses) {
+    const std::string where = clauses.size() > 1 ? " (in \"" + c.text + "\")" : "";
+    kb::Status s = c.kind == EditClause::Kind::Parsed ? applyParsed(c.text, next, step, rng, where)
+                                                      : applySpecial(c, next, step);
+    if (!s) {
+      if (c.kind == EditClause::Kind::Parsed) return s.error();
+      return kb::fail(s.error().message + where + "; nothing changed");
+    }
+  }
+  return commit(std::move(next), std::move(step));
+}
+
+kb::Status Editor::applyParsed(const std::string& command, EditState& next, EditStep& step,
+                               std::mt19937_64& rng, const std::string& where) {
+  auto parsed = parser_.parse(command);
+  if (!parsed) return parsed.error();
+  if (!parsed->isCommand()) {
+    return kb::fail(
+        "that reads as a description, not a command; say what to change (\"add a lamp\", \"move "
+        "the chair to the left\")" + where);
+  }
+  if (!parsed->unused.empty()) {
+    const UnusedWord& w = parsed->unused.front();
+    std::string message = "did not understand '" + w.word + "'";
+    if (!w.suggestions.empty()) message += "; did you mean " + w.suggestions.front() + "?";
+    return kb::fail(message + where + "; nothing changed");
+  }
+  if (kb::Status s = checkCounts(*parsed, command, static_cast<int>(next.scene.objects.size()));
+      !s) {
+    return kb::fail(s.error().message + where + "; nothing changed");
+  }
+  // Phase: operations in order on the copy; the first failure discards it.
   std::map<std::string, std::vector<std::string>> bound;
   OperationContext context{kb_, *parsed, rng, options_.samples, options_.ray_visibility, bound};
   for (const Operation& op : parsed->operations) {
     kb::Status s = applyOperation(op, context, next, step);
     if (!s) {
-      std::string what = parsed->operations.size() > 1 ? " (in \"" + op.text + "\")" : "";
+      std::string what = where.empty() && parsed->operations.size() > 1
+                             ? " (in \"" + op.text + "\")"
+                             : where;
       return kb::fail(s.error().message + what + "; nothing changed");
     }
   }
-  return commit(std::move(next), std::move(step));
+  return kb::ok();
+}
+
+kb::Result<std::vector<std::string>> Editor::resolvePhrase(const std::string& phrase,
+                                                           const EditState& state,
+                                                           EditStep& step) const {
+  auto parsed = parser_.parse("select " + rewritePhrasing(phrase));
+  if (!parsed) return parsed.error();
+  if (!parsed->unused.empty())
+    return kb::fail("did not understand '" + parsed->unused.front().word + "'");
+  if (parsed->operations.empty() || parsed->operations.front().targets.empty())
+    return kb::fail("'" + phrase + "' names no object of the scene");
+  const Operation& op = parsed->operations.front();
+  auto g = sceneGeometry(state.scene, &kb_);
+  if (!g) return g.error();
+  std::map<std::string, std::vector<std::string>> bound;
+  ResolutionContext rc{state.scene, *g, kb_, state.selection, bound};
+  std::vector<std::string> ids;
+  for (const ObjectSpec& target : op.targets) {
+    auto r = resolveObject(target, op.constraints, *parsed, rc);
+    if (!r) return r.error();
+    if (!r->note.empty()) step.messages.push_back(r->note);
+    for (const std::string& id : r->ids)
+      if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  }
+  return ids;
+}
+
+std::optional<Attributes> Editor::attributeWord(const std::string& word) const {
+  auto parsed = parser_.parse("add a " + word + " box");
+  if (!parsed || !parsed->unused.empty() || parsed->operations.empty() ||
+      parsed->operations.front().targets.empty())
+    return std::nullopt;
+  const Attributes& a = parsed->operations.front().targets.front().attributes;
+  if (a.colour.empty() && a.material.empty()) return std::nullopt;
+  Attributes out;
+  out.colour = a.colour;
+  out.material = a.material;
+  return out;
+}
+
+kb::Status Editor::applySpecial(const EditClause& clause, EditState& next, EditStep& step) {
+  if (clause.kind == EditClause::Kind::Refused) return kb::fail(clause.message);
+  std::optional<Attributes> attribute;
+  if (clause.kind == EditClause::Kind::Recolour) {
+    attribute = attributeWord(clause.word);
+    if (!attribute) {
+      const std::string verb = clause.text.substr(0, clause.text.find(' '));
+      if (verb == "make" || verb == "turn") {
+        // Not a colour: "make the table bigger" is the parser's.
+        std::mt19937_64 rng(static_cast<uint64_t>(options_.seed) * 1000003ULL +
+                            static_cast<uint64_t>(steps_) + 7);
+        return applyParsed(rewritePhrasing(clause.text), next, step, rng, "");
+      }
+      return kb::fail("'" + clause.word + "' is no colour or material I know; say one (\"" + verb +
+                      " " + clause.object + " blue\", \"make " + clause.object + " wooden\")");
+    }
+  }
+  auto ids = resolvePhrase(clause.object, next, step);
+  if (!ids) return ids.error();
+  for (const std::string& id : *ids) {
+    kb::Status s = kb::ok();
+    switch (clause.kind) {
+      case EditClause::Kind::Turn:
+        s = edit_detail::turnObject(next, kb_, id, clause.turn_deg * 3.14159265358979323846 / 180,
+                                    step);
+        break;
+      case EditClause::Kind::Recolour:
+        s = edit_detail::recolourObject(next, kb_, id, attribute->colour, attribute->material,
+                                        step);
+        break;
+      case EditClause::Kind::ClearOn: {
+        std::vector<std::string> gone = edit_detail::descendantsOf(next.scene, id);
+        if (gone.empty()) return kb::fail("there is nothing on " + id);
+        std::erase_if(next.scene.objects, [&](const SceneObject& o) {
+          return std::find(gone.begin(), gone.end(), o.id) != gone.end();
+        });
+        std::string list;
+        for (const std::string& g : gone) list += (list.empty() ? "" : ", ") + g;
+        step.messages.push_back("removed what was on " + id + ": " + list);
+        break;
+      }
+      default:
+        break;
+    }
+    if (!s) return s;
+  }
+  if (clause.kind != EditClause::Kind::ClearOn) next.selection = *ids;
+  return kb::ok();
 }
 
 kb::Result<EditStep> Editor::commit(EditState next, EditStep step) {

@@ -68,8 +68,16 @@ std::string Extractor::command(int p, int e) {
   for (auto& t : targets) {
     const bool definite = !inserting || t.np.definite || t.pronoun;
     const bool bare = !t.pronoun && !t.np.definite && !t.np.explicit_count;
+    // "remove a chair": any one of the scene's chairs (the editor's rule picks which).
+    bool indefinite = false;
+    if (!inserting && !t.pronoun && t.item >= 0 && tokens_) {
+      for (int k = items_[t.item].begin; k < t.np.span_begin && k < (int)tokens_->size(); ++k) {
+        const std::string& w = (*tokens_)[k].text;
+        indefinite = indefinite || w == "a" || w == "an" || w == "any";
+      }
+    }
     const std::string id =
-        commandObject(t, inserting ? (definite && !bare ? true : false) : true, true);
+        commandObject(t, inserting ? (definite && !bare ? true : false) : !indefinite, true);
     if (id.empty()) continue;
     target_ids.push_back(id);
   }

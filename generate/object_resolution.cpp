@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <set>
 
 #include "generate/relations.h"
@@ -87,6 +89,49 @@ double relationScore(const ResolutionContext& c, Relation relation, int a, int b
   }
 }
 
+// For a singular description among several candidates, the candidate a stated rule picks:
+// a view side ("the chair on the left": the one furthest that way in the view), a size ("the
+// big lamp", "the bigger lamp": the largest by volume; "small": the smallest), or an
+// indefinite one ("a chair", "one of the chairs": the one nearest the viewer). Returns the
+// index and how it was chosen, or nullopt when no rule applies.
+std::optional<std::pair<int, std::string>> byStatedRule(const ObjectSpec& spec,
+                                                        const std::vector<int>& candidates,
+                                                        const ResolutionContext& c) {
+  const ViewAxes view = viewAxes(c.geometry.camera);
+  std::function<double(const SceneObject&)> key;
+  std::string how;
+  const std::string& r = spec.region;
+  if (r == "left" || r == "right" || r == "front" || r == "back") {
+    key = [&](const SceneObject& o) {
+      const double along_right = o.position_m.x * view.right.x + o.position_m.y * view.right.y;
+      const double along_view = o.position_m.x * view.forward.x + o.position_m.y * view.forward.y;
+      if (r == "left") return -along_right;
+      if (r == "right") return along_right;
+      if (r == "back") return along_view;
+      return -along_view;
+    };
+    how = ", the one furthest " + std::string(r == "front" || r == "back" ? "to the " : "") + r +
+          " in the view,";
+  } else if (spec.attributes.size == "big" || spec.attributes.size == "small") {
+    const double sign = spec.attributes.size == "big" ? 1 : -1;
+    key = [sign](const SceneObject& o) { return sign * o.size_m.x * o.size_m.y * o.size_m.z; };
+    how = std::string(", the ") + (sign > 0 ? "largest" : "smallest") + ",";
+  } else if (!spec.definite) {
+    const kb::Vec3 eye = c.geometry.camera.position;
+    key = [eye](const SceneObject& o) {
+      return -std::hypot(o.position_m.x - eye.x, o.position_m.y - eye.y);
+    };
+    how = ", the one nearest the viewer,";
+  } else {
+    return std::nullopt;
+  }
+  int best = candidates.front();
+  for (int i : candidates) {
+    if (key(c.scene.objects[i]) > key(c.scene.objects[best])) best = i;
+  }
+  return std::make_pair(best, how);
+}
+
 }  // namespace
 
 bool categoryAnswers(const kb::Taxonomy& taxonomy, const std::string& instance_category,
@@ -101,9 +146,12 @@ kb::Result<Resolution> resolveObject(const ObjectSpec& spec,
                                      const ParsedText& parsed, const ResolutionContext& context) {
   Resolution result;
   // Phase: bound earlier in the command, or the selection for "it".
+  // An object removed by an earlier part ("remove the lamp and move the other lamp") is not
+  // meant again: resolve afresh among what is left.
   if (auto b = context.bound.find(spec.id); b != context.bound.end() && !b->second.empty()) {
-    result.ids = b->second;
-    return result;
+    for (const std::string& id : b->second)
+      if (context.scene.find(id)) result.ids.push_back(id);
+    if (!result.ids.empty()) return result;
   }
   if (spec.category.empty()) {
     if (context.selection.empty())
@@ -193,6 +241,14 @@ kb::Result<Resolution> resolveObject(const ObjectSpec& spec,
   }
   std::vector<std::string> ids;
   for (int i : candidates) ids.push_back(context.scene.objects[i].id);
+  if (!plural && ids.size() > 1) {
+    if (auto chosen = byStatedRule(spec, candidates, context)) {
+      result.ids = {context.scene.objects[chosen->first].id};
+      result.note = "took " + result.ids.front() + chosen->second + " among " +
+                    std::to_string(ids.size()) + " " + what + "s";
+      return result;
+    }
+  }
   if (plural || ids.size() == 1) {
     result.ids = ids;
     return result;
@@ -206,8 +262,11 @@ kb::Result<Resolution> resolveObject(const ObjectSpec& spec,
     result.note = "took the selected " + what + ", " + selected.front();
     return result;
   }
-  return kb::fail("'the " + what + "' could mean " + joinIds(ids) + "; say which (e.g. 'the " +
-                  what + " on the left') or select one first");
+  // Every phrasing suggested here is one the editor accepts (a test replays each).
+  const std::string a = std::string("aeiou").find(what[0]) != std::string::npos ? "an " : "a ";
+  return kb::fail("'the " + what + "' could mean " + joinIds(ids) + "; say which: \"the " + what +
+                  " on the left\", \"the " + what + " on the right\", or \"" + a + what +
+                  "\" for any one");
 }
 
 }  // namespace generate

@@ -7,6 +7,8 @@
 // seeded by (seed, step number), so replaying the same commands (a journal, journal.h) gives
 // the same scene. "undo" and "redo" typed as commands are honoured too.
 #pragma once
+#include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,8 @@
 #include "kb/result.h"
 
 namespace generate {
+
+struct EditClause;  // edit_phrasing.h
 
 /// Z: what a command acts on.
 struct EditState {
@@ -70,6 +74,16 @@ class Editor {
  private:
   /// The safety net (no more implausible objects than before), then `next` becomes the state.
   kb::Result<EditStep> commit(EditState next, EditStep step);
+  /// Parses `command` and applies its operations to `next`; `where` names the part of a line.
+  kb::Status applyParsed(const std::string& command, EditState& next, EditStep& step,
+                         std::mt19937_64& rng, const std::string& where);
+  /// Applies a command the parser has no operation for (edit_phrasing.h).
+  kb::Status applySpecial(const EditClause& clause, EditState& next, EditStep& step);
+  /// The scene ids an object phrase ("the chair on the left") means in `state`.
+  kb::Result<std::vector<std::string>> resolvePhrase(const std::string& phrase,
+                                                     const EditState& state, EditStep& step) const;
+  /// The colour or material a word names ("wooden" -> material wood), or nullopt.
+  std::optional<Attributes> attributeWord(const std::string& word) const;
 
   const kb::KnowledgeBase& kb_;
   const TextParser& parser_;
