@@ -492,6 +492,26 @@ kb::Status removeOp(const Operation& op, OperationContext& ctx, EditState& state
   return kb::ok();
 }
 
+// What a replacement asked for that its model does not show, in words: a colour or material
+// that is tinted instead, a shape or style word ("round") no model of the KB has.
+std::vector<std::string> unmetAttributes(const ObjectSpec& asked, const PlannedObject& made) {
+  std::vector<std::string> out;
+  if (!made.tint_colour.empty())
+    out.push_back("no " + made.tint_colour + " " + asked.category + " model in the KB, so it is tinted " +
+                  made.tint_colour);
+  if (!made.tint_material.empty())
+    out.push_back("no " + made.tint_material + " " + asked.category +
+                  " model in the KB, so it is tinted like " + made.tint_material);
+  std::string words = made.model.name;
+  for (const std::string& t : made.model.tags) words += " " + t;
+  for (char& c : words) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const std::string& m : asked.attributes.modifiers) {
+    if (words.find(m) == std::string::npos)
+      out.push_back("the KB has no " + m + " " + asked.category + ", so the new one is not " + m);
+  }
+  return out;
+}
+
 kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
                      const SceneGeometry& g) {
   if (!op.replacement)
@@ -512,6 +532,7 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
     }
     auto made = newObject(*op.replacement, state.scene, ctx, nullptr, where);
     if (!made) return made.error();
+    std::vector<std::string> unmet = unmetAttributes(*op.replacement, *made);
     PlannedObject& o = plan.objects[i];
     const kb::OrientedBox old_box = *o.fixed;
     PlannedObject fresh = *made;
@@ -570,6 +591,7 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
     if (!kept.empty()) msg += "; re-placed " + joinIds(kept) + " on it";
     if (!lost.empty()) msg += "; " + joinIds(lost) + " did not fit on it and were removed";
     if (!released.empty()) msg += "; moved " + joinIds(released) + " to make room";
+    for (const std::string& u : unmet) msg += "; " + u;
     step.messages.push_back(msg);
     for (std::string& s : state.selection) {
       if (s == old_id) s = laid->ids[i];
@@ -643,9 +665,15 @@ kb::Status moveByDirection(const Operation& op, OperationContext& ctx, EditState
   const kb::OrientedBox old_box = o->box();
   const bool on_floor = o->support_parent == "floor";
   const bool to_room_edge = op.text.find("of the room") != std::string::npos;
-  double step_m = op.distance_m.value_or(on_floor ? 0.5 : 0.2);
+  // "a bit", "a little", "slightly": a short step, never a long one.
+  const bool little = op.text.find("a bit") != std::string::npos ||
+                      op.text.find("a little") != std::string::npos ||
+                      op.text.find("slightly") != std::string::npos;
+  double step_m = op.distance_m.value_or(little ? (on_floor ? 0.15 : 0.08) : (on_floor ? 0.5 : 0.2));
   std::vector<double> tries;
-  if (to_room_edge) {
+  if (little && !op.distance_m) {
+    for (double f : {1.0, 0.75, 0.5, 1.5, 0.25}) tries.push_back(step_m * f);
+  } else if (to_room_edge) {
     for (double d = 12.0; d > 0.04; d -= 0.05) tries.push_back(d);
   } else if (op.distance_m) {
     tries = {step_m};
@@ -807,12 +835,20 @@ std::optional<kb::Status> moveInPlace(const Operation& op, OperationContext& ctx
     if (!ref) return ref.error();
     return edit_detail::faceObject(state, ctx.kb, id, *ref, step);
   }
-  if (region == "center" && mine.size() == 1 && mine.front()->relation == Relation::On) {
+  const bool middle_of = op.text.find("middle of") != std::string::npos ||
+                         op.text.find("centre of") != std::string::npos ||
+                         op.text.find("center of") != std::string::npos;
+  if ((region == "center" || middle_of) && mine.size() == 1 &&
+      mine.front()->relation == Relation::On) {
     auto ref = resolveReference(mine.front()->b, ctx, state, g);
     if (!ref) return ref.error();
     return edit_detail::moveToSurfaceCentre(state, ctx.kb, id, *ref, step);
   }
-  if ((region == "center" || region == "corner") && mine.empty())
+  if (region == "corner" &&
+      std::all_of(mine.begin(), mine.end(),
+                  [](const Constraint* c) { return c->relation == Relation::AgainstWall; }))
+    return edit_detail::moveToRoomPlace(state, ctx.kb, id, "corner", step);
+  if (region == "center" && mine.empty())
     return edit_detail::moveToRoomPlace(state, ctx.kb, id, region, step);
   if (mine.size() == 1 && mine.front()->relation == Relation::AgainstWall)
     return edit_detail::moveToRoomPlace(state, ctx.kb, id, far ? "far wall" : "wall", step);

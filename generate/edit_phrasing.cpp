@@ -59,6 +59,30 @@ std::string article(const std::string& noun) {
                                                                                         : "a ";
 }
 
+/// "the left armchair" -> "the armchair on the left"; "to the left by", "on the left of" and
+/// "the left side" stay as they are.
+std::string viewSideAdjective(const std::string& s) {
+  static const std::regex side(R"(([a-z]+) the (left|right|leftmost|rightmost) ([a-z]+))");
+  static const std::set<std::string> before = {"to", "on", "at", "from", "of", "in", "towards"};
+  static const std::set<std::string> after = {"by", "of", "and", "side", "hand", "wall", "corner",
+                                              "then", "one", "end", "half", "edge"};
+  std::string out;
+  auto begin = s.cbegin();
+  std::smatch m;
+  while (std::regex_search(begin, s.cend(), m, side)) {
+    out.append(begin, m[0].first);
+    if (before.count(m[1].str()) || after.count(m[3].str())) {
+      out += m[0].str();
+    } else {
+      const std::string dir = m[2].str().substr(0, m[2].str().find("most"));
+      out += m[1].str() + " the " + m[3].str() + " on the " + dir;
+    }
+    begin = m[0].second;
+  }
+  out.append(begin, s.cend());
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::string> splitCommands(const std::string& line) {
@@ -122,11 +146,7 @@ std::string rewritePhrasing(const std::string& command) {
   s = std::regex_replace(s, std::regex(R"(\bone of the ([a-z]+)\b)"), "a $1~");
   s = replaceAll(s, R"(\b(two|three|four|five|six|\d+) more\b)", "$1");
   s = replaceAll(s, R"(\banother\b)", "a");
-  s = replaceAll(s, R"(\bthe (left|right|leftmost|rightmost) ([a-z]+( [a-z]+)?)\b(?! on the))",
-                 "the $2 on the $1");
-  s = replaceAll(s, R"(\bon the (leftmost|rightmost)\b)", "on the $1");
-  s = replaceAll(s, R"(on the leftmost)", "on the left");
-  s = replaceAll(s, R"(on the rightmost)", "on the right");
+  s = viewSideAdjective(s);
   s = replaceAll(s, R"(\bthe (bigger|larger|biggest|largest) )", "the big ");
   s = replaceAll(s, R"(\bthe (smaller|smallest) )", "the small ");
   // Places.
