@@ -463,6 +463,18 @@ kb::Status insertOnce(const Operation& op, OperationContext& ctx, EditState& sta
   }
   state.scene = std::move(best->scene);
   state.selection = added;
+  // Phase: "add a plant in the corner", "a rug in the middle of the room": the layout's region
+  // is a preference; put such new floor objects at the place itself when it is free.
+  for (const ObjectSpec& target : op.targets) {
+    if (target.region != "corner" && target.region != "center") continue;
+    for (const std::string& id : ctx.bound[target.id]) {
+      const SceneObject* o = state.scene.find(id);
+      if (!o || o->support_parent != "floor") continue;
+      EditState trial = state;
+      EditStep ignored;
+      if (edit_detail::moveToRoomPlace(trial, ctx.kb, id, target.region, ignored)) state = std::move(trial);
+    }
+  }
   std::string where;
   for (const std::string& id : added) {
     const SceneObject* o = state.scene.find(id);

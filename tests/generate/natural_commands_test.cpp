@@ -383,7 +383,8 @@ struct SetResult {
   std::vector<std::string> misses;
 };
 
-SetResult runSet() {
+/// Runs every `every`-th command of the set (1: all of it).
+SetResult runSet(int every) {
   NaturalKb& r = naturalKb();
   std::map<std::string, Scene> scenes;
   std::map<std::string, json> defined;
@@ -391,7 +392,7 @@ SetResult runSet() {
   EXPECT_TRUE(in.good()) << "tests/data/edit_commands.jsonl is missing";
   SetResult result;
   std::string line;
-  int number = 0;
+  int number = 0, commands = 0;
   while (std::getline(in, line)) {
     ++number;
     if (line.empty() || line[0] == '#') continue;
@@ -402,6 +403,7 @@ SetResult runSet() {
       defined[j["define"]] = j;
       continue;
     }
+    if (commands++ % every != 0) continue;
     const std::string key = j["scene"];
     if (!scenes.count(key)) {
       const json& d = defined.at(key);
@@ -447,22 +449,39 @@ SetResult runSet() {
   return result;
 }
 
-// The share of the natural command set done as meant; the floor is a little below the share
-// reached when it was last raised (docs/editing.md gives the figures).
-TEST(NaturalCommands, AreDoneAsMeantOnGeneratedRooms) {
-  if (!naturalKb().kb) GTEST_SKIP() << "SKIPPED: " << naturalKb().why_not;
-  const auto start = std::chrono::steady_clock::now();
-  SetResult r = runSet();
-  const double secs =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+void report(const char* what, const SetResult& r, double secs) {
   const double share = r.total ? static_cast<double>(r.met) / r.total : 0;
-  std::cout << "natural command set: " << r.met << " of " << r.total << " done as meant ("
+  std::cout << what << ": " << r.met << " of " << r.total << " done as meant ("
             << static_cast<int>(std::lround(share * 1000)) / 10.0 << "%), " << secs << " s\n";
   if (const char* v = std::getenv("NATURAL_COMMANDS_VERBOSE"); v && *v == '1') {
     for (const std::string& m : r.misses) std::cout << "  miss: " << m << "\n";
   }
+}
+
+double seconds(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Every tenth command of the set, so that CI stays quick; the floor is a little below the
+// share reached when it was last raised (docs/editing.md gives the figures).
+TEST(NaturalCommands, ASampleOfTheSetIsDoneAsMeant) {
+  if (!naturalKb().kb) GTEST_SKIP() << "SKIPPED: " << naturalKb().why_not;
+  const auto start = std::chrono::steady_clock::now();
+  SetResult r = runSet(10);
+  report("natural command sample", r, seconds(start));
+  ASSERT_GE(r.total, 20);
+  EXPECT_GE(static_cast<double>(r.met) / r.total, 0.70);
+}
+
+// The whole set (about a minute): run with --gtest_also_run_disabled_tests
+// --gtest_filter='NaturalCommands.*Whole*' to print the share done as meant.
+TEST(NaturalCommands, DISABLED_TheWholeSetIsDoneAsMeant) {
+  if (!naturalKb().kb) GTEST_SKIP() << "SKIPPED: " << naturalKb().why_not;
+  const auto start = std::chrono::steady_clock::now();
+  SetResult r = runSet(1);
+  report("natural command set", r, seconds(start));
   EXPECT_GE(r.total, 200);
-  EXPECT_GE(share, 0.0);
+  EXPECT_GE(static_cast<double>(r.met) / r.total, 0.85);
 }
 
 }  // namespace
