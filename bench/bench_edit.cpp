@@ -78,6 +78,15 @@ BENCHMARK_CAPTURE(applyCommand, replace, "replace the coffee table with a dining
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(applyCommand, remove, "remove the lamp")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(applyCommand, look_at, "look at the sofa")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(applyCommand, rotate, "rotate the coffee table by 90 degrees")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(applyCommand, face, "turn the sofa to face the lamp")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(applyCommand, recolour, "paint the sofa blue")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(applyCommand, centre, "move the coffee table to the middle of the room")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(applyCommand, two_commands, "add a rug and move the sofa to the left")
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -220,7 +220,8 @@ EditClause readClause(const std::string& command) {
   }
   // Colour and material: "make / paint / colour the sofa blue".
   static const std::regex recolour(R"(^(make|paint|colour|color|dye|stain|turn) (.+) ([a-z]+)$)");
-  if (std::regex_match(s, m, recolour)) {
+  if (std::regex_match(s, m, recolour) && m[2].str().find(" to ") == std::string::npos &&
+      m[2].str().find(" toward") == std::string::npos) {
     c.kind = EditClause::Kind::Recolour;
     c.object = m[2].str();
     c.word = m[3].str();

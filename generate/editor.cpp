@@ -132,8 +132,9 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
     kb::Status s = c.kind == EditClause::Kind::Parsed ? applyParsed(c.text, next, step, rng, where)
                                                       : applySpecial(c, next, step);
     if (!s) {
-      if (c.kind == EditClause::Kind::Parsed) return s.error();
-      return kb::fail(s.error().message + where + "; nothing changed");
+      const std::string& m = s.error().message;
+      if (m.size() >= 15 && m.compare(m.size() - 15, 15, "nothing changed") == 0) return s.error();
+      return kb::fail(m + where + "; nothing changed");
     }
   }
   return commit(std::move(next), std::move(step));
@@ -224,8 +225,15 @@ kb::Status Editor::applySpecial(const EditClause& clause, EditState& next, EditS
                             static_cast<uint64_t>(steps_) + 7);
         return applyParsed(rewritePhrasing(clause.text), next, step, rng, "");
       }
-      return kb::fail("'" + clause.word + "' is no colour or material I know; say one (\"" + verb +
-                      " " + clause.object + " blue\", \"make " + clause.object + " wooden\")");
+      // "paint the lamp": the last word is the object's; else a word that is no colour.
+      const std::string whole = clause.object + " " + clause.word;
+      EditStep scratch;
+      const bool object_word = resolvePhrase(whole, next, scratch).ok();
+      const std::string object = object_word ? whole : clause.object;
+      return kb::fail((object_word ? "say which colour or material"
+                                   : "'" + clause.word + "' is no colour or material I know") +
+                      std::string("; say one (\"") + verb + " " + object + " blue\", \"make " +
+                      object + " wooden\")");
     }
   }
   auto ids = resolvePhrase(clause.object, next, step);

@@ -24,6 +24,7 @@ add_executable(generate_tests
   render_test.cpp
   editor_test.cpp
   natural_commands_test.cpp
+  edit_phrasing_test.cpp
   edit_session_test.cpp
   generation_faults_test.cpp
   support_inference_test.cpp

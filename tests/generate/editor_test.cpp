@@ -279,7 +279,7 @@ TEST(Editor, NonsenseChangesNothingAndSaysWhy) {
   REQUIRE_REAL_KB();
   Scene start = generated("There is a desk with a lamp.");
   Editor editor = editorFor(start);
-  for (const char* bad : {"remove the piano", "make the lamp red", "move the lamp up", "undo"}) {
+  for (const char* bad : {"remove the piano", "paint the lamp", "move the lamp up", "undo"}) {
     auto step = editor.apply(bad);
     EXPECT_FALSE(step.ok()) << bad;
     if (!step) {
