@@ -681,14 +681,15 @@ kb::Status moveByDirection(const Operation& op, OperationContext& ctx, EditState
   const bool little = op.text.find("a bit") != std::string::npos ||
                       op.text.find("a little") != std::string::npos ||
                       op.text.find("slightly") != std::string::npos;
-  double step_m = op.distance_m.value_or(little ? (on_floor ? 0.15 : 0.08) : (on_floor ? 0.5 : 0.2));
+  double step_m = op.distance_m.value_or(little ? (on_floor ? 0.15 : 0.1) : (on_floor ? 0.5 : 0.2));
   std::vector<double> tries;
   if (little && !op.distance_m) {
     for (double f : {1.0, 0.75, 0.5, 1.5, 0.25}) tries.push_back(step_m * f);
   } else if (to_room_edge) {
     for (double d = 12.0; d > 0.04; d -= 0.05) tries.push_back(d);
   } else if (op.distance_m) {
-    tries = {step_m};
+    // The distance said, else the nearest free one within a fifth of it (the step says so).
+    tries = {step_m, 0.9 * step_m, 1.1 * step_m, 0.8 * step_m, 1.2 * step_m};
   } else {
     for (double f : {1.0, 0.75, 1.25, 0.5, 1.5, 0.25, 2.0}) tries.push_back(step_m * f);
   }
@@ -701,7 +702,13 @@ kb::Status moveByDirection(const Operation& op, OperationContext& ctx, EditState
     carryChildren(state.scene, id, old_box);
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.2f m", d);
-    step.messages.push_back("moved " + id + " " + op.direction + " by " + buf);
+    std::string said;
+    if (op.distance_m && std::abs(d - *op.distance_m) > 1e-9) {
+      char want[64];
+      std::snprintf(want, sizeof want, " (%.2f m that way is taken)", *op.distance_m);
+      said = want;
+    }
+    step.messages.push_back("moved " + id + " " + op.direction + " by " + buf + said);
     return kb::ok();
   }
   return kb::fail("there is no room to move " + id + " " + op.direction +

@@ -273,9 +273,13 @@ kb::Result<EditStep> Editor::commit(EditState next, EditStep step) {
   const std::string command = step.command;
   // Phase: the safety net. No command may leave more objects colliding, floating or outside
   // the room than there were.
-  auto before_bad = implausible(state_.scene, kb_), after_bad = implausible(next.scene, kb_);
+  // The current state's figure is kept from the command that made it (half the cost).
+  if (!state_bad_) {
+    if (auto b = implausible(state_.scene, kb_)) state_bad_ = b->size();
+  }
+  auto after_bad = implausible(next.scene, kb_);
   if (!after_bad) return after_bad.error();
-  if (before_bad && after_bad->size() > before_bad->size()) {
+  if (state_bad_ && after_bad->size() > *state_bad_) {
     std::string ids;
     for (const std::string& id : *after_bad) ids += (ids.empty() ? "" : ", ") + id;
     return kb::fail("that would leave " + ids + "; nothing changed");
@@ -288,12 +292,14 @@ kb::Result<EditStep> Editor::commit(EditState next, EditStep step) {
   rolled_redo_ = std::move(redo_);
   redo_.clear();
   state_ = std::move(next);
+  state_bad_ = after_bad->size();
   ++steps_;
   last_ = LastChange::Command;
   return step;
 }
 
 void Editor::rollback() {
+  state_bad_.reset();
   switch (last_) {
     case LastChange::None:
       return;
@@ -326,6 +332,7 @@ kb::Result<EditStep> Editor::undo() {
   step.messages.push_back("undid \"" + state_.scene.provenance.commands.back() + "\"");
   redo_.push_back(std::move(state_));
   state_ = std::move(undo_.back());
+  state_bad_.reset();
   undo_.pop_back();
   step.selection = state_.selection;
   ++steps_;
@@ -340,6 +347,7 @@ kb::Result<EditStep> Editor::redo() {
   diff(state_.scene, redo_.back().scene, step);
   undo_.push_back(std::move(state_));
   state_ = std::move(redo_.back());
+  state_bad_.reset();
   redo_.pop_back();
   step.messages.push_back("redid \"" + state_.scene.provenance.commands.back() + "\"");
   step.selection = state_.selection;

@@ -93,6 +93,8 @@ class Editor {
   long long steps_ = 0;  ///< Applied commands so far (seeds the next one).
   enum class LastChange { None, Command, Undo, Redo } last_ = LastChange::None;
   std::vector<EditState> rolled_redo_;  ///< The redo list the last command cleared.
+  /// How many objects of state_ collide, float or leave the room, when known.
+  std::optional<size_t> state_bad_;
 };
 
 /// One JSON object for a step: {"ok":true,"command":...,"messages":[...],"added":[...],...}.
