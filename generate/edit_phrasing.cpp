@@ -126,6 +126,15 @@ std::vector<std::string> splitCommands(const std::string& line) {
     if (comma && (next_verb || next_and_verb)) flush();
   }
   flush();
+  // "look at the chairs and remove the left one": "one" is the last noun of the part before.
+  static const std::regex one(R"(\bthe (left|right|big|bigger|biggest|small|smaller|smallest|larger|largest) one\b)");
+  for (size_t k = 1; k < out.size(); ++k) {
+    if (!std::regex_search(out[k], one)) continue;
+    const std::string& before = out[k - 1];
+    const size_t space = before.find_last_of(' ');
+    const std::string noun = singular(space == std::string::npos ? before : before.substr(space + 1));
+    out[k] = std::regex_replace(out[k], one, "the $1 " + noun);
+  }
   return out;
 }
 

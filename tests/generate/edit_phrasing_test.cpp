@@ -31,6 +31,8 @@ TEST(EditPhrasing, SplitsALineAtEachCommandVerbButNotInsideAPlace) {
             (std::vector<std::string>{"put a plant between the sofa and the wall"}));
   EXPECT_EQ(generate::splitCommands("remove the dresser, then move the chair closer to the bed"),
             (std::vector<std::string>{"remove the dresser", "move the chair closer to the bed"}));
+  EXPECT_EQ(generate::splitCommands("look at the chairs and remove the left one"),
+            (std::vector<std::string>{"look at the chairs", "remove the left chair"}));
 }
 
 TEST(EditPhrasing, RewritesAmountsGroupsAndPlacesToTheCommandLanguage) {
