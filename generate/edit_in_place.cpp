@@ -257,13 +257,31 @@ kb::Status moveToRoomPlace(EditState& state, const kb::KnowledgeBase& kb, const 
                                 a.y + along.y * t + in.y * (half_d + 0.01), yawFacing(in)));
       if (place == "far wall") break;
     }
+  } else if (place == "left" || place == "right" || place == "front" || place == "back") {
+    // A side of the room in the view: halfway from the middle to the walls that way.
+    const ViewAxes v = viewAxes(state.camera);
+    const kb::Vec2 axis = place == "left"    ? kb::Vec2{-v.right.x, -v.right.y}
+                          : place == "right" ? v.right
+                          : place == "back"  ? v.forward
+                                             : kb::Vec2{-v.forward.x, -v.forward.y};
+    double x = 0, y = 0, far = 0;
+    for (const kb::Vec2& p : poly) {
+      x += p.x;
+      y += p.y;
+    }
+    x /= n;
+    y /= n;
+    for (const kb::Vec2& p : poly) far = std::max(far, (p.x - x) * axis.x + (p.y - y) * axis.y);
+    goals.push_back(floorSpot(x + axis.x * far * 0.5, y + axis.y * far * 0.5, box.yaw_rad));
   } else {
     return kb::fail("there is no place '" + place + "' in the room");
   }
   if (goals.empty()) return kb::fail("the room has no " + place);
-  auto moved = putAt(state, kb, id, goals, place == "center" ? 2.0 : 1.0);
+  const bool side = place == "left" || place == "right" || place == "front" || place == "back";
+  auto moved = putAt(state, kb, id, goals, place == "center" || side ? 2.0 : 1.0);
   if (!moved) return kb::fail("putting " + id + " in the " + place + ": " + moved.error().message);
-  std::string msg = "moved " + id + " to the " + (place == "center" ? "middle of the room" : place);
+  std::string msg = "moved " + id + " to the " +
+                    (place == "center" ? "middle of the room" : side ? place + " of the room" : place);
   if (*moved > 0) msg += fmt(" (%.2f m from the spot itself, which is taken)", *moved);
   step.messages.push_back(msg);
   return kb::ok();

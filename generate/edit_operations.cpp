@@ -465,11 +465,29 @@ kb::Status insertOnce(const Operation& op, OperationContext& ctx, EditState& sta
   state.selection = added;
   // Phase: "add a plant in the corner", "a rug in the middle of the room": the layout's region
   // is a preference; put such new floor objects at the place itself when it is free.
+  const ViewAxes view = viewAxes(state.camera);
   for (const ObjectSpec& target : op.targets) {
-    if (target.region != "corner" && target.region != "center") continue;
+    const std::string& r = target.region;
+    const bool side = r == "left" || r == "right" || r == "front" || r == "back";
+    if (r != "corner" && r != "center" && !side) continue;
     for (const std::string& id : ctx.bound[target.id]) {
       const SceneObject* o = state.scene.find(id);
       if (!o || o->support_parent != "floor") continue;
+      if (side) {
+        // Already on that side of the room's middle in the view: leave it.
+        double x = 0, y = 0;
+        for (const kb::Vec2& p : state.scene.room.polygon) {
+          x += p.x;
+          y += p.y;
+        }
+        const double n = std::max<size_t>(1, state.scene.room.polygon.size());
+        const double dx = o->position_m.x - x / n, dy = o->position_m.y - y / n;
+        const double right = dx * view.right.x + dy * view.right.y;
+        const double away = dx * view.forward.x + dy * view.forward.y;
+        if ((r == "left" && right < 0) || (r == "right" && right > 0) ||
+            (r == "back" && away > 0) || (r == "front" && away < 0))
+          continue;
+      }
       EditState trial = state;
       EditStep ignored;
       if (edit_detail::moveToRoomPlace(trial, ctx.kb, id, target.region, ignored)) state = std::move(trial);
@@ -963,6 +981,24 @@ kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state,
       big->position_m.y += dy;
       carryChildren(scaled, id, was);
     }
+    // Phase: what it carries and no longer fits goes to the middle of its surface when that
+    // is free (a bowl on a table made half the size), before any re-layout.
+    if (auto first = sceneGeometry(scaled, &ctx.kb)) {
+      for (const std::string& d : descendants(scaled, id)) {
+        const SceneObject* c = scaled.find(d);
+        if (c->support_parent != id || validPlace(scaled, *first, d, c->box())) continue;
+        EditState trial;
+        trial.scene = scaled;
+        trial.camera = state.camera;
+        EditStep ignored;
+        if (edit_detail::moveToSurfaceCentre(trial, ctx.kb, d, id, ignored)) {
+          scaled = std::move(trial.scene);
+          auto again = sceneGeometry(scaled, &ctx.kb);
+          if (!again) break;
+          *first = std::move(again).value();
+        }
+      }
+    }
     auto base = planFromScene(scaled, ctx.kb);
     if (!base) return base.error();
     ScenePlan plan = std::move(base).value();
@@ -976,6 +1012,36 @@ kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state,
       if (!validPlace(scaled, *sg, d, c->box())) {
         plan.objects[index.at(d)].fixed.reset();
         replaced.push_back(d);
+      }
+    }
+    // Phase: a scaled object that overhangs its support or leaves the room first tries the
+    // nearest free spot on the same support (a bigger lamp shifts on its nightstand).
+    if (const SceneObject* big = scaled.find(id);
+        !insideRoom(big->box(), scaled.room) ||
+        (big->support_parent != "floor" && !validPlace(scaled, *sg, id, big->box()) &&
+         colliders(scaled, *sg, id, big->box()).empty())) {
+      EditState trial;
+      trial.scene = scaled;
+      trial.camera = state.camera;
+      edit_detail::Spot here{big->box(), big->support_parent, big->support_surface};
+      if (auto shifted = edit_detail::putAt(trial, ctx.kb, id, {here}, 1.0)) {
+        scaled = std::move(trial.scene);
+        auto again = sceneGeometry(scaled, &ctx.kb);
+        if (!again) return again.error();
+        sg = std::move(again);
+        base = planFromScene(scaled, ctx.kb);
+        if (!base) return base.error();
+        plan = std::move(base).value();
+        index = planIndex(plan);
+        replaced.clear();
+        for (const std::string& d : descendants(scaled, id)) {
+          const SceneObject* c = scaled.find(d);
+          if (c->support_parent != id) continue;
+          if (!validPlace(scaled, *sg, d, c->box())) {
+            plan.objects[index.at(d)].fixed.reset();
+            replaced.push_back(d);
+          }
+        }
       }
     }
     const SceneObject* so = scaled.find(id);

@@ -120,7 +120,9 @@ kb::Result<EditStep> Editor::apply(const std::string& command) {
   step.command = command;
   std::mt19937_64 rng(static_cast<uint64_t>(options_.seed) * 1000003ULL +
                       static_cast<uint64_t>(steps_) + 1);
-  if (!special) {
+  // One command: the parser alone. Several: each on its own, in order, on the same copy (a
+  // later "it" or "the rug" finds what an earlier part made through the selection).
+  if (!special && clauses.size() <= 1) {
     std::string text;
     for (const EditClause& c : clauses) text += (text.empty() ? "" : ". ") + c.text;
     if (text.empty()) text = command;
