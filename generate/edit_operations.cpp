@@ -463,8 +463,9 @@ kb::Status insertOnce(const Operation& op, OperationContext& ctx, EditState& sta
   }
   state.scene = std::move(best->scene);
   state.selection = added;
-  // Phase: "add a plant in the corner", "a rug in the middle of the room": the layout's region
-  // is a preference; put such new floor objects at the place itself when it is free.
+  // Phase: "add a plant in the corner", "a rug in the middle of the room", "a chair on the
+  // right": the layout's region is a preference; put such new objects on the floor at the
+  // place itself when it is free.
   const ViewAxes view = viewAxes(state.camera);
   for (const ObjectSpec& target : op.targets) {
     const std::string& r = target.region;
@@ -472,7 +473,7 @@ kb::Status insertOnce(const Operation& op, OperationContext& ctx, EditState& sta
     if (r != "corner" && r != "center" && !side) continue;
     for (const std::string& id : ctx.bound[target.id]) {
       const SceneObject* o = state.scene.find(id);
-      if (!o || o->support_parent != "floor") continue;
+      if (!o || o->support_parent == "wall" || o->support_parent == "ceiling") continue;
       if (side) {
         // Already on that side of the room's middle in the view: leave it.
         double x = 0, y = 0;
@@ -490,7 +491,10 @@ kb::Status insertOnce(const Operation& op, OperationContext& ctx, EditState& sta
       }
       EditState trial = state;
       EditStep ignored;
-      if (edit_detail::moveToRoomPlace(trial, ctx.kb, id, target.region, ignored)) state = std::move(trial);
+      // Kept only when the meshes agree with the boxes (no more collisions than before).
+      if (edit_detail::moveToRoomPlace(trial, ctx.kb, id, target.region, ignored) &&
+          collisionCount(trial.scene, ctx.kb) <= collisionCount(state.scene, ctx.kb))
+        state = std::move(trial);
     }
   }
   std::string where;
