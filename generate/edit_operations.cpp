@@ -587,6 +587,19 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
     }
     // Phase: neighbours that would collide make room, keeping the relations they had.
     std::vector<std::string> released;
+    // A bigger new object that pokes through a wall where the old one stood moves in by the
+    // least distance (rings of 5 cm, up to 0.6 m), keeping its orientation.
+    for (double r = 0.05; !insideRoom(*o.fixed, state.scene.room) && r <= 0.6 + 1e-9; r += 0.05) {
+      for (int k = 0; k < 16; ++k) {
+        kb::OrientedBox moved = kb::OrientedBox{old_box.bottom_centre, old_box.yaw_rad, fresh.size_m};
+        moved.bottom_centre.x += r * std::cos(k * 3.14159265358979323846 / 8);
+        moved.bottom_centre.y += r * std::sin(k * 3.14159265358979323846 / 8);
+        if (insideRoom(moved, state.scene.room)) {
+          o.fixed = moved;
+          break;
+        }
+      }
+    }
     if (!insideRoom(*o.fixed, state.scene.room)) {
       o.fixed.reset();
     } else {
