@@ -472,7 +472,7 @@ TEST(NaturalCommands, ASampleOfTheSetIsDoneAsMeant) {
   SetResult r = runSet(every && std::atoi(every) > 0 ? std::atoi(every) : 20);
   report("natural command sample", r, seconds(start));
   ASSERT_GE(r.total, 12);
-  EXPECT_GE(static_cast<double>(r.met) / r.total, 0.64);  // 10 of 14 when last raised
+  EXPECT_GE(static_cast<double>(r.met) / r.total, 0.78);  // 12 of 14 when last raised
 }
 
 // The whole set (about a minute): run with --gtest_also_run_disabled_tests
