@@ -58,7 +58,8 @@ void applyCommand(benchmark::State& state, const char* command) {
     generate::Editor warm(*s.kb, *s.parser, s.scene);
     auto step = warm.apply(command);
     // A refusal is timed too (it is work done), but said, so that a figure is not misread.
-    if (!step) std::fprintf(stderr, "bench_edit: refused: %s: %s\n", command, step.error().message.c_str());
+    if (!step)
+      std::fprintf(stderr, "bench_edit: refused: %s: %s\n", command, step.error().message.c_str());
   }
   for (auto _ : state) {
     state.PauseTiming();

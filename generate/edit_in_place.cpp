@@ -82,8 +82,8 @@ kb::Result<double> putAt(EditState& state, const kb::KnowledgeBase& kb, const st
   Scene s = withSpot(state.scene, id, first);
   std::vector<std::string> hit = collidersOf(s, *g, id, first.box);
   if (hit.empty()) return kb::fail(id + " would leave the room or its support there");
-  return kb::fail(id + " would collide with " + joined(hit) + " and there is no free place within " +
-                  fmt("%.1f m", reach_m));
+  return kb::fail(id + " would collide with " + joined(hit) +
+                  " and there is no free place within " + fmt("%.1f m", reach_m));
 }
 
 kb::Status turnObject(EditState& state, const kb::KnowledgeBase& kb, const std::string& id,
@@ -96,8 +96,8 @@ kb::Status turnObject(EditState& state, const kb::KnowledgeBase& kb, const std::
   goal.box.yaw_rad = std::remainder(o->yaw_rad + turn_rad, 2 * kPi);
   auto moved = putAt(state, kb, id, {goal}, 0.5);
   if (!moved) return kb::fail("turning " + id + " in place: " + moved.error().message);
-  std::string msg = "turned " + id + " by " + fmt("%+.0f degrees", turn_rad * 180 / kPi) +
-                    " in place";
+  std::string msg =
+      "turned " + id + " by " + fmt("%+.0f degrees", turn_rad * 180 / kPi) + " in place";
   if (*moved > 0) msg += fmt("; moved it %.2f m to make room for the turn", *moved);
   step.messages.push_back(msg);
   return kb::ok();
@@ -119,8 +119,7 @@ kb::Status faceObject(EditState& state, const kb::KnowledgeBase& kb, const std::
 }
 
 kb::Status recolourObject(EditState& state, const kb::KnowledgeBase& kb, const std::string& id,
-                          const std::string& colour, const std::string& material,
-                          EditStep& step) {
+                          const std::string& colour, const std::string& material, EditStep& step) {
   SceneObject* o = state.scene.find(id);
   if (!o) return kb::fail("there is no object '" + id + "' in the scene");
   const std::string word = colour.empty() ? material : colour;
@@ -135,9 +134,9 @@ kb::Status recolourObject(EditState& state, const kb::KnowledgeBase& kb, const s
       const auto& words = colour.empty() ? m.materials : m.colours;
       if (std::find(words.begin(), words.end(), word) == words.end() || m.id == o->model_id)
         continue;
-      const double err = std::max({std::abs(m.size_m.x / o->size_m.x - 1),
-                                   std::abs(m.size_m.y / o->size_m.y - 1),
-                                   std::abs(m.size_m.z / o->size_m.z - 1)});
+      const double err =
+          std::max({std::abs(m.size_m.x / o->size_m.x - 1), std::abs(m.size_m.y / o->size_m.y - 1),
+                    std::abs(m.size_m.z / o->size_m.z - 1)});
       if (err < best_err) {
         best_err = err;
         best = &m;
@@ -189,7 +188,8 @@ kb::Status moveToRoomPlace(EditState& state, const kb::KnowledgeBase& kb, const 
   const SceneObject* o = state.scene.find(id);
   if (!o) return kb::fail("there is no object '" + id + "' in the scene");
   if (o->support_parent == "wall" || o->support_parent == "ceiling")
-    return kb::fail(id + " hangs on the " + o->support_parent + "; it cannot stand in the " + place);
+    return kb::fail(id + " hangs on the " + o->support_parent + "; it cannot stand in the " +
+                    place);
   const kb::Polygon2& poly = state.scene.room.polygon;
   if (poly.size() < 3) return kb::fail("the room has no outline");
   const kb::OrientedBox box = o->box();
@@ -237,12 +237,14 @@ kb::Status moveToRoomPlace(EditState& state, const kb::KnowledgeBase& kb, const 
     for (size_t i = 0; i < n; ++i) {
       const kb::Vec2 a = poly[i], b = poly[(i + 1) % n];
       const double len2 = (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y);
-      const double t = std::clamp(((box.bottom_centre.x - a.x) * (b.x - a.x) +
-                                   (box.bottom_centre.y - a.y) * (b.y - a.y)) / len2, 0.0, 1.0);
+      const double t = std::clamp(
+          ((box.bottom_centre.x - a.x) * (b.x - a.x) + (box.bottom_centre.y - a.y) * (b.y - a.y)) /
+              len2,
+          0.0, 1.0);
       const kb::Vec2 foot{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
-      const double key = place == "wall"
-                             ? std::hypot(foot.x - box.bottom_centre.x, foot.y - box.bottom_centre.y)
-                             : -std::hypot((a.x + b.x) / 2 - eye.x, (a.y + b.y) / 2 - eye.y);
+      const double key =
+          place == "wall" ? std::hypot(foot.x - box.bottom_centre.x, foot.y - box.bottom_centre.y)
+                          : -std::hypot((a.x + b.x) / 2 - eye.x, (a.y + b.y) / 2 - eye.y);
       walls.push_back({key, i});
       (void)foot;
     }
@@ -281,15 +283,16 @@ kb::Status moveToRoomPlace(EditState& state, const kb::KnowledgeBase& kb, const 
   auto moved = putAt(state, kb, id, goals, place == "center" || side ? 2.0 : 1.0);
   if (!moved) return kb::fail("putting " + id + " in the " + place + ": " + moved.error().message);
   std::string msg = "moved " + id + " to the " +
-                    (place == "center" ? "middle of the room" : side ? place + " of the room" : place);
+                    (place == "center" ? "middle of the room"
+                     : side            ? place + " of the room"
+                                       : place);
   if (*moved > 0) msg += fmt(" (%.2f m from the spot itself, which is taken)", *moved);
   step.messages.push_back(msg);
   return kb::ok();
 }
 
-kb::Status moveToSurfaceCentre(EditState& state, const kb::KnowledgeBase& kb,
-                               const std::string& id, const std::string& parent,
-                               EditStep& step) {
+kb::Status moveToSurfaceCentre(EditState& state, const kb::KnowledgeBase& kb, const std::string& id,
+                               const std::string& parent, EditStep& step) {
   auto g = sceneGeometry(state.scene, &kb);
   if (!g) return g.error();
   const int p = g->indexOf(parent);
@@ -311,7 +314,8 @@ kb::Status moveToSurfaceCentre(EditState& state, const kb::KnowledgeBase& kb,
   }
   Spot goal{kb::OrientedBox{{c.x, c.y, z}, o->yaw_rad, o->size_m}, parent, surface};
   auto moved = putAt(state, kb, id, {goal}, 0.4);
-  if (!moved) return kb::fail("putting " + id + " in the middle of " + parent + ": " + moved.error().message);
+  if (!moved)
+    return kb::fail("putting " + id + " in the middle of " + parent + ": " + moved.error().message);
   std::string msg = "put " + id + " in the middle of " + parent;
   if (*moved > 0) msg += fmt(" (%.2f m off the centre, which is taken)", *moved);
   step.messages.push_back(msg);

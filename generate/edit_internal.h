@@ -53,15 +53,14 @@ kb::Status faceObject(EditState& state, const kb::KnowledgeBase& kb, const std::
 /// 15% of the current size on each axis, when one fits the same place; else the current model
 /// tinted as generation tints (appearance.h). The message says which.
 kb::Status recolourObject(EditState& state, const kb::KnowledgeBase& kb, const std::string& id,
-                          const std::string& colour, const std::string& material,
-                          EditStep& step);
+                          const std::string& colour, const std::string& material, EditStep& step);
 /// Puts a floor object at a place of the room: "center", "corner" (the nearest free corner,
 /// back to a wall), "wall" (back to the nearest wall) or "far wall" (back to the wall farthest
 /// from the viewer).
 kb::Status moveToRoomPlace(EditState& state, const kb::KnowledgeBase& kb, const std::string& id,
                            const std::string& place, EditStep& step);
 /// Puts `id` on `parent`'s top support surface at the centre of that surface.
-kb::Status moveToSurfaceCentre(EditState& state, const kb::KnowledgeBase& kb,
-                               const std::string& id, const std::string& parent, EditStep& step);
+kb::Status moveToSurfaceCentre(EditState& state, const kb::KnowledgeBase& kb, const std::string& id,
+                               const std::string& parent, EditStep& step);
 
 }  // namespace generate::edit_detail

@@ -11,13 +11,13 @@
 
 #include "edit_internal.h"
 #include "generate/appearance.h"
+#include "generate/box_tests.h"
 #include "generate/camera.h"
 #include "generate/inference.h"
 #include "generate/layout.h"
-#include "generate/box_tests.h"
-#include "generate/plausibility.h"
 #include "generate/model_selection.h"
 #include "generate/object_resolution.h"
+#include "generate/plausibility.h"
 #include "generate/relations.h"
 #include "generate/scene_plan.h"
 
@@ -531,8 +531,8 @@ kb::Status removeOp(const Operation& op, OperationContext& ctx, EditState& state
 std::vector<std::string> unmetAttributes(const ObjectSpec& asked, const PlannedObject& made) {
   std::vector<std::string> out;
   if (!made.tint_colour.empty())
-    out.push_back("no " + made.tint_colour + " " + asked.category + " model in the KB, so it is tinted " +
-                  made.tint_colour);
+    out.push_back("no " + made.tint_colour + " " + asked.category +
+                  " model in the KB, so it is tinted " + made.tint_colour);
   if (!made.tint_material.empty())
     out.push_back("no " + made.tint_material + " " + asked.category +
                   " model in the KB, so it is tinted like " + made.tint_material);
@@ -591,7 +591,8 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
     // least distance (rings of 5 cm, up to 0.6 m), keeping its orientation.
     for (double r = 0.05; !insideRoom(*o.fixed, state.scene.room) && r <= 0.6 + 1e-9; r += 0.05) {
       for (int k = 0; k < 16; ++k) {
-        kb::OrientedBox moved = kb::OrientedBox{old_box.bottom_centre, old_box.yaw_rad, fresh.size_m};
+        kb::OrientedBox moved =
+            kb::OrientedBox{old_box.bottom_centre, old_box.yaw_rad, fresh.size_m};
         moved.bottom_centre.x += r * std::cos(k * 3.14159265358979323846 / 8);
         moved.bottom_centre.y += r * std::sin(k * 3.14159265358979323846 / 8);
         if (insideRoom(moved, state.scene.room)) {
@@ -869,8 +870,8 @@ kb::Status moveToGoal(const Operation& op, OperationContext& ctx, EditState& sta
 // of a surface ("in the middle of the table") go straight to that spot, or as near as is free.
 // Returns nullopt when the move is none of these.
 std::optional<kb::Status> moveInPlace(const Operation& op, OperationContext& ctx, EditState& state,
-                                      EditStep& step, const SceneGeometry& g,
-                                      const std::string& id, const std::string& spec_id) {
+                                      EditStep& step, const SceneGeometry& g, const std::string& id,
+                                      const std::string& spec_id) {
   std::string region;
   for (const ObjectSpec& t : op.targets) {
     if (t.id == spec_id) region = t.region;
@@ -898,9 +899,9 @@ std::optional<kb::Status> moveInPlace(const Operation& op, OperationContext& ctx
     if (!ref) return ref.error();
     return edit_detail::moveToSurfaceCentre(state, ctx.kb, id, *ref, step);
   }
-  if (region == "corner" &&
-      std::all_of(mine.begin(), mine.end(),
-                  [](const Constraint* c) { return c->relation == Relation::AgainstWall; }))
+  if (region == "corner" && std::all_of(mine.begin(), mine.end(), [](const Constraint* c) {
+        return c->relation == Relation::AgainstWall;
+      }))
     return edit_detail::moveToRoomPlace(state, ctx.kb, id, "corner", step);
   if (region == "center" && mine.empty())
     return edit_detail::moveToRoomPlace(state, ctx.kb, id, region, step);

@@ -12,12 +12,12 @@ namespace {
 
 const std::set<std::string>& commandVerbs() {
   static const std::set<std::string> verbs = {
-      "add",    "insert", "put",     "place",  "set",    "remove",   "delete", "take",
-      "get",    "erase",  "throw",   "replace", "swap",  "change",   "exchange", "substitute",
-      "move",   "shift",  "push",    "slide",  "drag",   "bring",    "turn",   "rotate",
-      "spin",   "make",   "paint",   "colour", "color",  "enlarge",  "shrink", "scale",
-      "grow",   "select", "look",    "show",   "focus",  "zoom",     "hang",   "clear",
-      "face",   "pull",   "lower",   "raise",  "undo",   "redo",     "include", "pick"};
+      "add",  "insert", "put",   "place",   "set",   "remove",  "delete",   "take",
+      "get",  "erase",  "throw", "replace", "swap",  "change",  "exchange", "substitute",
+      "move", "shift",  "push",  "slide",   "drag",  "bring",   "turn",     "rotate",
+      "spin", "make",   "paint", "colour",  "color", "enlarge", "shrink",   "scale",
+      "grow", "select", "look",  "show",    "focus", "zoom",    "hang",     "clear",
+      "face", "pull",   "lower", "raise",   "undo",  "redo",    "include",  "pick"};
   return verbs;
 }
 
@@ -56,7 +56,7 @@ std::string singular(const std::string& w) {
 
 std::string article(const std::string& noun) {
   return std::string("aeiou").find(noun.empty() ? 'x' : noun[0]) != std::string::npos ? "an "
-                                                                                        : "a ";
+                                                                                      : "a ";
 }
 
 /// "the left armchair" -> "the armchair on the left"; "to the left by", "on the left of" and
@@ -64,8 +64,8 @@ std::string article(const std::string& noun) {
 std::string viewSideAdjective(const std::string& s) {
   static const std::regex side(R"(([a-z]+) the (left|right|leftmost|rightmost) ([a-z]+))");
   static const std::set<std::string> before = {"to", "on", "at", "from", "of", "in", "towards"};
-  static const std::set<std::string> after = {"by", "of", "and", "side", "hand", "wall", "corner",
-                                              "then", "one", "end", "half", "edge"};
+  static const std::set<std::string> after = {"by",     "of",   "and", "side", "hand", "wall",
+                                              "corner", "then", "one", "end",  "half", "edge"};
   std::string out;
   auto begin = s.cbegin();
   std::smatch m;
@@ -116,8 +116,8 @@ std::vector<std::string> splitCommands(const std::string& line) {
     const bool comma = word.size() > 1 && word.back() == ',';
     const std::string bare = comma ? word.substr(0, word.size() - 1) : word;
     const bool next_verb = i + 1 < words.size() && commandVerbs().count(words[i + 1]);
-    const bool next_and_verb = i + 2 < words.size() && words[i + 1] == "and" &&
-                               commandVerbs().count(words[i + 2]);
+    const bool next_and_verb =
+        i + 2 < words.size() && words[i + 1] == "and" && commandVerbs().count(words[i + 2]);
     if (bare == "and" && next_verb && !current.empty()) {
       flush();
       continue;
@@ -127,12 +127,14 @@ std::vector<std::string> splitCommands(const std::string& line) {
   }
   flush();
   // "look at the chairs and remove the left one": "one" is the last noun of the part before.
-  static const std::regex one(R"(\bthe (left|right|big|bigger|biggest|small|smaller|smallest|larger|largest) one\b)");
+  static const std::regex one(
+      R"(\bthe (left|right|big|bigger|biggest|small|smaller|smallest|larger|largest) one\b)");
   for (size_t k = 1; k < out.size(); ++k) {
     if (!std::regex_search(out[k], one)) continue;
     const std::string& before = out[k - 1];
     const size_t space = before.find_last_of(' ');
-    const std::string noun = singular(space == std::string::npos ? before : before.substr(space + 1));
+    const std::string noun =
+        singular(space == std::string::npos ? before : before.substr(space + 1));
     out[k] = std::regex_replace(out[k], one, "the $1 " + noun);
   }
   return out;
@@ -148,9 +150,10 @@ std::string rewritePhrasing(const std::string& command) {
                  "to the $4 by 1 m");
   s = replaceAll(s, R"(\b(further|farther) (to the )?(left|right)\b)", "to the $3");
   s = replaceAll(s, R"(\b(further|farther) (away )?from\b)", "away from");
-  s = replaceAll(s,
-                 R"(\b(\d+(\.\d+)?) ?(cm|centimetres|centimeters|metres|meters|metre|meter|m|feet|foot|ft|inches|inch) (to the left|to the right|left|right|forwards|forward|backwards|backward|back|to the front|to the back|closer to [a-z ]+?|away from [a-z ]+?)(?= *$| and )\b)",
-                 "$4 by $1 $3");
+  s = replaceAll(
+      s,
+      R"(\b(\d+(\.\d+)?) ?(cm|centimetres|centimeters|metres|meters|metre|meter|m|feet|foot|ft|inches|inch) (to the left|to the right|left|right|forwards|forward|backwards|backward|back|to the front|to the back|closer to [a-z ]+?|away from [a-z ]+?)(?= *$| and )\b)",
+      "$4 by $1 $3");
   // Groups and choices.
   s = std::regex_replace(s, std::regex(R"(\bone of the ([a-z]+)\b)"), "a $1~");
   s = replaceAll(s, R"(\b(two|three|four|five|six|\d+) more\b)", "$1");
@@ -178,13 +181,15 @@ std::string rewritePhrasing(const std::string& command) {
     const size_t at = static_cast<size_t>(m.position(0));
     s = s.substr(0, at) + noun + s.substr(at + m.length(0));
     // "a armchair" -> "an armchair"
-    if (at >= 2 && s.compare(at - 2, 2, "a ") == 0 && article(noun) == "an ")
-      s.insert(at - 1, "n");
+    if (at >= 2 && s.compare(at - 2, 2, "a ") == 0 && article(noun) == "an ") s.insert(at - 1, "n");
   }
   s = replaceAll(s, R"(\(far wall\))", "");
   s = replaceAll(s, R"(\s+)", " ");
   // "swap the coffee table for a round one": "one" is the replaced object's noun.
-  if (std::regex_search(s, m, std::regex(R"(^ (replace|swap|change|exchange|substitute) (the |a |an )?(.+?) (with|for|by|to|into) (a|an|the) (.*)\bone\b(.*)$)"))) {
+  if (std::regex_search(
+          s, m,
+          std::regex(
+              R"(^ (replace|swap|change|exchange|substitute) (the |a |an )?(.+?) (with|for|by|to|into) (a|an|the) (.*)\bone\b(.*)$)"))) {
     std::string object = m[3].str();
     object = std::regex_replace(object, std::regex(R"( (on|in|at|next|by|near|from|to) .*$)"), "");
     s = " " + m[1].str() + " " + m[2].str() + m[3].str() + " " + m[4].str() + " " + m[5].str() +
@@ -208,7 +213,8 @@ EditClause readClause(const std::string& command) {
     const std::string how = m[4].str();
     if (m[5].matched) {
       c.turn_deg = std::stod(m[5].str());
-    } else if (how.find("quarter") != std::string::npos || how.find("anticlockwise") != std::string::npos ||
+    } else if (how.find("quarter") != std::string::npos ||
+               how.find("anticlockwise") != std::string::npos ||
                how.find("counter") != std::string::npos) {
       c.turn_deg = 90;
     } else if (how.find("clockwise") != std::string::npos) {
@@ -223,8 +229,9 @@ EditClause readClause(const std::string& command) {
   }
   if (s == "rotate" || s == "turn" || s == "spin") {
     c.kind = EditClause::Kind::Refused;
-    c.message = "say what to turn and how far (\"rotate the chair by 90 degrees\", \"turn the "
-                "chair to face the bed\")";
+    c.message =
+        "say what to turn and how far (\"rotate the chair by 90 degrees\", \"turn the "
+        "chair to face the bed\")";
     return c;
   }
   // Colour and material: "make / paint / colour the sofa blue".

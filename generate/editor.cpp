@@ -10,11 +10,11 @@
 
 #include "edit_internal.h"
 #include "generate/count_limits.h"
-#include "generate/edit_phrasing.h"
-#include "generate/object_resolution.h"
 #include "generate/edit_operations.h"
+#include "generate/edit_phrasing.h"
 #include "generate/layout.h"
 #include "generate/metrics.h"
+#include "generate/object_resolution.h"
 #include "generate/scene_geometry.h"
 
 namespace generate {
@@ -149,7 +149,8 @@ kb::Status Editor::applyParsed(const std::string& command, EditState& next, Edit
   if (!parsed->isCommand()) {
     return kb::fail(
         "that reads as a description, not a command; say what to change (\"add a lamp\", \"move "
-        "the chair to the left\")" + where);
+        "the chair to the left\")" +
+        where);
   }
   if (!parsed->unused.empty()) {
     const UnusedWord& w = parsed->unused.front();
@@ -167,9 +168,8 @@ kb::Status Editor::applyParsed(const std::string& command, EditState& next, Edit
   for (const Operation& op : parsed->operations) {
     kb::Status s = applyOperation(op, context, next, step);
     if (!s) {
-      std::string what = where.empty() && parsed->operations.size() > 1
-                             ? " (in \"" + op.text + "\")"
-                             : where;
+      std::string what =
+          where.empty() && parsed->operations.size() > 1 ? " (in \"" + op.text + "\")" : where;
       return kb::fail(s.error().message + what + "; nothing changed");
     }
   }

@@ -110,8 +110,10 @@ Applied applyTo(const Scene& scene, const std::string& command) {
   a.before = editor.scene();
   auto step = editor.apply(command);
   a.ok = step.ok();
-  if (step) a.messages = step->messages;
-  else a.error = step.error().message;
+  if (step)
+    a.messages = step->messages;
+  else
+    a.error = step.error().message;
   a.after = editor.scene();
   return a;
 }
@@ -162,9 +164,9 @@ void expectNothingElseMoved(const Applied& a, const std::vector<std::string>& ex
   }
 }
 
-#define LIVING()                                 \
-  REQUIRE_REAL_KB();                             \
-  const Scene& scene = room("living");           \
+#define LIVING()                                           \
+  REQUIRE_REAL_KB();                                       \
+  const Scene& scene = room("living");                     \
   const SceneObject* table = first(scene, "coffee table"); \
   ASSERT_NE(table, nullptr)
 
@@ -404,7 +406,8 @@ TEST(EditCommands, ARemovedChairIsAnyOneByTheStatedRule) {
   ASSERT_TRUE(a.ok) << a.error;
   EXPECT_EQ(all(a.after, "chair").size(), chairs - 1);
   bool said = false;
-  for (const std::string& m : a.messages) said = said || m.find("nearest the viewer") != std::string::npos;
+  for (const std::string& m : a.messages)
+    said = said || m.find("nearest the viewer") != std::string::npos;
   EXPECT_TRUE(said);
 }
 

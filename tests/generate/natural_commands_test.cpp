@@ -47,9 +47,9 @@ NaturalKb& naturalKb() {
   static NaturalKb* shared = [] {
     auto* r = new NaturalKb;
     const char* env = std::getenv("SCENESEER_REAL_KB");
-    const std::string path = env && *env
-                                 ? std::string(env)
-                                 : (fs::path(kb::defaultKbPath()).parent_path() / "real.kb").string();
+    const std::string path =
+        env && *env ? std::string(env)
+                    : (fs::path(kb::defaultKbPath()).parent_path() / "real.kb").string();
     if (!fs::exists(path)) {
       r->why_not = "needs " + path + " (scripts/test.sh builds it from ../shared/corpora)";
       return r;
@@ -83,9 +83,7 @@ struct Outcome {
   std::vector<std::string> added, messages;
 };
 
-double turnDeg(double a, double b) {
-  return std::remainder(a - b, 2 * M_PI) * 180 / M_PI;
-}
+double turnDeg(double a, double b) { return std::remainder(a - b, 2 * M_PI) * 180 / M_PI; }
 
 double horizontal(const SceneObject& a, const SceneObject& b) {
   return std::hypot(a.position_m.x - b.position_m.x, a.position_m.y - b.position_m.y);
@@ -131,8 +129,7 @@ class Judge {
     return r ? *r : word;
   }
   bool answers(const SceneObject& o, const std::string& word) const {
-    return generate::categoryAnswers(kb_.taxonomy(), o.category, category(word)) ||
-           o.label == word;
+    return generate::categoryAnswers(kb_.taxonomy(), o.category, category(word)) || o.label == word;
   }
   /// Instances after the command: "X" all of X, "new:X" the added ones, "changed:X" those whose
   /// placement or model changed.
@@ -248,8 +245,8 @@ class Judge {
         const double dx = o->position_m.x - was->position_m.x,
                      dy = o->position_m.y - was->position_m.y;
         const double r = dx * v.right.x + dy * v.right.y, f = dx * v.forward.x + dy * v.forward.y;
-        if ((d == "left" && r < -0.05) || (d == "right" && r > 0.05) ||
-            (d == "back" && f > 0.05) || (d == "front" && f < -0.05))
+        if ((d == "left" && r < -0.05) || (d == "right" && r > 0.05) || (d == "back" && f > 0.05) ||
+            (d == "front" && f < -0.05))
           return "";
       }
       return "no instance moved " + d;
@@ -273,7 +270,8 @@ class Judge {
         for (const kb::Vec2& v : o_.after.room.polygon) {
           const kb::OrientedBox b = o->box();
           double best = 1e9;
-          for (const kb::Vec2& f : b.footprint()) best = std::min(best, std::hypot(f.x - v.x, f.y - v.y));
+          for (const kb::Vec2& f : b.footprint())
+            best = std::min(best, std::hypot(f.x - v.x, f.y - v.y));
           if (best < 0.6) return "";
         }
       }
@@ -307,8 +305,7 @@ class Judge {
         if (!was) continue;
         const double fx = o->size_m.x / was->size_m.x, fz = o->size_m.z / was->size_m.z;
         const bool lower = e.value("xy_below", false);
-        if ((lower ? fx < 1 - tol : std::abs(fx - xy) <= tol * xy) &&
-            std::abs(fz - z) <= tol * z)
+        if ((lower ? fx < 1 - tol : std::abs(fx - xy) <= tol * xy) && std::abs(fz - z) <= tol * z)
           return "";
       }
       return "no instance scaled so";
