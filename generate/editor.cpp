@@ -61,7 +61,8 @@ void diff(const Scene& before, const Scene& after, EditStep& step) {
     const SceneObject* old = before.find(o.id);
     if (!old || old->category != o.category)
       step.added.push_back(o.id);
-    else if (placementChanged(*old, o))
+    else if (placementChanged(*old, o) || old->model_id != o.model_id ||
+             old->tint_colour != o.tint_colour || old->tint_material != o.tint_material)
       step.changed.push_back(o.id);
   }
   for (const SceneObject& o : before.objects) {

@@ -39,7 +39,7 @@ struct EditStep {
   std::string command;
   std::vector<std::string> messages;  ///< One line per operation, plus notes on ambiguity.
   std::vector<std::string> added, removed,
-      changed;                         ///< Scene ids (changed: moved, resized, re-supported).
+      changed;  ///< Scene ids (changed: moved, turned, resized, re-supported, recoloured).
   std::vector<std::string> selection;  ///< After the step.
   bool camera_changed = false;
 };
