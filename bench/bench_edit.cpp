@@ -57,7 +57,9 @@ void applyCommand(benchmark::State& state, const char* command) {
   {
     generate::Editor warm(*s.kb, *s.parser, s.scene);
     auto step = warm.apply(command);
-    if (!step) die(std::string(command) + ": " + step.error().message);
+    // A refusal is timed too (it is work done), but said, so that a figure is not misread.
+    if (!step)
+      std::fprintf(stderr, "bench_edit: refused: %s: %s\n", command, step.error().message.c_str());
   }
   for (auto _ : state) {
     state.PauseTiming();
@@ -78,6 +80,15 @@ BENCHMARK_CAPTURE(applyCommand, replace, "replace the coffee table with a dining
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(applyCommand, remove, "remove the lamp")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(applyCommand, look_at, "look at the sofa")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(applyCommand, rotate, "rotate the coffee table by 90 degrees")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(applyCommand, face, "turn the sofa to face the lamp")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(applyCommand, recolour, "paint the sofa blue")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(applyCommand, centre, "move the coffee table to the middle of the room")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(applyCommand, two_commands, "add a rug and move the sofa to the left")
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

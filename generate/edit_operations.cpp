@@ -9,14 +9,15 @@
 #include <optional>
 #include <set>
 
+#include "edit_internal.h"
 #include "generate/appearance.h"
+#include "generate/box_tests.h"
 #include "generate/camera.h"
 #include "generate/inference.h"
 #include "generate/layout.h"
-#include "generate/box_tests.h"
-#include "generate/plausibility.h"
 #include "generate/model_selection.h"
 #include "generate/object_resolution.h"
+#include "generate/plausibility.h"
 #include "generate/relations.h"
 #include "generate/scene_plan.h"
 
@@ -92,8 +93,10 @@ kb::Result<std::vector<std::string>> resolveTargets(const Operation& op, Operati
 /// The scene id a parse id means (bound earlier, or resolved without constraints).
 kb::Result<std::string> resolveReference(const std::string& parse_id, OperationContext& ctx,
                                          const EditState& state, const SceneGeometry& geometry) {
-  if (auto b = ctx.bound.find(parse_id); b != ctx.bound.end() && !b->second.empty())
-    return b->second.front();
+  if (auto b = ctx.bound.find(parse_id); b != ctx.bound.end()) {
+    for (const std::string& id : b->second)
+      if (state.scene.find(id)) return id;
+  }
   const ObjectSpec* spec = ctx.parsed.findObject(parse_id);
   if (!spec) return kb::fail("the command refers to an object it does not name");
   ResolutionContext rc{state.scene, geometry, ctx.kb, state.selection, ctx.bound};
@@ -137,7 +140,7 @@ kb::Result<Laid> runLayout(const Scene& before, const ScenePlan& plan, Operation
     }
   }
   for (SceneObject& o : out.scene.objects) {
-    if (const SceneObject* old = before.find(o.id)) {
+    if (const SceneObject* old = before.find(o.id); old && old->model_id == o.model_id) {
       o.attributes = old->attributes;
       o.tint_colour = old->tint_colour;
       o.tint_rgb = old->tint_rgb;
@@ -388,6 +391,7 @@ kb::Status insertOnce(const Operation& op, OperationContext& ctx, EditState& sta
     if (auto m = made.find(parse_id); m != made.end()) return m->second.front();
     auto id = resolveReference(parse_id, ctx, state, g);
     if (!id) return id.error();
+    if (!index.count(*id)) return kb::fail(*id + " is no longer in the scene");
     return index.at(*id);
   };
   // Phase: supports and goals.
@@ -459,6 +463,40 @@ kb::Status insertOnce(const Operation& op, OperationContext& ctx, EditState& sta
   }
   state.scene = std::move(best->scene);
   state.selection = added;
+  // Phase: "add a plant in the corner", "a rug in the middle of the room", "a chair on the
+  // right": the layout's region is a preference; put such new objects on the floor at the
+  // place itself when it is free.
+  const ViewAxes view = viewAxes(state.camera);
+  for (const ObjectSpec& target : op.targets) {
+    const std::string& r = target.region;
+    const bool side = r == "left" || r == "right" || r == "front" || r == "back";
+    if (r != "corner" && r != "center" && !side) continue;
+    for (const std::string& id : ctx.bound[target.id]) {
+      const SceneObject* o = state.scene.find(id);
+      if (!o || o->support_parent == "wall" || o->support_parent == "ceiling") continue;
+      if (side) {
+        // Already on that side of the room's middle in the view: leave it.
+        double x = 0, y = 0;
+        for (const kb::Vec2& p : state.scene.room.polygon) {
+          x += p.x;
+          y += p.y;
+        }
+        const double n = std::max<size_t>(1, state.scene.room.polygon.size());
+        const double dx = o->position_m.x - x / n, dy = o->position_m.y - y / n;
+        const double right = dx * view.right.x + dy * view.right.y;
+        const double away = dx * view.forward.x + dy * view.forward.y;
+        if ((r == "left" && right < 0) || (r == "right" && right > 0) ||
+            (r == "back" && away > 0) || (r == "front" && away < 0))
+          continue;
+      }
+      EditState trial = state;
+      EditStep ignored;
+      // Kept only when the meshes agree with the boxes (no more collisions than before).
+      if (edit_detail::moveToRoomPlace(trial, ctx.kb, id, target.region, ignored) &&
+          collisionCount(trial.scene, ctx.kb) <= collisionCount(state.scene, ctx.kb))
+        state = std::move(trial);
+    }
+  }
   std::string where;
   for (const std::string& id : added) {
     const SceneObject* o = state.scene.find(id);
@@ -488,6 +526,26 @@ kb::Status removeOp(const Operation& op, OperationContext& ctx, EditState& state
   return kb::ok();
 }
 
+// What a replacement asked for that its model does not show, in words: a colour or material
+// that is tinted instead, a shape or style word ("round") no model of the KB has.
+std::vector<std::string> unmetAttributes(const ObjectSpec& asked, const PlannedObject& made) {
+  std::vector<std::string> out;
+  if (!made.tint_colour.empty())
+    out.push_back("no " + made.tint_colour + " " + asked.category +
+                  " model in the KB, so it is tinted " + made.tint_colour);
+  if (!made.tint_material.empty())
+    out.push_back("no " + made.tint_material + " " + asked.category +
+                  " model in the KB, so it is tinted like " + made.tint_material);
+  std::string words = made.model.name;
+  for (const std::string& t : made.model.tags) words += " " + t;
+  for (char& c : words) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const std::string& m : asked.attributes.modifiers) {
+    if (words.find(m) == std::string::npos)
+      out.push_back("the KB has no " + m + " " + asked.category + ", so the new one is not " + m);
+  }
+  return out;
+}
+
 kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
                      const SceneGeometry& g) {
   if (!op.replacement)
@@ -508,6 +566,7 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
     }
     auto made = newObject(*op.replacement, state.scene, ctx, nullptr, where);
     if (!made) return made.error();
+    std::vector<std::string> unmet = unmetAttributes(*op.replacement, *made);
     PlannedObject& o = plan.objects[i];
     const kb::OrientedBox old_box = *o.fixed;
     PlannedObject fresh = *made;
@@ -528,6 +587,20 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
     }
     // Phase: neighbours that would collide make room, keeping the relations they had.
     std::vector<std::string> released;
+    // A bigger new object that pokes through a wall where the old one stood moves in by the
+    // least distance (rings of 5 cm, up to 0.6 m), keeping its orientation.
+    for (double r = 0.05; !insideRoom(*o.fixed, state.scene.room) && r <= 0.6 + 1e-9; r += 0.05) {
+      for (int k = 0; k < 16; ++k) {
+        kb::OrientedBox moved =
+            kb::OrientedBox{old_box.bottom_centre, old_box.yaw_rad, fresh.size_m};
+        moved.bottom_centre.x += r * std::cos(k * 3.14159265358979323846 / 8);
+        moved.bottom_centre.y += r * std::sin(k * 3.14159265358979323846 / 8);
+        if (insideRoom(moved, state.scene.room)) {
+          o.fixed = moved;
+          break;
+        }
+      }
+    }
     if (!insideRoom(*o.fixed, state.scene.room)) {
       o.fixed.reset();
     } else {
@@ -566,6 +639,7 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
     if (!kept.empty()) msg += "; re-placed " + joinIds(kept) + " on it";
     if (!lost.empty()) msg += "; " + joinIds(lost) + " did not fit on it and were removed";
     if (!released.empty()) msg += "; moved " + joinIds(released) + " to make room";
+    for (const std::string& u : unmet) msg += "; " + u;
     step.messages.push_back(msg);
     for (std::string& s : state.selection) {
       if (s == old_id) s = laid->ids[i];
@@ -639,12 +713,19 @@ kb::Status moveByDirection(const Operation& op, OperationContext& ctx, EditState
   const kb::OrientedBox old_box = o->box();
   const bool on_floor = o->support_parent == "floor";
   const bool to_room_edge = op.text.find("of the room") != std::string::npos;
-  double step_m = op.distance_m.value_or(on_floor ? 0.5 : 0.2);
+  // "a bit", "a little", "slightly": a short step, never a long one.
+  const bool little = op.text.find("a bit") != std::string::npos ||
+                      op.text.find("a little") != std::string::npos ||
+                      op.text.find("slightly") != std::string::npos;
+  double step_m = op.distance_m.value_or(little ? (on_floor ? 0.15 : 0.1) : (on_floor ? 0.5 : 0.2));
   std::vector<double> tries;
-  if (to_room_edge) {
+  if (little && !op.distance_m) {
+    for (double f : {1.0, 0.75, 0.5, 1.5, 0.25}) tries.push_back(step_m * f);
+  } else if (to_room_edge) {
     for (double d = 12.0; d > 0.04; d -= 0.05) tries.push_back(d);
   } else if (op.distance_m) {
-    tries = {step_m};
+    // The distance said, else the nearest free one within a fifth of it (the step says so).
+    tries = {step_m, 0.9 * step_m, 1.1 * step_m, 0.8 * step_m, 1.2 * step_m};
   } else {
     for (double f : {1.0, 0.75, 1.25, 0.5, 1.5, 0.25, 2.0}) tries.push_back(step_m * f);
   }
@@ -657,7 +738,13 @@ kb::Status moveByDirection(const Operation& op, OperationContext& ctx, EditState
     carryChildren(state.scene, id, old_box);
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.2f m", d);
-    step.messages.push_back("moved " + id + " " + op.direction + " by " + buf);
+    std::string said;
+    if (op.distance_m && std::abs(d - *op.distance_m) > 1e-9) {
+      char want[64];
+      std::snprintf(want, sizeof want, " (%.2f m that way is taken)", *op.distance_m);
+      said = want;
+    }
+    step.messages.push_back("moved " + id + " " + op.direction + " by " + buf + said);
     return kb::ok();
   }
   return kb::fail("there is no room to move " + id + " " + op.direction +
@@ -778,6 +865,51 @@ kb::Status moveToGoal(const Operation& op, OperationContext& ctx, EditState& sta
   return kb::ok();
 }
 
+// Moves that are not a re-layout: facing only ("turn the chair to face the bed", "move the tv
+// to face the couch") turns in place; the middle of the room, a corner, the wall, or the middle
+// of a surface ("in the middle of the table") go straight to that spot, or as near as is free.
+// Returns nullopt when the move is none of these.
+std::optional<kb::Status> moveInPlace(const Operation& op, OperationContext& ctx, EditState& state,
+                                      EditStep& step, const SceneGeometry& g, const std::string& id,
+                                      const std::string& spec_id) {
+  std::string region;
+  for (const ObjectSpec& t : op.targets) {
+    if (t.id == spec_id) region = t.region;
+  }
+  std::vector<const Constraint*> mine;
+  for (const Constraint& c : op.constraints) {
+    if (c.a == spec_id) mine.push_back(&c);
+  }
+  const bool far = op.text.find("far wall") != std::string::npos ||
+                   op.text.find("back wall") != std::string::npos;
+  if (!op.direction.empty()) return std::nullopt;
+  if (!mine.empty() && std::all_of(mine.begin(), mine.end(), [](const Constraint* c) {
+        return c->relation == Relation::Facing && !c->b.empty();
+      })) {
+    auto ref = resolveReference(mine.front()->b, ctx, state, g);
+    if (!ref) return ref.error();
+    return edit_detail::faceObject(state, ctx.kb, id, *ref, step);
+  }
+  const bool middle_of = op.text.find("middle of") != std::string::npos ||
+                         op.text.find("centre of") != std::string::npos ||
+                         op.text.find("center of") != std::string::npos;
+  if ((region == "center" || middle_of) && mine.size() == 1 &&
+      mine.front()->relation == Relation::On) {
+    auto ref = resolveReference(mine.front()->b, ctx, state, g);
+    if (!ref) return ref.error();
+    return edit_detail::moveToSurfaceCentre(state, ctx.kb, id, *ref, step);
+  }
+  if (region == "corner" && std::all_of(mine.begin(), mine.end(), [](const Constraint* c) {
+        return c->relation == Relation::AgainstWall;
+      }))
+    return edit_detail::moveToRoomPlace(state, ctx.kb, id, "corner", step);
+  if (region == "center" && mine.empty())
+    return edit_detail::moveToRoomPlace(state, ctx.kb, id, region, step);
+  if (mine.size() == 1 && mine.front()->relation == Relation::AgainstWall)
+    return edit_detail::moveToRoomPlace(state, ctx.kb, id, far ? "far wall" : "wall", step);
+  return std::nullopt;
+}
+
 kb::Status moveOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
                   const SceneGeometry& g) {
   auto ids = resolveTargets(op, ctx, state, g, step, false);
@@ -788,6 +920,10 @@ kb::Status moveOp(const Operation& op, OperationContext& ctx, EditState& state, 
     std::string spec = op.targets.empty() ? "" : op.targets.front().id;
     for (const ObjectSpec& t : op.targets) {
       if (contains(ctx.bound[t.id], id)) spec = t.id;
+    }
+    if (auto done = moveInPlace(op, ctx, state, step, *geometry, id, spec)) {
+      if (!*done) return *done;
+      continue;
     }
     kb::Status s = !op.direction.empty() && op.constraints.empty()
                        ? moveByDirection(op, ctx, state, step, *geometry, id)
@@ -863,6 +999,24 @@ kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state,
       big->position_m.y += dy;
       carryChildren(scaled, id, was);
     }
+    // Phase: what it carries and no longer fits goes to the middle of its surface when that
+    // is free (a bowl on a table made half the size), before any re-layout.
+    if (auto first = sceneGeometry(scaled, &ctx.kb)) {
+      for (const std::string& d : descendants(scaled, id)) {
+        const SceneObject* c = scaled.find(d);
+        if (c->support_parent != id || validPlace(scaled, *first, d, c->box())) continue;
+        EditState trial;
+        trial.scene = scaled;
+        trial.camera = state.camera;
+        EditStep ignored;
+        if (edit_detail::moveToSurfaceCentre(trial, ctx.kb, d, id, ignored)) {
+          scaled = std::move(trial.scene);
+          auto again = sceneGeometry(scaled, &ctx.kb);
+          if (!again) break;
+          *first = std::move(again).value();
+        }
+      }
+    }
     auto base = planFromScene(scaled, ctx.kb);
     if (!base) return base.error();
     ScenePlan plan = std::move(base).value();
@@ -876,6 +1030,36 @@ kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state,
       if (!validPlace(scaled, *sg, d, c->box())) {
         plan.objects[index.at(d)].fixed.reset();
         replaced.push_back(d);
+      }
+    }
+    // Phase: a scaled object that overhangs its support or leaves the room first tries the
+    // nearest free spot on the same support (a bigger lamp shifts on its nightstand).
+    if (const SceneObject* big = scaled.find(id);
+        !insideRoom(big->box(), scaled.room) ||
+        (big->support_parent != "floor" && !validPlace(scaled, *sg, id, big->box()) &&
+         colliders(scaled, *sg, id, big->box()).empty())) {
+      EditState trial;
+      trial.scene = scaled;
+      trial.camera = state.camera;
+      edit_detail::Spot here{big->box(), big->support_parent, big->support_surface};
+      if (auto shifted = edit_detail::putAt(trial, ctx.kb, id, {here}, 1.0)) {
+        scaled = std::move(trial.scene);
+        auto again = sceneGeometry(scaled, &ctx.kb);
+        if (!again) return again.error();
+        sg = std::move(again);
+        base = planFromScene(scaled, ctx.kb);
+        if (!base) return base.error();
+        plan = std::move(base).value();
+        index = planIndex(plan);
+        replaced.clear();
+        for (const std::string& d : descendants(scaled, id)) {
+          const SceneObject* c = scaled.find(d);
+          if (c->support_parent != id) continue;
+          if (!validPlace(scaled, *sg, d, c->box())) {
+            plan.objects[index.at(d)].fixed.reset();
+            replaced.push_back(d);
+          }
+        }
       }
     }
     const SceneObject* so = scaled.find(id);
@@ -1004,6 +1188,25 @@ std::optional<std::vector<std::string>> parseSelectionCommand(const std::string&
   }
   return ids;
 }
+
+namespace edit_detail {
+
+std::vector<std::string> descendantsOf(const Scene& scene, const std::string& id) {
+  return descendants(scene, id);
+}
+void carryChildrenOf(Scene& scene, const std::string& id, const kb::OrientedBox& old_box) {
+  carryChildren(scene, id, old_box);
+}
+bool freePlace(const Scene& scene, const SceneGeometry& g, const std::string& id,
+               const kb::OrientedBox& box) {
+  return validPlace(scene, g, id, box);
+}
+std::vector<std::string> collidersOf(const Scene& scene, const SceneGeometry& g,
+                                     const std::string& self, const kb::OrientedBox& box) {
+  return colliders(scene, g, self, box);
+}
+
+}  // namespace edit_detail
 
 namespace {
 

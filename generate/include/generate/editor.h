@@ -8,6 +8,8 @@
 // the same scene. "undo" and "redo" typed as commands are honoured too.
 #pragma once
 #include <memory>
+#include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -18,13 +20,16 @@
 
 namespace generate {
 
-/// Z: what a command acts on.
+struct EditClause;  // edit_phrasing.h
+
 /// What the editor's safety net found in a scene (metrics.md plausibility): the colliding
 /// pairs, and the objects floating or outside the room.
 struct SceneVerdict {
   std::vector<std::pair<std::string, std::string>> colliding_pairs;
   std::vector<std::string> unsupported, outside;
 };
+
+/// Z: what a command acts on.
 
 struct EditState {
   Scene scene;
@@ -45,7 +50,7 @@ struct EditStep {
   std::string command;
   std::vector<std::string> messages;  ///< One line per operation, plus notes on ambiguity.
   std::vector<std::string> added, removed,
-      changed;                         ///< Scene ids (changed: moved, resized, re-supported).
+      changed;  ///< Scene ids (changed: moved, turned, resized, re-supported, recoloured).
   std::vector<std::string> selection;  ///< After the step.
   bool camera_changed = false;
 };
@@ -80,6 +85,16 @@ class Editor {
  private:
   /// The safety net (no more implausible objects than before), then `next` becomes the state.
   kb::Result<EditStep> commit(EditState next, EditStep step);
+  /// Parses `command` and applies its operations to `next`; `where` names the part of a line.
+  kb::Status applyParsed(const std::string& command, EditState& next, EditStep& step,
+                         std::mt19937_64& rng, const std::string& where);
+  /// Applies a command the parser has no operation for (edit_phrasing.h).
+  kb::Status applySpecial(const EditClause& clause, EditState& next, EditStep& step);
+  /// The scene ids an object phrase ("the chair on the left") means in `state`.
+  kb::Result<std::vector<std::string>> resolvePhrase(const std::string& phrase,
+                                                     const EditState& state, EditStep& step) const;
+  /// The colour or material a word names ("wooden" -> material wood), or nullopt.
+  std::optional<Attributes> attributeWord(const std::string& word) const;
 
   const kb::KnowledgeBase& kb_;
   const TextParser& parser_;
@@ -89,6 +104,7 @@ class Editor {
   long long steps_ = 0;  ///< Applied commands so far (seeds the next one).
   enum class LastChange { None, Command, Undo, Redo } last_ = LastChange::None;
   std::vector<EditState> rolled_redo_;  ///< The redo list the last command cleared.
+  /// How many objects of state_ collide, float or leave the room, when known.
 };
 
 /// One JSON object for a step: {"ok":true,"command":...,"messages":[...],"added":[...],...}.
