@@ -85,6 +85,7 @@ const Scene& room(const std::string& which) {
         "table, a television on a tv stand, two armchairs and a floor lamp.",
         1}},
       {"bedroom", {"A bedroom with a bed, a nightstand, a wardrobe and a chair.", 2}},
+      {"coffee", {"There is a coffee table and a sofa.", 1}},
       {"dining",
        {"A dining room with a dining table, four chairs around the dining table and a bowl on "
         "the dining table.",
@@ -325,10 +326,14 @@ TEST(EditCommands, TheArmchairOnTheLeftIsTheLeftmostInTheView) {
   EXPECT_EQ(all(a.after, "armchair").size(), chairs.size() - 1);
 }
 
+// (In the living room the armchairs leave no room for it: that is refused, and here there is room.)
 TEST(EditCommands, ScalingTwiceAsBigKeepsTheTableHeight) {
-  LIVING();
+  REQUIRE_REAL_KB();
+  const Scene& scene = room("coffee");
+  const SceneObject* table = first(scene, "coffee table");
+  ASSERT_NE(table, nullptr);
   Applied a = applyTo(scene, "make the coffee table twice as big");
-  if (!a.ok) GTEST_SKIP() << "refused: " << a.error;  // no room in this room: a refusal is fine
+  ASSERT_TRUE(a.ok) << a.error;
   EXPECT_NEAR(a.after.find(table->id)->size_m.z, table->size_m.z, 1e-6);
   EXPECT_NEAR(a.after.find(table->id)->size_m.x, 2 * table->size_m.x, 1e-6);
 }
