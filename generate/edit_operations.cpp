@@ -139,12 +139,21 @@ kb::Result<Laid> runLayout(const Scene& before, const ScenePlan& plan, Operation
       ++j;
     }
   }
+  // A replacement may keep the id and the model and differ by its tint ("change the rug to a
+  // red rug"): what the plan tints keeps the plan's tint and attributes.
+  std::set<std::string> tinted;
+  for (size_t i = 0; i < plan.objects.size(); ++i) {
+    const PlannedObject& p = plan.objects[i];
+    if (!out.ids[i].empty() && (!p.tint_colour.empty() || !p.tint_material.empty())) tinted.insert(out.ids[i]);
+  }
   for (SceneObject& o : out.scene.objects) {
     if (const SceneObject* old = before.find(o.id); old && old->model_id == o.model_id) {
-      o.attributes = old->attributes;
-      o.tint_colour = old->tint_colour;
-      o.tint_rgb = old->tint_rgb;
-      o.tint_material = old->tint_material;
+      if (!tinted.count(o.id)) {
+        o.attributes = old->attributes;
+        o.tint_colour = old->tint_colour;
+        o.tint_rgb = old->tint_rgb;
+        o.tint_material = old->tint_material;
+      }
       o.label = old->label;
       o.has_front = old->has_front;
     }

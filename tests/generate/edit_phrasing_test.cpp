@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <map>
 #include <regex>
@@ -324,6 +326,25 @@ TEST(EditCommands, TheArmchairOnTheLeftIsTheLeftmostInTheView) {
   ASSERT_TRUE(a.ok) << a.error;
   EXPECT_EQ(a.after.find(leftmost->id), nullptr);
   EXPECT_EQ(all(a.after, "armchair").size(), chairs.size() - 1);
+}
+
+// The replacement keeps the id and the model (the KB has one rug): the tint it says it gives
+// is on the object, not dropped for the old one's.
+TEST(EditCommands, ChangingTheRugToARedRugTintsItWhenNoModelIsRed) {
+  REQUIRE_REAL_KB();
+  Applied added = applyTo(kbtest::generated("A sofa and an armchair.", 1), "add a rug in front of the sofa");
+  ASSERT_TRUE(added.ok) << added.error;
+  ASSERT_EQ(all(added.after, "rug").size(), 1u);
+  Applied a = applyTo(added.after, "change the rug to a red rug");
+  ASSERT_TRUE(a.ok) << a.error;
+  const SceneObject* rug = first(a.after, "rug");
+  ASSERT_NE(rug, nullptr);
+  auto model = kbtest::realKb().kb->model(rug->model_id);
+  ASSERT_TRUE(model.ok() && model->has_value()) << rug->model_id;
+  const std::vector<std::string>& colours = model->value().colours;
+  const bool red_model = std::count(colours.begin(), colours.end(), "red") > 0;
+  EXPECT_TRUE(red_model || rug->tint_colour == "red") << rug->model_id << " tint '" << rug->tint_colour << "'";
+  if (!red_model) EXPECT_GT(rug->tint_rgb[0], rug->tint_rgb[1]);
 }
 
 // (In the living room the armchairs leave no room for it: that is refused, and here there is room.)
