@@ -30,6 +30,22 @@ TEST(Constructions, AParticipleBeforeTheNounIsAModifier) {
             R"j({"objects":["1 chair","1 desk"],"relations":["under(chair, desk)"]})j");
 }
 
+// Issue 15's misleading warnings: English words are never "corrected" into nouns (sleek ->
+// steak, tucked -> bucket, center -> heater), and a sentence that says where an object is gets
+// no note that it does not.
+TEST(Constructions, EnglishWordsGetNoSuggestionsAndPlacedObjectsNoWhereNote) {
+  for (const char* text : {"A sleek desk with a tucked chair in the center of the room.",
+                           "There is a lamp next to the bed.", "Put a plant in the centre of the room."}) {
+    auto parsed = generate_test::parser().parse(text);
+    ASSERT_TRUE(parsed.ok()) << text;
+    EXPECT_TRUE(parsed->unused.empty()) << text << ": '" << parsed->unused.front().word << "'";
+    for (const std::string& note : parsed->notes) {
+      EXPECT_EQ(note.find("could not tell where"), std::string::npos) << text << ": " << note;
+      for (const char* bad : {"steak", "bucket", "heater"}) EXPECT_EQ(note.find(bad), std::string::npos) << note;
+    }
+  }
+}
+
 // (An L-shaped sofa is a corner sofa.)
 TEST(Constructions, ShapeWords) {
   EXPECT_EQ(summary("There is a round table, a rectangular rug, a square mirror and an L-shaped sofa."),
