@@ -1091,6 +1091,9 @@ kb::Status scaleOp(const Operation& op, OperationContext& ctx, EditState& state,
     auto laid = runLayout(scaled, plan, ctx);
     if (!laid) return laid.error();
     for (size_t k = 0; k < plan.objects.size(); ++k) {
+      if (laid->ids[k].empty() && plan.objects[k].id == id)
+        return kb::fail("there is no room for " + id + " at that size, where it is or elsewhere on its support (try a "
+                        "smaller factor, or move or remove what is around it)");
       if (laid->ids[k].empty())
         return kb::fail("scaling " + id + " leaves no room for " + plan.objects[k].id);
     }
