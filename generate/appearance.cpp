@@ -93,7 +93,7 @@ std::optional<std::array<double, 3>> materialRgb(const std::string& word) {
 
 bool functionalHeight(const std::string& category, const kb::Taxonomy& taxonomy) {
   for (const char* group : {"table", "counter", "seating", "bed", "kitchen appliance", "washing machine",
-                            "bathroom fixture", "tv stand", "nightstand", "dresser", "sideboard"}) {
+                            "bathroom fixture", "tv stand", "nightstand", "dresser", "sideboard", "rug", "mat"}) {
     if (taxonomy.contains(group) && taxonomy.isA(category, group)) return true;
   }
   return false;

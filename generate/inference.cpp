@@ -49,12 +49,16 @@ bool isA(const kb::KnowledgeBase& kb, const std::string& category, const char* g
   return kb.taxonomy().contains(group) && kb.taxonomy().isA(category, group);
 }
 
-/// Rugs lie on the floor and fireplaces stand on it, whatever the priors' noise says.
 /// Furniture people sit, sleep or eat at is never hung: "a couch on the wall" is against it.
 bool neverHung(const kb::KnowledgeBase& kb, const std::string& category) {
   return isA(kb, category, "seating") || isA(kb, category, "bed") || isA(kb, category, "table");
 }
 
+/// A room region ("in the corner") puts on the floor what stands there in at least this share
+/// of the corpora's observations.
+constexpr double kRegionFloorShare = 0.2;
+
+/// Rugs lie on the floor and fireplaces stand on it, whatever the priors' noise says.
 bool floorOnly(const kb::KnowledgeBase& kb, const std::string& category) {
   return isA(kb, category, "rug") || isA(kb, category, "fireplace") || isA(kb, category, "door");
 }
@@ -254,6 +258,13 @@ class Inferrer {
       }
     }
     if (parents.items.empty()) {
+      o.support = PlannedSupport::Floor;
+      return;
+    }
+    // "A plant in the corner", "a rug in the middle of the room": a place on the room's floor,
+    // for what the corpora see standing there (over all scene types: plants stand on dining
+    // tables in dining rooms, and in its corners).
+    if ((o.region == "corner" || o.region == "center") && overallShare(o.category, "floor") >= kRegionFloorShare) {
       o.support = PlannedSupport::Floor;
       return;
     }

@@ -347,6 +347,36 @@ TEST(EditCommands, ChangingTheRugToARedRugTintsItWhenNoModelIsRed) {
   if (!red_model) EXPECT_GT(rug->tint_rgb[0], rug->tint_rgb[1]);
 }
 
+// "In the corner" is a place on the room's floor, even for what often stands on tables.
+TEST(EditCommands, APlantAddedInTheCornerStandsOnTheFloorInACorner) {
+  REQUIRE_REAL_KB();
+  Applied a = applyTo(room("dining"), "add a plant in the corner");
+  ASSERT_TRUE(a.ok) << a.error;
+  std::vector<const SceneObject*> plants = all(a.after, "plant");
+  ASSERT_EQ(plants.size(), all(a.before, "plant").size() + 1);
+  const SceneObject* plant = plants.back();
+  EXPECT_EQ(plant->support_parent, "floor");
+  double nearest = 1e9;
+  for (const kb::Vec2& corner : a.after.room.polygon)
+    for (const kb::Vec2& f : plant->box().footprint()) nearest = std::min(nearest, std::hypot(f.x - corner.x, f.y - corner.y));
+  EXPECT_LT(nearest, 0.6);
+}
+
+// A smaller rug is no thinner.
+TEST(EditCommands, ASmallerRugKeepsItsThickness) {
+  REQUIRE_REAL_KB();
+  Applied added = applyTo(kbtest::generated("A sofa and an armchair.", 1), "add a rug in front of the sofa");
+  ASSERT_TRUE(added.ok) << added.error;
+  const SceneObject* rug = first(added.after, "rug");
+  ASSERT_NE(rug, nullptr);
+  Applied a = applyTo(added.after, "make the rug smaller");
+  ASSERT_TRUE(a.ok) << a.error;
+  const SceneObject* now = a.after.find(rug->id);
+  ASSERT_NE(now, nullptr);
+  EXPECT_LT(now->size_m.x, rug->size_m.x * 0.9);
+  EXPECT_NEAR(now->size_m.z, rug->size_m.z, 1e-6);
+}
+
 // (In the living room the armchairs leave no room for it: that is refused, and here there is room.)
 TEST(EditCommands, ScalingTwiceAsBigKeepsTheTableHeight) {
   REQUIRE_REAL_KB();

@@ -30,7 +30,8 @@ std::string colourWordOf(const std::array<double, 3>& rgb);
 std::optional<std::array<double, 3>> materialRgb(const std::string& word);
 
 /// True for categories whose height serves a use and is kept when their size changes:
-/// tables, desks, counters, seats, beds, kitchen and bathroom fixtures of standard height.
+/// tables, desks, counters, seats, beds, kitchen and bathroom fixtures of standard height, and
+/// the thickness of rugs and mats (a bigger rug is no thicker).
 bool functionalHeight(const std::string& category, const kb::Taxonomy& taxonomy);
 
 }  // namespace generate
