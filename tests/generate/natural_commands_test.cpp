@@ -28,6 +28,7 @@
 #include "generate/text_parser.h"
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
+#include "generate/real_kb.h"
 
 namespace {
 
@@ -36,39 +37,16 @@ using generate::Scene;
 using generate::SceneObject;
 using nlohmann::json;
 
-struct NaturalKb {
-  std::unique_ptr<kb::KnowledgeBase> kb;
-  std::unique_ptr<generate::Lexicon> lexicon;
-  std::unique_ptr<generate::TextParser> parser;
-  std::string why_not;
-};
+using NaturalKb = kbtest::RealKb;
 
+/// The KB from the three real corpora ($SCENESEER_REAL_KB or real.kb beside the default KB).
 NaturalKb& naturalKb() {
   static NaturalKb* shared = [] {
-    auto* r = new NaturalKb;
     const char* env = std::getenv("SCENESEER_REAL_KB");
     const std::string path =
-        env && *env ? std::string(env)
-                    : (fs::path(kb::defaultKbPath()).parent_path() / "real.kb").string();
-    if (!fs::exists(path)) {
-      r->why_not = "needs " + path + " (scripts/test.sh builds it from ../shared/corpora)";
-      return r;
-    }
-    auto opened = kb::KnowledgeBase::open(path);
-    if (!opened) {
-      r->why_not = opened.error().message;
-      return r;
-    }
-    r->kb = std::move(opened).value();
-    auto lexicon =
-        generate::makeStandardLexicon(r->kb->taxonomy(), generate::defaultLexiconPaths());
-    if (!lexicon) {
-      r->why_not = lexicon.error().message;
-      r->kb.reset();
-      return r;
-    }
-    r->lexicon = std::move(lexicon).value();
-    r->parser = std::make_unique<generate::TextParser>(*r->lexicon);
+        env && *env ? std::string(env) : (fs::path(kb::defaultKbPath()).parent_path() / "real.kb").string();
+    NaturalKb* r = kbtest::openRealKb(path);
+    if (!r->kb && !fs::exists(path)) r->why_not = "needs " + path + " (scripts/test.sh builds it from ../shared/corpora)";
     return r;
   }();
   return *shared;

@@ -18,33 +18,38 @@ std::string realKbPath() {
   return env && *env ? env : kb::defaultKbPath();
 }
 
+RealKb* openRealKb(const std::string& path) {
+  auto* r = new RealKb;
+  if (!fs::exists(path)) {
+    r->why_not = "no KB at " + path;
+    return r;
+  }
+  auto opened = kb::KnowledgeBase::open(path);
+  if (!opened) {
+    r->why_not = opened.error().message;
+    return r;
+  }
+  r->kb = std::move(opened).value();
+  auto lexicon = generate::makeStandardLexicon(r->kb->taxonomy(), generate::defaultLexiconPaths());
+  if (!lexicon) {
+    r->why_not = lexicon.error().message;
+    r->kb.reset();
+    return r;
+  }
+  r->lexicon = std::move(lexicon).value();
+  r->parser = std::make_unique<generate::TextParser>(*r->lexicon);
+  return r;
+}
+
 RealKb& realKb() {
   static RealKb* shared = [] {
-    auto* r = new RealKb;
     if (!fs::exists("/usr/share/sweethome3d/furniture")) {
+      auto* r = new RealKb;
       r->why_not = "/usr/share/sweethome3d/furniture is absent";
       return r;
     }
-    const std::string path = realKbPath();
-    if (!fs::exists(path)) {
-      r->why_not = "no KB at " + path + " (set SCENESEER_EDIT_KB)";
-      return r;
-    }
-    auto opened = kb::KnowledgeBase::open(path);
-    if (!opened) {
-      r->why_not = opened.error().message;
-      return r;
-    }
-    r->kb = std::move(opened).value();
-    auto lexicon =
-        generate::makeStandardLexicon(r->kb->taxonomy(), generate::defaultLexiconPaths());
-    if (!lexicon) {
-      r->why_not = lexicon.error().message;
-      r->kb.reset();
-      return r;
-    }
-    r->lexicon = std::move(lexicon).value();
-    r->parser = std::make_unique<generate::TextParser>(*r->lexicon);
+    RealKb* r = openRealKb(realKbPath());
+    if (!r->kb && r->why_not.rfind("no KB at ", 0) == 0) r->why_not += " (set SCENESEER_EDIT_KB)";
     return r;
   }();
   return *shared;

@@ -22,6 +22,8 @@ struct RealKb {
 
 /// $SCENESEER_EDIT_KB, else the default KB path.
 std::string realKbPath();
+/// A KB at `path` with its lexicon and parser, or why_not saying why there is none.
+RealKb* openRealKb(const std::string& path);
 /// The shared real KB (never written).
 RealKb& realKb();
 /// A scene generated from `text` over the real KB (the test fails when it cannot be).
