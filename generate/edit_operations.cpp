@@ -555,6 +555,26 @@ std::vector<std::string> unmetAttributes(const ObjectSpec& asked, const PlannedO
   return out;
 }
 
+bool validPlace(const Scene& scene, const SceneGeometry& g, const std::string& id,
+                const kb::OrientedBox& box);
+
+/// The box nearest to `box` (itself, then rings of 5 cm out to `reach_m`, same orientation) where
+/// object `id`'s replacement stands free on `id`'s support; nullopt when there is none.
+std::optional<kb::OrientedBox> nearestFreeShift(const Scene& scene, const SceneGeometry& g,
+                                                const std::string& id, const kb::OrientedBox& box,
+                                                double reach_m = 0.4) {
+  if (validPlace(scene, g, id, box)) return box;
+  for (double r = 0.05; r <= reach_m + 1e-9; r += 0.05) {
+    for (int k = 0; k < 16; ++k) {
+      kb::OrientedBox moved = box;
+      moved.bottom_centre.x += r * std::cos(k * 3.14159265358979323846 / 8);
+      moved.bottom_centre.y += r * std::sin(k * 3.14159265358979323846 / 8);
+      if (validPlace(scene, g, id, moved)) return moved;
+    }
+  }
+  return std::nullopt;
+}
+
 kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& state, EditStep& step,
                      const SceneGeometry& g) {
   if (!op.replacement)
@@ -610,8 +630,16 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
         }
       }
     }
+    double shifted_m = 0;
     if (!insideRoom(*o.fixed, state.scene.room)) {
       o.fixed.reset();
+    } else if (auto free = nearestFreeShift(state.scene, g, old_id, *o.fixed)) {
+      // Phase: a new object that would touch a neighbour moves aside by the least distance
+      // rather than pushing the neighbour (a wider armchair for a dining chair backs off the
+      // table; the table stays).
+      shifted_m = std::hypot(free->bottom_centre.x - o.fixed->bottom_centre.x,
+                             free->bottom_centre.y - o.fixed->bottom_centre.y);
+      o.fixed = *free;
     } else {
       for (const std::string& c : colliders(state.scene, g, old_id, *o.fixed)) {
         const int k = index.at(c);
@@ -648,6 +676,9 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
     if (!kept.empty()) msg += "; re-placed " + joinIds(kept) + " on it";
     if (!lost.empty()) msg += "; " + joinIds(lost) + " did not fit on it and were removed";
     if (!released.empty()) msg += "; moved " + joinIds(released) + " to make room";
+    if (shifted_m > 0.005)
+      msg += "; shifted it " + std::to_string(static_cast<int>(std::lround(shifted_m * 100))) +
+             " cm to clear its neighbours";
     for (const std::string& u : unmet) msg += "; " + u;
     step.messages.push_back(msg);
     for (std::string& s : state.selection) {

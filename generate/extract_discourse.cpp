@@ -3,6 +3,7 @@
 // find earlier objects here (see docs/parser.md, "Discourse"); indefinite phrases add new
 // ones. Only objects a description names go into the template; command objects stay out.
 #include <algorithm>
+#include <cstdlib>
 #include <set>
 
 #include "extractor.h"
@@ -84,6 +85,7 @@ std::string Extractor::materialise(const NounPhrase& np, bool definite, bool in_
   if (!np.explicit_count && !np.plural && !np.each) spec.count = Count{1, false};
   spec.attributes = np.attributes;
   spec.definite = definite;
+  spec.ordinal = std::atoi(np.ordinal.c_str());
   spec.sentence = sentence_;
   objects_.push_back(spec);
   in_template_.push_back(in_template);

@@ -58,7 +58,8 @@ bool Extractor::apply(const std::string& a, Attach& attach, const Context& conte
   const std::string& special = entry.special;
   ObjectSpec* subject = object(a);
   if (!entry.needs_object) {
-    if (special == "corner" || special == "center" || special == "left" || special == "right") {
+    if (special == "corner" || special == "center" || special == "left" || special == "right" ||
+        special == "back" || special == "front") {
       if (subject) subject->region = special;
       if (special == "corner") addConstraint(out, Relation::AgainstWall, a, "");
       return special == "corner";

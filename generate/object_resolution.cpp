@@ -125,11 +125,17 @@ std::optional<std::pair<int, std::string>> byStatedRule(const ObjectSpec& spec,
   } else {
     return std::nullopt;
   }
-  int best = candidates.front();
-  for (int i : candidates) {
-    if (key(c.scene.objects[i]) > key(c.scene.objects[best])) best = i;
-  }
-  return std::make_pair(best, how);
+  // "the second chair from the left": the second furthest that way.
+  std::vector<int> ranked = candidates;
+  std::stable_sort(ranked.begin(), ranked.end(), [&](int a, int b) {
+    return key(c.scene.objects[a]) > key(c.scene.objects[b]);
+  });
+  const size_t rank = spec.ordinal > 1 && !how.empty() && how.find("furthest") != std::string::npos
+                          ? static_cast<size_t>(spec.ordinal - 1)
+                          : 0;
+  if (rank >= ranked.size()) return std::nullopt;
+  if (rank > 0) how = ", number " + std::to_string(rank + 1) + how.substr(1);
+  return std::make_pair(ranked[rank], how);
 }
 
 }  // namespace

@@ -328,6 +328,63 @@ TEST(EditCommands, TheArmchairOnTheLeftIsTheLeftmostInTheView) {
   EXPECT_EQ(all(a.after, "armchair").size(), chairs.size() - 1);
 }
 
+double alongRight(const Scene& s, const SceneObject& o) {
+  const generate::ViewAxes v = generate::viewAxes(*s.camera);
+  return o.position_m.x * v.right.x + o.position_m.y * v.right.y;
+}
+
+TEST(EditCommands, TheSecondChairFromTheLeftIsTheSecondLeftmostInTheView) {
+  REQUIRE_REAL_KB();
+  const Scene& scene = room("dining");
+  auto chairs = all(scene, "chair");
+  ASSERT_GE(chairs.size(), 3u);
+  std::sort(chairs.begin(), chairs.end(), [&](auto* a, auto* b) {
+    return alongRight(scene, *a) < alongRight(scene, *b);
+  });
+  Applied a = applyTo(scene, "remove the second chair from the left");
+  ASSERT_TRUE(a.ok) << a.error;
+  EXPECT_EQ(a.after.find(chairs[1]->id), nullptr);
+  EXPECT_NE(a.after.find(chairs[0]->id), nullptr);
+  EXPECT_EQ(all(a.after, "chair").size(), chairs.size() - 1);
+}
+
+TEST(EditCommands, APlantAddedAtTheBackStandsBeyondTheRoomsMiddleInTheView) {
+  LIVING();
+  Applied a = applyTo(scene, "add a plant at the back");
+  ASSERT_TRUE(a.ok) << a.error;
+  ASSERT_EQ(all(a.after, "plant").size(), all(scene, "plant").size() + 1);
+  const SceneObject* plant = nullptr;
+  for (auto* p : all(a.after, "plant"))
+    if (!scene.find(p->id)) plant = p;
+  ASSERT_NE(plant, nullptr);
+  const generate::ViewAxes v = generate::viewAxes(*scene.camera);
+  double cx = 0, cy = 0;
+  for (const kb::Vec2& p : scene.room.polygon) cx += p.x, cy += p.y;
+  cx /= scene.room.polygon.size();
+  cy /= scene.room.polygon.size();
+  EXPECT_GT((plant->position_m.x - cx) * v.forward.x + (plant->position_m.y - cy) * v.forward.y, 0)
+      << a.messages.front();
+  expectNothingElseMoved(a, {});
+}
+
+// A wider armchair for a dining chair backs off the table by the least distance: the table
+// and the other chairs stay where they were.
+TEST(EditCommands, AReplacementThatWouldTouchANeighbourMovesAsideInstead) {
+  REQUIRE_REAL_KB();
+  const Scene& scene = room("dining");
+  Applied a = applyTo(scene, "replace a chair with an armchair");
+  ASSERT_TRUE(a.ok) << a.error;
+  EXPECT_EQ(all(a.after, "armchair").size(), all(scene, "armchair").size() + 1);
+  std::vector<std::string> chairs;
+  for (auto* c : all(scene, "chair")) chairs.push_back(c->id);
+  expectNothingElseMoved(a, chairs);
+  for (auto* c : all(scene, "chair")) {
+    if (a.after.find(c->id)) {
+      EXPECT_LT(shift(*a.after.find(c->id), *c), 1e-6) << c->id << " moved";
+    }
+  }
+}
+
 // The replacement keeps the id and the model (the KB has one rug): the tint it says it gives
 // is on the object, not dropped for the old one's.
 TEST(EditCommands, ChangingTheRugToARedRugTintsItWhenNoModelIsRed) {

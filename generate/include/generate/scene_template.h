@@ -71,7 +71,10 @@ struct ObjectSpec {
   Count count;
   Attributes attributes;
   bool definite = false;  ///< First mentioned with "the"/"this"/a pronoun: may exist already.
-  std::string region;     ///< Room-relative place when said: "corner", "center", or empty.
+  std::string region;     ///< Room-relative place when said: "corner", "center", "left"..., or empty.
+  /// Rank among alike objects by the region's side, from 1: 2 in "the second chair from the
+  /// left". 0 when not said.
+  int ordinal = 0;
   std::string contents;   ///< What it holds when that is not an object: "wine" in "a bottle of wine".
   /// Distributive quantity: the id of the object each of whose instances has its share of this
   /// one ("two desks, each with a monitor": the monitors' each_of is the desks). `count` is the
