@@ -189,6 +189,7 @@ int collisionCount(const Scene& scene, const kb::KnowledgeBase& kb) {
   context.scene = &scene;
   context.kb = &kb;
   context.walkable = false;
+  context.posed_meshes = true;
   Plausibility p = plausibility(*g, context);
   return p.collision.met + p.unsupported.met + p.out_of_room.met;
 }

@@ -53,6 +53,7 @@ kb::Result<SceneVerdict> judge(const Scene& scene, const kb::KnowledgeBase& kb, 
   context.kb = &kb;
   context.walkable = false;
   context.collide_only_with = before ? only : nullptr;
+  context.posed_meshes = true;
   Plausibility p = plausibility(*g, context);
   SceneVerdict v;
   for (const Penetration& x : p.penetrations) v.colliding_pairs.push_back({x.a, x.b});

@@ -79,7 +79,26 @@ IgnoredLayer contactLayer(const BoxObject& child, const BoxObject& parent) {
 
 void collisions(const SceneGeometry& g, const PlausibilityContext& ctx, Plausibility& p) {
   const size_t n = g.objects.size();
-  MeshCollider collider(placedMeshes(g, ctx));
+  const std::vector<RayInstance> meshes = placedMeshes(g, ctx);
+  std::optional<MeshCollider> collider;
+  std::optional<PosedMeshCollider> posed;
+  std::vector<size_t> shape(n);
+  if (ctx.posed_meshes) {
+    posed.emplace();
+    for (size_t i = 0; i < n; ++i) shape[i] = posed->addShape(meshes[i]);
+  } else {
+    collider.emplace(meshes);
+  }
+  // With posed meshes, a pair they find free is free; one they find touching is measured again
+  // by MeshCollider, whose answer stands (their cached cells can misjudge an open mesh, a rug).
+  auto depthOf = [&](size_t i, size_t j, std::optional<IgnoredLayer> layer) {
+    if (posed) {
+      const MeshPose pi{meshes[i].position, meshes[i].yaw_rad}, pj{meshes[j].position, meshes[j].yaw_rad};
+      if (!posed->penetrates(shape[i], pi, shape[j], pj, Tol::kPenetration, layer)) return 0.0;
+      if (!collider) collider.emplace(meshes);
+    }
+    return collider->penetration(i, j, layer);
+  };
   std::vector<char> colliding(n, 0), overlapping(n, 0);
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = i + 1; j < n; ++j) {
@@ -91,7 +110,7 @@ void collisions(const SceneGeometry& g, const PlausibilityContext& ctx, Plausibi
       std::optional<IgnoredLayer> layer;
       if (a_on_b) layer = contactLayer(a, b);
       if (b_on_a) layer = contactLayer(b, a);
-      const double depth = collider.penetration(i, j, layer);
+      const double depth = depthOf(i, j, layer);
       if (depth <= Tol::kPenetration) continue;
       colliding[i] = colliding[j] = 1;
       p.penetrations.push_back({a.id, b.id, depth});

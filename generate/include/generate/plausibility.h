@@ -75,6 +75,11 @@ struct PlausibilityContext {
   /// When set, collisions are tested only for pairs with at least one of these ids (what an
   /// edit changed); the other pairs are neither tested nor reported.
   const std::set<std::string>* collide_only_with = nullptr;
+  /// Collisions by layout's PosedMeshCollider (each model's shape built once per process, free
+  /// cells cached) instead of MeshCollider's trees built for this scene: the same answer for
+  /// closed meshes, and much faster when one scene is judged again and again (the editor). A
+  /// pair they find touching is measured again by MeshCollider, whose answer stands.
+  bool posed_meshes = false;
 };
 
 /// The rates of metrics.md over a scene. Errors never: a KB read failure leaves the figures
