@@ -148,6 +148,7 @@ constexpr Rgb kWhite{0.93f, 0.93f, 0.91f};
 constexpr Rgb kCream{0.95f, 0.9f, 0.76f};
 constexpr Rgb kScreen{0.04f, 0.07f, 0.12f};
 constexpr Rgb kDarkWood{0.3f, 0.18f, 0.09f};
+constexpr Rgb kWood{0.62f, 0.43f, 0.25f};
 constexpr Rgb kGold{0.78f, 0.62f, 0.26f};
 constexpr Rgb kMirror{0.82f, 0.86f, 0.88f};
 constexpr Rgb kRed{0.72f, 0.1f, 0.09f};
@@ -424,6 +425,60 @@ ProceduralModel chair(const std::string& colour_name, Rgb colour) {
                      {"Chair", "Seat", "Dining"}, "dining chair", b);
 }
 
+// Four square legs under a top, inset by `inset` from its edges.
+void legs(SolidBuilder& b, double w, double d, double top_z, double leg, double inset, uint32_t mat) {
+  for (double sx : {-1.0, 1.0}) {
+    for (double sy : {-1.0, 1.0}) {
+      const double x = sx * (w / 2 - inset - leg / 2), y = sy * (d / 2 - inset - leg / 2);
+      b.box({x - leg / 2, y - leg / 2, 0}, {x + leg / 2, y + leg / 2, top_z}, mat);
+    }
+  }
+}
+
+// A small square side table: a top on four legs and a shelf between them.
+ProceduralModel sideTable() {
+  SolidBuilder b;
+  uint32_t wood = b.material("wood_side_table", kWood);
+  const double w = 0.5, d = 0.5, h = 0.55;
+  legs(b, w, d, h - 0.03, 0.04, 0.02, wood);
+  b.box({-w / 2, -d / 2, h - 0.03}, {w / 2, d / 2, h}, wood);
+  b.box({-w / 2 + 0.06, -d / 2 + 0.06, 0.15}, {w / 2 - 0.06, d / 2 - 0.06, 0.17}, wood);
+  return finishModel("side-table", "Side table", "Living room", {"Table", "Side", "End table"},
+                     "side table", b);
+}
+
+// A long, low cabinet on short legs: two doors and two drawers on the front (-Y), a top to set
+// things on.
+ProceduralModel sideboard() {
+  SolidBuilder b;
+  uint32_t wood = b.material("wood_sideboard", kDarkWood);
+  uint32_t front = b.material("wood_sideboard_doors", kWood);
+  uint32_t metal = b.material("metal_handles", kGrey);
+  const double w = 1.6, d = 0.45, h = 0.82, foot = 0.1;
+  legs(b, w, d, foot, 0.05, 0.03, wood);
+  b.box({-w / 2, -d / 2, foot}, {w / 2, d / 2, h}, wood);
+  for (int k = 0; k < 4; ++k) {
+    const double x0 = -w / 2 + 0.02 + k * (w - 0.04) / 4, x1 = x0 + (w - 0.04) / 4 - 0.01;
+    b.box({x0, -d / 2 - 0.01, foot + 0.03}, {x1, -d / 2, h - 0.03}, front);
+    const double hx = k < 2 ? x1 - 0.05 : x0 + 0.04;
+    b.box({hx, -d / 2 - 0.03, h - 0.25}, {hx + 0.015, -d / 2 - 0.01, h - 0.12}, metal);
+  }
+  return finishModel("sideboard", "Sideboard", "Dining room", {"Cabinet", "Buffet", "Storage"},
+                     "sideboard", b);
+}
+
+// A slim hall table: a narrow top on four tall legs with a low shelf.
+ProceduralModel consoleTable() {
+  SolidBuilder b;
+  uint32_t wood = b.material("wood_console", kWood);
+  const double w = 1.2, d = 0.35, h = 0.78;
+  legs(b, w, d, h - 0.03, 0.04, 0.02, wood);
+  b.box({-w / 2, -d / 2, h - 0.03}, {w / 2, d / 2, h}, wood);
+  b.box({-w / 2 + 0.06, -d / 2 + 0.06, 0.18}, {w / 2 - 0.06, d / 2 - 0.06, 0.2}, wood);
+  return finishModel("console-table", "Console table", "Living room", {"Table", "Hall", "Console"},
+                     "console table", b);
+}
+
 }  // namespace
 
 std::vector<ProceduralModel> proceduralModels() {
@@ -450,6 +505,9 @@ std::vector<ProceduralModel> proceduralModels() {
   models.push_back(floorLamp());
   models.push_back(tableLamp("red", kRed));
   models.push_back(chair("red", kRed));
+  models.push_back(sideTable());
+  models.push_back(sideboard());
+  models.push_back(consoleTable());
   return models;
 }
 

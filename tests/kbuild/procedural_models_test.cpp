@@ -140,6 +140,9 @@ TEST(ProceduralModels, HaveBelievableSizes) {
            {"proc:floor-lamp", 0.25, 0.6, 0.25, 0.6, 1.4, 1.9},
            {"proc:table-lamp-red", 0.15, 0.4, 0.15, 0.4, 0.3, 0.7},
            {"proc:chair-red", 0.38, 0.55, 0.4, 0.6, 0.8, 1.05},
+           {"proc:side-table", 0.35, 0.7, 0.35, 0.7, 0.45, 0.7},
+           {"proc:sideboard", 1.2, 2.2, 0.35, 0.6, 0.7, 1.0},
+           {"proc:console-table", 0.8, 1.6, 0.25, 0.45, 0.7, 0.9},
        }) {
     const ProceduralModel* m = byId(r.id);
     ASSERT_NE(m, nullptr) << r.id;
