@@ -122,8 +122,10 @@ std::vector<std::string> splitCommands(const std::string& line) {
       flush();
       continue;
     }
-    current += (current.empty() ? "" : " ") + bare;
-    if (comma && (next_verb || next_and_verb)) flush();
+    // A comma that does not part two commands stays ("add two nightstands, one on each side").
+    const bool parts = comma && (next_verb || next_and_verb);
+    current += (current.empty() ? "" : " ") + (parts ? bare : word);
+    if (parts) flush();
   }
   flush();
   // "look at the chairs and remove the left one": "one" is the last noun of the part before.

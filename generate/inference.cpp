@@ -484,6 +484,13 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
     plan.scene_type_inferred = true;
   }
 
+  // "a nightstand on each side of the bed": left_of and right_of of one group to one object
+  // are shared out, the first instance left, the next right, and so on, each next to it.
+  std::set<std::pair<std::string, std::string>> left, both_sides;
+  for (const Constraint& c : scene_template.constraints)
+    if (c.relation == Relation::LeftOf) left.insert({c.a, c.b});
+  for (const Constraint& c : scene_template.constraints)
+    if (c.relation == Relation::RightOf && left.count({c.a, c.b})) both_sides.insert({c.a, c.b});
   // Phase: stated constraints. Support relations set parents; the rest become constraints.
   for (const Constraint& c : scene_template.constraints) {
     auto a = instances.find(c.a);
@@ -541,8 +548,14 @@ kb::Result<ScenePlan> inferPlan(const SceneTemplate& scene_template, const kb::K
         plan.objects[i].support_stated = true;
       }
     }
-    for (size_t k = 0; k < a->second.size(); ++k)
+    const bool shared_out = a->second.size() > 1 && both_sides.count({c.a, c.b}) &&
+                            (c.relation == Relation::LeftOf || c.relation == Relation::RightOf);
+    for (size_t k = 0; k < a->second.size(); ++k) {
+      if (shared_out && (k % 2 == 0) != (c.relation == Relation::LeftOf)) continue;
       plan.constraints.push_back({c.relation, a->second[k], partner(k), true, {}});
+      // A side of a thing is beside it, not anywhere on that half of the room.
+      if (shared_out) plan.constraints.push_back({Relation::NextTo, a->second[k], partner(k), true, {}});
+    }
   }
 
   // Phase: what usually comes between a stated child and parent ("a table with a cake": the

@@ -338,7 +338,8 @@ std::vector<int> Layout::rootOrder() const {
     // Where tall furniture leaves the wall free, unless something is placed by it ("a desk next
     // to the window"): then it goes first, with the furniture that refers to it.
     else if (role == FurnitureRole::Window) u.rank = u.referenced ? 1 : 2;
-    else if (o.support == PlannedSupport::Wall) u.rank = 3;
+    // So does a hung object others are placed by ("speakers on each side of the tv" on a wall).
+    else if (o.support == PlannedSupport::Wall) u.rank = u.referenced ? 1 : 3;
     else if (o.support == PlannedSupport::Ceiling) u.rank = 4;
     else u.rank = 1;
     // Floor coverings lie under things: after the floor furniture they go under.

@@ -35,6 +35,10 @@ TEST(EditPhrasing, SplitsALineAtEachCommandVerbButNotInsideAPlace) {
             (std::vector<std::string>{"remove the dresser", "move the chair closer to the bed"}));
   EXPECT_EQ(generate::splitCommands("look at the chairs and remove the left one"),
             (std::vector<std::string>{"look at the chairs", "remove the left chair"}));
+  EXPECT_EQ(generate::splitCommands("add two nightstands, one on each side of the bed"),
+            (std::vector<std::string>{"add two nightstands, one on each side of the bed"}));
+  EXPECT_EQ(generate::splitCommands("add a lamp, move the chair"),
+            (std::vector<std::string>{"add a lamp", "move the chair"}));
 }
 
 TEST(EditPhrasing, RewritesAmountsGroupsAndPlacesToTheCommandLanguage) {

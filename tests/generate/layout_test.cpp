@@ -12,6 +12,8 @@
 #include <random>
 
 #include "generate/functional_checks.h"
+#include "generate/inference.h"
+#include "generate/model_selection.h"
 #include "generate/layout.h"
 #include "generate/mesh_collision.h"
 #include "generate/model_fixture.h"
@@ -336,6 +338,42 @@ TEST(Layout, NightstandsStandAtTheHeadOfABedWhoseHeadIsAgainstAWall) {
     const Plausibility p = judged(s);
     EXPECT_EQ(p.collision.met, 0) << findings(p);
     EXPECT_GE(p.navigability, 0.95) << findings(p);
+  }
+}
+
+// "A bed with a nightstand on each side": the group's left_of and right_of are shared out, one
+// nightstand each, and both hold in the view (they were both asked of each nightstand, so one
+// side stayed empty).
+TEST(Layout, ANightstandOnEachSideStandsOneLeftAndOneRightOfTheBed) {
+  SceneTemplate t;
+  t.scene_type = "bedroom";
+  ObjectSpec bed, stands;
+  bed.id = "o1", bed.category = "bed", bed.count = Count{1, false};
+  stands.id = "o2", stands.category = "nightstand", stands.count = Count{2, false};
+  t.objects = {bed, stands};
+  t.constraints = {{Relation::LeftOf, "o2", "o1", ""}, {Relation::RightOf, "o2", "o1", ""}};
+  for (long long seed = 1; seed <= 3; ++seed) {
+    std::mt19937_64 rng(static_cast<uint64_t>(seed));
+    auto plan = inferPlan(t, layoutKb().kb(), InferenceOptions{}, rng);
+    ASSERT_TRUE(plan.ok()) << plan.error().message;
+    int left = 0, right = 0;
+    for (const PlannedConstraint& c : plan->constraints) {
+      left += c.relation == Relation::LeftOf;
+      right += c.relation == Relation::RightOf;
+    }
+    EXPECT_EQ(left, 1);
+    EXPECT_EQ(right, 1);
+    ASSERT_TRUE(selectModels(*plan, layoutKb().kb(), ModelSelectionOptions{}, rng).ok());
+    const Scene s = laidOut(*plan, seed);
+    ASSERT_NE(firstOf(s, "bed"), nullptr);
+    const SceneGeometry g = geometryOf(s);
+    std::vector<int> ns;
+    for (const SceneObject& o : s.objects)
+      if (o.category == "nightstand") ns.push_back(g.indexOf(o.id));
+    ASSERT_EQ(ns.size(), 2u);
+    const int b = g.indexOf(firstOf(s, "bed")->id);
+    EXPECT_TRUE(relationHolds(g, "left_of", ns, {b}).value_or(false)) << seed;
+    EXPECT_TRUE(relationHolds(g, "right_of", ns, {b}).value_or(false)) << seed;
   }
 }
 
