@@ -31,6 +31,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(kb)
 add_subdirectory(kbuild)
 add_subdirectory(generate)
+add_subdirectory(tools)
 
 if(SCENESEER_BUILD_TESTS)
   enable_testing()

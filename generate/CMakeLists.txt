@@ -16,7 +16,6 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 set(GENERATE_SCENE_SOURCES
-  scene.cpp
   atomic_file.cpp
   scene_json.cpp
   scene_geometry.cpp

@@ -28,7 +28,7 @@ double footprintShareOutside(const kb::OrientedBox& a, const kb::Polygon2& suppo
       const double x = ((i + 0.5) / kGrid - 0.5) * a.size.x;
       const double y = ((j + 0.5) / kGrid - 0.5) * a.size.y;
       const kb::Vec2 p{a.bottom_centre.x + c * x - s * y, a.bottom_centre.y + s * x + c * y};
-      if (!polygonContains(support, p)) ++outside;
+      if (!kb::contains(support, p)) ++outside;
     }
   }
   return static_cast<double>(outside) / (kGrid * kGrid);

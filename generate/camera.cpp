@@ -107,7 +107,7 @@ kb::Vec2 keepInside(const kb::Polygon2& polygon, kb::Vec2 p, kb::Vec2 towards, d
   for (int step = 0; step <= 20; ++step) {
     const double t = step / 20.0;
     const kb::Vec2 q{p.x + (towards.x - p.x) * t, p.y + (towards.y - p.y) * t};
-    if (polygonContains(polygon, q) && polygonBoundaryDistance(polygon, q) >= inset) return q;
+    if (kb::contains(polygon, q) && kb::boundaryDistance(polygon, q) >= inset) return q;
   }
   return towards;
 }

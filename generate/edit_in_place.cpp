@@ -305,7 +305,7 @@ kb::Status moveToSurfaceCentre(EditState& state, const kb::KnowledgeBase& kb, co
   int surface = -1;
   for (size_t s = 0; s < b.surfaces.size(); ++s) {
     const SupportLevel& level = b.surfaces[s];
-    if (level.interior || level.polygon.size() < 3 || !polygonContains(level.polygon, {c.x, c.y}))
+    if (level.interior || level.polygon.size() < 3 || !kb::contains(level.polygon, {c.x, c.y}))
       continue;
     if (surface < 0 || level.z_m > z) {
       z = level.z_m;

@@ -296,7 +296,7 @@ constexpr double kFloorLayerThickness_m = 0.03;
 
 bool insideRoom(const kb::OrientedBox& box, const Room& room) {
   for (const kb::Vec2& p : box.footprint()) {
-    if (!polygonContains(room.polygon, p) && polygonBoundaryDistance(room.polygon, p) > 0.01)
+    if (!kb::contains(room.polygon, p) && kb::boundaryDistance(room.polygon, p) > 0.01)
       return false;
   }
   return box.top() <= room.height_m + 0.01;
@@ -1251,7 +1251,7 @@ ChosenSupport supportUnder(const Scene& scene, const SceneGeometry& g, const Sce
     for (size_t s = 0; s < levels.size(); ++s) {
       const SupportLevel& level = levels[s];
       if (level.interior && !is_parent) continue;
-      if (level.polygon.size() < 3 || !polygonContains(level.polygon, at)) continue;
+      if (level.polygon.size() < 3 || !kb::contains(level.polygon, at)) continue;
       // The parent's surfaces first (the one it is on before the others), then the highest.
       const int index = b.surfaces.empty() ? -1 : static_cast<int>(s);
       const bool current = is_parent && index == o.support_surface;

@@ -49,7 +49,7 @@ kb::Vec2 Layout::randomFloorPoint() {
   }
   for (int tries = 0; tries < 20; ++tries) {
     const kb::Vec2 p{uniform(min_x, max_x), uniform(min_y, max_y)};
-    if (polygonContains(room_.polygon, p)) return p;
+    if (kb::contains(room_.polygon, p)) return p;
   }
   return {0, 0};
 }
@@ -146,7 +146,7 @@ const Surface* Layout::drawSurface(int i, const std::vector<Surface>& surfaces) 
   }
   std::vector<double> weights;
   for (const Surface& s : surfaces) {
-    const double area = std::max(1e-4, polygonArea(s.world));
+    const double area = std::max(1e-4, kb::signedArea(s.world));
     const bool fits = s.clearance >= size.z && area >= 0.6 * size.x * size.y;
     weights.push_back(fits ? area * (s.interior ? p_interior + 0.05 : 1.0 - p_interior + 0.05) : 0);
   }
@@ -312,7 +312,7 @@ std::optional<Placement> Layout::wallProposal(int i) {
       const kb::Vec2 f = frontDirection(seat);
       // March along the seat's front to the wall it looks at.
       kb::Vec2 p{seat.bottom_centre.x, seat.bottom_centre.y};
-      for (int step = 0; step < 200 && polygonContains(room_.polygon, p); ++step) p = {p.x + f.x * 0.05, p.y + f.y * 0.05};
+      for (int step = 0; step < 200 && kb::contains(room_.polygon, p); ++step) p = {p.x + f.x * 0.05, p.y + f.y * 0.05};
       k = nearestWall(p);
       const Wall& w = walls_[static_cast<size_t>(k)];
       u = (p.x - w.a.x) * w.along.x + (p.y - w.a.y) * w.along.y + uniform(-0.15, 0.15);
@@ -562,7 +562,7 @@ std::optional<kb::OrientedBox> Layout::seatingBox(int i, const Zone& z) {
       // Back against the wall across the room, when that is at viewing distance.
       kb::Vec2 p = fc;
       double run = 0;
-      while (run < 8 && polygonContains(room_.polygon, {p.x + f.x * 0.05, p.y + f.y * 0.05})) {
+      while (run < 8 && kb::contains(room_.polygon, {p.x + f.x * 0.05, p.y + f.y * 0.05})) {
         p = {p.x + f.x * 0.05, p.y + f.y * 0.05};
         run += 0.05;
       }

@@ -137,7 +137,7 @@ int Layout::nearestWall(kb::Vec2 p) const {
 
 bool Layout::insideRoom(const kb::OrientedBox& box) const {
   for (const kb::Vec2& c : box.footprint()) {
-    if (!polygonContains(room_.polygon, c) && polygonBoundaryDistance(room_.polygon, c) > 0.005) return false;
+    if (!kb::contains(room_.polygon, c) && kb::boundaryDistance(room_.polygon, c) > 0.005) return false;
   }
   // The footprint's corners inside an L do not keep its edges out of the notch.
   if (room_.polygon.size() > 4) {

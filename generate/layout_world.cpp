@@ -256,7 +256,7 @@ void FloorGrid::build(const kb::Polygon2& room, double cell_m, double walker_rad
   for (int j = 0; j < ny_; ++j) {
     for (int i = 0; i < nx_; ++i) {
       const kb::Vec2 c{cx(i), cy(j)};
-      room_[at(i, j)] = room.size() >= 3 && polygonContains(room, c) && polygonBoundaryDistance(room, c) >= radius_;
+      room_[at(i, j)] = room.size() >= 3 && kb::contains(room, c) && kb::boundaryDistance(room, c) >= radius_;
     }
   }
 }

@@ -132,7 +132,7 @@ bool leavesRoom(const SceneGeometry& g, const BoxObject& a) {
   }
   if (g.room.size() < 3) return false;
   for (const kb::Vec2& corner : a.box.footprint()) {
-    if (!polygonContains(g.room, corner) && polygonBoundaryDistance(g.room, corner) > Tol::kRoomSlack) {
+    if (!kb::contains(g.room, corner) && kb::boundaryDistance(g.room, corner) > Tol::kRoomSlack) {
       return true;
     }
   }

@@ -1,4 +1,4 @@
-// SceneGeometry from a Scene and polygon helpers. Models are read from the KB once per distinct
+// SceneGeometry from a Scene, and polygon triangulation. Models are read from the KB once per distinct
 // id; surface outlines are scaled per axis in the model frame before being rotated into the
 // world, because size_m may stretch a model unevenly.
 #include "generate/scene_geometry.h"
@@ -85,38 +85,6 @@ kb::Result<SceneGeometry> sceneGeometry(const Scene& scene, const kb::KnowledgeB
   }
   for (BoxObject& b : g.objects) b.parent_index = g.indexOf(b.support_parent);
   return g;
-}
-
-double polygonArea(const kb::Polygon2& p) {
-  double a = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const kb::Vec2 u = p[i], v = p[(i + 1) % p.size()];
-    a += u.x * v.y - v.x * u.y;
-  }
-  return a / 2;
-}
-
-bool polygonContains(const kb::Polygon2& p, kb::Vec2 q) {
-  bool inside = false;
-  for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
-    if ((p[i].y > q.y) != (p[j].y > q.y) &&
-        q.x < (p[j].x - p[i].x) * (q.y - p[i].y) / (p[j].y - p[i].y) + p[i].x) {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
-double polygonBoundaryDistance(const kb::Polygon2& p, kb::Vec2 q) {
-  double best = 1e300;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const kb::Vec2 a = p[i], b = p[(i + 1) % p.size()];
-    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-    double t = len2 > 0 ? ((q.x - a.x) * dx + (q.y - a.y) * dy) / len2 : 0;
-    t = std::clamp(t, 0.0, 1.0);
-    best = std::min(best, std::hypot(a.x + t * dx - q.x, a.y + t * dy - q.y));
-  }
-  return best;
 }
 
 std::vector<int> triangulatePolygon(const kb::Polygon2& polygon) {

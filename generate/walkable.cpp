@@ -63,8 +63,8 @@ Grid rasteriseRoom(const SceneGeometry& g, const WalkableOptions& opt) {
   for (int j = 0; j < grid.ny; ++j) {
     for (int i = 0; i < grid.nx; ++i) {
       const kb::Vec2 c{grid.cx(i), grid.cy(j)};
-      grid.room[grid.at(i, j)] = polygonContains(g.room, c) &&
-                                 polygonBoundaryDistance(g.room, c) >= opt.walker_radius_m;
+      grid.room[grid.at(i, j)] = kb::contains(g.room, c) &&
+                                 kb::boundaryDistance(g.room, c) >= opt.walker_radius_m;
     }
   }
   return grid;

@@ -11,6 +11,9 @@ add_library(kb
   model_record.cpp
   json_lists.cpp
   oriented_box.cpp
+  polygon.cpp
+  scene.cpp
+  scene_json.cpp
   taxonomy_file.cpp
   sqlite_db.cpp
   knowledge_base.cpp

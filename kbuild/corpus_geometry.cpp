@@ -1,5 +1,5 @@
-// Floor-plane geometry for the corpus readers: shoelace area, crossing-number point in
-// polygon, oriented footprints and segment distances, in plain doubles.
+// Floor-plane geometry for the corpus readers: oriented footprints and segment distances, in
+// plain doubles.
 //
 // Inputs are small (room polygons of a few dozen vertices, scenes of at most a few hundred
 // objects), so every routine is the direct O(n) formula with no acceleration structure.
@@ -7,14 +7,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+
+#include "kb/polygon.h"
 
 namespace kbuild {
 
 namespace {
 
 kb::Vec2 minus(kb::Vec2 a, kb::Vec2 b) { return {a.x - b.x, a.y - b.y}; }
-double dot2(kb::Vec2 a, kb::Vec2 b) { return a.x * b.x + a.y * b.y; }
 double cross2(kb::Vec2 a, kb::Vec2 b) { return a.x * b.y - a.y * b.x; }
 
 /// Sign of the turn a -> b -> c: >0 counter-clockwise.
@@ -28,55 +28,12 @@ bool segmentsCross(const Segment2& s, const Segment2& t) {
 
 }  // namespace
 
-double shoelaceArea(const kb::Polygon2& polygon) {
-  if (polygon.size() < 3) return 0;
-  double twice = 0;
-  for (size_t i = 0; i < polygon.size(); ++i) {
-    const kb::Vec2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
-    twice += a.x * b.y - b.x * a.y;
-  }
-  return twice / 2;
-}
-
-void orientCounterClockwise(kb::Polygon2& polygon) {
-  if (shoelaceArea(polygon) < 0) std::reverse(polygon.begin(), polygon.end());
-}
-
-double pointSegmentDistance(kb::Vec2 p, const Segment2& s) {
-  const kb::Vec2 d = minus(s.b, s.a);
-  const double len2 = dot2(d, d);
-  double t = len2 > 0 ? dot2(minus(p, s.a), d) / len2 : 0;
-  t = std::clamp(t, 0.0, 1.0);
-  const kb::Vec2 q{s.a.x + t * d.x, s.a.y + t * d.y};
-  return std::hypot(p.x - q.x, p.y - q.y);
-}
+double pointSegmentDistance(kb::Vec2 p, const Segment2& s) { return kb::pointSegmentDistance(p, s.a, s.b); }
 
 double segmentDistance(const Segment2& s, const Segment2& t) {
   if (segmentsCross(s, t)) return 0;
   return std::min({pointSegmentDistance(s.a, t), pointSegmentDistance(s.b, t),
                    pointSegmentDistance(t.a, s), pointSegmentDistance(t.b, s)});
-}
-
-double distanceToPolygonBoundary(const kb::Polygon2& polygon, kb::Vec2 p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < polygon.size(); ++i) {
-    best = std::min(best, pointSegmentDistance(p, {polygon[i], polygon[(i + 1) % polygon.size()]}));
-  }
-  return best;
-}
-
-bool pointInPolygon(const kb::Polygon2& polygon, kb::Vec2 p) {
-  if (polygon.size() < 3) return false;
-  if (distanceToPolygonBoundary(polygon, p) <= 1e-9) return true;
-  bool inside = false;
-  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    const kb::Vec2 a = polygon[i], b = polygon[j];
-    if ((a.y > p.y) != (b.y > p.y)) {
-      const double x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
-      if (p.x < x) inside = !inside;
-    }
-  }
-  return inside;
 }
 
 std::array<kb::Vec2, 4> footprintCorners(const CorpusObject& object) {

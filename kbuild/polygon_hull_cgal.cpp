@@ -1,8 +1,7 @@
-// The CGAL wrapper: convex hull and polygon area, the only file of the project that includes
+// kbuild's CGAL wrapper: the convex hull, the only kbuild file that includes
 // CGAL. Uses the exact-predicates, inexact-constructions kernel: hull orientation tests are
 // exact, coordinates are doubles, and no CGAL type escapes this file.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/convex_hull_2.h>
 
 #include <cmath>
@@ -31,15 +30,5 @@ kb::Polygon2 convexHull(const std::vector<kb::Vec2>& points) {
   for (const Point& p : hull) polygon.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
   return polygon;
 }
-
-double signedPolygonArea(const kb::Polygon2& polygon) {
-  if (polygon.size() < 3) return 0.0;
-  std::vector<Point> points;
-  points.reserve(polygon.size());
-  for (const kb::Vec2& p : polygon) points.emplace_back(p.x, p.y);
-  return CGAL::to_double(CGAL::polygon_area_2(points.begin(), points.end(), Kernel()));
-}
-
-double polygonArea(const kb::Polygon2& polygon) { return std::abs(signedPolygonArea(polygon)); }
 
 }  // namespace kbuild

@@ -9,6 +9,7 @@
 
 #include "kb/model_record.h"
 #include "kb/oriented_box.h"
+#include "kb/polygon.h"
 
 namespace kbuild {
 
@@ -107,13 +108,7 @@ void PriorAccumulator::addScene(const CorpusScene& scene, const SceneOrdinal& at
 // Room size and how much of it the furniture takes.
 void PriorAccumulator::addRoom(const CorpusScene& scene, int type, const SceneOrdinal& at) {
   if (scene.room_polygon.size() < 3) return;
-  double area = 0;
-  for (size_t k = 0; k < scene.room_polygon.size(); ++k) {
-    const kb::Vec2 a = scene.room_polygon[k],
-                   b = scene.room_polygon[(k + 1) % scene.room_polygon.size()];
-    area += a.x * b.y - b.x * a.y;
-  }
-  area = std::abs(area) / 2;
+  const double area = kb::polygonArea(scene.room_polygon);
   if (area < 2 || area > 200) return;
   double footprint = 0;
   int standing = 0;

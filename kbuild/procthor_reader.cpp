@@ -16,6 +16,7 @@
 #include <optional>
 #include <sstream>
 
+#include "kb/polygon.h"
 #include "kbuild/corpus_geometry.h"
 #include "kbuild/scene_type_inference.h"
 #include "kbuild/support_inference.h"
@@ -180,7 +181,7 @@ bool HouseReader::read(const json& house, std::vector<CorpusScene>& out) {
         if (x && z) scene.room_polygon.push_back({*x, *z});
       }
     }
-    orientCounterClockwise(scene.room_polygon);
+    kb::makeCounterClockwise(scene.room_polygon);
     if (scene.room_polygon.size() < 3) {
       issue(room_id, "room without a usable floorPolygon; objects cannot be placed in it", false);
     }
@@ -216,11 +217,11 @@ bool HouseReader::read(const json& house, std::vector<CorpusScene>& out) {
         const kb::Vec2 centre{position->x, position->z};
         double nearest = kRoomSlackM;
         for (size_t r = 0; r < scenes.size(); ++r) {
-          if (pointInPolygon(scenes[r].room_polygon, centre)) {
+          if (kb::contains(scenes[r].room_polygon, centre)) {
             room = static_cast<int>(r);
             break;
           }
-          const double d = distanceToPolygonBoundary(scenes[r].room_polygon, centre);
+          const double d = kb::boundaryDistance(scenes[r].room_polygon, centre);
           if (d <= nearest) {
             nearest = d;
             room = static_cast<int>(r);

@@ -17,6 +17,7 @@
 #include <pugixml.hpp>
 #include <set>
 
+#include "kb/polygon.h"
 #include "kbuild/corpus_geometry.h"
 #include "kbuild/scene_type_inference.h"
 #include "kbuild/support_inference.h"
@@ -138,8 +139,8 @@ void HomeReader::readRoom(const pugi::xml_node& node) {
     }
     room.polygon.push_back({*x * kCm, -*y * kCm});
   }
-  orientCounterClockwise(room.polygon);
-  room.area_m2 = shoelaceArea(room.polygon);
+  kb::makeCounterClockwise(room.polygon);
+  room.area_m2 = kb::signedArea(room.polygon);
   if (room.polygon.size() < 3) {
     issue(room.line, "room '" + room.name + "'",
           "room with fewer than 3 points; nothing can be placed in it", false);
@@ -259,8 +260,8 @@ std::vector<CorpusScene> HomeReader::assemble() {
       const double reach = kOpeningReachM + piece.object.size_m.y / 2;
       for (size_t r = 0; r < rooms_.size(); ++r) {
         if (rooms_[r].level != piece.level || rooms_[r].polygon.size() < 3) continue;
-        if (pointInPolygon(rooms_[r].polygon, centre) ||
-            distanceToPolygonBoundary(rooms_[r].polygon, centre) <= reach) {
+        if (kb::contains(rooms_[r].polygon, centre) ||
+            kb::boundaryDistance(rooms_[r].polygon, centre) <= reach) {
           room_pieces[r].push_back(p);
           placed = true;
         }
@@ -268,7 +269,7 @@ std::vector<CorpusScene> HomeReader::assemble() {
     } else {
       int best = -1;
       for (size_t r = 0; r < rooms_.size(); ++r) {
-        if (rooms_[r].level != piece.level || !pointInPolygon(rooms_[r].polygon, centre)) continue;
+        if (rooms_[r].level != piece.level || !kb::contains(rooms_[r].polygon, centre)) continue;
         if (best < 0 || rooms_[r].area_m2 < rooms_[best].area_m2) best = static_cast<int>(r);
       }
       if (best >= 0) {

@@ -19,6 +19,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "kb/polygon.h"
 #include "kbuild/corpus_geometry.h"
 #include "kbuild/scene_type_inference.h"
 
@@ -504,7 +505,7 @@ kb::Result<CorpusScene> readSsgScene(std::string_view text, const std::string& f
         scene.room_polygon.push_back({c.x * s, c.y * s});
         top_z = std::max(top_z, c.z);
       }
-      orientCounterClockwise(scene.room_polygon);
+      kb::makeCounterClockwise(scene.room_polygon);
       scene.room_height_m = std::max(0.0, (top_z - floor_z) * s);
     } else {
       issue(room.line, modelEntry(room), "room model has no usable bbTopPlane; outline unknown",

@@ -11,6 +11,8 @@ add_executable(kb_tests
   kb/knowledge_base_test.cpp
   kb/model_search_test.cpp
   kb/taxonomy_test.cpp
+  kb/polygon_test.cpp
+  kb/scene_json_test.cpp
   kb/kb_fixture.cpp
 )
 target_include_directories(kb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,9 +13,10 @@
 // (the standard fixes its output; it does not fix the distributions), so the same program
 // writes the same files everywhere.
 //
-// Build and run (a development tool, not part of the library):
-//   g++ -std=c++20 -O2 tools/make_default_scenes.cpp -o /tmp/make_default_scenes
-//   /tmp/make_default_scenes data/scenes
+// It writes every file through kb::writeScene, the one scene writer, and tests containment with
+// kb/polygon.h. Build and run (a development tool, not installed):
+//   cmake --build build --target make_default_scenes
+//   rm data/scenes/*.json && build/bin/make_default_scenes data/scenes
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -24,15 +25,16 @@
 #include <fstream>
 #include <functional>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
-namespace {
+#include "kb/geometry.h"
+#include "kb/polygon.h"
+#include "kb/scene_json.h"
 
-using Json = nlohmann::ordered_json;
+namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -127,22 +129,12 @@ bool insideRect(V2 p, const Rect& r, double tolerance) {
   return true;
 }
 
-double distanceToSegment(V2 p, V2 a, V2 b) {
-  const V2 ab = b - a;
-  const double t = std::clamp(dot(p - a, ab) / dot(ab, ab), 0.0, 1.0);
-  return norm(p - (a + ab * t));
-}
-
+/// p inside the polygon or within `tolerance` of its boundary (kb::contains).
 bool insidePolygon(V2 p, const std::vector<V2>& polygon, double tolerance) {
-  bool inside = false;
-  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    const V2 a = polygon[i], b = polygon[j];
-    if (distanceToSegment(p, a, b) <= tolerance) return true;
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) {
-      inside = !inside;
-    }
-  }
-  return inside;
+  kb::Polygon2 outline;
+  outline.reserve(polygon.size());
+  for (const V2& v : polygon) outline.push_back({v.x, v.y});
+  return kb::contains(outline, {p.x, p.y}, tolerance);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1810,52 +1802,34 @@ bool buildBathroom(Builder& b) {
 double round3(double v) { return std::round(v * 1000) / 1000 + 0.0; }
 double round4(double v) { return std::round(v * 10000) / 10000 + 0.0; }
 
-Json number(double v) {
-  if (v == std::floor(v) && std::abs(v) < 1e9) return static_cast<long long>(v);
-  return v;
-}
-
 std::string idFor(const std::string& category, std::map<std::string, int>& counts) {
   std::string id = category;
   std::replace(id.begin(), id.end(), ' ', '-');
   return id + "-" + std::to_string(++counts[category]);
 }
 
-Json sceneJson(const std::string& id, const std::string& type, const Builder& b, uint64_t seed) {
-  Json scene;
-  scene["format"] = "sceneseer-scene";
-  scene["version"] = 1;
-  scene["id"] = id;
-  scene["scene_type"] = type;
-  Json polygon = Json::array();
-  for (const V2& p : b.room.polygon) polygon.push_back({number(round3(p.x)), number(round3(p.y))});
-  scene["room"] = {
-      {"name", b.room.name}, {"polygon", polygon}, {"height_m", number(b.room.height_m)}};
-  std::map<std::string, int> counts;
-  std::vector<std::string> ids;
-  for (const Placed& p : b.objects) ids.push_back(idFor(p.item.category, counts));
-  Json objects = Json::array();
-  for (size_t i = 0; i < b.objects.size(); ++i) {
-    const Placed& p = b.objects[i];
-    Json o;
-    o["id"] = ids[i];
-    o["category"] = p.item.category;
-    if (!p.item.label.empty()) o["label"] = p.item.label;
-    if (!p.item.attributes.empty()) o["attributes"] = p.item.attributes;
-    o["position_m"] = {number(round3(p.pos.x)), number(round3(p.pos.y)), number(round3(p.z))};
-    o["yaw_rad"] = number(round4(wrapAngle(p.yaw)));
-    o["size_m"] = {number(round3(p.item.w)), number(round3(p.item.d)), number(round3(p.item.h))};
-    if (!p.item.has_front) o["has_front"] = false;
-    Json support;
-    support["parent"] = p.support == "object" ? ids[p.parent] : p.support;
-    if (p.support == "object") support["surface"] = p.surface;
-    if (p.support == "wall") support["wall"] = p.wall;
-    o["support"] = support;
-    objects.push_back(o);
-  }
-  scene["objects"] = objects;
-  // A camera in a corner at eye height, looking at the middle of the room: the first corner,
-  // from one the seed picks, where the eye is inside the room and not inside furniture.
+kb::SceneObject sceneObject(const Placed& p, const std::vector<std::string>& ids, size_t i) {
+  kb::SceneObject o;
+  o.id = ids[i];
+  o.category = p.item.category;
+  o.label = p.item.label;
+  o.attributes = p.item.attributes;
+  o.position_m = {round3(p.pos.x), round3(p.pos.y), round3(p.z)};
+  o.yaw_rad = round4(wrapAngle(p.yaw));
+  o.size_m = {round3(p.item.w), round3(p.item.d), round3(p.item.h)};
+  o.has_front = p.item.has_front;
+  o.support_parent = p.support == "object" ? ids[static_cast<size_t>(p.parent)] : p.support;
+  if (p.support == "object") o.support_surface = p.surface;
+  if (p.support == "wall") o.wall_index = p.wall;
+  o.attachment = p.support == "wall" ? kb::Side::Back
+                 : p.support == "ceiling" ? kb::Side::Top
+                                          : kb::Side::Bottom;
+  return o;
+}
+
+/// A camera in a corner at eye height, looking at the middle of the room: the first corner,
+/// from one the seed picks, where the eye is inside the room and not inside furniture.
+kb::Camera cornerCamera(const Builder& b, uint64_t seed) {
   const std::vector<V2>& poly = b.room.polygon;
   const V2 mid = (b.room.min + b.room.max) * 0.5;
   V2 eye = mid;
@@ -1870,56 +1844,25 @@ Json sceneJson(const std::string& id, const std::string& type, const Builder& b,
       break;
     }
   }
-  scene["camera"] = {{"position", {number(round3(eye.x)), number(round3(eye.y)), 1.6}},
-                     {"target", {number(round3(mid.x)), number(round3(mid.y)), 0.8}},
-                     {"up", {0, 0, 1}},
-                     {"fov_deg", 60}};
-  scene["provenance"] = {
-      {"generator", "tools/make_default_scenes.cpp"}, {"seed", seed}, {"condition", "authored"}};
+  return {{round3(eye.x), round3(eye.y), 1.6}, {round3(mid.x), round3(mid.y), 0.8}, {0, 0, 1}, 60};
+}
+
+kb::Scene sceneOf(const std::string& id, const std::string& type, const Builder& b, uint64_t seed) {
+  kb::Scene scene;
+  scene.id = id;
+  scene.scene_type = type;
+  scene.room.name = b.room.name;
+  for (const V2& p : b.room.polygon) scene.room.polygon.push_back({round3(p.x), round3(p.y)});
+  scene.room.height_m = b.room.height_m;
+  std::map<std::string, int> counts;
+  std::vector<std::string> ids;
+  for (const Placed& p : b.objects) ids.push_back(idFor(p.item.category, counts));
+  for (size_t i = 0; i < b.objects.size(); ++i) scene.objects.push_back(sceneObject(b.objects[i], ids, i));
+  scene.camera = cornerCamera(b, seed);
+  scene.provenance.generator = "tools/make_default_scenes.cpp";
+  scene.provenance.seed = static_cast<long long>(seed);
+  scene.provenance.condition = "authored";
   return scene;
-}
-
-/// One line when it fits in 100 columns, else one member or element a line.
-std::string compact(const Json& j) {
-  if (j.is_object()) {
-    std::string s = "{";
-    bool first = true;
-    for (const auto& [key, value] : j.items()) {
-      s += (first ? "" : ", ") + Json(key).dump() + ": " + compact(value);
-      first = false;
-    }
-    return s + "}";
-  }
-  if (j.is_array()) {
-    std::string s = "[";
-    for (size_t i = 0; i < j.size(); ++i) s += (i ? ", " : "") + compact(j[i]);
-    return s + "]";
-  }
-  return j.dump();
-}
-
-std::string pretty(const Json& j, int indent, int used) {
-  const std::string one = compact(j);
-  if (used + static_cast<int>(one.size()) <= 100 || (!j.is_object() && !j.is_array()) || j.empty())
-    return one;
-  const std::string pad(indent + 2, ' ');
-  std::string s;
-  if (j.is_object()) {
-    s = "{\n";
-    size_t k = 0;
-    for (const auto& [key, value] : j.items()) {
-      const std::string head = pad + Json(key).dump() + ": ";
-      s += head + pretty(value, indent + 2, static_cast<int>(head.size())) +
-           (++k < j.size() ? ",\n" : "\n");
-    }
-    return s + std::string(indent, ' ') + "}";
-  }
-  s = "[\n";
-  for (size_t i = 0; i < j.size(); ++i) {
-    s += pad + pretty(j[i], indent + 2, static_cast<int>(pad.size())) +
-         (i + 1 < j.size() ? ",\n" : "\n");
-  }
-  return s + std::string(indent, ' ') + "]";
 }
 
 struct SceneType {
@@ -2007,9 +1950,8 @@ int main(int argc, char** argv) {
         if (!type.build(builder)) continue;
         char stem[64];
         std::snprintf(stem, sizeof stem, "%s-%02d", type.file_stem.c_str(), k);
-        const Json scene = sceneJson(stem, type.type, builder, seed);
         std::ofstream file(out / (std::string(stem) + ".json"), std::ios::binary);
-        file << pretty(scene, 0, 0) << "\n";
+        file << kb::writeScene(sceneOf(stem, type.type, builder, seed));
         if (!file) {
           std::fprintf(stderr, "cannot write %s\n", (out / stem).c_str());
           return 1;

@@ -127,6 +127,22 @@ TEST_F(SessionFaults, AFailedJournalAppendIsCutBackAndNotAcknowledged) {
   EXPECT_EQ(read->entries.size(), 2u);
 }
 
+TEST_F(SessionFaults, ASceneWithAnUnknownFieldIsRefusedNamingTheFileAndTheField) {
+  // generate edit's policy (docs/scene_format.md): scene files are read Strict, since saving
+  // the scene would silently drop what the field said.
+  std::string text = fileText(scene_path_);
+  const size_t at = text.find("\"category\": ");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "\"colour\": \"red\", ");
+  std::ofstream(scene_path_, std::ios::binary) << text;
+  auto session = open();
+  ASSERT_FALSE(session.ok());
+  EXPECT_NE(session.error().message.find(scene_path_), std::string::npos) << session.error().message;
+  EXPECT_NE(session.error().message.find("unknown field 'colour'"), std::string::npos)
+      << session.error().message;
+  EXPECT_EQ(fileText(scene_path_), text);  // the file is left as it was
+}
+
 TEST_F(SessionFaults, AJournalWhoseBaseIsMissingIsRefusedWithWhatToDelete) {
   {
     auto session = openOrFail();

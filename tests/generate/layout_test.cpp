@@ -382,8 +382,8 @@ TEST(Layout, TheRoomFitsADeskAndAChair) {
   plan.scene_type = "office";
   plan.objects = {planned("t:desk"), planned("t:chair")};
   const Scene s = laidOut(plan);
-  EXPECT_LT(polygonArea(s.room.polygon), 12.0);
-  EXPECT_GT(polygonArea(s.room.polygon), 4.0);
+  EXPECT_LT(kb::signedArea(s.room.polygon), 12.0);
+  EXPECT_GT(kb::signedArea(s.room.polygon), 4.0);
 }
 
 TEST(Layout, AnLShapedRoomKeepsEverythingInsideIt) {

@@ -1,4 +1,5 @@
-// Scene JSON writing and reading, atomic writes and the whole-scene GLB.
+// generate's scene files (Strict reading; the codec's cases are tests/kb/scene_json_test.cpp),
+// atomic writes and the whole-scene GLB.
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
@@ -60,126 +61,19 @@ Scene studyScene() {
   return s;
 }
 
-TEST(SceneJson, RoundTripKeepsEveryField) {
-  const Scene s = studyScene();
-  const std::string text = sceneToJson(s);
+TEST(SceneJson, GenerateReadsScenesStrictlyAndRefusesAnUnknownField) {
+  // generate's policy (docs/scene_format.md): a scene that says something the format does not
+  // know is refused, naming the file, the line, the object and the field.
+  std::string text = sceneToJson(studyScene());
   kb::Result<Scene> back = sceneFromJson(text, "study.json");
   ASSERT_TRUE(back.ok()) << back.error().message;
-  EXPECT_EQ(back->id, "study");
-  EXPECT_EQ(back->scene_type, "office");
-  EXPECT_EQ(back->room.name, "study");
-  ASSERT_EQ(back->room.polygon.size(), 4u);
-  ASSERT_EQ(back->objects.size(), 3u);
-  const SceneObject& lamp = back->objects[1];
-  EXPECT_EQ(lamp.label, "lamp");
-  EXPECT_EQ(lamp.model_id, "proc:lamp");
-  EXPECT_FALSE(lamp.has_front);
-  EXPECT_EQ(lamp.support_parent, "desk-1");
-  EXPECT_EQ(lamp.support_surface, 0);
-  EXPECT_NEAR(lamp.yaw_rad, 0.1235, 1e-9);  // rounded to 1e-4
-  const SceneObject& picture = back->objects[2];
-  EXPECT_EQ(picture.wall_index, 3);
-  EXPECT_EQ(picture.attachment, kb::Side::Back);
-  ASSERT_TRUE(back->camera.has_value());
-  EXPECT_DOUBLE_EQ(back->camera->position.z, 1.6);
-  EXPECT_EQ(back->provenance.seed, 7);
-  EXPECT_EQ(back->warnings.size(), 1u);
   EXPECT_EQ(sceneToJson(*back), text);  // stable: writing again gives the same bytes
-}
-
-TEST(SceneJson, WritesKeysInSchemaOrderAndVectorsOnOneLine) {
-  const std::string text = sceneToJson(studyScene());
-  EXPECT_LT(text.find("\"format\""), text.find("\"version\""));
-  EXPECT_LT(text.find("\"room\""), text.find("\"objects\""));
-  EXPECT_NE(text.find("\"position_m\": [2, 2.64, 0]"), std::string::npos) << text;
-  EXPECT_EQ(text.find("\"has_front\": true"), std::string::npos);  // defaults left out
-}
-
-TEST(SceneJson, RejectsMalformedJsonWithLineAndColumn) {
-  kb::Result<Scene> r = sceneFromJson("{\n  \"format\": \"sceneseer-scene\",\n  oops\n}", "a.json");
-  ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("a.json:3:"), std::string::npos) << r.error().message;
-}
-
-TEST(SceneJson, RejectsAnotherVersion) {
-  std::string text = sceneToJson(studyScene());
-  text.replace(text.find("\"version\": 1"), 12, "\"version\": 2");
-  kb::Result<Scene> r = sceneFromJson(text, "a.json");
-  ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("version"), std::string::npos);
-}
-
-TEST(SceneJson, RejectsUnknownFieldNamingObjectAndField) {
-  std::string text = sceneToJson(studyScene());
   text.replace(text.find("\"category\": \"desk\""), 18, "\"category\": \"desk\", \"colour\": 1");
   kb::Result<Scene> r = sceneFromJson(text, "a.json");
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("objects[0] \"desk-1\""), std::string::npos)
+  EXPECT_NE(r.error().message.find("a.json:12: objects[0] \"desk-1\": unknown field 'colour'"),
+            std::string::npos)
       << r.error().message;
-  EXPECT_NE(r.error().message.find("colour"), std::string::npos);
-}
-
-TEST(SceneJson, RejectsNonPositiveSizeMissingParentAndCycles) {
-  Scene s = studyScene();
-  s.objects[0].size_m.z = 0;
-  EXPECT_FALSE(sceneFromJson(sceneToJson(s), "a.json").ok());
-  s = studyScene();
-  s.objects[1].support_parent = "table-9";
-  kb::Result<Scene> missing = sceneFromJson(sceneToJson(s), "a.json");
-  ASSERT_FALSE(missing.ok());
-  EXPECT_NE(missing.error().message.find("table-9"), std::string::npos);
-  s = studyScene();
-  s.objects[0].support_parent = "lamp-1";
-  kb::Result<Scene> cycle = sceneFromJson(sceneToJson(s), "a.json");
-  ASSERT_FALSE(cycle.ok());
-  EXPECT_NE(cycle.error().message.find("cycle"), std::string::npos);
-}
-
-TEST(SceneJson, RejectsDuplicateAndReservedIds) {
-  Scene s = studyScene();
-  s.objects[1].id = "desk-1";
-  s.objects[1].support_parent = "floor";
-  EXPECT_FALSE(sceneFromJson(sceneToJson(s), "a.json").ok());
-  s = studyScene();
-  s.objects[0].id = "floor";
-  s.objects[1].support_parent = "floor";
-  EXPECT_FALSE(sceneFromJson(sceneToJson(s), "a.json").ok());
-}
-
-TEST(SceneJson, ReversesClockwisePolygonAndRemapsWalls) {
-  Scene s = studyScene();
-  s.room.polygon = {{0, 3}, {4, 3}, {4, 0}, {0, 0}};  // clockwise; edge 2 is (4,0)-(0,0)
-  s.objects[2].wall_index = 2;
-  std::vector<std::string> notes;
-  kb::Result<Scene> r = sceneFromJson(sceneToJson(s), "a.json", &notes);
-  ASSERT_TRUE(r.ok()) << r.error().message;
-  ASSERT_EQ(notes.size(), 1u);
-  const kb::Polygon2& p = r->room.polygon;
-  const int e = r->objects[2].wall_index;
-  const kb::Vec2 a = p[static_cast<size_t>(e)], b = p[(static_cast<size_t>(e) + 1) % 4];
-  // Same wall, now running (0,0) -> (4,0).
-  EXPECT_DOUBLE_EQ(a.x, 0);
-  EXPECT_DOUBLE_EQ(a.y, 0);
-  EXPECT_DOUBLE_EQ(b.x, 4);
-  EXPECT_DOUBLE_EQ(b.y, 0);
-}
-
-TEST(SceneJson, RejectsSelfCrossingPolygon) {
-  Scene s = studyScene();
-  s.room.polygon = {{0, 0}, {4, 0}, {0, 3}, {3, 3.5}};
-  kb::Result<Scene> r = sceneFromJson(sceneToJson(s), "a.json");
-  ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("crosses"), std::string::npos);
-}
-
-TEST(SceneJson, DropsMalformedCameraWithNote) {
-  std::string text = sceneToJson(studyScene());
-  text.replace(text.find("\"fov_deg\": 60"), 13, "\"fov_deg\": 0");
-  std::vector<std::string> notes;
-  kb::Result<Scene> r = sceneFromJson(text, "a.json", &notes);
-  ASSERT_TRUE(r.ok());
-  EXPECT_FALSE(r->camera.has_value());
-  EXPECT_EQ(notes.size(), 1u);
 }
 
 TEST(AtomicFile, ReplacesTargetAndLeavesNoTemporary) {

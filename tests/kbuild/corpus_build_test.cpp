@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "kb/kb_fixture.h"
 #include "kb/knowledge_base.h"
@@ -113,6 +114,34 @@ TEST_F(CorpusBuild, BrokenSceneFileIsNamedAndTheRestIsBuilt) {
   EXPECT_TRUE(named_file);
   EXPECT_TRUE(named_folder);
   EXPECT_GE(summary->scenes, 8);
+}
+
+TEST_F(CorpusBuild, ASceneWithAnUnknownFieldIsMinedWithAWarningNamingTheFileAndField) {
+  // kbuild's policy (docs/scene_format.md): scene files are read Lenient, so an unknown field is
+  // ignored with an issue that names the file and the field, and the scene is mined.
+  const fs::path corpus = dir_.path() / "corpus";
+  fs::create_directories(corpus);
+  std::ifstream in(std::string(SCENESEER_DATA_DIR) + "/scenes/office-01.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("\"category\": ");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "\"colour\": \"red\", ");
+  std::ofstream(corpus / "office-typo.json") << text;
+  options_.inputs = {corpus.string()};
+  options_.allow_shrink = true;
+  auto summary = kbuild::buildPriors(options_);
+  ASSERT_TRUE(summary.ok()) << summary.error().message;
+  EXPECT_EQ(summary->scenes, 1);
+  bool named = false;
+  for (const auto& issue : summary->issues) {
+    const std::string line = kbuild::formatIssue(issue);
+    if (line.find("office-typo.json") != std::string::npos &&
+        line.find("unknown field 'colour' ignored") != std::string::npos) {
+      named = true;
+      EXPECT_FALSE(issue.skipped) << line;
+    }
+  }
+  EXPECT_TRUE(named) << kbuild::listIssues(summary->issues, 20);
 }
 
 TEST_F(CorpusBuild, NoReadableSceneIsAnErrorAndTheKbIsUntouched) {

@@ -1,7 +1,9 @@
-// Convex hull and polygon area.
+// The convex hull (CGAL), checked with kb/polygon.h's area.
 #include "kbuild/polygon_hull.h"
 
 #include <gtest/gtest.h>
+
+#include "kb/polygon.h"
 
 namespace kbuild {
 namespace {
@@ -14,17 +16,14 @@ TEST(PolygonHull, HullOfGridPointsIsTheCounterClockwiseRectangle) {
   points.push_back({1.0, 0.5});  // duplicate
   kb::Polygon2 hull = convexHull(points);
   ASSERT_EQ(hull.size(), 4u);  // collinear boundary points dropped
-  EXPECT_GT(signedPolygonArea(hull), 0);
-  EXPECT_DOUBLE_EQ(polygonArea(hull), 2.0);
+  EXPECT_GT(kb::signedArea(hull), 0);
+  EXPECT_DOUBLE_EQ(kb::polygonArea(hull), 2.0);
 }
 
-TEST(PolygonHull, AreaIgnoresOrientationAndDegenerateInputsGiveZero) {
-  kb::Polygon2 clockwise{{0, 0}, {0, 1}, {2, 1}, {2, 0}};
-  EXPECT_DOUBLE_EQ(polygonArea(clockwise), 2.0);
-  EXPECT_DOUBLE_EQ(signedPolygonArea(clockwise), -2.0);
+TEST(PolygonHull, DegenerateInputsGiveDegenerateHulls) {
   EXPECT_EQ(convexHull({}).size(), 0u);
   EXPECT_EQ(convexHull({{1, 1}, {1, 1}}).size(), 1u);
-  EXPECT_DOUBLE_EQ(polygonArea(convexHull({{0, 0}, {1, 1}, {2, 2}})), 0.0);
+  EXPECT_DOUBLE_EQ(kb::polygonArea(convexHull({{0, 0}, {1, 1}, {2, 2}})), 0.0);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "kb/polygon.h"
 #include "kb/kb_fixture.h"
 #include <unistd.h>
 #include <zlib.h>
@@ -125,14 +126,9 @@ TEST_F(ProcthorReaderTest, MakesOneScenePerRoomWithItsType) {
 TEST_F(ProcthorReaderTest, SwapsYAndZIntoARightHandedZUpFrame) {
   const CorpusScene& kitchen = *scene("tiny/1/room|1");
   // Unity (x, y up, z) -> ours (x, z, y): the floor polygon's z becomes our y, CCW from above.
-  double twice_area = 0, max_y = 0;
-  for (size_t i = 0; i < kitchen.room_polygon.size(); ++i) {
-    const kb::Vec2 a = kitchen.room_polygon[i],
-                   b = kitchen.room_polygon[(i + 1) % kitchen.room_polygon.size()];
-    twice_area += a.x * b.y - b.x * a.y;
-    max_y = std::max(max_y, a.y);
-  }
-  EXPECT_NEAR(twice_area / 2, 12.0, 1e-12);
+  double max_y = 0;
+  for (const kb::Vec2& a : kitchen.room_polygon) max_y = std::max(max_y, a.y);
+  EXPECT_NEAR(kb::signedArea(kitchen.room_polygon), 12.0, 1e-12);
   EXPECT_NEAR(max_y, 3.0, 1e-12);
 
   ASSERT_GE(kitchen.objects.size(), 1u);

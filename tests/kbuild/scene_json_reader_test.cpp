@@ -1,8 +1,9 @@
-// Tests of the scene JSON reader (kbuild/scene_json_reader.h): a good scene read in full,
-// every malformed case with its message, support references (ids, cycles, skipped parents),
-// the folder reader, and the embedded default corpus in data/scenes/ checked for the
+// Tests of the scene JSON reader (kbuild/scene_json_reader.h), kb's scene codec under
+// ReadPolicy::Lenient seen as a corpus: a good scene in the corpus model (support indices,
+// lines), unknown fields mined with a warning (kbuild's policy), renumbering after skipped
+// objects, the folder reader, and the embedded default corpus in data/scenes/ checked for the
 // properties the miners rely on (enough scenes of each type, everything inside its room and
-// resting on its support, no overlaps).
+// resting on its support, no overlaps). The codec's own cases are in tests/kb/scene_json_test.cpp.
 #include "kbuild/scene_json_reader.h"
 
 #include <gtest/gtest.h>
@@ -16,6 +17,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+
+#include "kb/polygon.h"
 
 namespace kbuild {
 namespace {
@@ -112,181 +115,6 @@ TEST(SceneJsonReader, ReadsEveryFieldOfAGoodScene) {
   EXPECT_EQ(scene->objects[4].support_parent, 1);
 }
 
-TEST(SceneJsonReader, NamesLineColumnAndByteOfAParseError) {
-  const std::string text = "{\"format\": \"sceneseer-scene\",\n \"version\": 1,\n \"id\": }";
-  const std::string message = sceneError(text);
-  EXPECT_NE(message.find("bad.json:3: malformed JSON at column 8 (byte 52)"), std::string::npos)
-      << message;
-  EXPECT_EQ(message.find("[json.exception"), std::string::npos) << message;
-}
-
-TEST(SceneJsonReader, RejectsANumberTooLargeToBeFinite) {
-  const std::string text = sceneWith(R"({"id": "desk-1", "category": "desk",
-  "position_m": [1e999, 2, 0], "yaw_rad": 0, "size_m": [1, 1, 1], "support": {"parent": "floor"}})");
-  const std::string message = sceneError(text);
-  EXPECT_NE(message.find("bad.json:5: malformed JSON"), std::string::npos) << message;
-  EXPECT_NE(message.find("number overflow"), std::string::npos) << message;
-}
-
-TEST(SceneJsonReader, RejectsEmptyTextAndANonObjectTopLevel) {
-  EXPECT_NE(sceneError("").find("malformed JSON"), std::string::npos);
-  EXPECT_NE(sceneError("[1, 2]").find("the top level must be a JSON object"), std::string::npos);
-}
-
-TEST(SceneJsonReader, RejectsAnotherFormatOrVersion) {
-  EXPECT_NE(sceneError(R"({"format": "procthor", "version": 1})")
-                .find("field 'format' must be \"sceneseer-scene\""),
-            std::string::npos);
-  EXPECT_NE(sceneError(R"({"version": 1})").find("field 'format'"), std::string::npos);
-  EXPECT_NE(sceneError(R"({"format": "sceneseer-scene"})").find("field 'version' is missing"),
-            std::string::npos);
-  std::string v2 = sceneWith(kDesk);
-  v2.replace(v2.find("\"version\": 1"), 12, "\"version\": 2");
-  EXPECT_NE(sceneError(v2).find("field 'version' is 2; this reader reads only version 1"),
-            std::string::npos);
-  std::string v_text = sceneWith(kDesk);
-  v_text.replace(v_text.find("\"version\": 1"), 12, "\"version\": \"1\"");
-  EXPECT_NE(sceneError(v_text).find("field 'version' is \"1\""), std::string::npos);
-}
-
-TEST(SceneJsonReader, RejectsMissingOrMalformedSceneFields) {
-  struct Case {
-    std::string from, to, message;
-  };
-  const std::vector<Case> cases = {
-      {"\"id\": \"test-scene\", ", "", "field 'id' is missing"},
-      {"\"id\": \"test-scene\"", "\"id\": \"\"", "field 'id' must not be empty"},
-      {"\"scene_type\": \"office\",", "", "field 'scene_type' is missing"},
-      {"\"scene_type\": \"office\"", "\"scene_type\": 3", "field 'scene_type' must be a string"},
-      {"\"height_m\": 2.5", "\"height_m\": 0", "field 'room.height_m' must be > 0"},
-      {", \"height_m\": 2.5", "", "field 'room.height_m' is missing"},
-      {"[[0, 0], [4, 0], [4, 3], [0, 3]]", "[[0, 0], [4, 0]]", "at least 3 points"},
-      {"[[0, 0], [4, 0], [4, 3], [0, 3]]", "[[0, 0], [4, 0], [4, \"3\"], [0, 3]]",
-       "field 'room.polygon[2]' element 1 must be a number"},
-      {"[[0, 0], [4, 0], [4, 3], [0, 3]]", "[[0, 0], [4, 0], [0, 3], [4, 3]]",
-       "field 'room.polygon': edges 1 and 3 cross"},
-      {"[[0, 0], [4, 0], [4, 3], [0, 3]]", "[[0, 0], [4, 0], [4, 0], [0, 3]]",
-       "points 1 and 2 are the same point"},
-      {"[[0, 0], [4, 0], [4, 3], [0, 3]]", "[[0, 0], [1, 0], [2, 0]]", "encloses no area"},
-      {"\"room\": {", "\"chamber\": {", "field 'room' is missing"},
-  };
-  for (const Case& c : cases) {
-    std::string text = sceneWith(kDesk);
-    const size_t at = text.find(c.from);
-    ASSERT_NE(at, std::string::npos) << c.from;
-    text.replace(at, c.from.size(), c.to);
-    const std::string message = sceneError(text);
-    EXPECT_NE(message.find(c.message), std::string::npos)
-        << "expected '" << c.message << "' in '" << message << "'";
-    EXPECT_EQ(message.rfind("bad.json: ", 0), 0u) << message;
-  }
-  std::string no_objects = sceneWith(kDesk);
-  no_objects.replace(no_objects.find("\"objects\""), 9, "\"things\"");
-  EXPECT_NE(sceneError(no_objects).find("field 'objects' must be an array"), std::string::npos);
-}
-
-TEST(SceneJsonReader, ReversesAClockwiseRoomWithAnIssue) {
-  std::string text = sceneWith(kDesk);
-  text.replace(text.find("[[0, 0], [4, 0], [4, 3], [0, 3]]"), 32,
-               "[[0, 0], [0, 3], [4, 3], [4, 0]]");
-  ImportIssues issues;
-  kb::Result<CorpusScene> scene = readSceneJson(text, "cw.json", issues);
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
-  ASSERT_EQ(issues.size(), 1u);
-  EXPECT_FALSE(issues[0].skipped);
-  EXPECT_NE(issues[0].message.find("clockwise"), std::string::npos);
-  EXPECT_DOUBLE_EQ(scene->room_polygon[1].x, 4);  // now counter-clockwise
-  EXPECT_DOUBLE_EQ(scene->room_polygon[1].y, 3);
-}
-
-TEST(SceneJsonReader, SkipsEachMalformedObjectNamingItsField) {
-  struct Case {
-    std::string object, message;
-  };
-  const std::string pose = R"("position_m": [1, 1, 0], "yaw_rad": 0, "size_m": [0.5, 0.5, 0.5])";
-  const std::string floor = R"("support": {"parent": "floor"})";
-  const std::vector<Case> cases = {
-      {"42", "objects[1]: is not an object"},
-      {R"({"category": "chair", )" + pose + ", " + floor + "}",
-       "objects[1]: field 'id' is missing"},
-      {R"({"id": "", "category": "chair", )" + pose + ", " + floor + "}",
-       "objects[1]: field 'id' must not be empty"},
-      {R"({"id": "floor", "category": "chair", )" + pose + ", " + floor + "}",
-       "objects[1] \"floor\": field 'id' must not be \"floor\""},
-      {R"({"id": "desk-1", "category": "chair", )" + pose + ", " + floor + "}",
-       "objects[1] \"desk-1\": field 'id': \"desk-1\" is already used by objects[0]"},
-      {R"({"id": "c", )" + pose + ", " + floor + "}",
-       "objects[1] \"c\": field 'category' is missing"},
-      {R"({"id": "c", "category": ["chair"], )" + pose + ", " + floor + "}",
-       "field 'category' must be a string"},
-      {R"({"id": "c", "category": "chair", "label": 5, )" + pose + ", " + floor + "}",
-       "field 'label' must be a string"},
-      {R"({"id": "c", "category": "chair", "model_id": 5, )" + pose + ", " + floor + "}",
-       "field 'model_id' must be a string or null"},
-      {R"({"id": "c", "category": "chair", "attributes": "red", )" + pose + ", " + floor + "}",
-       "field 'attributes' must be an array of strings"},
-      {R"({"id": "c", "category": "chair", "yaw_rad": 0, "size_m": [1, 1, 1], )" + floor + "}",
-       "objects[1] \"c\": field 'position_m' is missing"},
-      {R"({"id": "c", "category": "chair", "position_m": [1, 1], "yaw_rad": 0, "size_m": [1, 1, 1], )" +
-           floor + "}",
-       "field 'position_m' must be an array of 3 numbers"},
-      {R"({"id": "c", "category": "chair", "position_m": [1, null, 0], "yaw_rad": 0, "size_m": [1, 1, 1], )" +
-           floor + "}",
-       "field 'position_m' element 1 must be a number"},
-      {R"({"id": "c", "category": "chair", "position_m": [1, 1, 0], "size_m": [1, 1, 1], )" +
-           floor + "}",
-       "field 'yaw_rad' is missing"},
-      {R"({"id": "c", "category": "chair", "position_m": [1, 1, 0], "yaw_rad": "north", "size_m": [1, 1, 1], )" +
-           floor + "}",
-       "field 'yaw_rad' must be a number"},
-      {R"({"id": "c", "category": "chair", "position_m": [1, 1, 0], "yaw_rad": 0, )" + floor + "}",
-       "field 'size_m' is missing"},
-      {R"({"id": "c", "category": "chair", "position_m": [1, 1, 0], "yaw_rad": 0, "size_m": [1, 0, 1], )" +
-           floor + "}",
-       "field 'size_m' must be > 0 in every dimension"},
-      {R"({"id": "c", "category": "chair", "has_front": "yes", )" + pose + ", " + floor + "}",
-       "field 'has_front' must be true or false"},
-      {R"({"id": "c", "category": "chair", )" + pose + "}", "field 'support' is missing"},
-      {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": "floor"})",
-       "field 'support' must be an object"},
-      {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": {"surface": 0}})",
-       "field 'support.parent' is missing"},
-      {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": {"parent": 3}})",
-       "field 'support.parent' must be a string"},
-      {R"({"id": "c", "category": "chair", )" + pose +
-           R"(, "support": {"parent": "desk-1", "surface": -1}})",
-       "field 'support.surface' must be >= 0 or null"},
-      {R"({"id": "c", "category": "chair", )" + pose +
-           R"(, "support": {"parent": "desk-1", "surface": 0.5}})",
-       "field 'support.surface' must be an integer >= 0 or null"},
-      {R"({"id": "c", "category": "chair", )" + pose +
-           R"(, "support": {"parent": "floor", "attachment": "side"}})",
-       "field 'support.attachment' must be one of"},
-      {R"({"id": "c", "category": "chair", )" + pose +
-           R"(, "support": {"parent": "wall", "wall": 4}})",
-       "field 'support.wall' must be at most 3"},
-      {R"({"id": "c", "category": "chair", )" + pose +
-           R"(, "support": {"parent": "floor", "wall": 1}})",
-       "field 'support.wall' is only allowed with parent \"wall\""},
-      {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": {"parent": "table-9"}})",
-       "field 'support.parent': \"table-9\" names no object in this scene"},
-  };
-  for (const Case& c : cases) {
-    ImportIssues issues;
-    kb::Result<CorpusScene> scene =
-        readSceneJson(sceneWith(std::string(kDesk) + ",\n" + c.object), "scene.json", issues);
-    ASSERT_TRUE(scene.ok()) << scene.error().message;
-    EXPECT_EQ(scene->objects.size(), 1u) << c.object;  // the desk is kept
-    EXPECT_EQ(scene->objects[0].category, "desk");
-    ASSERT_FALSE(issues.empty()) << c.object;
-    EXPECT_TRUE(anyIssueContains(issues, c.message)) << "expected '" << c.message << "' in:\n"
-                                                     << allIssues(issues);
-    EXPECT_TRUE(issues.back().skipped) << allIssues(issues);
-    EXPECT_EQ(issues.back().file, "scene.json");
-    EXPECT_EQ(issues.back().line, 6) << allIssues(issues);  // the line the object starts on
-  }
-}
-
 TEST(SceneJsonReader, WarnsAboutUnknownFieldsAndKeepsTheObject) {
   const std::string text = sceneWith(
       R"({"id": "c", "category": "chair", "colour": "red", "position_m": [1, 1, 0], "yaw_rad": 0,
@@ -302,33 +130,6 @@ TEST(SceneJsonReader, WarnsAboutUnknownFieldsAndKeepsTheObject) {
   EXPECT_TRUE(anyIssueContains(issues, "unknown field 'author' ignored"));
   EXPECT_TRUE(anyIssueContains(issues, "camera: field 'camera.target' is missing; camera ignored"));
   for (const ImportIssue& issue : issues) EXPECT_FALSE(issue.skipped) << formatIssue(issue);
-}
-
-TEST(SceneJsonReader, SkipsObjectsOnASupportCycle) {
-  const std::string text = sceneWith(std::string(kDesk) + R"(,
-{"id": "a", "category": "book", "position_m": [1, 1, 0.8], "yaw_rad": 0, "size_m": [0.2, 0.3, 0.05],
-  "support": {"parent": "b"}},
-{"id": "b", "category": "book", "position_m": [1, 1, 0.85], "yaw_rad": 0, "size_m": [0.2, 0.3, 0.05],
-  "support": {"parent": "a"}},
-{"id": "self", "category": "box", "position_m": [1, 2, 0], "yaw_rad": 0, "size_m": [0.3, 0.3, 0.3],
-  "support": {"parent": "self"}},
-{"id": "on-a", "category": "mug", "position_m": [1, 1, 0.9], "yaw_rad": 0, "size_m": [0.1, 0.1, 0.1],
-  "support": {"parent": "a"}})");
-  ImportIssues issues;
-  kb::Result<CorpusScene> scene = readSceneJson(text, "scene.json", issues);
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
-  ASSERT_EQ(scene->objects.size(), 1u) << allIssues(issues);
-  EXPECT_TRUE(anyIssueContains(issues,
-                               "scene.json:6: objects[1] \"a\": field 'support.parent': "
-                               "support cycle \"a\" -> \"b\" -> \"a\""))
-      << allIssues(issues);
-  EXPECT_TRUE(anyIssueContains(issues, "objects[2] \"b\": field 'support.parent': support cycle"));
-  EXPECT_TRUE(anyIssueContains(issues,
-                               "objects[3] \"self\": field 'support.parent': support cycle "
-                               "\"self\" -> \"self\""));
-  EXPECT_TRUE(
-      anyIssueContains(issues, "objects[4] \"on-a\": field 'support.parent': \"a\" was skipped"));
-  EXPECT_EQ(issues.size(), 4u) << allIssues(issues);
 }
 
 TEST(SceneJsonReader, SkipsChildrenOfSkippedParentsAndRenumbersTheRest) {
@@ -455,26 +256,6 @@ bool overlaps(const Footprint& a, const Footprint& b) {
   return true;
 }
 
-double distanceToSegment(kb::Vec2 p, kb::Vec2 a, kb::Vec2 b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double t =
-      std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
-
-/// Inside or within `tolerance` of the boundary.
-bool insidePolygon(kb::Vec2 p, const kb::Polygon2& polygon, double tolerance) {
-  bool inside = false;
-  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    const kb::Vec2 a = polygon[i], b = polygon[j];
-    if (distanceToSegment(p, a, b) <= tolerance) return true;
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
 bool strictlyInside(kb::Vec2 p, const Footprint& f) {
   for (int i = 0; i < 4; ++i) {
     const kb::Vec2 a = f.corner[i], b = f.corner[(i + 1) % 4];
@@ -539,7 +320,7 @@ TEST_F(DefaultSceneCorpus, EveryObjectIsInsideItsRoom) {
       const CorpusObject& o = scene.objects[i];
       const Footprint f = footprintOf(o);
       for (const kb::Vec2& corner : f.corner) {
-        EXPECT_TRUE(insidePolygon(corner, scene.room_polygon, 0.01))
+        EXPECT_TRUE(kb::contains(scene.room_polygon, corner, 0.01))
             << describe(scene, i) << " corner (" << corner.x << ", " << corner.y << ")";
       }
       for (const kb::Vec2& vertex : scene.room_polygon) {

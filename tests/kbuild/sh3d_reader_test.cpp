@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "kb/polygon.h"
 #include "kb/kb_fixture.h"
 #include <unistd.h>
 #include <zip.h>
@@ -122,13 +123,8 @@ TEST_F(Sh3dReaderTest, MakesOneScenePerNamedRoomAndPerFurnishedUnnamedRoom) {
 TEST_F(Sh3dReaderTest, FlipsPlanYAndConvertsCentimetres) {
   const CorpusScene& bedroom = *scene(scenes_, "Test Home/Bedroom");
   ASSERT_EQ(bedroom.room_polygon.size(), 4u);
-  double twice_area = 0;
-  for (size_t i = 0; i < 4; ++i) {
-    const kb::Vec2 a = bedroom.room_polygon[i], b = bedroom.room_polygon[(i + 1) % 4];
-    twice_area += a.x * b.y - b.x * a.y;
-    EXPECT_LE(a.y, 0);  // plan y >= 0 is our y <= 0
-  }
-  EXPECT_NEAR(twice_area / 2, 12.0, 1e-9);  // counter-clockwise, 4 m x 3 m
+  for (const kb::Vec2& a : bedroom.room_polygon) EXPECT_LE(a.y, 0);  // plan y >= 0 is our y <= 0
+  EXPECT_NEAR(kb::signedArea(bedroom.room_polygon), 12.0, 1e-9);  // counter-clockwise, 4 m x 3 m
   const CorpusObject* bed = object(bedroom, "Double bed");
   ASSERT_NE(bed, nullptr);
   EXPECT_NEAR(bed->position_m.x, 2.0, 1e-9);

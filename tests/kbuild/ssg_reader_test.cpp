@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "kb/polygon.h"
 #include "kb/kb_fixture.h"
 #include <unistd.h>
 
@@ -124,12 +125,7 @@ TEST(SsgReader, ReadsTheRoomAsOutlineAndTheFurnitureAsObjects) {
   EXPECT_EQ(scene->corpus, "stanford-ssg");
   ASSERT_EQ(scene->objects.size(), 3u);  // the room is not an object
   ASSERT_EQ(scene->room_polygon.size(), 4u);
-  double twice_area = 0;
-  for (size_t i = 0; i < 4; ++i) {
-    const kb::Vec2 a = scene->room_polygon[i], b = scene->room_polygon[(i + 1) % 4];
-    twice_area += a.x * b.y - b.x * a.y;
-  }
-  EXPECT_NEAR(twice_area / 2, 200 * 300 * kScale * kScale, 1e-9);  // CCW, in m^2
+  EXPECT_NEAR(kb::signedArea(scene->room_polygon), 200 * 300 * kScale * kScale, 1e-9);  // CCW, in m^2
   EXPECT_NEAR(scene->room_height_m, (135 - 3.25) * kScale, 1e-9);
 }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "kb/polygon.h"
 #include "kbuild/polygon_hull.h"
 #include "kbuild/test_meshes.h"
 
@@ -24,7 +25,7 @@ void expectOrdered(const std::vector<kb::SupportSurface>& surfaces) {
     if (k > 0) {
       EXPECT_GE(surfaces[k].height_m, surfaces[k - 1].height_m);
     }
-    EXPECT_GT(signedPolygonArea(surfaces[k].polygon), 0) << "polygon " << k << " is not CCW";
+    EXPECT_GT(kb::signedArea(surfaces[k].polygon), 0) << "polygon " << k << " is not CCW";
   }
 }
 
@@ -36,7 +37,7 @@ TEST(SupportSurfaces, TableGivesOneOpenSurfaceAtItsTopWithTheTopsArea) {
   EXPECT_EQ(top.order, 0);
   EXPECT_NEAR(top.height_m, spec.height_m, 0.002);
   EXPECT_NEAR(top.area_m2, spec.width_m * spec.depth_m, 0.02 * spec.width_m * spec.depth_m);
-  EXPECT_NEAR(polygonArea(top.polygon), spec.width_m * spec.depth_m, 0.01);
+  EXPECT_NEAR(kb::polygonArea(top.polygon), spec.width_m * spec.depth_m, 0.01);
   EXPECT_TRUE(std::isinf(top.clearance_m));
   EXPECT_FALSE(top.interior);
   expectOrdered(surfaces);

@@ -1,6 +1,7 @@
 // The geometry the relation predicates and plausibility rates look at: every instance as a
 // world-space oriented box with its support surfaces in world coordinates, the room outline and
-// the viewpoint; plus the few polygon routines they share with the renderer and GLB writer.
+// the viewpoint; plus the polygon triangulation the renderer and GLB writer share (the other
+// polygon routines are kb/polygon.h's).
 //
 // Built once per scene (one KB read per distinct model) and then queried many times; during
 // layout a generator may also build BoxObjects by hand and call the predicates directly.
@@ -13,6 +14,7 @@
 #include "kb/geometry.h"
 #include "kb/knowledge_base.h"
 #include "kb/oriented_box.h"
+#include "kb/polygon.h"
 #include "kb/result.h"
 
 namespace generate {
@@ -67,12 +69,6 @@ kb::Vec2 frontDirection(const kb::OrientedBox& box);
 /// Centre of the box (its middle, not its bottom). [m]
 kb::Vec3 boxCentre(const kb::OrientedBox& box);
 
-/// Signed area, positive for counter-clockwise. [m^2]
-double polygonArea(const kb::Polygon2& polygon);
-/// Even-odd point in polygon.
-bool polygonContains(const kb::Polygon2& polygon, kb::Vec2 p);
-/// Distance from p to the polygon's boundary. [m]
-double polygonBoundaryDistance(const kb::Polygon2& polygon, kb::Vec2 p);
 /// Triangles of a simple counter-clockwise polygon by ear clipping: index triples into it.
 /// Returns fewer triangles for a degenerate polygon, never out-of-range indices.
 std::vector<int> triangulatePolygon(const kb::Polygon2& polygon);

@@ -1,11 +1,6 @@
-// The scene file (schema/scene.schema.json, docs/scene_format.md): writing a Scene as
-// "sceneseer-scene" version 1 JSON and reading it back.
-//
-// The writer's output is meant to be diffed and committed: keys in a fixed order (the order of
-// the schema), two-space indentation with short numeric arrays on one line, every number
-// rounded to 1e-4 (0.1 mm, 0.0001 rad), defaults left out. The reader is strict, since the
-// files are ours or edited by people who want to hear about their mistakes: anything the
-// schema forbids is an error naming the file, the object and the field.
+// generate's scene files: the one codec of kb/scene_json.h under ReadPolicy::Strict (a scene a
+// person opens to edit should hear about its mistakes, and writing it back must not drop what
+// it said), plus reading from and writing to a path.
 #pragma once
 
 #include <string>
@@ -15,22 +10,17 @@
 #include "generate/atomic_file.h"
 #include "generate/scene.h"
 #include "kb/result.h"
+#include "kb/scene_json.h"
 
 namespace generate {
 
-/// The scene as pretty JSON text, ending in a newline. Numbers rounded to 1e-4; keys in schema
-/// order; fields equal to their defaults (label = category, has_front = true, the default
-/// attachment of the parent, no surface or wall index) are omitted. Deterministic: the same
-/// scene gives the same bytes.
+/// kb::writeScene: the scene as pretty, deterministic JSON text ending in a newline.
 std::string sceneToJson(const Scene& scene);
 
-/// Parses a scene file's text. `file` only names the source in messages. Accepts exactly what
-/// schema/scene.schema.json accepts, plus: a clockwise polygon is reversed (wall indices are
-/// remapped) with a note. Errors: malformed JSON ("file:line:col: ..."), another format or
-/// version, a missing or mistyped field, an unknown field, sizes <= 0, a self-crossing or
-/// degenerate polygon, duplicate or reserved object ids, a support parent naming no object, a
-/// support cycle. A malformed camera is dropped with a note, as docs/scene_format.md says.
-/// `notes`, when given, receives such messages for a person.
+/// kb::readScene with ReadPolicy::Strict: anything the schema forbids (an unknown field
+/// included) is an error naming the file, line, object and field. `notes`, when given,
+/// receives the repairs made ("file: room: room.polygon is clockwise; read reversed ...",
+/// a malformed camera dropped), one formatted line each.
 kb::Result<Scene> sceneFromJson(std::string_view text, const std::string& file,
                                 std::vector<std::string>* notes = nullptr);
 

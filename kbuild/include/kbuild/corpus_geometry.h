@@ -1,5 +1,6 @@
-// Plane geometry shared by the corpus readers and the support inference: point in polygon,
-// polygon orientation, the oriented footprint of a corpus object and segment distances.
+// Plane geometry shared by the corpus readers and the support inference: the oriented
+// footprint of a corpus object and segment distances (polygon area, orientation and
+// containment are kb/polygon.h's).
 //
 // Everything here works in the floor plane (world XY, metres) of the corpus model; heights
 // are the callers' business. The functions are small and header-declared only so that the
@@ -19,22 +20,6 @@ namespace kbuild {
 struct Segment2 {
   kb::Vec2 a, b;
 };
-
-/// Shoelace signed area: positive when the polygon is counter-clockwise seen from +Z; 0 for
-/// fewer than three vertices. [Units: square of the input's]
-double shoelaceArea(const kb::Polygon2& polygon);
-
-/// Reverses the polygon in place when it is clockwise, so that it is counter-clockwise seen
-/// from +Z (the kb::Polygon2 convention). Polygons with zero area are left as they are.
-void orientCounterClockwise(kb::Polygon2& polygon);
-
-/// True when p lies inside the simple polygon or on its boundary (within 1e-9). Either
-/// orientation; false for fewer than three vertices.
-bool pointInPolygon(const kb::Polygon2& polygon, kb::Vec2 p);
-
-/// Distance from p to the nearest edge of the polygon (0 on the boundary); infinity for an
-/// empty polygon. [Units: input's]
-double distanceToPolygonBoundary(const kb::Polygon2& polygon, kb::Vec2 p);
 
 /// Distance from p to segment s. [Units: input's]
 double pointSegmentDistance(kb::Vec2 p, const Segment2& s);

@@ -1,7 +1,7 @@
-// Lookups on a scene.
-#include "generate/scene.h"
+// Lookups on a scene (kb/scene.h).
+#include "kb/scene.h"
 
-namespace generate {
+namespace kb {
 
 const SceneObject* Scene::find(const std::string& object_id) const {
   for (const SceneObject& o : objects) {
@@ -17,4 +17,4 @@ SceneObject* Scene::find(const std::string& object_id) {
   return nullptr;
 }
 
-}  // namespace generate
+}  // namespace kb
