@@ -357,7 +357,7 @@ TEST_F(DefaultSceneCorpus, EveryObjectRestsOnItsSupport) {
             const kb::Vec2 a = room[e], b = room[(e + 1) % room.size()];
             const double wall_angle = std::atan2(b.y - a.y, b.x - a.x);
             const double parallel = std::abs(std::sin(wall_angle - o.yaw_rad));
-            on_wall = on_wall || (distanceToSegment(back, a, b) <= 0.01 && parallel < 0.02);
+            on_wall = on_wall || (kb::pointSegmentDistance(back, a, b) <= 0.01 && parallel < 0.02);
           }
           EXPECT_TRUE(on_wall) << describe(scene, i);
           break;
@@ -375,8 +375,8 @@ TEST_F(DefaultSceneCorpus, EveryObjectRestsOnItsSupport) {
           // Wholly over the parent's footprint.
           const Footprint parent = footprintOf(p, -0.005);
           for (const kb::Vec2& corner : footprintOf(o).corner) {
-            EXPECT_TRUE(insidePolygon(
-                corner, {parent.corner[0], parent.corner[1], parent.corner[2], parent.corner[3]},
+            EXPECT_TRUE(kb::contains(
+                {parent.corner[0], parent.corner[1], parent.corner[2], parent.corner[3]}, corner,
                 0.0))
                 << describe(scene, i) << " overhangs " << p.category;
           }
