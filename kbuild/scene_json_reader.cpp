@@ -60,9 +60,15 @@ std::string withoutLocation(const std::string& message, const std::string& file,
   return message.substr(at);
 }
 
-/// Reads one scene; a failure is returned as the issue that skips the file.
-kb::Result<CorpusScene> readScene(std::string_view text, const std::string& file,
-                                  ImportIssues& issues) {
+std::string lowerCase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+}  // namespace
+
+kb::Result<CorpusScene> readSceneJson(std::string_view text, const std::string& file,
+                                      ImportIssues& issues) {
   kb::SceneIssues found;
   kb::Result<kb::Scene> scene = kb::readScene(text, file, kb::ReadPolicy::Lenient, found);
   for (const kb::SceneIssue& issue : found) {
@@ -84,18 +90,6 @@ kb::Result<CorpusScene> readScene(std::string_view text, const std::string& file
   for (size_t i = 0; i < scene->objects.size(); ++i) index_of[scene->objects[i].id] = static_cast<int>(i);
   for (const kb::SceneObject& o : scene->objects) corpus.objects.push_back(corpusObject(o, index_of));
   return corpus;
-}
-
-std::string lowerCase(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
-}  // namespace
-
-kb::Result<CorpusScene> readSceneJson(std::string_view text, const std::string& file,
-                                      ImportIssues& issues) {
-  return readScene(text, file, issues);
 }
 
 kb::Result<std::vector<CorpusScene>> readSceneJsonFolder(const std::string& dir,
@@ -130,7 +124,7 @@ kb::Result<std::vector<CorpusScene>> readSceneJsonFolder(const std::string& dir,
     }
     const std::string text = bytes.str();
     {
-      kb::Result<CorpusScene> result = readScene(text, file, issues);
+      kb::Result<CorpusScene> result = readSceneJson(text, file, issues);
       if (!result) {
         int line = 0;
         const std::string message = withoutLocation(result.error().message, file, line);

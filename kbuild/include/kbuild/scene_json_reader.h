@@ -1,12 +1,12 @@
 // Reader of the project's own scene files (format "sceneseer-scene", version 1: the format
 // `generate` writes and the embedded corpus in data/scenes/ uses) into the common corpus model.
 //
-// The format is defined by schema/scene.schema.json and explained in docs/scene_format.md. It
-// is already in the corpus frame (metres, +Z up, front towards local -Y), so reading is
-// validation and a mapping of support parent ids to object indices. Validation is by hand,
-// strict per object and lenient per scene: an object with any bad field is skipped with an
-// ImportIssue naming the file, its line, its index and id and the field; the rest of the
-// scene is kept. Only a scene that cannot be used as a whole fails.
+// The reading is kb's one scene codec (kb/scene_json.h) under ReadPolicy::Lenient, kbuild's
+// stated policy (docs/scene_format.md): an object with a bad field is skipped with an
+// ImportIssue naming the file, its line, its index and id and the field, an unknown field is
+// ignored with an ImportIssue, and the rest of the scene is kept. This file only adapts the
+// kb::Scene to the corpus model (the format is already in the corpus frame: metres, +Z up,
+// front towards local -Y): support parent ids become object indices.
 #pragma once
 
 #include <string>
@@ -19,31 +19,18 @@
 
 namespace kbuild {
 
-/// The value of "format" and the only "version" this reader reads.
-inline constexpr const char* kSceneJsonFormat = "sceneseer-scene";
-inline constexpr int kSceneJsonVersion = 1;
 /// CorpusScene::corpus of every scene this reader returns.
 inline constexpr const char* kSceneJsonCorpus = "scene-json";
 
-/// Reads one scene file's text. `file` names it in messages and becomes source_path.
-/// Returns the scene with corpus "scene-json", id, scene_type, room name, polygon (made
-/// counter-clockwise) and height, and the usable objects in file order: label ("label", else
-/// the category), category, model_id, attributes, position_m, yaw_rad, size_m,
-/// has_orientation ("has_front"), support kind, support_parent (an index into the returned
-/// objects), attachment (default bottom, back for walls, top for the ceiling) and line (the
+/// Reads one scene file's text with kb::readScene (ReadPolicy::Lenient). `file` names it in
+/// messages and becomes source_path. Returns the scene with corpus "scene-json", id,
+/// scene_type, room name, polygon (counter-clockwise) and height, and the kept objects in file
+/// order: label (the category when the file gives none), category, model_id, attributes
+/// (empty words dropped), position_m, yaw_rad, size_m, has_orientation ("has_front"), support
+/// kind, support_parent (an index into the returned objects), attachment and line (the
 /// object's line in the text). Every returned object's support is resolved (never Unknown).
-/// Issues (skipped = true, the object is left out): an element that is not an object; a
-/// missing, empty, reserved ("floor", "wall", "ceiling") or duplicate id; a missing or wrongly
-/// typed field; a non-finite number or a size <= 0; an unknown attachment side; a wall index
-/// outside the room polygon; a support parent id that names no object, or an object that was
-/// skipped; objects whose support parents form a cycle. Issues (not skipped): unknown fields
-/// (ignored), a clockwise room polygon (reversed), a surface index given for a floor, wall or
-/// ceiling parent (ignored), a malformed camera, provenance or warnings (ignored).
-/// Errors ("file:line:col: ..." where a position is known): malformed JSON (with line,
-/// column and byte offset), a top level that is not an object, a wrong or missing format or
-/// version, a missing or malformed id, scene_type or room (polygon of >= 3 finite points with
-/// non-zero area and no crossing edges, height_m > 0), a missing "objects" array, and a scene
-/// with no usable object.
+/// Every kb::SceneIssue becomes an ImportIssue of this file (skipped = true when an object
+/// was left out). Errors: those of kb::readScene, and a scene with no objects.
 kb::Result<CorpusScene> readSceneJson(std::string_view text, const std::string& file,
                                       ImportIssues& issues);
 
