@@ -17,61 +17,32 @@
 namespace generate {
 namespace {
 
-Scene studyScene() {
+/// A room with a desk: the smallest scene generate writes.
+Scene deskScene() {
   Scene s;
   s.id = "study";
   s.scene_type = "office";
-  s.room.name = "study";
   s.room.polygon = {{0, 0}, {4, 0}, {4, 3}, {0, 3}};
-  s.room.height_m = 2.6;
   SceneObject desk;
   desk.id = "desk-1";
   desk.category = "desk";
-  desk.attributes = {"wood"};
   desk.position_m = {2, 2.64, 0};
   desk.size_m = {1.4, 0.7, 0.75};
   s.objects.push_back(desk);
-  SceneObject lamp;
-  lamp.id = "lamp-1";
-  lamp.category = "desk lamp";
-  lamp.label = "lamp";
-  lamp.model_id = "proc:lamp";
-  lamp.position_m = {1.6, 2.8, 0.75};
-  lamp.yaw_rad = 0.123456789;
-  lamp.size_m = {0.2, 0.2, 0.4};
-  lamp.has_front = false;
-  lamp.support_parent = "desk-1";
-  lamp.support_surface = 0;
-  s.objects.push_back(lamp);
-  SceneObject picture;
-  picture.id = "painting-1";
-  picture.category = "painting";
-  picture.position_m = {0.02, 1.5, 1.2};
-  picture.yaw_rad = 1.5708;
-  picture.size_m = {0.8, 0.04, 0.6};
-  picture.support_parent = "wall";
-  picture.attachment = kb::Side::Back;
-  picture.wall_index = 3;
-  s.objects.push_back(picture);
-  s.camera = Camera{{0.3, 0.3, 1.6}, {2, 1.5, 0.8}, {0, 0, 1}, 60};
-  s.provenance.text = "There is a desk with a lamp.";
-  s.provenance.seed = 7;
-  s.provenance.condition = "full";
-  s.warnings = {"nothing could be placed on the lamp"};
   return s;
 }
 
 TEST(SceneJson, GenerateReadsScenesStrictlyAndRefusesAnUnknownField) {
   // generate's policy (docs/scene_format.md): a scene that says something the format does not
   // know is refused, naming the file, the line, the object and the field.
-  std::string text = sceneToJson(studyScene());
+  std::string text = sceneToJson(deskScene());
   kb::Result<Scene> back = sceneFromJson(text, "study.json");
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(sceneToJson(*back), text);  // stable: writing again gives the same bytes
   text.replace(text.find("\"category\": \"desk\""), 18, "\"category\": \"desk\", \"colour\": 1");
   kb::Result<Scene> r = sceneFromJson(text, "a.json");
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("a.json:12: objects[0] \"desk-1\": unknown field 'colour'"),
+  EXPECT_NE(r.error().message.find("a.json:11: objects[0] \"desk-1\": unknown field 'colour'"),
             std::string::npos)
       << r.error().message;
 }

@@ -10,19 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "kb/scene_text.h"
+
 namespace kb {
 namespace {
 
-/// A valid scene around the given "objects" array text; `extra` adds top-level members.
-std::string sceneWith(const std::string& objects, const std::string& extra = "") {
-  return R"({"format": "sceneseer-scene", "version": 1, "id": "test-scene", "scene_type": "office",
- "room": {"name": "study", "polygon": [[0, 0], [4, 0], [4, 3], [0, 3]], "height_m": 2.5},)" +
-         extra + "\n \"objects\": [\n" + objects + "\n]}";
-}
-
-constexpr const char* kDesk =
-    R"({"id": "desk-1", "category": "desk", "position_m": [2, 2.6, 0], "yaw_rad": 0,
-  "size_m": [1.4, 0.7, 0.75], "support": {"parent": "floor"}})";
+using kbtest::kDesk;
+using kbtest::sceneWith;
 
 kb::Result<Scene> lenient(const std::string& text, const std::string& file, SceneIssues& issues) {
   return readScene(text, file, ReadPolicy::Lenient, issues);

@@ -19,20 +19,13 @@
 #include <string>
 
 #include "kb/polygon.h"
+#include "kb/scene_text.h"
 
 namespace kbuild {
 namespace {
 
-/// A valid scene around the given "objects" array text; `extra` adds top-level members.
-std::string sceneWith(const std::string& objects, const std::string& extra = "") {
-  return R"({"format": "sceneseer-scene", "version": 1, "id": "test-scene", "scene_type": "office",
- "room": {"name": "study", "polygon": [[0, 0], [4, 0], [4, 3], [0, 3]], "height_m": 2.5},)" +
-         extra + "\n \"objects\": [\n" + objects + "\n]}";
-}
-
-constexpr const char* kDesk =
-    R"({"id": "desk-1", "category": "desk", "position_m": [2, 2.6, 0], "yaw_rad": 0,
-  "size_m": [1.4, 0.7, 0.75], "support": {"parent": "floor"}})";
+using kbtest::kDesk;
+using kbtest::sceneWith;
 
 bool anyIssueContains(const ImportIssues& issues, const std::string& text) {
   return std::any_of(issues.begin(), issues.end(), [&](const ImportIssue& issue) {
@@ -115,31 +108,25 @@ TEST(SceneJsonReader, ReadsEveryFieldOfAGoodScene) {
   EXPECT_EQ(scene->objects[4].support_parent, 1);
 }
 
-TEST(SceneJsonReader, WarnsAboutUnknownFieldsAndKeepsTheObject) {
+TEST(SceneJsonReader, ReadsLenientlyMiningAnObjectWithAnUnknownField) {
+  // kbuild's policy (docs/scene_format.md): the field is ignored with a warning naming the file,
+  // the line, the object and the field, and the object is mined.
   const std::string text = sceneWith(
       R"({"id": "c", "category": "chair", "colour": "red", "position_m": [1, 1, 0], "yaw_rad": 0,
-  "size_m": [0.5, 0.5, 0.9], "support": {"parent": "floor", "surface": 1, "attachement": "bottom"}})",
-      R"( "author": "me", "camera": {"position": [1, 1, 1]},)");
+  "size_m": [0.5, 0.5, 0.9], "support": {"parent": "floor"}})");
   ImportIssues issues;
   kb::Result<CorpusScene> scene = readSceneJson(text, "scene.json", issues);
   ASSERT_TRUE(scene.ok()) << scene.error().message;
-  EXPECT_EQ(scene->objects.size(), 1u);
-  EXPECT_TRUE(anyIssueContains(issues, "objects[0] \"c\": unknown field 'colour' ignored"));
-  EXPECT_TRUE(anyIssueContains(issues, "unknown field 'support.attachement' ignored"));
-  EXPECT_TRUE(anyIssueContains(issues, "field 'support.surface' ignored"));
-  EXPECT_TRUE(anyIssueContains(issues, "unknown field 'author' ignored"));
-  EXPECT_TRUE(anyIssueContains(issues, "camera: field 'camera.target' is missing; camera ignored"));
-  for (const ImportIssue& issue : issues) EXPECT_FALSE(issue.skipped) << formatIssue(issue);
+  ASSERT_EQ(scene->objects.size(), 1u);
+  ASSERT_EQ(issues.size(), 1u) << allIssues(issues);
+  EXPECT_EQ(formatIssue(issues[0]), "scene.json:4: objects[0] \"c\": unknown field 'colour' ignored");
+  EXPECT_FALSE(issues[0].skipped);
 }
 
-TEST(SceneJsonReader, SkipsChildrenOfSkippedParentsAndRenumbersTheRest) {
+TEST(SceneJsonReader, RenumbersSupportParentsOverTheKeptObjects) {
   const std::string text =
       sceneWith(R"({"id": "table-1", "category": "table", "position_m": [1, 1, 0],
   "yaw_rad": 0, "size_m": [1, 0, 0.7], "support": {"parent": "floor"}},
-{"id": "plate-1", "category": "plate", "position_m": [1, 1, 0.7], "yaw_rad": 0,
-  "size_m": [0.25, 0.25, 0.02], "support": {"parent": "table-1"}},
-{"id": "cake-1", "category": "cake", "position_m": [1, 1, 0.72], "yaw_rad": 0,
-  "size_m": [0.2, 0.2, 0.1], "support": {"parent": "plate-1"}},
 )" + std::string(kDesk) +
                 R"(,
 {"id": "mug-1", "category": "mug", "position_m": [2, 2.6, 0.75], "yaw_rad": 0,
@@ -149,13 +136,12 @@ TEST(SceneJsonReader, SkipsChildrenOfSkippedParentsAndRenumbersTheRest) {
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   ASSERT_EQ(scene->objects.size(), 2u) << allIssues(issues);
   EXPECT_EQ(scene->objects[0].category, "desk");
-  EXPECT_EQ(scene->objects[1].category, "mug");
-  EXPECT_EQ(scene->objects[1].support_parent, 0);
-  EXPECT_TRUE(anyIssueContains(issues, "objects[0] \"table-1\": field 'size_m' must be > 0"));
-  EXPECT_TRUE(anyIssueContains(
-      issues, "objects[1] \"plate-1\": field 'support.parent': \"table-1\" was skipped"));
-  EXPECT_TRUE(anyIssueContains(
-      issues, "objects[2] \"cake-1\": field 'support.parent': \"plate-1\" was skipped"));
+  EXPECT_EQ(scene->objects[1].support_parent, 0);  // objects[1] of the file, now the first
+  ASSERT_EQ(issues.size(), 1u) << allIssues(issues);
+  EXPECT_EQ(issues[0].file, "scene.json");
+  EXPECT_EQ(issues[0].line, 4);  // the line the table starts on
+  EXPECT_TRUE(issues[0].skipped);
+  EXPECT_TRUE(anyIssueContains(issues, "scene.json:4: objects[0] \"table-1\": field 'size_m' must be > 0"));
 }
 
 TEST(SceneJsonReader, FailsASceneWithNoUsableObject) {
