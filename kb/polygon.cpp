@@ -11,7 +11,9 @@ namespace kb {
 namespace {
 
 /// Sign of the turn a -> b -> c: > 0 counter-clockwise.
-double orient(Vec2 a, Vec2 b, Vec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+double orient(Vec2 a, Vec2 b, Vec2 c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
 
 }  // namespace
 
@@ -96,7 +98,8 @@ std::optional<PolygonProblem> simplicityProblem(const Polygon2& polygon, double 
   for (size_t i = 0; i < n; ++i) {
     const Vec2 a = polygon[i], b = polygon[(i + 1) % n];
     if (std::hypot(b.x - a.x, b.y - a.y) < min_edge) {
-      return PolygonProblem{Kind::RepeatedPoint, static_cast<int>(i), static_cast<int>((i + 1) % n)};
+      return PolygonProblem{Kind::RepeatedPoint, static_cast<int>(i),
+                            static_cast<int>((i + 1) % n)};
     }
   }
   for (size_t i = 0; i < n; ++i) {

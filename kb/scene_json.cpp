@@ -44,9 +44,9 @@ const std::set<std::string>& roomFields() {
   return fields;
 }
 const std::set<std::string>& objectFields() {
-  static const std::set<std::string> fields = {"id",         "category",   "label",   "model_id",
-                                               "attributes", "tint",       "credit",  "position_m",
-                                               "yaw_rad",    "size_m",     "has_front", "support"};
+  static const std::set<std::string> fields = {"id",         "category", "label",     "model_id",
+                                               "attributes", "tint",     "credit",    "position_m",
+                                               "yaw_rad",    "size_m",   "has_front", "support"};
   return fields;
 }
 const std::set<std::string>& supportFields() {
@@ -279,7 +279,8 @@ class ErrorLocator : public nlohmann::json_sax<Json> {
   bool end_object() override { return true; }
   bool start_array(std::size_t) override { return true; }
   bool end_array() override { return true; }
-  bool parse_error(std::size_t position, const std::string&, const nlohmann::json::exception& ex) override {
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::json::exception& ex) override {
     position_ = position;
     message_ = ex.what();
     return false;
@@ -293,7 +294,8 @@ class ErrorLocator : public nlohmann::json_sax<Json> {
     const size_t bracket = what.find("] ");
     if (bracket != std::string::npos) what = what.substr(bracket + 2);
     const size_t colon = what.find(": ", what.find("column"));
-    if (what.rfind("parse error", 0) == 0 && colon != std::string::npos) what = what.substr(colon + 2);
+    if (what.rfind("parse error", 0) == 0 && colon != std::string::npos)
+      what = what.substr(colon + 2);
     return what;
   }
 
@@ -407,9 +409,8 @@ std::string readNonEmptyString(const Json& value, std::string& out) {
 }
 
 std::string readStrings(const Json& value, std::vector<std::string>& out) {
-  const bool strings = value.is_array() && std::all_of(value.begin(), value.end(), [](const Json& s) {
-                         return s.is_string();
-                       });
+  const bool strings = value.is_array() && std::all_of(value.begin(), value.end(),
+                                                       [](const Json& s) { return s.is_string(); });
   if (!strings) return "must be an array of strings";
   for (const Json& s : value) out.push_back(s.get<std::string>());
   return {};
@@ -421,8 +422,9 @@ const Json* findField(const Json& object, const char* key) {
 }
 
 /// Reports every key of `object` not in `known`, as "<prefix><key>".
-void reportUnknown(const Json& object, const std::set<std::string>& known, const std::string& prefix,
-                   const std::string& where, int line, Reporter& report) {
+void reportUnknown(const Json& object, const std::set<std::string>& known,
+                   const std::string& prefix, const std::string& where, int line,
+                   Reporter& report) {
   for (auto it = object.begin(); it != object.end(); ++it) {
     if (!known.count(it.key())) report.unknownField(where, line, prefix + it.key());
   }
@@ -459,7 +461,8 @@ std::string readRoom(const Json& j, Room& room, std::vector<int>& wall_remap, Re
     if (!name->is_string()) return "field 'room.name' must be a string";
     room.name = name->get<std::string>();
   }
-  if (std::string why = readPolygon(findField(j, "polygon"), room.polygon); !why.empty()) return why;
+  if (std::string why = readPolygon(findField(j, "polygon"), room.polygon); !why.empty())
+    return why;
   const Json* height = findField(j, "height_m");
   if (!height) return "field 'room.height_m' is missing; give the ceiling height in metres";
   if (std::string why = readFiniteNumber(*height, room.height_m); !why.empty()) {
@@ -486,8 +489,10 @@ std::string readCamera(const Json& j, Camera& camera, Reporter& report) {
   const Json* t = findField(j, "target");
   if (!p) return "field 'camera.position' is missing";
   if (!t) return "field 'camera.target' is missing";
-  if (std::string why = readVec3(*p, camera.position); !why.empty()) return "field 'camera.position' " + why;
-  if (std::string why = readVec3(*t, camera.target); !why.empty()) return "field 'camera.target' " + why;
+  if (std::string why = readVec3(*p, camera.position); !why.empty())
+    return "field 'camera.position' " + why;
+  if (std::string why = readVec3(*t, camera.target); !why.empty())
+    return "field 'camera.target' " + why;
   if (length(camera.target - camera.position) == 0) {
     return "fields 'camera.position' and 'camera.target' are the same point";
   }
@@ -499,7 +504,8 @@ std::string readCamera(const Json& j, Camera& camera, Reporter& report) {
     if (std::string why = readFiniteNumber(*fov, camera.fov_deg); !why.empty()) {
       return "field 'camera.fov_deg' " + why;
     }
-    if (camera.fov_deg <= 0 || camera.fov_deg >= 180) return "field 'camera.fov_deg' must be in (0, 180) degrees";
+    if (camera.fov_deg <= 0 || camera.fov_deg >= 180)
+      return "field 'camera.fov_deg' must be in (0, 180) degrees";
   }
   return {};
 }
@@ -568,7 +574,9 @@ class ObjectReport {
     report_.skip(parsed_.entry, parsed_.object.line, message);
     bad_ = true;
   }
-  void note(const std::string& message) { report_.note(parsed_.entry, parsed_.object.line, message); }
+  void note(const std::string& message) {
+    report_.note(parsed_.entry, parsed_.object.line, message);
+  }
   void unknown(const Json& j, const std::set<std::string>& known, const std::string& prefix) {
     reportUnknown(j, known, prefix, parsed_.entry, parsed_.object.line, report_);
   }
@@ -588,19 +596,22 @@ void readIdentity(const Json& element, ParsedObject& parsed, ObjectReport& repor
       report.field("id", why);
     } else {
       parsed.entry += " \"" + o.id + "\"";
-      if (isRoomSupport(o.id)) report.field("id", "must not be \"" + o.id + "\", which names a room support");
+      if (isRoomSupport(o.id))
+        report.field("id", "must not be \"" + o.id + "\", which names a room support");
     }
   } else {
     report.field("id", "is missing");
   }
   report.unknown(element, objectFields(), "");
   if (const Json* category = findField(element, "category")) {
-    if (std::string why = readNonEmptyString(*category, o.category); !why.empty()) report.field("category", why);
+    if (std::string why = readNonEmptyString(*category, o.category); !why.empty())
+      report.field("category", why);
   } else {
     report.field("category", "is missing");
   }
   if (const Json* label = findField(element, "label")) {
-    if (std::string why = readNonEmptyString(*label, o.label); !why.empty()) report.field("label", why);
+    if (std::string why = readNonEmptyString(*label, o.label); !why.empty())
+      report.field("label", why);
     if (o.label == o.category) o.label.clear();
   }
   if (const Json* model = findField(element, "model_id"); model && !model->is_null()) {
@@ -609,7 +620,8 @@ void readIdentity(const Json& element, ParsedObject& parsed, ObjectReport& repor
     }
   }
   if (const Json* attributes = findField(element, "attributes")) {
-    if (std::string why = readStrings(*attributes, o.attributes); !why.empty()) report.field("attributes", why);
+    if (std::string why = readStrings(*attributes, o.attributes); !why.empty())
+      report.field("attributes", why);
   }
 }
 
@@ -618,15 +630,18 @@ void readTintAndCredit(const Json& element, SceneObject& o, ObjectReport& report
     if (!tint->is_object()) return report.field("tint", "must be an object");
     report.unknown(*tint, tintFields(), "tint.");
     if (const Json* c = findField(*tint, "colour")) {
-      if (std::string why = readString(*c, o.tint_colour); !why.empty()) report.field("tint.colour", why);
+      if (std::string why = readString(*c, o.tint_colour); !why.empty())
+        report.field("tint.colour", why);
     }
     if (const Json* m = findField(*tint, "material")) {
-      if (std::string why = readString(*m, o.tint_material); !why.empty()) report.field("tint.material", why);
+      if (std::string why = readString(*m, o.tint_material); !why.empty())
+        report.field("tint.material", why);
     }
     if (const Json* rgb = findField(*tint, "rgb")) {
       Vec3 v;
       if (std::string why = readVec3(*rgb, v); !why.empty()) report.field("tint.rgb", why);
-      o.tint_rgb = {std::clamp(v.x, 0.0, 1.0), std::clamp(v.y, 0.0, 1.0), std::clamp(v.z, 0.0, 1.0)};
+      o.tint_rgb = {std::clamp(v.x, 0.0, 1.0), std::clamp(v.y, 0.0, 1.0),
+                    std::clamp(v.z, 0.0, 1.0)};
     }
   }
   if (const Json* credit = findField(element, "credit")) {
@@ -636,7 +651,8 @@ void readTintAndCredit(const Json& element, SceneObject& o, ObjectReport& report
         {"model", &o.model_name}, {"creator", &o.creator}, {"license", &o.license}};
     for (const auto& [key, field] : parts) {
       if (const Json* v = findField(*credit, key)) {
-        if (std::string why = readString(*v, *field); !why.empty()) report.field(std::string("credit.") + key, why);
+        if (std::string why = readString(*v, *field); !why.empty())
+          report.field(std::string("credit.") + key, why);
       }
     }
   }
@@ -675,8 +691,8 @@ void readPose(const Json& element, SceneObject& o, ObjectReport& report) {
   }
 }
 
-void readSupportIndices(const Json& support, ParsedObject& parsed, const std::vector<int>& wall_remap,
-                        ObjectReport& report) {
+void readSupportIndices(const Json& support, ParsedObject& parsed,
+                        const std::vector<int>& wall_remap, ObjectReport& report) {
   SceneObject& o = parsed.object;
   const std::string& parent = o.support_parent;
   if (const Json* surface = findField(support, "surface"); surface && !surface->is_null()) {
@@ -693,7 +709,8 @@ void readSupportIndices(const Json& support, ParsedObject& parsed, const std::ve
     int index = 0;
     if (parent != kWall) {
       report.field("support.wall", "is only allowed with parent \"wall\"");
-    } else if (std::string why = readIndex(*wall, static_cast<long long>(wall_remap.size()) - 1, index);
+    } else if (std::string why =
+                   readIndex(*wall, static_cast<long long>(wall_remap.size()) - 1, index);
                !why.empty()) {
       report.field("support.wall", why + " (an edge of room.polygon, from point i to i + 1)");
     } else {
@@ -734,8 +751,8 @@ void readSupport(const Json& element, ParsedObject& parsed, const std::vector<in
 }
 
 /// Reads one element of "objects".
-ParsedObject readObject(const Json& element, size_t index, int line, const std::vector<int>& wall_remap,
-                        Reporter& reporter) {
+ParsedObject readObject(const Json& element, size_t index, int line,
+                        const std::vector<int>& wall_remap, Reporter& reporter) {
   ParsedObject parsed;
   parsed.entry = "objects[" + std::to_string(index) + "]";
   parsed.object.line = line;
@@ -807,7 +824,8 @@ std::vector<char> findCycles(std::vector<ParsedObject>& parsed, const std::vecto
     if (current >= 0 && state[current] == 1) {
       const auto first = std::find(walk.begin(), walk.end(), current);
       std::string chain;
-      for (auto it = first; it != walk.end(); ++it) chain += "\"" + parsed[*it].object.id + "\" -> ";
+      for (auto it = first; it != walk.end(); ++it)
+        chain += "\"" + parsed[*it].object.id + "\" -> ";
       chain += "\"" + parsed[current].object.id + "\"";
       for (auto it = first; it != walk.end(); ++it) {
         in_cycle[*it] = 1;
@@ -878,8 +896,8 @@ std::optional<SceneFailure> readHeader(const Json& root, Scene& scene) {
   const Json* version = findField(root, "version");
   if (!version) return SceneFailure{0, "field 'version' is missing; this reader reads version 1"};
   if (!version->is_number_integer() || version->get<long long>() != kSceneVersion) {
-    return SceneFailure{0, "field 'version' is " + version->dump() + "; this reader reads only version " +
-                               std::to_string(kSceneVersion)};
+    return SceneFailure{0, "field 'version' is " + version->dump() +
+                               "; this reader reads only version " + std::to_string(kSceneVersion)};
   }
   auto scene_string = [&](const char* key, std::string& out) -> std::optional<SceneFailure> {
     const Json* value = findField(root, key);
@@ -934,7 +952,8 @@ std::optional<SceneFailure> readSceneTree(std::string_view text, ReadPolicy poli
   }
   readOptionalParts(root, scene, report);
   const Json* objects = findField(root, "objects");
-  if (!objects || !objects->is_array()) return SceneFailure{0, "field 'objects' must be an array of objects"};
+  if (!objects || !objects->is_array())
+    return SceneFailure{0, "field 'objects' must be an array of objects"};
   return readObjects(text, *objects, wall_remap, scene, policy, report);
 }
 
@@ -945,7 +964,8 @@ std::string withLocation(const std::string& file, int line, const std::string& m
 }  // namespace
 
 std::string formatSceneIssue(const std::string& file, const SceneIssue& issue) {
-  return withLocation(file, issue.line, issue.where.empty() ? issue.message : issue.where + ": " + issue.message);
+  return withLocation(file, issue.line,
+                      issue.where.empty() ? issue.message : issue.where + ": " + issue.message);
 }
 
 Result<Scene> readScene(std::string_view text, const std::string& file, ReadPolicy policy,

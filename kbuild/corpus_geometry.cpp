@@ -28,7 +28,9 @@ bool segmentsCross(const Segment2& s, const Segment2& t) {
 
 }  // namespace
 
-double pointSegmentDistance(kb::Vec2 p, const Segment2& s) { return kb::pointSegmentDistance(p, s.a, s.b); }
+double pointSegmentDistance(kb::Vec2 p, const Segment2& s) {
+  return kb::pointSegmentDistance(p, s.a, s.b);
+}
 
 double segmentDistance(const Segment2& s, const Segment2& t) {
   if (segmentsCross(s, t)) return 0;

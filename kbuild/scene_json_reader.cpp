@@ -51,7 +51,8 @@ std::string withoutLocation(const std::string& message, const std::string& file,
   if (message.rfind(file + ":", 0) != 0) return message;
   size_t at = file.size() + 1;
   size_t digits = at;
-  while (digits < message.size() && std::isdigit(static_cast<unsigned char>(message[digits]))) ++digits;
+  while (digits < message.size() && std::isdigit(static_cast<unsigned char>(message[digits])))
+    ++digits;
   if (digits > at && digits < message.size() && message[digits] == ':') {
     line = std::stoi(message.substr(at, digits - at));
     at = digits + 1;
@@ -87,8 +88,10 @@ kb::Result<CorpusScene> readSceneJson(std::string_view text, const std::string& 
   corpus.room_polygon = scene->room.polygon;
   corpus.room_height_m = scene->room.height_m;
   std::map<std::string, int> index_of;
-  for (size_t i = 0; i < scene->objects.size(); ++i) index_of[scene->objects[i].id] = static_cast<int>(i);
-  for (const kb::SceneObject& o : scene->objects) corpus.objects.push_back(corpusObject(o, index_of));
+  for (size_t i = 0; i < scene->objects.size(); ++i)
+    index_of[scene->objects[i].id] = static_cast<int>(i);
+  for (const kb::SceneObject& o : scene->objects)
+    corpus.objects.push_back(corpusObject(o, index_of));
   return corpus;
 }
 

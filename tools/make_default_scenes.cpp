@@ -1821,7 +1821,7 @@ kb::SceneObject sceneObject(const Placed& p, const std::vector<std::string>& ids
   o.support_parent = p.support == "object" ? ids[static_cast<size_t>(p.parent)] : p.support;
   if (p.support == "object") o.support_surface = p.surface;
   if (p.support == "wall") o.wall_index = p.wall;
-  o.attachment = p.support == "wall" ? kb::Side::Back
+  o.attachment = p.support == "wall"      ? kb::Side::Back
                  : p.support == "ceiling" ? kb::Side::Top
                                           : kb::Side::Bottom;
   return o;
@@ -1857,7 +1857,8 @@ kb::Scene sceneOf(const std::string& id, const std::string& type, const Builder&
   std::map<std::string, int> counts;
   std::vector<std::string> ids;
   for (const Placed& p : b.objects) ids.push_back(idFor(p.item.category, counts));
-  for (size_t i = 0; i < b.objects.size(); ++i) scene.objects.push_back(sceneObject(b.objects[i], ids, i));
+  for (size_t i = 0; i < b.objects.size(); ++i)
+    scene.objects.push_back(sceneObject(b.objects[i], ids, i));
   scene.camera = cornerCamera(b, seed);
   scene.provenance.generator = "tools/make_default_scenes.cpp";
   scene.provenance.seed = static_cast<long long>(seed);

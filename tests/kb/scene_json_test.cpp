@@ -490,13 +490,18 @@ TEST(SceneJsonStrict, RefusesTheSceneForEachProblemLenientSkipsOrIgnores) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": {"parent": "table-9"}})",
        "scene.json:6: objects[1] \"c\": field 'support.parent': \"table-9\" names no object"},
-      {R"({"id": "c", "category": "chair", "colour": "red", )" + pose + R"(, "support": {"parent": "floor"}})",
-       "scene.json:6: objects[1] \"c\": unknown field 'colour'; the scene format has no such field"},
-      {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": {"parent": "floor", "attachement": "top"}})",
+      {R"({"id": "c", "category": "chair", "colour": "red", )" + pose +
+           R"(, "support": {"parent": "floor"}})",
+       "scene.json:6: objects[1] \"c\": unknown field 'colour'; the scene format has no such "
+       "field"},
+      {R"({"id": "c", "category": "chair", )" + pose +
+           R"(, "support": {"parent": "floor", "attachement": "top"}})",
        "unknown field 'support.attachement'"},
-      {R"({"id": "c", "category": "chair", "tint": {"color": "red"}, )" + pose + R"(, "support": {"parent": "floor"}})",
+      {R"({"id": "c", "category": "chair", "tint": {"color": "red"}, )" + pose +
+           R"(, "support": {"parent": "floor"}})",
        "unknown field 'tint.color'"},
-      {R"({"id": "c", "category": "chair", )" + pose + R"(, "support": {"parent": "wall", "wall": 9}})",
+      {R"({"id": "c", "category": "chair", )" + pose +
+           R"(, "support": {"parent": "wall", "wall": 9}})",
        "field 'support.wall' must be at most 3"},
   };
   for (const auto& [object, message] : cases) {
@@ -508,8 +513,10 @@ TEST(SceneJsonStrict, RefusesTheSceneForEachProblemLenientSkipsOrIgnores) {
     SceneIssues issues;
     EXPECT_TRUE(lenient(text, "scene.json", issues).ok()) << object;  // the desk is kept
   }
-  for (const std::string& extra : {std::string(R"( "author": "me",)"), std::string(R"( "provenance": 3,)"),
-                                   std::string(R"( "warnings": [1],)"), std::string(R"( "camera": {"position": [0, 0, 1], "target": [1, 1, 1], "zoom": 2},)")}) {
+  for (const std::string& extra :
+       {std::string(R"( "author": "me",)"), std::string(R"( "provenance": 3,)"),
+        std::string(R"( "warnings": [1],)"),
+        std::string(R"( "camera": {"position": [0, 0, 1], "target": [1, 1, 1], "zoom": 2},)")}) {
     kb::Result<Scene> scene = strict(sceneWith(kDesk, extra), "scene.json");
     EXPECT_FALSE(scene.ok()) << extra;
   }

@@ -29,10 +29,10 @@ struct SceneObject {
   std::string model_id;  ///< KB model instanced here; empty for a plain stand-in box.
   std::vector<std::string> attributes;  ///< Colour, material, size and other modifiers.
 
-  Vec3 position_m;   ///< World position of the bottom-face centre. [m]
-  double yaw_rad = 0;    ///< Rotation about +Z; 0 = front facing -Y. [rad]
-  Vec3 size_m;       ///< Extent along own X, Y, Z after scaling. [m]
-  double scale = 1;      ///< Uniform scale applied to the model's own size.
+  Vec3 position_m;     ///< World position of the bottom-face centre. [m]
+  double yaw_rad = 0;  ///< Rotation about +Z; 0 = front facing -Y. [rad]
+  Vec3 size_m;         ///< Extent along own X, Y, Z after scaling. [m]
+  double scale = 1;    ///< Uniform scale applied to the model's own size.
   bool has_front = true;
 
   /// A tint over the model's materials ("" for none): the colour word and its RGB (sRGB in
@@ -44,8 +44,8 @@ struct SceneObject {
   std::string model_name, creator, license;
 
   std::string support_parent = "floor";  ///< "floor", "wall", "ceiling" or an object id.
-  int support_surface = -1;  ///< Index into the parent model's support surfaces, or -1.
-  int wall_index = -1;       ///< Room polygon edge for wall objects, or -1.
+  int support_surface = -1;              ///< Index into the parent model's support surfaces, or -1.
+  int wall_index = -1;                   ///< Room polygon edge for wall objects, or -1.
   Side attachment = Side::Bottom;
 
   /// Line of the object in the text it was read from (0 when not read from text), for
