@@ -5,12 +5,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LINK_GRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
 
 # Scene output and judgement (scene JSON, GLB, preview, camera, metrics) and the generation
-# pipeline (inference, model selection, layout, evaluation). Embree stays inside
-# raycast_embree.cpp, CGAL inside mesh_collision_cgal.cpp, tinygltf inside model_mesh.cpp and scene_glb.cpp, stb inside
-# render_preview.cpp, FLANN inside relpos_index_flann.cpp.
-find_package(embree 3 REQUIRED)
+# pipeline (inference, model selection, layout, evaluation). CGAL stays inside
+# mesh_collision_cgal.cpp, stb's image writer inside render_preview.cpp, FLANN inside
+# relpos_index_flann.cpp; meshes, glTF and Embree ray casts come from kb (kb/gltf.h, kb/raycast.h).
 find_package(CGAL REQUIRED)
-find_package(TinyGLTF REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # FLANN's single k-d tree is header-only; its headers need lz4's (serialisation), linked to be safe.
 find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
@@ -30,7 +28,6 @@ set(GENERATE_SCENE_SOURCES
   gold_case.cpp
   metrics.cpp
   model_mesh.cpp
-  raycast_embree.cpp
   scene_instances.cpp
   render_preview.cpp
   camera.cpp
@@ -97,7 +94,7 @@ add_library(sceneseer::generate ALIAS generate)
 target_include_directories(generate PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(generate SYSTEM PRIVATE ${FLANN_INCLUDE_DIR})
-target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR embree CGAL::CGAL TinyGLTF::TinyGLTF PkgConfig::STB PkgConfig::LZ4
+target_link_libraries(generate PUBLIC kb PRIVATE PkgConfig::LINK_GRAMMAR CGAL::CGAL PkgConfig::STB PkgConfig::LZ4
                                                    nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
 # The studio (generate serve): the HTTP API over editing sessions and the page built from npm.

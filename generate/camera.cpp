@@ -8,7 +8,7 @@
 #include <cmath>
 #include <memory>
 
-#include "generate/raycast_embree.h"
+#include "kb/raycast.h"
 #include "generate/scene_geometry.h"
 #include "generate/scene_instances.h"
 
@@ -16,7 +16,7 @@ namespace generate {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 
 kb::Vec3 normalised(kb::Vec3 v) {
   const double l = kb::length(v);
@@ -247,14 +247,14 @@ kb::Result<VisibilityFn> rayVisibility(const Scene& scene, const kb::KnowledgeBa
                                        ModelMeshCache* cache) {
   struct State {
     SceneInstances placed;
-    std::optional<SceneRayCaster> caster;
+    std::optional<kb::SceneRayCaster> caster;
     std::vector<kb::OrientedBox> boxes;
     std::vector<int> instance_of_object;
     kb::Polygon2 room;
   };
   auto state = std::make_shared<State>();
   state->placed = sceneInstances(scene, kb, cache != nullptr ? *cache : sharedModelMeshCache());
-  kb::Result<SceneRayCaster> caster = SceneRayCaster::build(state->placed.instances);
+  kb::Result<kb::SceneRayCaster> caster = kb::SceneRayCaster::build(state->placed.instances);
   if (!caster) return caster.error();
   state->caster.emplace(std::move(*caster));
   state->room = scene.room.polygon;
@@ -291,7 +291,7 @@ kb::Result<VisibilityFn> rayVisibility(const Scene& scene, const kb::KnowledgeBa
         double remaining = kb::length(point - origin);
         bool visible = false;
         for (int hop = 0; hop < 8; ++hop) {
-          std::optional<SceneRayHit> hit = state->caster->firstHit(origin, dir, remaining + 1e-3);
+          std::optional<kb::SceneRayHit> hit = state->caster->firstHit(origin, dir, remaining + 1e-3);
           if (!hit) {
             visible = true;
             break;

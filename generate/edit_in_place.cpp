@@ -14,7 +14,7 @@
 namespace generate::edit_detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 
 std::string fmt(const char* format, double x) {
   char buf[64];

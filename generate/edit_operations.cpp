@@ -602,8 +602,8 @@ kb::Status replaceOp(const Operation& op, OperationContext& ctx, EditState& stat
       for (int k = 0; k < 16; ++k) {
         kb::OrientedBox moved =
             kb::OrientedBox{old_box.bottom_centre, old_box.yaw_rad, fresh.size_m};
-        moved.bottom_centre.x += r * std::cos(k * 3.14159265358979323846 / 8);
-        moved.bottom_centre.y += r * std::sin(k * 3.14159265358979323846 / 8);
+        moved.bottom_centre.x += r * std::cos(k * kb::kPi / 8);
+        moved.bottom_centre.y += r * std::sin(k * kb::kPi / 8);
         if (insideRoom(moved, state.scene.room)) {
           o.fixed = moved;
           break;
@@ -1319,7 +1319,7 @@ kb::Status placeObject(const Placement& placement, const kb::KnowledgeBase& kb, 
 
   // Phase: say what was done.
   const double turned =
-      std::remainder(placement.yaw_rad - old_box.yaw_rad, 2 * 3.14159265358979323846);
+      std::remainder(placement.yaw_rad - old_box.yaw_rad, 2 * kb::kPi);
   std::string message = "moved " + placement.id + " to " + metres(placement.x_m, placement.y_m);
   if (support.parent != old_parent)
     message += ", from " + old_parent + " onto " + (support.parent == "floor" ? "the floor" : support.parent);
@@ -1327,7 +1327,7 @@ kb::Status placeObject(const Placement& placement, const kb::KnowledgeBase& kb, 
     message += " on " + support.parent;
   if (std::abs(turned) > 1e-4) {
     char degrees[48];
-    std::snprintf(degrees, sizeof degrees, ", turned %+.0f degrees", turned * 180 / 3.14159265358979323846);
+    std::snprintf(degrees, sizeof degrees, ", turned %+.0f degrees", turned * 180 / kb::kPi);
     message += degrees;
   }
   if (group.size() > 1) message += "; " + joinIds({group.begin() + 1, group.end()}) + " moved with it";

@@ -34,7 +34,7 @@ std::string trimmedLower(const std::string& text) {
 
 bool placementChanged(const SceneObject& a, const SceneObject& b) {
   auto far = [](double x, double y) { return std::abs(x - y) > 1e-6; };
-  const double turn = std::remainder(a.yaw_rad - b.yaw_rad, 2 * 3.14159265358979323846);
+  const double turn = std::remainder(a.yaw_rad - b.yaw_rad, 2 * kb::kPi);
   return far(a.position_m.x, b.position_m.x) || far(a.position_m.y, b.position_m.y) ||
          far(a.position_m.z, b.position_m.z) || std::abs(turn) > 1e-6 ||
          far(a.size_m.x, b.size_m.x) || far(a.size_m.y, b.size_m.y) ||
@@ -269,7 +269,7 @@ kb::Status Editor::applySpecial(const EditClause& clause, EditState& next, EditS
     kb::Status s = kb::ok();
     switch (clause.kind) {
       case EditClause::Kind::Turn:
-        s = edit_detail::turnObject(next, kb_, id, clause.turn_deg * 3.14159265358979323846 / 180,
+        s = edit_detail::turnObject(next, kb_, id, clause.turn_deg * kb::kPi / 180,
                                     step);
         break;
       case EditClause::Kind::Recolour:

@@ -11,7 +11,7 @@ namespace generate {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 
 double cosDeg(double deg) { return std::cos(deg * kPi / 180); }
 

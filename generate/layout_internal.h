@@ -36,7 +36,7 @@
 
 namespace generate::layout_detail {
 
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 /// Layout's mesh tolerance: a little stricter than the evaluator's 0.01 m.
 constexpr double kMeshTolerance = 0.008;
 /// Floor coverings are flattened to at most this, so nothing standing on the floor can reach

@@ -50,8 +50,8 @@ double footprintOverlapDepth(const kb::OrientedBox& a, const kb::OrientedBox& b)
   return std::max(0.0, depth);
 }
 
-std::shared_ptr<const ModelMesh> unitBox() {
-  static const auto box = std::make_shared<const ModelMesh>(unitBoxMesh({0.5f, 0.5f, 0.5f}));
+std::shared_ptr<const kb::Mesh> unitBox() {
+  static const auto box = std::make_shared<const kb::Mesh>(unitBoxMesh({0.5f, 0.5f, 0.5f}));
   return box;
 }
 
@@ -70,19 +70,20 @@ void Layout::loadShapes() {
   ModelMeshCache& cache = sharedModelMeshCache();
   for (size_t i = 0; i < plan_.objects.size(); ++i) {
     const PlannedObject& o = plan_.objects[i];
-    std::shared_ptr<const ModelMesh> mesh;
+    std::shared_ptr<const kb::Mesh> mesh;
     if (!o.model_id.empty()) {
       if (auto loaded = cache.collisionMesh(kb_, o.model_id)) mesh = *loaded;
     }
     if (!mesh) mesh = unitBox();
-    const kb::Vec3 extent = mesh->bounds.size();
+    const kb::Box3 bounds = mesh->bounds();
+    const kb::Vec3 extent = bounds.size();
     const kb::Vec3 size = items_[i].size;
-    RayInstance inst;
+    kb::RayInstance inst;
     inst.mesh = mesh;
     inst.scale = {extent.x > 1e-9 ? size.x / extent.x : 1, extent.y > 1e-9 ? size.y / extent.y : 1,
                   extent.z > 1e-9 ? size.z / extent.z : 1};
-    const kb::Vec3 c = mesh->bounds.centre();
-    inst.mesh_origin = {c.x, c.y, mesh->bounds.min.z};
+    const kb::Vec3 c = bounds.centre();
+    inst.mesh_origin = {c.x, c.y, bounds.min.z};
     items_[i].shape = static_cast<int>(collider_.addShape(inst));
   }
 }

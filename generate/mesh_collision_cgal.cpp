@@ -46,7 +46,7 @@ const K::Vector_3 kRayDirections[3] = {
     {0.0123, 0.0231, 1.0}, {1.0, 0.0311, 0.0173}, {-0.0219, 1.0, 0.0141}};
 
 struct Body {
-  RayInstance instance;
+  kb::RayInstance instance;
   bool built = false;  // triangles and samples made
   std::vector<Triangle> triangles;
   std::vector<Point> samples;
@@ -54,7 +54,7 @@ struct Body {
   std::unique_ptr<Tree> tree;  // built on first use
 };
 
-kb::Vec3 toWorld(const RayInstance& inst, const float* v) {
+kb::Vec3 toWorld(const kb::RayInstance& inst, const float* v) {
   const double x = inst.scale.x * (v[0] - inst.mesh_origin.x);
   const double y = inst.scale.y * (v[1] - inst.mesh_origin.y);
   const double z = inst.scale.z * (v[2] - inst.mesh_origin.z);
@@ -75,14 +75,14 @@ void sampleTriangle(const Point& a, const Point& b, const Point& c, int k, std::
 }
 
 /// The instance and its world bounds (from its vertices); the rest is made by buildBody.
-Body makeBody(const RayInstance& inst) {
+Body makeBody(const kb::RayInstance& inst) {
   Body body;
   body.instance = inst;
   if (!inst.mesh) {
     body.built = true;
     return body;
   }
-  const ModelMesh& m = *inst.mesh;
+  const kb::Mesh& m = *inst.mesh;
   for (size_t v = 0; v + 2 < m.positions.size(); v += 3) body.bounds.grow(toWorld(inst, &m.positions[v]));
   return body;
 }
@@ -91,8 +91,8 @@ Body makeBody(const RayInstance& inst) {
 void buildBody(Body& body) {
   if (body.built) return;
   body.built = true;
-  const RayInstance& inst = body.instance;
-  const ModelMesh& m = *inst.mesh;
+  const kb::RayInstance& inst = body.instance;
+  const kb::Mesh& m = *inst.mesh;
   double area = 0;
   for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
     kb::Vec3 w[3];
@@ -153,10 +153,10 @@ struct MeshCollider::Impl {
   }
 };
 
-MeshCollider::MeshCollider(const std::vector<RayInstance>& instances)
+MeshCollider::MeshCollider(const std::vector<kb::RayInstance>& instances)
     : impl_(std::make_unique<Impl>()) {
   impl_->bodies.reserve(instances.size());
-  for (const RayInstance& inst : instances) impl_->bodies.push_back(makeBody(inst));
+  for (const kb::RayInstance& inst : instances) impl_->bodies.push_back(makeBody(inst));
 }
 
 MeshCollider::MeshCollider(MeshCollider&&) noexcept = default;
@@ -252,15 +252,15 @@ struct Shape {
   Body body;  // in the shape's own frame: bounds at once, the rest on first use (built)
   Buckets buckets;
   std::once_flag built;  // triangles, samples and buckets: most shapes never meet a mesh test
-  std::optional<RayCrossingCounter> counter;  // Embree parity, built with the tree
+  std::optional<kb::RayCrossingCounter> counter;  // Embree parity, built with the tree
   bool counter_tried = false;
   std::mutex mutex;  // guards the tree and the cells
   std::unordered_map<uint64_t, ClearCell> cells;
 };
 
-using ShapeKey = std::tuple<const ModelMesh*, double, double, double, double, double, double>;
+using ShapeKey = std::tuple<const kb::Mesh*, double, double, double, double, double, double>;
 
-ShapeKey keyOf(const RayInstance& inst) {
+ShapeKey keyOf(const kb::RayInstance& inst) {
   return {inst.mesh.get(), inst.scale.x, inst.scale.y, inst.scale.z,
           inst.mesh_origin.x, inst.mesh_origin.y, inst.mesh_origin.z};
 }
@@ -269,7 +269,7 @@ ShapeKey keyOf(const RayInstance& inst) {
 /// owner (the shape holds a reference to the mesh so the pointer in the key stays unique).
 class ShapeCache {
  public:
-  std::shared_ptr<Shape> get(const RayInstance& inst) {
+  std::shared_ptr<Shape> get(const kb::RayInstance& inst) {
     const ShapeKey key = keyOf(inst);
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -279,7 +279,7 @@ class ShapeCache {
         return it->second->shape;
       }
     }
-    RayInstance local = inst;
+    kb::RayInstance local = inst;
     local.position = {0, 0, 0};
     local.yaw_rad = 0;
     auto shape = std::make_shared<Shape>();
@@ -299,7 +299,7 @@ class ShapeCache {
  private:
   struct Entry {
     ShapeKey key;
-    std::shared_ptr<const ModelMesh> mesh;
+    std::shared_ptr<const kb::Mesh> mesh;
     std::shared_ptr<Shape> shape;
   };
   std::mutex mutex_;
@@ -350,7 +350,7 @@ bool insideShape(Shape& s, Tree& t, const Point& p, const K::Vector_3 (&dirs)[3]
         xyz.push_back(static_cast<float>(tri.vertex(k).z()));
       }
     }
-    if (auto built = RayCrossingCounter::build(xyz)) s.counter.emplace(std::move(built).value());
+    if (auto built = kb::RayCrossingCounter::build(xyz)) s.counter.emplace(std::move(built).value());
   }
   if (!s.counter) return insideAlong(t, p, dirs);
   int odd = 0;
@@ -421,7 +421,7 @@ PosedMeshCollider::PosedMeshCollider(PosedMeshCollider&&) noexcept = default;
 PosedMeshCollider& PosedMeshCollider::operator=(PosedMeshCollider&&) noexcept = default;
 PosedMeshCollider::~PosedMeshCollider() = default;
 
-size_t PosedMeshCollider::addShape(const RayInstance& instance) {
+size_t PosedMeshCollider::addShape(const kb::RayInstance& instance) {
   const ShapeKey key = keyOf(instance);
   auto it = impl_->index.find(key);
   if (it != impl_->index.end()) return it->second;

@@ -38,8 +38,8 @@ std::string percent(double v) {
 }
 
 /// The placed meshes, one per geometry object (boxes when there is no scene or KB).
-std::vector<RayInstance> placedMeshes(const SceneGeometry& g, const PlausibilityContext& ctx) {
-  std::vector<RayInstance> out(g.objects.size());
+std::vector<kb::RayInstance> placedMeshes(const SceneGeometry& g, const PlausibilityContext& ctx) {
+  std::vector<kb::RayInstance> out(g.objects.size());
   if (ctx.scene != nullptr && ctx.kb != nullptr && ctx.scene->objects.size() == g.objects.size()) {
     InstanceOptions options;
     options.floor = options.walls = false;
@@ -52,10 +52,10 @@ std::vector<RayInstance> placedMeshes(const SceneGeometry& g, const Plausibility
     }
     return out;
   }
-  static const auto box = std::make_shared<const ModelMesh>(unitBoxMesh({0.5f, 0.5f, 0.5f}));
+  static const auto box = std::make_shared<const kb::Mesh>(unitBoxMesh({0.5f, 0.5f, 0.5f}));
   for (size_t i = 0; i < g.objects.size(); ++i) {
     const kb::OrientedBox& b = g.objects[i].box;
-    RayInstance& r = out[i];
+    kb::RayInstance& r = out[i];
     r.mesh = box;
     r.position = b.bottom_centre;
     r.yaw_rad = b.yaw_rad;

@@ -13,7 +13,7 @@ namespace {
 
 using Tol = RelationTolerances;
 
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 constexpr double kTouch = 0.01;  // "overlap or touch" of vertical ranges
 
 double degToCos(double deg) { return std::cos(deg * kPi / 180); }

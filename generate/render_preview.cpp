@@ -20,14 +20,14 @@
 #include <thread>
 
 #include "generate/atomic_file.h"
-#include "generate/raycast_embree.h"
+#include "kb/raycast.h"
 #include "generate/scene_instances.h"
 
 namespace generate {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 constexpr double kAmbient = 0.38, kDiffuse = 0.70, kShadowKeep = 0.35;
 constexpr double kLightRadius = 0.12;  // of the light disc, per unit of distance: soft shadows
 
@@ -47,13 +47,13 @@ double srgbToLinear(double c) {
 // material's base colour times its texture at the point's UV (found from the barycentric
 // coordinates of the point in the mesh frame), as a glTF viewer draws it; without a texture
 // or UVs, the base colour times the texture's mean.
-std::array<float, 3> surfaceColour(const RayInstance& inst, uint32_t t, kb::Vec3 p) {
-  const ModelMesh& mesh = *inst.mesh;
+std::array<float, 3> surfaceColour(const kb::RayInstance& inst, uint32_t t, kb::Vec3 p) {
+  const kb::Mesh& mesh = *inst.mesh;
   const uint32_t material = t < mesh.triangle_material.size() ? mesh.triangle_material[t] : 0;
   if (material >= mesh.materials.size()) return {0.7f, 0.7f, 0.7f};
-  const MeshMaterial& m = mesh.materials[material];
+  const kb::Material& m = mesh.materials[material];
   const size_t n = mesh.vertexCount();
-  if (!m.texture || mesh.uvs.size() != 2 * n || 3 * static_cast<size_t>(t) + 2 >= mesh.indices.size()) {
+  if (!m.decoded || mesh.uvs.size() != 2 * n || 3 * static_cast<size_t>(t) + 2 >= mesh.indices.size()) {
     std::array<float, 3> c = m.base_colour;
     if (m.has_texture_mean) {
       for (int k = 0; k < 3; ++k) c[k] = static_cast<float>(c[k] * srgbToLinear(m.texture_mean[k]));
@@ -81,7 +81,7 @@ std::array<float, 3> surfaceColour(const RayInstance& inst, uint32_t t, kb::Vec3
   const double b0 = 1 - b1 - b2;
   const double u = b0 * mesh.uvs[2 * i0] + b1 * mesh.uvs[2 * i1] + b2 * mesh.uvs[2 * i2];
   const double v = b0 * mesh.uvs[2 * i0 + 1] + b1 * mesh.uvs[2 * i1 + 1] + b2 * mesh.uvs[2 * i2 + 1];
-  const std::array<float, 3> texel = m.texture->at(u, v);
+  const std::array<float, 4> texel = m.decoded->at(u, v);
   return {static_cast<float>(m.base_colour[0] * srgbToLinear(texel[0])),
           static_cast<float>(m.base_colour[1] * srgbToLinear(texel[1])),
           static_cast<float>(m.base_colour[2] * srgbToLinear(texel[2]))};
@@ -140,7 +140,7 @@ kb::Result<std::vector<unsigned char>> renderToRgb(const Scene& scene, const kb:
     options.warnings->insert(options.warnings->end(), placed.warnings.begin(),
                              placed.warnings.end());
   }
-  kb::Result<SceneRayCaster> caster = SceneRayCaster::build(placed.instances);
+  kb::Result<kb::SceneRayCaster> caster = kb::SceneRayCaster::build(placed.instances);
   if (!caster) return caster.error();
 
   // Per-instance triangle colours are looked up through the mesh's materials.
@@ -161,7 +161,7 @@ kb::Result<std::vector<unsigned char>> renderToRgb(const Scene& scene, const kb:
   const int side = std::max(1, static_cast<int>(std::lround(std::sqrt(samples))));
   auto renderRows = [&](int first_row, int step) {
     std::vector<float> dirs(static_cast<size_t>(width) * 3);
-    std::vector<SceneRayHit> hits;
+    std::vector<kb::SceneRayHit> hits;
     std::vector<double> sum(static_cast<size_t>(width) * 3);
     for (int y = first_row; y < height; y += step) {
       std::fill(sum.begin(), sum.end(), 0.0);
@@ -184,7 +184,7 @@ kb::Result<std::vector<unsigned char>> renderToRgb(const Scene& scene, const kb:
           const double angle = 2 * kPi * ((k + 0.5) / samples + pixelTurn(x, y));
           const kb::Vec3 to_light =
               normalised(light + light_u * (radius * std::cos(angle)) + light_v * (radius * std::sin(angle)));
-          const SceneRayHit& hit = hits[static_cast<size_t>(x)];
+          const kb::SceneRayHit& hit = hits[static_cast<size_t>(x)];
           const kb::Vec3 d =
               normalised({dirs[3 * static_cast<size_t>(x)], dirs[3 * static_cast<size_t>(x) + 1],
                           dirs[3 * static_cast<size_t>(x) + 2]});
@@ -194,7 +194,7 @@ kb::Result<std::vector<unsigned char>> renderToRgb(const Scene& scene, const kb:
             const double t = std::clamp(0.5 + 0.5 * d.z, 0.0, 1.0);
             colour[0] = 0.55 + 0.25 * t, colour[1] = 0.58 + 0.25 * t, colour[2] = 0.62 + 0.28 * t;
           } else {
-            const RayInstance& inst = placed.instances[static_cast<size_t>(hit.instance)];
+            const kb::RayInstance& inst = placed.instances[static_cast<size_t>(hit.instance)];
             const kb::Vec3 p = f.origin + d * hit.distance_m;
             const std::array<float, 3> albedo = surfaceColour(inst, hit.triangle, p);
             kb::Vec3 n = hit.normal;

@@ -1,6 +1,12 @@
 # kb: the runtime library that reads a KB (models, taxonomy, priors) and the `kb` tool.
-# Public headers name no third-party types; SQLite stays inside sqlite_db.cpp and WordNet
-# inside wordnet.cpp (the lexical database behind the taxonomy, shared by kbuild and generate).
+# Public headers name no third-party types; SQLite stays inside sqlite_db.cpp, WordNet inside
+# wordnet.cpp (the lexical database behind the taxonomy, shared by kbuild and generate), tinygltf
+# inside gltf_reader_tinygltf.cpp, stb inside texture_stb.cpp and Embree inside raycast_embree.cpp
+# (the mesh, its glTF codec and ray casting, shared by kbuild and generate alike).
+find_package(PkgConfig REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # The schema is compiled into the library so that tools never depend on the source tree.
 file(READ "${SCENESEER_SCHEMA_DIR}/kb.sql" KB_SCHEMA_SQL)
@@ -20,6 +26,10 @@ add_library(kb
   default_paths.cpp
   wordnet.cpp
   utf8.cpp
+  texture_stb.cpp
+  gltf_reader_tinygltf.cpp
+  glb_writer.cpp
+  raycast_embree.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cpp"
 )
 add_library(sceneseer::kb ALIAS kb)
@@ -32,7 +42,8 @@ target_compile_definitions(kb PRIVATE
 find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
 find_library(WORDNET_LIBRARY wordnet REQUIRED)
 target_include_directories(kb PRIVATE ${WORDNET_INCLUDE_DIR})
-target_link_libraries(kb PRIVATE ${WORDNET_LIBRARY} Threads::Threads SQLite::SQLite3 nlohmann_json::nlohmann_json sceneseer_warnings)
+target_link_libraries(kb PRIVATE ${WORDNET_LIBRARY} Threads::Threads SQLite::SQLite3 nlohmann_json::nlohmann_json
+                         embree TinyGLTF::TinyGLTF PkgConfig::STB sceneseer_warnings)
 
 add_executable(kb_tool tool/kb_main.cpp)
 set_target_properties(kb_tool PROPERTIES OUTPUT_NAME kb RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

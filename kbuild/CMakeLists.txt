@@ -1,19 +1,17 @@
 # kbuild: the offline library that imports model catalogs and corpora into a KB, and the
-# `kbuild` tool. Each dependency lives behind one wrapper .cpp (Embree, CGAL, OpenMesh, libzip,
-# tinyobjloader, tinygltf, stb); public headers name none of their types.
+# `kbuild` tool. Each dependency lives behind one wrapper .cpp (CGAL, OpenMesh, libzip,
+# tinyobjloader); public headers name none of their types. Meshes, glTF, textures and Embree
+# ray casts come from kb (kb/mesh.h, kb/gltf.h, kb/texture.h, kb/raycast.h).
 
 find_package(PkgConfig REQUIRED)
 find_package(CGAL REQUIRED)
-find_package(embree 3 REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)  # its own config: CGAL puts a FindOpenMesh module first
-find_package(TinyGLTF REQUIRED)
 find_package(tinyobjloader REQUIRED)
 # libzip-dev's CMake config needs zipcmp/zipmerge/ziptool binaries (Debian bug); use pkg-config.
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(pugixml REQUIRED)
 find_package(TBB REQUIRED)
 find_package(ZLIB REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # Catalog and mesh input/output.
 set(KBUILD_IO_SOURCES
@@ -22,15 +20,11 @@ set(KBUILD_IO_SOURCES
   zip_archive.cpp
   folder_source.cpp
   obj_loader.cpp
-  gltf_loader.cpp
-  texture_colour.cpp
   canonical_frame.cpp
-  glb_writer.cpp
   folder_manifest.cpp
 )
 # Geometry analysis.
 set(KBUILD_ANALYSIS_SOURCES
-  raycast_embree.cpp
   polygon_hull_cgal.cpp
   mesh_parts.cpp
   mesh_repair_steps.cpp
@@ -85,8 +79,8 @@ target_include_directories(kbuild PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURC
 target_compile_definitions(kbuild PRIVATE SCENESEER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(kbuild
   PUBLIC kb
-  PRIVATE CGAL::CGAL embree OpenMeshTools OpenMeshCore TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::LIBZIP
-          pugixml::pugixml ZLIB::ZLIB TBB::tbb PkgConfig::STB SQLite::SQLite3
+  PRIVATE CGAL::CGAL OpenMeshTools OpenMeshCore tinyobjloader::tinyobjloader PkgConfig::LIBZIP
+          pugixml::pugixml ZLIB::ZLIB TBB::tbb SQLite::SQLite3
           nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
 add_executable(kbuild_tool tool/kbuild_main.cpp)

@@ -60,7 +60,7 @@ std::optional<std::array<double, 9>> axisChange(const std::string& up_axis,
   return Matrix3{right.x, right.y, right.z, -front->x, -front->y, -front->z, up->x, up->y, up->z};
 }
 
-kb::Status canonicalise(Mesh& mesh, const CatalogEntry& entry) {
+kb::Status canonicalise(kb::Mesh& mesh, const CatalogEntry& entry) {
   const std::string what = "model '" + entry.id + "'";
   if (mesh.vertexCount() == 0 || mesh.triangleCount() == 0) {
     return kb::fail("cannot place " + what + " in the canonical frame: its mesh is empty");

@@ -9,7 +9,7 @@
 #include <optional>
 #include <unordered_map>
 
-#include "kbuild/texture_colour.h"
+#include "kb/texture.h"
 
 #include <algorithm>
 #include <charconv>
@@ -22,7 +22,7 @@ namespace kbuild {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 
 struct BuiltinReference {
   const char* word;
@@ -125,7 +125,7 @@ bool parseByte(std::string_view field, int& value) {
   return error == std::errc() && end == field.data() + field.size() && value >= 0 && value <= 255;
 }
 
-double triangleArea(const Mesh& mesh, size_t t) {
+double triangleArea(const kb::Mesh& mesh, size_t t) {
   kb::Vec3 a = mesh.vertex(mesh.indices[3 * t]), b = mesh.vertex(mesh.indices[3 * t + 1]),
            c = mesh.vertex(mesh.indices[3 * t + 2]);
   return 0.5 * kb::length(kb::cross(b - a, c - a));
@@ -133,7 +133,7 @@ double triangleArea(const Mesh& mesh, size_t t) {
 
 // Exporters write a neutral grey Kd (0.64, 0.8) beside a texture: the texture is the colour
 // one sees. A coloured Kd tints it.
-bool neutralBase(const Material& m) {
+bool neutralBase(const kb::Material& m) {
   const auto& b = m.base_colour;
   return std::max({b[0], b[1], b[2]}) - std::min({b[0], b[1], b[2]}) < 0.02f && b[0] >= 0.5f;
 }
@@ -144,13 +144,13 @@ bool neutralBase(const Material& m) {
 // triangle's 3D area. A texture atlas thus counts only where it is used, and an atlas holding
 // an orange top and grey drawers names both. Empty when the material has no decodable
 // texture or the mesh no UVs.
-std::vector<std::pair<std::string, double>> texturedWordAreas(const Mesh& mesh, size_t m,
+std::vector<std::pair<std::string, double>> texturedWordAreas(const kb::Mesh& mesh, size_t m,
                                                               const ColourVocabulary& vocabulary) {
   std::vector<std::pair<std::string, double>> out;
   const size_t vertex_count = mesh.vertexCount();
-  const Material& material = mesh.materials[m];
+  const kb::Material& material = mesh.materials[m];
   if (mesh.uvs.size() != 2 * vertex_count || material.texture_bytes.empty()) return out;
-  std::optional<DecodedTexture> texture = decodeTexture(material.texture_bytes);
+  std::optional<kb::DecodedTexture> texture = kb::decodeTexture(material.texture_bytes);
   if (!texture) return out;
   const bool neutral = neutralBase(material);
   std::unordered_map<int, size_t> word_of_cell;  // 5-bit colour cell -> index into out
@@ -284,7 +284,7 @@ std::vector<std::string> ColourVocabulary::words() const {
   return words;
 }
 
-std::vector<std::string> nameColours(const Mesh& mesh, const ColourVocabulary& vocabulary,
+std::vector<std::string> nameColours(const kb::Mesh& mesh, const ColourVocabulary& vocabulary,
                                      const ColourNamingOptions& options) {
   if (mesh.materials.empty()) return {};
 
@@ -313,7 +313,7 @@ std::vector<std::string> nameColours(const Mesh& mesh, const ColourVocabulary& v
   std::vector<std::pair<std::string, double>> word_area;
   double total = 0;
   for (size_t m = 0; m < mesh.materials.size(); ++m) {
-    const Material& material = mesh.materials[m];
+    const kb::Material& material = mesh.materials[m];
     if (material_area[m] <= 0) continue;
     if (skip_transparent && material.opacity < options.min_opacity) continue;
     auto add = [&](const std::string& word, double area) {

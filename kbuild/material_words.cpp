@@ -143,7 +143,7 @@ std::vector<std::string> materialWords(const MaterialVocabulary& vocabulary,
 }
 
 std::vector<std::string> materialWords(const MaterialVocabulary& vocabulary, const std::string& name,
-                                       const std::vector<std::string>& tags, const Mesh& mesh, bool living) {
+                                       const std::vector<std::string>& tags, const kb::Mesh& mesh, bool living) {
   // Area per material, and how much of it is see-through.
   std::vector<double> area(mesh.materials.size(), 0.0);
   double total = 0, clear = 0;

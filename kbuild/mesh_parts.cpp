@@ -30,7 +30,7 @@ int64_t quantise(double value) {
 
 // Welded id per vertex: vertices whose positions quantise to the same point share an id. The
 // table starts small and doubles (de-indexed meshes repeat each position several times).
-std::vector<uint32_t> weldVertices(const Mesh& mesh, double tolerance_m, uint32_t& welded_count) {
+std::vector<uint32_t> weldVertices(const kb::Mesh& mesh, double tolerance_m, uint32_t& welded_count) {
   const size_t n = mesh.vertexCount();
   size_t size = 1024;
   while (size < n / 4) size <<= 1;
@@ -108,7 +108,7 @@ void radixSort(std::vector<uint64_t>& keys) {
 
 }  // namespace
 
-MeshParts findMeshParts(const Mesh& mesh, double weld_tolerance_m) {
+MeshParts findMeshParts(const kb::Mesh& mesh, double weld_tolerance_m) {
   MeshParts parts;
   const size_t triangle_count = mesh.triangleCount();
   const size_t vertex_count = mesh.vertexCount();

@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "kbuild/mesh.h"
+#include "kb/mesh.h"
 
 namespace kbuild {
 
@@ -26,6 +26,6 @@ struct MeshParts {
 
 /// Parts of mesh with vertices closer than about weld_tolerance_m merged. Triangles with an
 /// index out of range form their own open part. [Units: m]
-MeshParts findMeshParts(const Mesh& mesh, double weld_tolerance_m = 1e-5);
+MeshParts findMeshParts(const kb::Mesh& mesh, double weld_tolerance_m = 1e-5);
 
 }  // namespace kbuild

@@ -247,7 +247,7 @@ struct PointMesh {
   repair::FaceOrder order;
 };
 
-PointMesh pointMesh(const Mesh& mesh, const std::vector<uint32_t>& vertex_point, size_t points) {
+PointMesh pointMesh(const kb::Mesh& mesh, const std::vector<uint32_t>& vertex_point, size_t points) {
   PointMesh out;
   out.points.resize(points);
   for (size_t v = 0; v < mesh.vertexCount(); ++v)
@@ -257,13 +257,13 @@ PointMesh pointMesh(const Mesh& mesh, const std::vector<uint32_t>& vertex_point,
   return out;
 }
 
-double diagonal(const Mesh& mesh) {
+double diagonal(const kb::Mesh& mesh) {
   const kb::Vec3 size = mesh.bounds().size();
   return kb::length(size);
 }
 
 /// Orients the triangles of `mesh` (see the file comment); fills the orientation counts.
-void orient(Mesh& mesh, const std::vector<uint32_t>& vertex_point, size_t points,
+void orient(kb::Mesh& mesh, const std::vector<uint32_t>& vertex_point, size_t points,
             MeshRepairCounts& counts) {
   const PointMesh pm = pointMesh(mesh, vertex_point, points);
   HalfedgeBuild b;
@@ -314,8 +314,8 @@ void decimate(OmMesh& m, const CollisionMeshOptions& options) {
   m.garbage_collection();
 }
 
-Mesh meshOf(const OmMesh& m) {
-  Mesh out;
+kb::Mesh meshOf(const OmMesh& m) {
+  kb::Mesh out;
   out.positions.reserve(3 * m.n_vertices());
   for (VertexHandle v : m.vertices()) {
     const OpenMesh::Vec3d& p = m.point(v);
@@ -332,7 +332,7 @@ Mesh meshOf(const OmMesh& m) {
 
 }  // namespace
 
-MeshRepairCounts repairMesh(Mesh& mesh) {
+MeshRepairCounts repairMesh(kb::Mesh& mesh) {
   MeshRepairCounts counts;
   counts.triangles_before = counts.triangles_after = static_cast<int>(mesh.triangleCount());
   const double tolerance = kWeldToleranceFraction * diagonal(mesh);
@@ -357,21 +357,21 @@ MeshRepairCounts repairMesh(Mesh& mesh) {
   return counts;
 }
 
-kb::Result<std::optional<Mesh>> collisionMesh(const Mesh& repaired,
+kb::Result<std::optional<kb::Mesh>> collisionMesh(const kb::Mesh& repaired,
                                               const CollisionMeshOptions& options) {
   const int64_t triangles = static_cast<int64_t>(repaired.triangleCount());
-  if (triangles <= options.threshold_triangles) return std::optional<Mesh>();
+  if (triangles <= options.threshold_triangles) return std::optional<kb::Mesh>();
   const double tolerance = kWeldToleranceFraction * diagonal(repaired);
-  if (!(tolerance > 0) || !std::isfinite(tolerance)) return std::optional<Mesh>();
+  if (!(tolerance > 0) || !std::isfinite(tolerance)) return std::optional<kb::Mesh>();
   try {
     const repair::PointWeld weld = repair::weldPoints(repaired, tolerance);
     const PointMesh pm = pointMesh(repaired, weld.vertex_point, weld.point_first.size());
     HalfedgeBuild b;
     buildHalfedgeMesh(pm.points, pm.triangles, pm.order, b);
     decimate(b.mesh, options);
-    Mesh out = meshOf(b.mesh);
-    if (static_cast<int64_t>(out.triangleCount()) >= triangles) return std::optional<Mesh>();
-    return std::optional<Mesh>(std::move(out));
+    kb::Mesh out = meshOf(b.mesh);
+    if (static_cast<int64_t>(out.triangleCount()) >= triangles) return std::optional<kb::Mesh>();
+    return std::optional<kb::Mesh>(std::move(out));
   } catch (const std::exception& e) {
     return kb::fail(std::string("collision mesh: OpenMesh failed: ") + e.what());
   }

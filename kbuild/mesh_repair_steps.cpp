@@ -49,7 +49,7 @@ uint64_t cellKey(int64_t x, int64_t y, int64_t z) {
          static_cast<uint64_t>(z + 1);
 }
 
-double distanceSquared(const Mesh& mesh, size_t a, size_t b) {
+double distanceSquared(const kb::Mesh& mesh, size_t a, size_t b) {
   double sum = 0;
   for (size_t c = 0; c < 3; ++c) {
     const double d = static_cast<double>(mesh.positions[3 * a + c]) - mesh.positions[3 * b + c];
@@ -61,7 +61,7 @@ double distanceSquared(const Mesh& mesh, size_t a, size_t b) {
 /// The grid's cells, each a chain of points (through `next`), newest first.
 class PointGrid {
  public:
-  PointGrid(const Mesh& mesh, double tolerance)
+  PointGrid(const kb::Mesh& mesh, double tolerance)
       : mesh_(mesh), tolerance_(tolerance), heads_(mesh.vertexCount()) {
     const kb::Box3 box = mesh.bounds();
     origin_[0] = box.min.x, origin_[1] = box.min.y, origin_[2] = box.min.z;
@@ -115,7 +115,7 @@ class PointGrid {
     return heads_.find(key, [&](uint32_t p) { return cell_of_point_[p] == key; });
   }
 
-  const Mesh& mesh_;
+  const kb::Mesh& mesh_;
   double tolerance_;
   double origin_[3] = {0, 0, 0};
   double cell_ = 1;
@@ -138,7 +138,7 @@ uint64_t hashOf(const VertexKey& k) {
 }
 
 /// Normals to 1e-4 and UVs to 1e-5: closer than that, two vertices render the same.
-VertexKey vertexKey(const Mesh& mesh, size_t v, uint32_t point) {
+VertexKey vertexKey(const kb::Mesh& mesh, size_t v, uint32_t point) {
   VertexKey key{point, {0, 0, 0, 0, 0}};
   if (mesh.normals.size() == mesh.positions.size()) {
     for (size_t c = 0; c < 3; ++c) key.attribute[c] = std::llround(mesh.normals[3 * v + c] * 1e4);
@@ -150,7 +150,7 @@ VertexKey vertexKey(const Mesh& mesh, size_t v, uint32_t point) {
 }
 
 /// Twice the area over the longest edge: the triangle's smallest height.
-double smallestHeight(const Mesh& mesh, uint32_t a, uint32_t b, uint32_t c) {
+double smallestHeight(const kb::Mesh& mesh, uint32_t a, uint32_t b, uint32_t c) {
   const kb::Vec3 p = mesh.vertex(a), q = mesh.vertex(b), r = mesh.vertex(c);
   const kb::Vec3 u = q - p, v = r - p, w = r - q;
   const double longest = std::sqrt(std::max({kb::dot(u, u), kb::dot(v, v), kb::dot(w, w)}));
@@ -171,7 +171,7 @@ uint64_t hashOf(const FaceKey& k) {
 }
 
 /// Keeps the triangles with keep[t] set, in order.
-void keepTriangles(Mesh& mesh, const std::vector<char>& keep) {
+void keepTriangles(kb::Mesh& mesh, const std::vector<char>& keep) {
   size_t out = 0;
   const bool materials = !mesh.triangle_material.empty();
   for (size_t t = 0; t < keep.size(); ++t) {
@@ -186,7 +186,7 @@ void keepTriangles(Mesh& mesh, const std::vector<char>& keep) {
 
 }  // namespace
 
-PointWeld weldPoints(const Mesh& mesh, double tolerance) {
+PointWeld weldPoints(const kb::Mesh& mesh, double tolerance) {
   PointWeld weld;
   const size_t n = mesh.vertexCount();
   weld.vertex_point.resize(n);
@@ -204,10 +204,10 @@ PointWeld weldPoints(const Mesh& mesh, double tolerance) {
   return weld;
 }
 
-int weldVertices(Mesh& mesh, std::vector<uint32_t>& vertex_point, const PointWeld& weld) {
+int weldVertices(kb::Mesh& mesh, std::vector<uint32_t>& vertex_point, const PointWeld& weld) {
   const size_t n = mesh.vertexCount();
   const bool normals = mesh.normals.size() == 3 * n, uvs = mesh.uvs.size() == 2 * n;
-  Mesh out;
+  kb::Mesh out;
   out.positions.reserve(3 * n);
   if (normals) out.normals.reserve(3 * n);
   if (uvs) out.uvs.reserve(2 * n);
@@ -241,7 +241,7 @@ int weldVertices(Mesh& mesh, std::vector<uint32_t>& vertex_point, const PointWel
   return static_cast<int>(n - mesh.vertexCount());
 }
 
-std::array<int, 2> dropBadFaces(Mesh& mesh, const std::vector<uint32_t>& vertex_point,
+std::array<int, 2> dropBadFaces(kb::Mesh& mesh, const std::vector<uint32_t>& vertex_point,
                                 double tolerance) {
   std::array<int, 2> dropped{0, 0};
   const size_t triangles = mesh.triangleCount();
@@ -270,7 +270,7 @@ std::array<int, 2> dropBadFaces(Mesh& mesh, const std::vector<uint32_t>& vertex_
   return dropped;
 }
 
-std::vector<std::array<uint32_t, 3>> trianglePoints(const Mesh& mesh,
+std::vector<std::array<uint32_t, 3>> trianglePoints(const kb::Mesh& mesh,
                                                     const std::vector<uint32_t>& vertex_point) {
   std::vector<std::array<uint32_t, 3>> out(mesh.triangleCount());
   for (size_t t = 0; t < out.size(); ++t) {
@@ -323,7 +323,7 @@ FaceOrder breadthFirstFaces(const std::vector<std::array<uint32_t, 3>>& triangle
   return order;
 }
 
-void flipTriangles(Mesh& mesh, const std::vector<char>& flip) {
+void flipTriangles(kb::Mesh& mesh, const std::vector<char>& flip) {
   const size_t n = mesh.vertexCount();
   const bool normals = mesh.normals.size() == 3 * n, uvs = mesh.uvs.size() == 2 * n;
   std::unordered_map<uint32_t, uint32_t> negated;  // vertex -> its copy with the normal negated
@@ -351,7 +351,7 @@ void flipTriangles(Mesh& mesh, const std::vector<char>& flip) {
   }
 }
 
-void dropUnusedVertices(Mesh& mesh) {
+void dropUnusedVertices(kb::Mesh& mesh) {
   const size_t n = mesh.vertexCount();
   const bool normals = mesh.normals.size() == 3 * n, uvs = mesh.uvs.size() == 2 * n;
   std::vector<uint32_t> new_index(n, kNone);

@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "kbuild/mesh.h"
+#include "kb/mesh.h"
 
 namespace kbuild::repair {
 
@@ -24,22 +24,22 @@ struct PointWeld {
   std::vector<uint32_t> vertex_point;
   std::vector<uint32_t> point_first;
 };
-PointWeld weldPoints(const Mesh& mesh, double tolerance);
+PointWeld weldPoints(const kb::Mesh& mesh, double tolerance);
 
 /// Merges the vertices of one point that also have the same normal and UV (to 1e-4 and
 /// 1e-5) and moves every vertex onto its point's first position, so seams close. Rewrites
 /// positions, normals, uvs and indices; vertex_point is updated to the new vertices.
 /// Returns how many vertices were merged into another.
-int weldVertices(Mesh& mesh, std::vector<uint32_t>& vertex_point, const PointWeld& weld);
+int weldVertices(kb::Mesh& mesh, std::vector<uint32_t>& vertex_point, const PointWeld& weld);
 
 /// Drops triangles with two corners on one point or with a height (over the longest edge)
 /// below `tolerance`, then triangles whose three points and material repeat an earlier
 /// triangle's, in either winding; the first one stays. Returns {degenerate, duplicate}.
-std::array<int, 2> dropBadFaces(Mesh& mesh, const std::vector<uint32_t>& vertex_point,
+std::array<int, 2> dropBadFaces(kb::Mesh& mesh, const std::vector<uint32_t>& vertex_point,
                                 double tolerance);
 
 /// The three points of each triangle.
-std::vector<std::array<uint32_t, 3>> trianglePoints(const Mesh& mesh,
+std::vector<std::array<uint32_t, 3>> trianglePoints(const kb::Mesh& mesh,
                                                     const std::vector<uint32_t>& vertex_point);
 
 /// Triangles in breadth-first order across edges shared by exactly two triangles (an edge
@@ -55,9 +55,9 @@ FaceOrder breadthFirstFaces(const std::vector<std::array<uint32_t, 3>>& triangle
 /// Reverses the winding of every triangle t with flip[t] set. Where a vertex normal of such a
 /// triangle points against its new winding, the corner gets a copy of the vertex with the
 /// normal negated (the source's normals agreed with the wrong winding).
-void flipTriangles(Mesh& mesh, const std::vector<char>& flip);
+void flipTriangles(kb::Mesh& mesh, const std::vector<char>& flip);
 
 /// Removes vertices no triangle uses, keeping the order of the rest.
-void dropUnusedVertices(Mesh& mesh);
+void dropUnusedVertices(kb::Mesh& mesh);
 
 }  // namespace kbuild::repair

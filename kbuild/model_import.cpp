@@ -28,8 +28,8 @@
 #include "kbuild/file_source.h"
 #include "kbuild/folder_manifest.h"
 #include "kbuild/folder_source.h"
-#include "kbuild/glb_writer.h"
-#include "kbuild/gltf_loader.h"
+#include "kb/gltf.h"
+#include "kb/gltf.h"
 #include "kbuild/kb_lock.h"
 #include "kbuild/kb_writer.h"
 #include "kbuild/material_words.h"
@@ -103,7 +103,7 @@ struct WorkItem {
   std::string category;
   std::string category_how;
   std::shared_ptr<FileSource> files;  // null for procedural models
-  std::optional<Mesh> procedural_mesh;
+  std::optional<kb::Mesh> procedural_mesh;
   std::string content_hash;
   size_t input_index = 0;
 };
@@ -270,10 +270,10 @@ std::string storePath(const fs::path& file, const fs::path& kb_folder) {
 
 // Writes the model's GLB and, for a heavy mesh, its decimated collision GLB beside it. A
 // collision mesh that cannot be made is a warning: the full mesh serves.
-kb::Status storeMeshes(const Mesh& mesh, kb::ModelRecord& r, const fs::path& store_dir,
+kb::Status storeMeshes(const kb::Mesh& mesh, kb::ModelRecord& r, const fs::path& store_dir,
                        const fs::path& kb_folder, ImportIssues& warnings) {
   const fs::path glb = store_dir / (safeFileName(r.id) + ".glb");
-  if (kb::Status s = writeGlb(mesh, glb.string()); !s) return s;
+  if (kb::Status s = kb::writeModelGlb(mesh, glb.string()); !s) return s;
   r.mesh_path = storePath(glb, kb_folder);
   auto collision = collisionMesh(mesh);
   if (!collision) {
@@ -283,7 +283,7 @@ kb::Status storeMeshes(const Mesh& mesh, kb::ModelRecord& r, const fs::path& sto
   }
   if (!collision->has_value()) return kb::ok();
   const fs::path collision_glb = store_dir / (safeFileName(r.id) + ".collision.glb");
-  if (kb::Status s = writeGlb(**collision, collision_glb.string()); !s) return s;
+  if (kb::Status s = kb::writeModelGlb(**collision, collision_glb.string()); !s) return s;
   r.collision_mesh_path = storePath(collision_glb, kb_folder);
   r.collision_triangle_count = static_cast<int>((*collision)->triangleCount());
   return kb::ok();
@@ -314,7 +314,7 @@ WorkResult analyse(const WorkItem& item, const Vocabularies& vocab, const kb::Ta
     return result;
   };
 
-  Mesh mesh;
+  kb::Mesh mesh;
   if (item.procedural_mesh) {
     mesh = *item.procedural_mesh;
   } else {
@@ -322,7 +322,7 @@ WorkResult analyse(const WorkItem& item, const Vocabularies& vocab, const kb::Ta
     std::string lower = e.model_entry;
     std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
     bool gltf = lower.ends_with(".gltf") || lower.ends_with(".glb");
-    kb::Result<Mesh> loaded = gltf ? loadGltf((fs::path(e.source_path) / e.model_entry).string())
+    kb::Result<kb::Mesh> loaded = gltf ? kb::readGltf((fs::path(e.source_path) / e.model_entry).string())
                                    : loadObj(*item.files, e.model_entry, &warnings);
     if (!loaded) return issue(loaded.error().message);
     mesh = std::move(loaded).value();
@@ -539,7 +539,7 @@ void addProcedural(Vocabularies& vocab, ImportState& state) {
     ContentHash h;
     h.add(std::string_view(vocab.analysis_key)).add(std::string_view(p.entry.id));
     for (float f : p.mesh.positions) h.add(static_cast<double>(f));
-    for (const Material& m : p.mesh.materials) for (float c : m.base_colour) h.add(static_cast<double>(c));
+    for (const kb::Material& m : p.mesh.materials) for (float c : m.base_colour) h.add(static_cast<double>(c));
     item.content_hash = h.hex();
     p.entry.source_path = "procedural";
     item.entry = p.entry;

@@ -19,7 +19,7 @@
 #include <unordered_map>
 
 #include "kb/utf8.h"
-#include "kbuild/texture_colour.h"
+#include "kb/texture.h"
 
 namespace kbuild {
 
@@ -143,7 +143,7 @@ kb::Status checkIndexRange(std::string_view text, const std::string& where) {
 
 }  // namespace
 
-kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
+kb::Result<kb::Mesh> loadObj(const FileSource& files, const std::string& obj_path,
                          std::vector<std::string>* warnings) {
   const std::string where = "OBJ '" + obj_path + "' in '" + files.describe() + "'";
   const std::string folder = parentFolder(normaliseSourcePath(obj_path).value_or(obj_path));
@@ -242,7 +242,7 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
     messages.push_back(where + ": some texture coordinate indices are out of range; ignored");
 
   // Second pass: de-index.
-  Mesh mesh;
+  kb::Mesh mesh;
   mesh.indices.reserve(triangle_count * 3);
   mesh.triangle_material.reserve(triangle_count);
   mesh.positions.reserve(static_cast<size_t>(position_count) * 3);
@@ -258,7 +258,7 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
     auto [it, inserted] = material_of.try_emplace(material_id, 0);
     if (inserted) {
       it->second = static_cast<uint32_t>(mesh.materials.size());
-      Material material;
+      kb::Material material;
       if (material_id >= 0) {
         const tinyobj::material_t& source = obj_materials[static_cast<size_t>(material_id)];
         material.name = source.name;
@@ -374,7 +374,7 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
 
   // Textures of the materials in use.
   std::unordered_map<std::string, LoadedTexture> textures;
-  for (Material& material : mesh.materials) {
+  for (kb::Material& material : mesh.materials) {
     if (material.texture_name.empty()) continue;
     const std::string name = std::move(material.texture_name);
     material.texture_name.clear();
@@ -392,8 +392,8 @@ kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
         messages.push_back(where + ": " + bytes.error().message);
         continue;
       }
-      texture.mean = meanTextureColour(*bytes);
-      texture.mime = textureMimeType(*bytes);
+      texture.mean = kb::meanTextureColour(*bytes);
+      texture.mime = kb::textureMimeType(*bytes);
       if (!texture.mean) {
         messages.push_back(where + ": texture '" + path +
                            "' cannot be decoded; the material's colour is used instead");

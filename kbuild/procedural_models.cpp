@@ -22,7 +22,7 @@ class SolidBuilder {
  public:
   /// Index of a new material.
   uint32_t material(const std::string& name, Rgb colour) {
-    Material m;
+    kb::Material m;
     m.name = name;
     m.base_colour = colour;
     mesh_.materials.push_back(std::move(m));
@@ -85,7 +85,7 @@ class SolidBuilder {
   }
 
   /// The mesh with its bounding box's bottom centre moved to the origin.
-  Mesh finish() {
+  kb::Mesh finish() {
     kb::Box3 bounds = mesh_.bounds();
     kb::Vec3 shift{-(bounds.min.x + bounds.max.x) * 0.5, -(bounds.min.y + bounds.max.y) * 0.5,
                    -bounds.min.z};
@@ -136,7 +136,7 @@ class SolidBuilder {
     }
   }
 
-  Mesh mesh_;
+  kb::Mesh mesh_;
 };
 
 // Colours (sRGB-like, as MTL files give them).

@@ -26,7 +26,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 /// Objects outside every room polygon still join the nearest room within this distance. [m]
 constexpr double kRoomSlackM = 0.5;
 

@@ -12,7 +12,7 @@
 #include <limits>
 
 #include "kbuild/polygon_hull.h"
-#include "kbuild/raycast_embree.h"
+#include "kb/raycast.h"
 #include "mesh_parts.h"
 
 namespace kbuild {
@@ -20,7 +20,7 @@ namespace kbuild {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 // Crossings of one part closer than this along a ray are one crossing (doubled faces, edges).
 constexpr double kSameCrossing_m = 1e-4;
 // A vertical ray can only meet a vertical triangle edge-on; such grazing hits are noise.
@@ -80,11 +80,11 @@ class ColumnClassifier {
         count_(parts.partCount(), 0),
         inside_(parts.partCount(), 0) {}
 
-  void classify(const std::vector<RayHit>& hits, double origin_z, uint32_t cell,
+  void classify(const std::vector<kb::RayHit>& hits, double origin_z, uint32_t cell,
                 std::vector<Sample>& samples) {
     // Crossings top to bottom, grazing hits dropped, repeated crossings of a part merged.
     crossings_.clear();
-    for (const RayHit& hit : hits) {
+    for (const kb::RayHit& hit : hits) {
       if (std::abs(hit.normal_z) < kGrazingNormalZ) continue;
       Crossing c{origin_z - hit.distance_m, hit.normal_z, parts_.triangle_part[hit.triangle]};
       bool repeated = false;
@@ -183,9 +183,9 @@ double diameter(const kb::Polygon2& polygon) {
 
 }  // namespace
 
-kb::Result<std::vector<kb::SupportSurface>> findSupportSurfaces(const Mesh& canonical_mesh,
+kb::Result<std::vector<kb::SupportSurface>> findSupportSurfaces(const kb::Mesh& canonical_mesh,
                                                                 const SurfaceOptions& options) {
-  auto caster = RayCaster::build(canonical_mesh);
+  auto caster = kb::RayCaster::build(canonical_mesh);
   if (!caster) return kb::fail("support surfaces: " + caster.error().message);
   std::vector<kb::SupportSurface> surfaces;
   if (canonical_mesh.triangleCount() == 0) return surfaces;
@@ -203,7 +203,7 @@ kb::Result<std::vector<kb::SupportSurface>> findSupportSurfaces(const Mesh& cano
   std::vector<uint32_t> cell_begin(grid.cellCount() + 1, 0);
   {
     ColumnClassifier classifier(parts, options);
-    std::vector<RayHit> hits;
+    std::vector<kb::RayHit> hits;
     for (int j = 0; j < grid.ny; ++j) {
       for (int i = 0; i < grid.nx; ++i) {
         uint32_t cell = static_cast<uint32_t>(j * grid.nx + i);

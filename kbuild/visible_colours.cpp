@@ -7,17 +7,17 @@
 #include <unordered_map>
 
 #include "kbuild/colour_naming.h"
-#include "kbuild/raycast_embree.h"
-#include "kbuild/texture_colour.h"
+#include "kb/raycast.h"
+#include "kb/texture.h"
 
 namespace kbuild {
 
 namespace {
 
 constexpr int kRaysPerSide = 48;
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 
-bool neutralBase(const Material& m) {
+bool neutralBase(const kb::Material& m) {
   const auto& b = m.base_colour;
   return std::max({b[0], b[1], b[2]}) - std::min({b[0], b[1], b[2]}) < 0.02f && b[0] >= 0.5f;
 }
@@ -29,10 +29,10 @@ kb::Vec3 normalised(kb::Vec3 v) {
 
 }  // namespace
 
-std::vector<std::string> nameVisibleColours(const Mesh& mesh, const ColourVocabulary& vocabulary,
+std::vector<std::string> nameVisibleColours(const kb::Mesh& mesh, const ColourVocabulary& vocabulary,
                                             const ColourNamingOptions& options) {
   if (mesh.materials.empty() || mesh.triangleCount() == 0) return {};
-  kb::Result<RayCaster> caster = RayCaster::build(mesh);
+  kb::Result<kb::RayCaster> caster = kb::RayCaster::build(mesh);
   if (!caster) return nameColours(mesh, vocabulary, options);
   const kb::Box3 box = mesh.bounds();
   const kb::Vec3 centre = box.centre();
@@ -40,14 +40,14 @@ std::vector<std::string> nameVisibleColours(const Mesh& mesh, const ColourVocabu
   const size_t vertex_count = mesh.vertexCount();
   const bool have_uvs = mesh.uvs.size() == 2 * vertex_count;
 
-  std::vector<std::optional<DecodedTexture>> textures(mesh.materials.size());
+  std::vector<std::optional<kb::DecodedTexture>> textures(mesh.materials.size());
   for (size_t m = 0; m < mesh.materials.size(); ++m) {
-    if (have_uvs && !mesh.materials[m].texture_bytes.empty()) textures[m] = decodeTexture(mesh.materials[m].texture_bytes);
+    if (have_uvs && !mesh.materials[m].texture_bytes.empty()) textures[m] = kb::decodeTexture(mesh.materials[m].texture_bytes);
   }
   // The colour of triangle t at point p (mesh frame).
   auto colourAt = [&](uint32_t t, kb::Vec3 p) -> std::array<float, 3> {
     const uint32_t m = t < mesh.triangle_material.size() ? mesh.triangle_material[t] : 0;
-    const Material& material = mesh.materials[m];
+    const kb::Material& material = mesh.materials[m];
     std::array<float, 3> colour = material.base_colour;
     if (textures[m]) {
       const uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
@@ -82,7 +82,7 @@ std::vector<std::string> nameVisibleColours(const Mesh& mesh, const ColourVocabu
   std::vector<std::pair<std::string, double>> word_count;
   std::unordered_map<int, size_t> word_of_cell;
   double total = 0;
-  std::vector<RayHit> hits;
+  std::vector<kb::RayHit> hits;
   for (const kb::Vec3& view : views) {
     const kb::Vec3 towards = view * -1.0;  // rays travel from the viewer to the model
     kb::Vec3 right = normalised(kb::cross(towards, {0, 0, 1}));
@@ -93,8 +93,8 @@ std::vector<std::string> nameVisibleColours(const Mesh& mesh, const ColourVocabu
         const double x = (2 * (i + 0.5) / kRaysPerSide - 1) * radius, y = (2 * (j + 0.5) / kRaysPerSide - 1) * radius;
         const kb::Vec3 origin = centre + view * (2 * radius) + right * x + up * y;
         caster->allHits(origin, towards, 4 * radius, hits);
-        const RayHit* seen = nullptr;
-        for (const RayHit& h : hits) {
+        const kb::RayHit* seen = nullptr;
+        for (const kb::RayHit& h : hits) {
           const uint32_t m = h.triangle < mesh.triangle_material.size() ? mesh.triangle_material[h.triangle] : 0;
           if (m >= mesh.materials.size()) continue;
           if (seen == nullptr) seen = &h;  // glass counts when there is nothing behind it

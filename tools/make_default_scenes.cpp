@@ -30,11 +30,13 @@
 #include <string>
 #include <vector>
 
+#include "kb/geometry.h"
+
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 
 // ---------------------------------------------------------------------------------------------
 // Random numbers.

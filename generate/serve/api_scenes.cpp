@@ -348,7 +348,7 @@ HttpResponse StudioApi::Impl::sceneRoute(const HttpRequest& request, const std::
     if (!o) return errorResponse(404, "no object '" + seg[4].substr(0, 64) + "' in this scene");
     Placement p{o->id, o->position_m.x, o->position_m.y, o->yaw_rad};
     if (position) p.x_m = position->x, p.y_m = position->y;
-    if (yaw) p.yaw_rad = std::remainder(*yaw, 2 * 3.14159265358979323846);
+    if (yaw) p.yaw_rad = std::remainder(*yaw, 2 * kb::kPi);
     return applyCommand(*session, placementCommand(p), 422);
   }
   return errorResponse(404, "no such scene resource: " + request.path.substr(0, 200));

@@ -37,9 +37,8 @@ add_executable(generate_tests
   model_choice_test.cpp
   ../kb/kb_fixture.cpp
 )
-find_package(TinyGLTF REQUIRED)
 target_include_directories(generate_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(generate_tests PRIVATE generate kb util GTest::gtest_main TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json sceneseer_warnings)
+target_link_libraries(generate_tests PRIVATE generate kb util GTest::gtest_main nlohmann_json::nlohmann_json sceneseer_warnings)
 target_compile_definitions(generate_tests PRIVATE
   SCENESEER_DATA_DIR="${SCENESEER_DATA_DIR}"
   SCENESEER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"

@@ -24,7 +24,7 @@
 namespace generate {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 
 struct Part {
   const char* id;
@@ -190,10 +190,10 @@ const SceneObject* firstOf(const Scene& s, const std::string& category) {
   return nullptr;
 }
 
-RayInstance instanceOf(const std::string& model, kb::Vec3 at, double yaw) {
+kb::RayInstance instanceOf(const std::string& model, kb::Vec3 at, double yaw) {
   auto mesh = sharedModelMeshCache().get(layoutKb().kb(), model);
   EXPECT_TRUE(mesh.ok());
-  RayInstance r;
+  kb::RayInstance r;
   r.mesh = *mesh;
   const kb::Vec3 e = r.mesh->bounds.size(), size = part(model).size;
   r.scale = {size.x / e.x, size.y / e.y, size.z / e.z};

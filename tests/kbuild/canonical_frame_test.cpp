@@ -29,7 +29,7 @@ void expectBox(const kb::Box3& box, kb::Vec3 lo, kb::Vec3 hi, double tolerance =
 }
 
 /// True when every triangle's winding agrees with its corners' normals (outward faces).
-bool windingMatchesNormals(const Mesh& mesh) {
+bool windingMatchesNormals(const kb::Mesh& mesh) {
   for (size_t t = 0; t < mesh.triangleCount(); ++t) {
     const uint32_t a = mesh.indices[3 * t], b = mesh.indices[3 * t + 1],
                    c = mesh.indices[3 * t + 2];
@@ -56,14 +56,14 @@ TEST(AxisChange, MapsSweetHome3dAxesToOurs) {
 
 TEST(Canonicalise, MovesSh3fBoxToBottomCentreAndCatalogSize) {
   // OBJ units (cm-ish): 200 wide (x), 100 high (y), 400 deep (z).
-  Mesh mesh = io_test::boxMesh({0, 0, 0}, {200, 100, 400});
+  kb::Mesh mesh = io_test::boxMesh({0, 0, 0}, {200, 100, 400});
   ASSERT_TRUE(canonicalise(mesh, sh3fEntry(1.0, 2.0, 0.5)).ok());
   expectBox(mesh.bounds(), {-0.5, -1.0, 0}, {0.5, 1.0, 0.5});
   EXPECT_TRUE(windingMatchesNormals(mesh));
 }
 
 TEST(Canonicalise, TurnsTheObjFrontTowardsMinusY) {
-  Mesh mesh = io_test::boxMesh({0, 0, 0}, {2, 1, 4});
+  kb::Mesh mesh = io_test::boxMesh({0, 0, 0}, {2, 1, 4});
   // Vertex 0 of the +X face is (2, 0, 0): right, bottom, back in OBJ (front is +Z).
   ASSERT_TRUE(canonicalise(mesh, sh3fEntry(0, 0, 0)).ok());
   const kb::Vec3 p = mesh.vertex(0);
@@ -80,7 +80,7 @@ TEST(Canonicalise, TurnsTheObjFrontTowardsMinusY) {
 
 TEST(Canonicalise, AppliesModelRotationBeforeSizing) {
   // Authored Z-up: tall along z (height 3), width 1 (x), depth 2 (y).
-  Mesh mesh = io_test::boxMesh({0, 0, 0}, {1, 2, 3});
+  kb::Mesh mesh = io_test::boxMesh({0, 0, 0}, {1, 2, 3});
   CatalogEntry entry = sh3fEntry(0.1, 0.2, 0.9);
   // 90 degrees about X as Sweet Home 3D writes it: source (x, y, z) -> (x, z, -y).
   entry.model_rotation = std::array<double, 9>{1, 0, 0, 0, 0, 1, 0, -1, 0};
@@ -88,7 +88,7 @@ TEST(Canonicalise, AppliesModelRotationBeforeSizing) {
   expectBox(mesh.bounds(), {-0.05, -0.1, 0}, {0.05, 0.1, 0.9});
   EXPECT_TRUE(windingMatchesNormals(mesh));
   // Without sizes the rotated extents show the mapping: the authored z became our height.
-  Mesh unsized = io_test::boxMesh({0, 0, 0}, {1, 2, 3});
+  kb::Mesh unsized = io_test::boxMesh({0, 0, 0}, {1, 2, 3});
   CatalogEntry keep = sh3fEntry(0, 0, 0);
   keep.model_rotation = entry.model_rotation;
   ASSERT_TRUE(canonicalise(unsized, keep).ok());
@@ -97,7 +97,7 @@ TEST(Canonicalise, AppliesModelRotationBeforeSizing) {
 
 TEST(Canonicalise, KeepsNormalsPerpendicularUnderNonUniformScale) {
   // A slanted triangle with its true normal, then a strongly non-uniform scale.
-  Mesh mesh;
+  kb::Mesh mesh;
   mesh.positions = {0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 2, 0};
   const kb::Vec3 n = kb::cross(kb::Vec3{1, 0, 0}, kb::Vec3{0, 1, 1}) * (1 / std::sqrt(2.0));
   for (int i = 0; i < 4; ++i) {
@@ -115,7 +115,7 @@ TEST(Canonicalise, KeepsNormalsPerpendicularUnderNonUniformScale) {
 }
 
 TEST(Canonicalise, FlipsWindingWhenTheRotationMirrors) {
-  Mesh mesh = io_test::boxMesh({0, 0, 0}, {1, 1, 1});
+  kb::Mesh mesh = io_test::boxMesh({0, 0, 0}, {1, 1, 1});
   CatalogEntry entry = sh3fEntry(0, 0, 0);
   entry.model_rotation = std::array<double, 9>{-1, 0, 0, 0, 1, 0, 0, 0, 1};  // Mirror in x.
   ASSERT_TRUE(canonicalise(mesh, entry).ok());
@@ -124,7 +124,7 @@ TEST(Canonicalise, FlipsWindingWhenTheRotationMirrors) {
 
 TEST(Canonicalise, HonoursFolderAxes) {
   // A Z-up model facing +X: its front (+x) must end at -Y and its up at +Z.
-  Mesh mesh = io_test::boxMesh({0, 0, 0}, {4, 2, 1});
+  kb::Mesh mesh = io_test::boxMesh({0, 0, 0}, {4, 2, 1});
   CatalogEntry entry = sh3fEntry(0, 0, 0);
   entry.up_axis = "z";
   entry.front_axis = "+x";
@@ -136,14 +136,14 @@ TEST(Canonicalise, HonoursFolderAxes) {
 }
 
 TEST(Canonicalise, RejectsEmptyMesh) {
-  Mesh mesh;
+  kb::Mesh mesh;
   auto status = canonicalise(mesh, sh3fEntry(1, 1, 1));
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.error().message.find("Test#box"), std::string::npos);
 }
 
 TEST(Canonicalise, RejectsMeshFlatAlongAnAxisThatMustBeScaled) {
-  Mesh mesh;
+  kb::Mesh mesh;
   mesh.positions = {0, 0, 0, 1, 0, 0, 0, 0, 1};  // In the OBJ's XZ plane: no height.
   mesh.indices = {0, 1, 2};
   mesh.triangle_material = {0};
@@ -157,7 +157,7 @@ TEST(Canonicalise, RejectsMeshFlatAlongAnAxisThatMustBeScaled) {
 }
 
 TEST(Canonicalise, RejectsUnknownAxes) {
-  Mesh mesh = io_test::boxMesh({0, 0, 0}, {1, 1, 1});
+  kb::Mesh mesh = io_test::boxMesh({0, 0, 0}, {1, 1, 1});
   CatalogEntry entry = sh3fEntry(1, 1, 1);
   entry.front_axis = "+y";  // Parallel to up.
   auto status = canonicalise(mesh, entry);

@@ -97,8 +97,8 @@ TEST(ColourVocabulary, RejectsMalformedLinesWithTheirLocation) {
 }
 
 // A mesh of boxes, one material per box.
-Mesh boxesWithMaterials(const std::vector<std::pair<kb::Vec3, Material>>& boxes) {
-  Mesh mesh;
+kb::Mesh boxesWithMaterials(const std::vector<std::pair<kb::Vec3, kb::Material>>& boxes) {
+  kb::Mesh mesh;
   double x = 0;
   for (size_t k = 0; k < boxes.size(); ++k) {
     mesh.materials.push_back(boxes[k].second);
@@ -111,13 +111,13 @@ Mesh boxesWithMaterials(const std::vector<std::pair<kb::Vec3, Material>>& boxes)
 
 TEST(NameColours, AreaWeightingPutsTheLargestColourFirstAndDropsSmallParts) {
   const ColourVocabulary vocabulary = ColourVocabulary::builtin();
-  Mesh mostly_white = boxesWithMaterials({
+  kb::Mesh mostly_white = boxesWithMaterials({
       {{1.0, 1.0, 1.0}, test::plainMaterial("white", {0.95f, 0.95f, 0.95f})},
       {{0.2, 0.2, 0.2}, test::plainMaterial("red", {0.8f, 0.1f, 0.1f})},
   });
   EXPECT_EQ(nameColours(mostly_white, vocabulary), (std::vector<std::string>{"white"}));
 
-  Mesh white_and_red = boxesWithMaterials({
+  kb::Mesh white_and_red = boxesWithMaterials({
       {{1.0, 1.0, 1.0}, test::plainMaterial("white", {0.95f, 0.95f, 0.95f})},
       {{0.8, 0.8, 0.8}, test::plainMaterial("red", {0.8f, 0.1f, 0.1f})},
   });
@@ -126,7 +126,7 @@ TEST(NameColours, AreaWeightingPutsTheLargestColourFirstAndDropsSmallParts) {
 
 TEST(NameColours, MaterialsOfOneWordAddUp) {
   // Two browns of 30% each beat one 40% white.
-  Mesh mesh = boxesWithMaterials({
+  kb::Mesh mesh = boxesWithMaterials({
       {{0.4, 1.0, 1.0}, test::plainMaterial("white", {0.95f, 0.95f, 0.95f})},
       {{0.3, 1.0, 1.0}, test::plainMaterial("oak", rgb255(120, 70, 30))},
       {{0.3, 1.0, 1.0}, test::plainMaterial("walnut", rgb255(93, 67, 45))},
@@ -137,7 +137,7 @@ TEST(NameColours, MaterialsOfOneWordAddUp) {
 }
 
 TEST(NameColours, AtMostThreeWordsAndAlwaysOneWhenNoneReachesTheShare) {
-  std::vector<std::pair<kb::Vec3, Material>> boxes;
+  std::vector<std::pair<kb::Vec3, kb::Material>> boxes;
   const char* names[] = {"red", "green", "blue", "yellow", "white", "black"};
   const std::array<float, 3> colours[] = {rgb255(255, 0, 0),     rgb255(0, 128, 0),
                                           rgb255(0, 0, 255),     rgb255(255, 255, 0),
@@ -155,10 +155,10 @@ TEST(NameColours, AtMostThreeWordsAndAlwaysOneWhenNoneReachesTheShare) {
 }
 
 TEST(NameColours, TextureMeanTintsTheBaseColour) {
-  Material textured = test::plainMaterial("wood", {1.0f, 1.0f, 1.0f});
+  kb::Material textured = test::plainMaterial("wood", {1.0f, 1.0f, 1.0f});
   textured.texture_mean = rgb255(120, 70, 30);
   textured.has_texture_mean = true;
-  Mesh mesh = boxesWithMaterials({{{1, 1, 1}, textured}});
+  kb::Mesh mesh = boxesWithMaterials({{{1, 1, 1}, textured}});
   EXPECT_EQ(nameColours(mesh, ColourVocabulary::builtin()), (std::vector<std::string>{"brown"}));
   mesh.materials[0].has_texture_mean = false;  // the mean is ignored when not set
   EXPECT_EQ(nameColours(mesh, ColourVocabulary::builtin()), (std::vector<std::string>{"white"}));
@@ -182,11 +182,11 @@ TEST(NameColours, ATextureAtlasCountsOnlyTheTexelsTheUvsUse) {
   }
   std::vector<unsigned char> png;
   ASSERT_NE(stbi_write_png_to_func(appendPng, &png, 64, 16, 3, pixels.data(), 64 * 3), 0);
-  Material atlas = test::plainMaterial("atlas", {1.0f, 1.0f, 1.0f});
+  kb::Material atlas = test::plainMaterial("atlas", {1.0f, 1.0f, 1.0f});
   atlas.texture_bytes = png;
   atlas.texture_mean = rgb255(156, 142, 126);  // the whole image's mean: greyish
   atlas.has_texture_mean = true;
-  Mesh mesh = boxesWithMaterials({{{1, 1, 1}, atlas}});
+  kb::Mesh mesh = boxesWithMaterials({{{1, 1, 1}, atlas}});
   mesh.uvs.clear();
   for (size_t i = 0; i < mesh.vertexCount(); ++i) {
     mesh.uvs.push_back(0.02f + 0.2f * static_cast<float>(i % 3) / 2);  // u in [0.02, 0.22]
@@ -199,7 +199,7 @@ TEST(NameColours, ATextureAtlasCountsOnlyTheTexelsTheUvsUse) {
 
 TEST(NameVisibleColours, HiddenPartsDoNotCount) {
   // An orange cabinet with a black box inside it: by area both, to the eye orange only.
-  Mesh mesh;
+  kb::Mesh mesh;
   mesh.materials = {test::plainMaterial("shell", rgb255(240, 130, 30)), test::plainMaterial("inner", rgb255(20, 20, 20))};
   test::appendBox(mesh, {-0.5, -0.5, 0}, {0.5, 0.5, 1}, 0);
   test::appendBox(mesh, {-0.45, -0.45, 0.05}, {0.45, 0.45, 0.95}, 1);
@@ -208,20 +208,20 @@ TEST(NameVisibleColours, HiddenPartsDoNotCount) {
 }
 
 TEST(NameColours, GlassIsSkippedUnlessItIsAllThereIs) {
-  Material glass = test::plainMaterial("glass", rgb255(150, 200, 230));
+  kb::Material glass = test::plainMaterial("glass", rgb255(150, 200, 230));
   glass.opacity = 0.2f;
-  Mesh table = boxesWithMaterials({
+  kb::Mesh table = boxesWithMaterials({
       {{1.5, 1.5, 0.02}, glass},
       {{0.1, 0.1, 0.7}, test::plainMaterial("legs", rgb255(20, 20, 20))},
   });
   EXPECT_EQ(nameColours(table, ColourVocabulary::builtin()), (std::vector<std::string>{"black"}));
-  Mesh vase = boxesWithMaterials({{{0.2, 0.2, 0.4}, glass}});
+  kb::Mesh vase = boxesWithMaterials({{{0.2, 0.2, 0.4}, glass}});
   EXPECT_EQ(nameColours(vase, ColourVocabulary::builtin()), (std::vector<std::string>{"blue"}));
 }
 
 TEST(NameColours, MeshWithoutMaterialsOrAreaHasNoColours) {
-  EXPECT_TRUE(nameColours(Mesh{}, ColourVocabulary::builtin()).empty());
-  Mesh mesh = test::makeBox({1, 1, 1});
+  EXPECT_TRUE(nameColours(kb::Mesh{}, ColourVocabulary::builtin()).empty());
+  kb::Mesh mesh = test::makeBox({1, 1, 1});
   mesh.materials.clear();
   EXPECT_TRUE(nameColours(mesh, ColourVocabulary::builtin()).empty());
 }

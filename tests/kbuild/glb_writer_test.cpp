@@ -1,7 +1,7 @@
 // Tests of the GLB writer, read back with the glTF loader: triangle count, bounds, colours,
 // opacity and embedded textures survive; the container is well formed; writes are atomic and
 // bad meshes are refused. Also the loader's node transforms on a hand-written .gltf.
-#include "kbuild/glb_writer.h"
+#include "kb/gltf.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <iterator>
 
 #include "kbuild/canonical_frame.h"
-#include "kbuild/gltf_loader.h"
+#include "kb/gltf.h"
 #include "kbuild/io_test_support.h"
 
 namespace kbuild {
@@ -20,16 +20,16 @@ namespace {
 using io_test::TempDir;
 
 /// Back from glTF (+Y up, front +Z) to ours, without rescaling or moving the origin.
-void toCanonical(Mesh& mesh) {
+void toCanonical(kb::Mesh& mesh) {
   CatalogEntry entry;
   entry.id = "readback";
   ASSERT_TRUE(canonicalise(mesh, entry).ok());
 }
 
-Mesh twoMaterialBox() {
-  Mesh mesh = io_test::boxMesh({-0.4, -0.25, 0}, {0.4, 0.25, 0.75});
+kb::Mesh twoMaterialBox() {
+  kb::Mesh mesh = io_test::boxMesh({-0.4, -0.25, 0}, {0.4, 0.25, 0.75});
   mesh.materials[0].base_colour = {0.7f, 0.2f, 0.1f};
-  Material glass;
+  kb::Material glass;
   glass.name = "glass";
   glass.base_colour = {0.1f, 0.3f, 0.9f};
   glass.opacity = 0.4f;
@@ -38,8 +38,8 @@ Mesh twoMaterialBox() {
   return mesh;
 }
 
-const Material* byName(const Mesh& mesh, const std::string& name) {
-  for (const Material& m : mesh.materials) {
+const kb::Material* byName(const kb::Mesh& mesh, const std::string& name) {
+  for (const kb::Material& m : mesh.materials) {
     if (m.name == name) return &m;
   }
   return nullptr;
@@ -47,12 +47,12 @@ const Material* byName(const Mesh& mesh, const std::string& name) {
 
 TEST(GlbWriter, RoundTripKeepsTrianglesBoundsAndColours) {
   TempDir dir;
-  const Mesh original = twoMaterialBox();
+  const kb::Mesh original = twoMaterialBox();
   const std::string path = dir.file("box.glb");
-  auto status = writeGlb(original, path);
+  auto status = kb::writeModelGlb(original, path);
   ASSERT_TRUE(status.ok()) << status.error().message;
 
-  auto loaded = loadGltf(path);
+  auto loaded = kb::readGltf(path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   // Stored +Y up: the 0.75 m height is along glTF Y.
   EXPECT_NEAR(loaded->bounds().max.y, 0.75, 1e-6);
@@ -66,8 +66,8 @@ TEST(GlbWriter, RoundTripKeepsTrianglesBoundsAndColours) {
   EXPECT_NEAR(b.max.y, a.max.y, 1e-5);
   EXPECT_NEAR(b.max.z, a.max.z, 1e-5);
   ASSERT_EQ(loaded->materials.size(), 2u);
-  const Material* grey = byName(*loaded, "grey");
-  const Material* glass = byName(*loaded, "glass");
+  const kb::Material* grey = byName(*loaded, "grey");
+  const kb::Material* glass = byName(*loaded, "glass");
   ASSERT_NE(grey, nullptr);
   ASSERT_NE(glass, nullptr);
   EXPECT_NEAR(grey->base_colour[0], 0.7f, 1e-6);
@@ -90,7 +90,7 @@ TEST(GlbWriter, RoundTripKeepsTrianglesBoundsAndColours) {
 TEST(GlbWriter, WritesAWellFormedContainer) {
   TempDir dir;
   const std::string path = dir.file("box.glb");
-  ASSERT_TRUE(writeGlb(io_test::boxMesh({0, 0, 0}, {1, 1, 1}), path).ok());
+  ASSERT_TRUE(kb::writeModelGlb(io_test::boxMesh({0, 0, 0}, {1, 1, 1}), path).ok());
   std::ifstream in(path, std::ios::binary);
   const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
                                 std::istreambuf_iterator<char>());
@@ -107,23 +107,23 @@ TEST(GlbWriter, WritesAWellFormedContainer) {
 
 TEST(GlbWriter, EmbedsTexturesOnceAndReadsThemBack) {
   TempDir dir;
-  Mesh mesh = io_test::boxMesh({0, 0, 0}, {1, 1, 1});
+  kb::Mesh mesh = io_test::boxMesh({0, 0, 0}, {1, 1, 1});
   mesh.uvs.assign(2 * mesh.vertexCount(), 0.5f);
-  Material& wood = mesh.materials[0];
+  kb::Material& wood = mesh.materials[0];
   wood.texture_bytes = io_test::kRedBluePng;
   wood.texture_mime = "image/png";
   wood.texture_name = "stripes.png";
-  Material copy = wood;
+  kb::Material copy = wood;
   copy.name = "second";
   mesh.materials.push_back(copy);
   mesh.triangle_material[0] = 1;
   const std::string path = dir.file("textured.glb");
-  ASSERT_TRUE(writeGlb(mesh, path).ok());
+  ASSERT_TRUE(kb::writeModelGlb(mesh, path).ok());
   const auto size = std::filesystem::file_size(path);
-  auto loaded = loadGltf(path);
+  auto loaded = kb::readGltf(path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   ASSERT_EQ(loaded->materials.size(), 2u);
-  for (const Material& m : loaded->materials) {
+  for (const kb::Material& m : loaded->materials) {
     EXPECT_EQ(m.texture_bytes, io_test::kRedBluePng);
     EXPECT_EQ(m.texture_mime, "image/png");
     ASSERT_TRUE(m.has_texture_mean);
@@ -143,7 +143,7 @@ TEST(GlbWriter, EmbedsTexturesOnceAndReadsThemBack) {
 
 TEST(GlbWriter, UsesUnsignedIntIndicesForLargeMeshes) {
   TempDir dir;
-  Mesh mesh;
+  kb::Mesh mesh;
   const uint32_t strips = 40000;  // 80002 vertices.
   for (uint32_t i = 0; i <= strips; ++i) {
     mesh.positions.insert(mesh.positions.end(),
@@ -156,8 +156,8 @@ TEST(GlbWriter, UsesUnsignedIntIndicesForLargeMeshes) {
   }
   mesh.materials.emplace_back();
   const std::string path = dir.file("big.glb");
-  ASSERT_TRUE(writeGlb(mesh, path).ok());
-  auto loaded = loadGltf(path);
+  ASSERT_TRUE(kb::writeModelGlb(mesh, path).ok());
+  auto loaded = kb::readGltf(path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   EXPECT_EQ(loaded->triangleCount(), mesh.triangleCount());
   EXPECT_EQ(loaded->vertexCount(), mesh.vertexCount());
@@ -165,14 +165,14 @@ TEST(GlbWriter, UsesUnsignedIntIndicesForLargeMeshes) {
 
 TEST(GlbWriter, RefusesBadMeshesAndLeavesNoTemporaryFile) {
   TempDir dir;
-  EXPECT_FALSE(writeGlb(Mesh{}, dir.file("empty.glb")).ok());
-  Mesh bad = io_test::boxMesh({0, 0, 0}, {1, 1, 1});
+  EXPECT_FALSE(kb::writeModelGlb(kb::Mesh{}, dir.file("empty.glb")).ok());
+  kb::Mesh bad = io_test::boxMesh({0, 0, 0}, {1, 1, 1});
   bad.triangle_material[3] = 7;
-  auto status = writeGlb(bad, dir.file("bad.glb"));
+  auto status = kb::writeModelGlb(bad, dir.file("bad.glb"));
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.error().message.find("material 7"), std::string::npos);
   auto unwritable =
-      writeGlb(io_test::boxMesh({0, 0, 0}, {1, 1, 1}), dir.file("no/such/folder/x.glb"));
+      kb::writeModelGlb(io_test::boxMesh({0, 0, 0}, {1, 1, 1}), dir.file("no/such/folder/x.glb"));
   ASSERT_FALSE(unwritable.ok());
   EXPECT_NE(unwritable.error().message.find("x.glb"), std::string::npos);
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
@@ -195,7 +195,7 @@ TEST(GltfLoader, AppliesNodeTransformsAndMaterials) {
                    "min": [0, 0, 0], "max": [1, 1, 0]}]
   })";
   const std::string path = dir.write("tri.gltf", gltf);
-  auto mesh = loadGltf(path);
+  auto mesh = kb::readGltf(path);
   ASSERT_TRUE(mesh.ok()) << mesh.error().message;
   EXPECT_EQ(mesh->triangleCount(), 1u);
   const kb::Box3 box = mesh->bounds();
@@ -213,10 +213,10 @@ TEST(GltfLoader, AppliesNodeTransformsAndMaterials) {
 TEST(GltfLoader, RejectsMalformedFileNamingIt) {
   TempDir dir;
   const std::string path = dir.write("broken.gltf", "{ not json");
-  auto mesh = loadGltf(path);
+  auto mesh = kb::readGltf(path);
   ASSERT_FALSE(mesh.ok());
   EXPECT_NE(mesh.error().message.find(path), std::string::npos);
-  auto missing = loadGltf(dir.file("none.glb"));
+  auto missing = kb::readGltf(dir.file("none.glb"));
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("none.glb"), std::string::npos);
 }

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "kbuild/mesh.h"
+#include "kb/mesh.h"
 
 namespace kbuild::io_test {
 
@@ -54,8 +54,8 @@ class TempDir {
 
 /// An axis-aligned box [min, max] as 12 triangles with outward winding and flat normals, all
 /// using material 0 (a default grey one is added).
-inline Mesh boxMesh(kb::Vec3 lo, kb::Vec3 hi) {
-  Mesh mesh;
+inline kb::Mesh boxMesh(kb::Vec3 lo, kb::Vec3 hi) {
+  kb::Mesh mesh;
   const float x[2] = {float(lo.x), float(hi.x)}, y[2] = {float(lo.y), float(hi.y)},
               z[2] = {float(lo.z), float(hi.z)};
   // Each face: axis, side, and four corners counter-clockwise seen from outside.

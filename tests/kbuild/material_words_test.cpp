@@ -70,8 +70,8 @@ TEST(MaterialWords, OrdersByFirstAppearanceWithoutRepeats) {
             (Words{"wood", "glass", "metal", "leather"}));
 }
 
-Mesh twoBoxes(const char* big_name, float big_opacity, const char* small_name) {
-  Mesh mesh;
+kb::Mesh twoBoxes(const char* big_name, float big_opacity, const char* small_name) {
+  kb::Mesh mesh;
   mesh.materials.push_back(test::plainMaterial(big_name, {0.5f, 0.4f, 0.3f}));
   mesh.materials[0].opacity = big_opacity;
   mesh.materials.push_back(test::plainMaterial(small_name, {0.7f, 0.7f, 0.7f}));

@@ -14,8 +14,8 @@ namespace kbuild {
 namespace {
 
 /// The triangles of `mesh` as separate corners: every corner its own vertex, no normals.
-Mesh deIndexed(const Mesh& mesh) {
-  Mesh out;
+kb::Mesh deIndexed(const kb::Mesh& mesh) {
+  kb::Mesh out;
   for (uint32_t i : mesh.indices) {
     out.indices.push_back(static_cast<uint32_t>(out.vertexCount()));
     out.positions.insert(out.positions.end(), &mesh.positions[3 * i], &mesh.positions[3 * i] + 3);
@@ -26,16 +26,16 @@ Mesh deIndexed(const Mesh& mesh) {
 }
 
 /// A unit cube [0, 1]^3 with 36 corners (12 triangles, outward), no normals.
-Mesh soupCube(kb::Vec3 lo = {0, 0, 0}, kb::Vec3 hi = {1, 1, 1}) {
+kb::Mesh soupCube(kb::Vec3 lo = {0, 0, 0}, kb::Vec3 hi = {1, 1, 1}) {
   return deIndexed(io_test::boxMesh(lo, hi));
 }
 
-void reverse(Mesh& mesh, size_t t) { std::swap(mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]); }
+void reverse(kb::Mesh& mesh, size_t t) { std::swap(mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]); }
 
-kb::Vec3 corner(const Mesh& m, size_t t, size_t k) { return m.vertex(m.indices[3 * t + k]); }
+kb::Vec3 corner(const kb::Mesh& m, size_t t, size_t k) { return m.vertex(m.indices[3 * t + k]); }
 
 /// Triangles whose winding normal points away from `centre`.
-int outwardTriangles(const Mesh& m, kb::Vec3 centre) {
+int outwardTriangles(const kb::Mesh& m, kb::Vec3 centre) {
   int outward = 0;
   for (size_t t = 0; t < m.triangleCount(); ++t) {
     const kb::Vec3 a = corner(m, t, 0), b = corner(m, t, 1), c = corner(m, t, 2);
@@ -46,7 +46,7 @@ int outwardTriangles(const Mesh& m, kb::Vec3 centre) {
 }
 
 TEST(MeshRepair, WeldsADuplicatedVertexCubeToEightVerticesAndTwelveFaces) {
-  Mesh cube = soupCube();
+  kb::Mesh cube = soupCube();
   ASSERT_EQ(cube.vertexCount(), 36u);
   const MeshRepairCounts counts = repairMesh(cube);
   EXPECT_EQ(cube.vertexCount(), 8u);
@@ -60,7 +60,7 @@ TEST(MeshRepair, WeldsADuplicatedVertexCubeToEightVerticesAndTwelveFaces) {
 }
 
 TEST(MeshRepair, KeepsVerticesApartWhereTheirNormalsDiffer) {
-  Mesh cube = io_test::boxMesh({0, 0, 0}, {1, 1, 1});  // 24 vertices, a normal per face
+  kb::Mesh cube = io_test::boxMesh({0, 0, 0}, {1, 1, 1});  // 24 vertices, a normal per face
   const MeshRepairCounts counts = repairMesh(cube);
   EXPECT_EQ(cube.vertexCount(), 24u) << "the hard edges are shading seams";
   EXPECT_EQ(counts.vertices_welded, 0);
@@ -71,7 +71,7 @@ TEST(MeshRepair, KeepsAUvSeamButWeldsVerticesWhoseUvsAgree) {
   // Two quads side by side sharing the edge x = 1: on the left one the seam's UVs end at
   // u = 1, on the right one they start again at u = 0 (a texture seam). Shared corners within
   // each quad are duplicated with equal UVs.
-  Mesh m;
+  kb::Mesh m;
   auto corner = [&](float x, float y, float u, float v) {
     m.positions.insert(m.positions.end(), {x, y, 0});
     m.uvs.insert(m.uvs.end(), {u, v});
@@ -91,9 +91,9 @@ TEST(MeshRepair, KeepsAUvSeamButWeldsVerticesWhoseUvsAgree) {
 }
 
 TEST(MeshRepair, WeldsWithinTheToleranceOnly) {
-  Mesh cube = soupCube();
+  kb::Mesh cube = soupCube();
   cube.positions[0] += 1e-7f;  // float noise: the same point
-  Mesh apart = soupCube();
+  kb::Mesh apart = soupCube();
   apart.positions[0] += 1e-3f;  // 1 mm on a 1.7 m diagonal: a point of its own
   repairMesh(cube);
   repairMesh(apart);
@@ -102,7 +102,7 @@ TEST(MeshRepair, WeldsWithinTheToleranceOnly) {
 }
 
 TEST(MeshRepair, DropsDegenerateAndDuplicateFaces) {
-  Mesh m = soupCube();
+  kb::Mesh m = soupCube();
   auto add = [&](std::initializer_list<kb::Vec3> corners) {
     for (const kb::Vec3& p : corners) {
       m.positions.insert(m.positions.end(), {float(p.x), float(p.y), float(p.z)});
@@ -128,7 +128,7 @@ TEST(MeshRepair, DropsDegenerateAndDuplicateFaces) {
 }
 
 TEST(MeshRepair, KeepsACoincidentFaceOfAnotherMaterialAsSeparateGeometry) {
-  Mesh m = soupCube();
+  kb::Mesh m = soupCube();
   m.materials.push_back(io_test::boxMesh({0, 0, 0}, {1, 1, 1}).materials[0]);
   for (size_t k = 0; k < 3; ++k) m.indices.push_back(m.indices[k]);  // a decal on face 0
   m.triangle_material.push_back(1);
@@ -140,7 +140,7 @@ TEST(MeshRepair, KeepsACoincidentFaceOfAnotherMaterialAsSeparateGeometry) {
 
 TEST(MeshRepair, FlipsTheOneFlippedFaceOfACubeSoAllFaceOutwards) {
   for (size_t bad : {0, 5, 11}) {
-    Mesh cube = soupCube();
+    kb::Mesh cube = soupCube();
     reverse(cube, bad);
     ASSERT_EQ(outwardTriangles(cube, {0.5, 0.5, 0.5}), 11);
     const MeshRepairCounts counts = repairMesh(cube);
@@ -151,7 +151,7 @@ TEST(MeshRepair, FlipsTheOneFlippedFaceOfACubeSoAllFaceOutwards) {
 }
 
 TEST(MeshRepair, TurnsAnInsideOutCubeOutwards) {
-  Mesh cube = soupCube();
+  kb::Mesh cube = soupCube();
   for (size_t t = 0; t < 12; ++t) reverse(cube, t);
   const MeshRepairCounts counts = repairMesh(cube);
   EXPECT_EQ(counts.faces_flipped, 12);
@@ -159,10 +159,10 @@ TEST(MeshRepair, TurnsAnInsideOutCubeOutwards) {
 }
 
 TEST(MeshRepair, OrientsEachComponentOnItsOwn) {
-  Mesh a = soupCube({0, 0, 0}, {1, 1, 1}), b = soupCube({2, 0, 0}, {3, 1, 1});
+  kb::Mesh a = soupCube({0, 0, 0}, {1, 1, 1}), b = soupCube({2, 0, 0}, {3, 1, 1});
   reverse(a, 3);
   for (size_t t = 0; t < 12; ++t) reverse(b, t);
-  Mesh both = a;
+  kb::Mesh both = a;
   const uint32_t base = static_cast<uint32_t>(both.vertexCount());
   both.positions.insert(both.positions.end(), b.positions.begin(), b.positions.end());
   for (uint32_t i : b.indices) both.indices.push_back(base + i);
@@ -170,7 +170,7 @@ TEST(MeshRepair, OrientsEachComponentOnItsOwn) {
   const MeshRepairCounts counts = repairMesh(both);
   EXPECT_EQ(counts.components, 2);
   EXPECT_EQ(counts.faces_flipped, 13);
-  Mesh left = both, right = both;
+  kb::Mesh left = both, right = both;
   left.indices.resize(36);
   right.indices.erase(right.indices.begin(), right.indices.begin() + 36);
   EXPECT_EQ(outwardTriangles(left, {0.5, 0.5, 0.5}), 12);
@@ -178,7 +178,7 @@ TEST(MeshRepair, OrientsEachComponentOnItsOwn) {
 }
 
 TEST(MeshRepair, AnOpenSheetKeepsTheWindingMostOfItsFacesHave) {
-  Mesh sheet;
+  kb::Mesh sheet;
   for (int i = 0; i < 3; ++i) {  // three quads in a row, facing +Z, one triangle reversed
     const float x = static_cast<float>(i);
     sheet.positions.insert(sheet.positions.end(), {x, 0, 0, x + 1, 0, 0, x + 1, 1, 0, x, 1, 0});
@@ -196,7 +196,7 @@ TEST(MeshRepair, AnOpenSheetKeepsTheWindingMostOfItsFacesHave) {
 }
 
 TEST(MeshRepair, AFlippedFaceWhoseNormalsFollowedItsWrongWindingGetsThemNegated) {
-  Mesh cube = io_test::boxMesh({0, 0, 0}, {1, 1, 1});
+  kb::Mesh cube = io_test::boxMesh({0, 0, 0}, {1, 1, 1});
   // Face 0 (two triangles, own vertices 0..3) wound and shaded inwards.
   for (size_t t : {0, 1}) reverse(cube, t);
   for (size_t v = 0; v < 4; ++v)
@@ -216,7 +216,7 @@ TEST(MeshRepair, AFlippedFaceWhoseNormalsFollowedItsWrongWindingGetsThemNegated)
 
 TEST(MeshRepair, KeepsEveryFaceOfANonManifoldInput) {
   // A fin: three triangles on one edge; and a second cube touching the first at one corner.
-  Mesh m = soupCube();
+  kb::Mesh m = soupCube();
   auto add = [&](std::initializer_list<kb::Vec3> corners) {
     for (const kb::Vec3& p : corners) {
       m.positions.insert(m.positions.end(), {float(p.x), float(p.y), float(p.z)});
@@ -225,7 +225,7 @@ TEST(MeshRepair, KeepsEveryFaceOfANonManifoldInput) {
     m.triangle_material.push_back(0);
   };
   add({{1, 0, 1}, {1, 1, 1}, {2, 0.5, 1.5}});  // on the cube's top right edge: its third face
-  const Mesh other = soupCube({1, 1, 1}, {2, 2, 2});
+  const kb::Mesh other = soupCube({1, 1, 1}, {2, 2, 2});
   const uint32_t base = static_cast<uint32_t>(m.vertexCount());
   m.positions.insert(m.positions.end(), other.positions.begin(), other.positions.end());
   for (uint32_t i : other.indices) m.indices.push_back(base + i);
@@ -237,7 +237,7 @@ TEST(MeshRepair, KeepsEveryFaceOfANonManifoldInput) {
   EXPECT_EQ(counts.triangles_after, 25);
   EXPECT_GE(counts.nonmanifold_faces, 1);
   EXPECT_EQ(counts.faces_flipped, 0);
-  Mesh first = m, second = m;  // triangles keep their order: 12 of the cube, the fin, 12
+  kb::Mesh first = m, second = m;  // triangles keep their order: 12 of the cube, the fin, 12
   first.indices.resize(36);
   second.indices.erase(second.indices.begin(), second.indices.begin() + 39);
   EXPECT_EQ(outwardTriangles(first, {0.5, 0.5, 0.5}), 12);
@@ -245,15 +245,15 @@ TEST(MeshRepair, KeepsEveryFaceOfANonManifoldInput) {
 }
 
 TEST(MeshRepair, LeavesAnEmptyMeshAlone) {
-  Mesh empty;
+  kb::Mesh empty;
   const MeshRepairCounts counts = repairMesh(empty);
   EXPECT_EQ(counts.triangles_before, 0);
   EXPECT_FALSE(counts.anything());
 }
 
 /// A UV sphere of `segments` x `rings` (2 * segments * (rings - 1) triangles), de-indexed.
-Mesh sphere(double radius, int segments, int rings) {
-  Mesh indexed;
+kb::Mesh sphere(double radius, int segments, int rings) {
+  kb::Mesh indexed;
   auto at = [&](int ring, int segment) -> uint32_t {
     if (ring == 0) return 0;
     if (ring == rings) return 1;
@@ -283,13 +283,13 @@ Mesh sphere(double radius, int segments, int rings) {
 }
 
 TEST(CollisionMesh, DecimatesADenseSphereBelowTheTargetAndKeepsItsBounds) {
-  Mesh ball = sphere(0.5, 100, 101);
+  kb::Mesh ball = sphere(0.5, 100, 101);
   ASSERT_EQ(ball.triangleCount(), 20000u);
   repairMesh(ball);
   auto collision = collisionMesh(ball);
   ASSERT_TRUE(collision.ok()) << collision.error().message;
   ASSERT_TRUE(collision->has_value());
-  const Mesh& c = **collision;
+  const kb::Mesh& c = **collision;
   EXPECT_LE(c.triangleCount(), static_cast<size_t>(kCollisionMeshTarget));
   EXPECT_GT(c.triangleCount(), 500u);
   const kb::Box3 full = ball.bounds(), low = c.bounds();
@@ -304,7 +304,7 @@ TEST(CollisionMesh, DecimatesADenseSphereBelowTheTargetAndKeepsItsBounds) {
 }
 
 TEST(CollisionMesh, ADenseFlatSheetKeepsItsOutlineExactly) {
-  Mesh sheet;  // 100 x 60 quads over 2 m x 1.2 m: 12,000 triangles
+  kb::Mesh sheet;  // 100 x 60 quads over 2 m x 1.2 m: 12,000 triangles
   const int nx = 100, ny = 60;
   for (int j = 0; j <= ny; ++j) {
     for (int i = 0; i <= nx; ++i) {
@@ -328,7 +328,7 @@ TEST(CollisionMesh, ADenseFlatSheetKeepsItsOutlineExactly) {
   EXPECT_EQ(low.min.y, full.min.y);
   EXPECT_EQ(low.max.y, full.max.y);
   double area = 0;
-  const Mesh& c = **collision;
+  const kb::Mesh& c = **collision;
   for (size_t t = 0; t < c.triangleCount(); ++t) {
     area += 0.5 * kb::length(kb::cross(corner(c, t, 1) - corner(c, t, 0),
                                        corner(c, t, 2) - corner(c, t, 0)));
@@ -337,7 +337,7 @@ TEST(CollisionMesh, ADenseFlatSheetKeepsItsOutlineExactly) {
 }
 
 TEST(CollisionMesh, ALightMeshIsItsOwnCollisionMesh) {
-  Mesh cube = soupCube();
+  kb::Mesh cube = soupCube();
   repairMesh(cube);
   auto collision = collisionMesh(cube);
   ASSERT_TRUE(collision.ok());

@@ -13,7 +13,7 @@
 #include "kbuild/folder_source.h"
 #include "kbuild/io_test_support.h"
 #include "kbuild/properties.h"
-#include "kbuild/texture_colour.h"
+#include "kb/texture.h"
 #include "kbuild/zip_archive.h"
 
 namespace kbuild {
@@ -145,7 +145,7 @@ TEST(ObjLoader, ReadsTextureByBaseNameAndComputesItsMeanColour) {
   auto mesh = loadObj(FolderSource(dir.path()), "/m/quad.obj", &warnings);
   ASSERT_TRUE(mesh.ok()) << mesh.error().message;
   EXPECT_TRUE(warnings.empty());
-  const Material& material = mesh->materials[0];
+  const kb::Material& material = mesh->materials[0];
   EXPECT_EQ(material.texture_bytes, io_test::kRedBluePng);
   EXPECT_EQ(material.texture_mime, "image/png");
   EXPECT_EQ(material.texture_name, "m/stripes.png");
@@ -244,14 +244,14 @@ TEST(ObjLoader, RejectsNonFiniteCoordinates) {
 }
 
 TEST(TextureColour, WeightsTheMeanByAlpha) {
-  auto mean = meanTextureColour(io_test::kRedAndClearGreenPng);
+  auto mean = kb::meanTextureColour(io_test::kRedAndClearGreenPng);
   ASSERT_TRUE(mean.has_value());
   EXPECT_NEAR((*mean)[0], 1.0f, 1e-3f);
   EXPECT_NEAR((*mean)[1], 0.0f, 1e-3f);
-  EXPECT_FALSE(meanTextureColour({1, 2, 3, 4}).has_value());
-  EXPECT_EQ(textureMimeType(io_test::kRedBluePng), "image/png");
-  EXPECT_EQ(textureMimeType({0xFF, 0xD8, 0xFF, 0xE0}), "image/jpeg");
-  EXPECT_EQ(textureMimeType({'B', 'M', 0, 0}), "");
+  EXPECT_FALSE(kb::meanTextureColour({1, 2, 3, 4}).has_value());
+  EXPECT_EQ(kb::textureMimeType(io_test::kRedBluePng), "image/png");
+  EXPECT_EQ(kb::textureMimeType({0xFF, 0xD8, 0xFF, 0xE0}), "image/jpeg");
+  EXPECT_EQ(kb::textureMimeType({'B', 'M', 0, 0}), "");
 }
 
 TEST(ZipArchive, ReportsCorruptZipNamingTheFile) {

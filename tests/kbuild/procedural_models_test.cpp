@@ -24,7 +24,7 @@ const ProceduralModel* byId(const std::string& id) {
 }
 
 using Key = std::tuple<long, long, long>;
-Key key(const Mesh& mesh, uint32_t index) {
+Key key(const kb::Mesh& mesh, uint32_t index) {
   auto q = [](float v) { return std::lround(v * 1e5); };
   return {q(mesh.positions[3 * index]), q(mesh.positions[3 * index + 1]),
           q(mesh.positions[3 * index + 2])};
@@ -61,7 +61,7 @@ TEST(ProceduralModels, EntriesCarryProvenanceAndUniqueIds) {
 
 TEST(ProceduralModels, MeshesAreWellFormedAndFlatShaded) {
   for (const ProceduralModel& m : models()) {
-    const Mesh& mesh = m.mesh;
+    const kb::Mesh& mesh = m.mesh;
     SCOPED_TRACE(m.entry.id);
     ASSERT_GT(mesh.triangleCount(), 0u);
     ASSERT_EQ(mesh.indices.size() % 3, 0u);
@@ -90,7 +90,7 @@ TEST(ProceduralModels, EverySurfaceIsClosed) {
   for (const ProceduralModel& m : models()) {
     SCOPED_TRACE(m.entry.id);
     std::map<std::pair<Key, Key>, int> edges;
-    const Mesh& mesh = m.mesh;
+    const kb::Mesh& mesh = m.mesh;
     for (size_t t = 0; t < mesh.triangleCount(); ++t) {
       for (int k = 0; k < 3; ++k) {
         Key a = key(mesh, mesh.indices[3 * t + k]),
@@ -154,7 +154,7 @@ TEST(ProceduralModels, AreColouredAndNamedForTheirMaterials) {
   for (const ProceduralModel& m : models()) {
     SCOPED_TRACE(m.entry.id);
     ASSERT_FALSE(m.mesh.materials.empty());
-    for (const Material& material : m.mesh.materials) {
+    for (const kb::Material& material : m.mesh.materials) {
       EXPECT_FALSE(material.name.empty());
       for (float c : material.base_colour) {
         EXPECT_GE(c, 0.0f);

@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 constexpr double kScale = 0.02;  // metres per unit in the inline scenes
 
 struct Model {

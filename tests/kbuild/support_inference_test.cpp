@@ -9,7 +9,7 @@
 namespace kbuild {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 
 CorpusObject box(const std::string& label, kb::Vec3 bottom_centre, kb::Vec3 size,
                  double yaw_rad = 0) {

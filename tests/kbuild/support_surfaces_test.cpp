@@ -12,7 +12,7 @@
 namespace kbuild {
 namespace {
 
-std::vector<kb::SupportSurface> surfacesOf(const Mesh& mesh, const SurfaceOptions& options = {}) {
+std::vector<kb::SupportSurface> surfacesOf(const kb::Mesh& mesh, const SurfaceOptions& options = {}) {
   auto result = findSupportSurfaces(mesh, options);
   EXPECT_TRUE(result.ok()) << (result.ok() ? "" : result.error().message);
   return result.ok() ? result.value() : std::vector<kb::SupportSurface>{};
@@ -75,7 +75,7 @@ TEST(SupportSurfaces, FiveShelfBookcaseGivesSixSurfaces) {
 }
 
 TEST(SupportSurfaces, BoxWithFlippedWindingStillGivesItsTop) {
-  Mesh box = test::makeBox({0.5, 0.4, 0.45});
+  kb::Mesh box = test::makeBox({0.5, 0.4, 0.45});
   test::flipWinding(box);
   auto surfaces = surfacesOf(box);
   ASSERT_EQ(surfaces.size(), 1u);
@@ -86,8 +86,8 @@ TEST(SupportSurfaces, BoxWithFlippedWindingStillGivesItsTop) {
 
 TEST(SupportSurfaces, BookcaseWithFlippedWindingAndDoubledFacesGivesTheSameSurfaces) {
   test::BookcaseSpec spec;
-  Mesh plain = test::makeBookcase(spec);
-  Mesh broken = plain;
+  kb::Mesh plain = test::makeBookcase(spec);
+  kb::Mesh broken = plain;
   test::flipWinding(broken);
   test::doubleFaces(broken);
   auto expected = surfacesOf(plain);
@@ -102,7 +102,7 @@ TEST(SupportSurfaces, BookcaseWithFlippedWindingAndDoubledFacesGivesTheSameSurfa
 
 TEST(SupportSurfaces, ThickClosedSlabGivesOnlyItsTopNotItsUnderside) {
   // A bed-like block on legs: 25 cm thick, so its underside has plenty of space below it.
-  Mesh bed;
+  kb::Mesh bed;
   test::appendBox(bed, {-1.0, -0.8, 0.3}, {1.0, 0.8, 0.55});
   test::appendBox(bed, {-1.0, -0.8, 0.0}, {-0.9, -0.7, 0.3});
   test::appendBox(bed, {0.9, 0.7, 0.0}, {1.0, 0.8, 0.3});
@@ -112,7 +112,7 @@ TEST(SupportSurfaces, ThickClosedSlabGivesOnlyItsTopNotItsUnderside) {
 }
 
 TEST(SupportSurfaces, SingleSidedShelfPlanesAreSurfacesWithTheirSpacingAsClearance) {
-  Mesh shelves;
+  kb::Mesh shelves;
   for (double z : {0.3, 0.6, 0.9, 1.2}) test::appendQuad(shelves, {-0.4, -0.15}, {0.4, 0.15}, z);
   test::appendQuad(shelves, {-0.4, -0.15}, {0.4, 0.15}, 0.0);  // floor-level base plate
   auto surfaces = surfacesOf(shelves);
@@ -127,7 +127,7 @@ TEST(SupportSurfaces, SingleSidedShelfPlanesAreSurfacesWithTheirSpacingAsClearan
 
 TEST(SupportSurfaces, OpenSlabMadeOfTwoPlanesCountsOnlyItsUpperPlane) {
   // A 6 cm slab drawn as a top and a bottom plane without sides (over the min clearance).
-  Mesh slab;
+  kb::Mesh slab;
   test::appendQuad(slab, {-0.5, -0.3}, {0.5, 0.3}, 0.76);
   test::appendQuad(slab, {-0.5, -0.3}, {0.5, 0.3}, 0.70);
   test::appendBox(slab, {-0.05, -0.05, 0}, {0.05, 0.05, 0.70});  // pedestal
@@ -139,7 +139,7 @@ TEST(SupportSurfaces, OpenSlabMadeOfTwoPlanesCountsOnlyItsUpperPlane) {
 TEST(SupportSurfaces, ThickOpenShellCountsOnlyItsTopWhicheverWayItIsWound) {
   // A 20 cm thick top drawn as two single-sided planes facing apart, no sides (a mattress or
   // a thick table top exported without its edges), on a pedestal.
-  Mesh shell;
+  kb::Mesh shell;
   test::appendQuad(shell, {-0.5, -0.4}, {0.5, 0.4}, 0.5, 0, /*facing_up=*/true);
   test::appendQuad(shell, {-0.5, -0.4}, {0.5, 0.4}, 0.3, 0, /*facing_up=*/false);
   test::appendBox(shell, {-0.05, -0.05, 0}, {0.05, 0.05, 0.3});
@@ -153,7 +153,7 @@ TEST(SupportSurfaces, ThickOpenShellCountsOnlyItsTopWhicheverWayItIsWound) {
 }
 
 TEST(SupportSurfaces, StackedPlanesFacingTheSameWayAreSeparateShelves) {
-  Mesh shelves;
+  kb::Mesh shelves;
   test::appendQuad(shelves, {-0.4, -0.15}, {0.4, 0.15}, 0.5, 0, /*facing_up=*/false);
   test::appendQuad(shelves, {-0.4, -0.15}, {0.4, 0.15}, 0.3, 0, /*facing_up=*/false);
   test::appendBox(shelves, {-0.4, 0.15, 0}, {0.4, 0.17, 0.5});  // back panel
@@ -199,10 +199,10 @@ TEST(SupportSurfaces, SmallTopsAreDroppedByMinimumArea) {
   EXPECT_EQ(surfacesOf(test::makeBox({0.08, 0.08, 0.3}), options).size(), 1u);
 }
 
-TEST(SupportSurfaces, EmptyMeshGivesNoSurfaces) { EXPECT_TRUE(surfacesOf(Mesh{}).empty()); }
+TEST(SupportSurfaces, EmptyMeshGivesNoSurfaces) { EXPECT_TRUE(surfacesOf(kb::Mesh{}).empty()); }
 
 TEST(SupportSurfaces, IndexOutOfRangeIsAnError) {
-  Mesh mesh = test::makeBox({1, 1, 1});
+  kb::Mesh mesh = test::makeBox({1, 1, 1});
   mesh.indices[5] = 1000;
   auto result = findSupportSurfaces(mesh);
   ASSERT_FALSE(result.ok());

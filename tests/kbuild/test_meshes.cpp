@@ -7,14 +7,14 @@ namespace kbuild::test {
 
 namespace {
 
-void ensureMaterial(Mesh& mesh, uint32_t material) {
+void ensureMaterial(kb::Mesh& mesh, uint32_t material) {
   while (mesh.materials.size() <= material) {
     mesh.materials.push_back(plainMaterial("grey", {0.6f, 0.6f, 0.6f}));
   }
 }
 
 // Appends the quad p0..p3 as two triangles wound counter-clockwise around normal.
-void appendFace(Mesh& mesh, const kb::Vec3 (&p)[4], kb::Vec3 normal, uint32_t material) {
+void appendFace(kb::Mesh& mesh, const kb::Vec3 (&p)[4], kb::Vec3 normal, uint32_t material) {
   const uint32_t base = static_cast<uint32_t>(mesh.vertexCount());
   for (const kb::Vec3& v : p) {
     mesh.positions.insert(mesh.positions.end(), {static_cast<float>(v.x), static_cast<float>(v.y),
@@ -35,14 +35,14 @@ void appendFace(Mesh& mesh, const kb::Vec3 (&p)[4], kb::Vec3 normal, uint32_t ma
 
 }  // namespace
 
-Material plainMaterial(const char* name, std::array<float, 3> colour) {
-  Material material;
+kb::Material plainMaterial(const char* name, std::array<float, 3> colour) {
+  kb::Material material;
   material.name = name;
   material.base_colour = colour;
   return material;
 }
 
-void appendBox(Mesh& mesh, kb::Vec3 lo, kb::Vec3 hi, uint32_t material) {
+void appendBox(kb::Mesh& mesh, kb::Vec3 lo, kb::Vec3 hi, uint32_t material) {
   ensureMaterial(mesh, material);
   const double x[2] = {lo.x, hi.x}, y[2] = {lo.y, hi.y}, z[2] = {lo.z, hi.z};
   for (int side = 0; side < 2; ++side) {
@@ -68,27 +68,27 @@ void appendBox(Mesh& mesh, kb::Vec3 lo, kb::Vec3 hi, uint32_t material) {
   }
 }
 
-void appendQuad(Mesh& mesh, kb::Vec2 lo, kb::Vec2 hi, double z_m, uint32_t material,
+void appendQuad(kb::Mesh& mesh, kb::Vec2 lo, kb::Vec2 hi, double z_m, uint32_t material,
                 bool facing_up) {
   ensureMaterial(mesh, material);
   appendFace(mesh, {{lo.x, lo.y, z_m}, {hi.x, lo.y, z_m}, {hi.x, hi.y, z_m}, {lo.x, hi.y, z_m}},
              {0, 0, facing_up ? 1.0 : -1.0}, material);
 }
 
-Mesh makeBox(kb::Vec3 size_m) {
-  Mesh mesh;
+kb::Mesh makeBox(kb::Vec3 size_m) {
+  kb::Mesh mesh;
   appendBox(mesh, {-size_m.x / 2, -size_m.y / 2, 0}, {size_m.x / 2, size_m.y / 2, size_m.z});
   return mesh;
 }
 
-Mesh makeFloorPlane(double width_m, double depth_m, double z_m) {
-  Mesh mesh;
+kb::Mesh makeFloorPlane(double width_m, double depth_m, double z_m) {
+  kb::Mesh mesh;
   appendQuad(mesh, {-width_m / 2, -depth_m / 2}, {width_m / 2, depth_m / 2}, z_m);
   return mesh;
 }
 
-Mesh makeTable(const TableSpec& spec) {
-  Mesh mesh;
+kb::Mesh makeTable(const TableSpec& spec) {
+  kb::Mesh mesh;
   const double hw = spec.width_m / 2, hd = spec.depth_m / 2;
   const double leg_top = spec.height_m - spec.top_thickness_m;
   appendBox(mesh, {-hw, -hd, leg_top}, {hw, hd, spec.height_m});
@@ -110,8 +110,8 @@ double compartment(const BookcaseSpec& spec) {
 }
 }  // namespace
 
-Mesh makeBookcase(const BookcaseSpec& spec) {
-  Mesh mesh;
+kb::Mesh makeBookcase(const BookcaseSpec& spec) {
+  kb::Mesh mesh;
   const double hw = spec.width_m / 2, hd = spec.depth_m / 2, b = spec.board_m;
   const double top_bottom = spec.height_m - b;
   appendBox(mesh, {-hw, -hd, 0}, {-hw + b, hd, top_bottom});             // left side
@@ -139,8 +139,8 @@ double bookcaseShelfArea(const BookcaseSpec& spec) {
   return (spec.width_m - 2 * spec.board_m) * (spec.depth_m - spec.board_m);
 }
 
-Mesh makeChair(const ChairSpec& spec) {
-  Mesh mesh;
+kb::Mesh makeChair(const ChairSpec& spec) {
+  kb::Mesh mesh;
   const double hw = spec.width_m / 2, hd = spec.depth_m / 2, l = spec.leg_m;
   const double seat_bottom = spec.seat_height_m - spec.seat_thickness_m;
   for (double sx : {-1.0, 1.0}) {
@@ -155,8 +155,8 @@ Mesh makeChair(const ChairSpec& spec) {
   return mesh;
 }
 
-Mesh makeSofa(const SofaSpec& spec) {
-  Mesh mesh;
+kb::Mesh makeSofa(const SofaSpec& spec) {
+  kb::Mesh mesh;
   const double hw = spec.width_m / 2, hd = spec.depth_m / 2, a = spec.arm_width_m;
   appendBox(mesh, {-hw + a, -hd, 0}, {hw - a, hd, spec.base_height_m});  // base
   appendBox(mesh, {-hw + a, hd - spec.back_depth_m, spec.base_height_m},
@@ -174,14 +174,14 @@ Mesh makeSofa(const SofaSpec& spec) {
   return mesh;
 }
 
-void flipWinding(Mesh& mesh) {
+void flipWinding(kb::Mesh& mesh) {
   for (size_t t = 0; t < mesh.triangleCount(); ++t) {
     std::swap(mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]);
   }
   for (float& n : mesh.normals) n = -n;
 }
 
-void doubleFaces(Mesh& mesh) {
+void doubleFaces(kb::Mesh& mesh) {
   const size_t count = mesh.triangleCount();
   for (size_t t = 0; t < count; ++t) {
     mesh.indices.insert(mesh.indices.end(),

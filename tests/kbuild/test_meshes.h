@@ -12,31 +12,31 @@
 #include <vector>
 
 #include "kb/geometry.h"
-#include "kbuild/mesh.h"
+#include "kb/mesh.h"
 
 namespace kbuild::test {
 
 /// A material with just a name and a colour (opacity 1, no texture).
-Material plainMaterial(const char* name, std::array<float, 3> colour);
+kb::Material plainMaterial(const char* name, std::array<float, 3> colour);
 
 /// Appends the box [min, max] using material index material (materials are added as needed,
 /// grey by default).
-void appendBox(Mesh& mesh, kb::Vec3 min, kb::Vec3 max, uint32_t material = 0);
+void appendBox(kb::Mesh& mesh, kb::Vec3 min, kb::Vec3 max, uint32_t material = 0);
 /// Appends a single-sided horizontal rectangle at height z_m, wound to face up or down.
-void appendQuad(Mesh& mesh, kb::Vec2 min, kb::Vec2 max, double z_m, uint32_t material = 0,
+void appendQuad(kb::Mesh& mesh, kb::Vec2 min, kb::Vec2 max, double z_m, uint32_t material = 0,
                 bool facing_up = true);
 
 /// A box of the given size standing on the origin.
-Mesh makeBox(kb::Vec3 size_m);
+kb::Mesh makeBox(kb::Vec3 size_m);
 /// A single-sided rectangle at height z_m (0: on the floor), centred on the origin.
-Mesh makeFloorPlane(double width_m, double depth_m, double z_m = 0);
+kb::Mesh makeFloorPlane(double width_m, double depth_m, double z_m = 0);
 
 struct TableSpec {
   double width_m = 1.2, depth_m = 0.8, height_m = 0.75;
   double top_thickness_m = 0.04, leg_m = 0.06;
 };
 /// Four square legs at the corners under a top whose upper face is at height_m.
-Mesh makeTable(const TableSpec& spec = {});
+kb::Mesh makeTable(const TableSpec& spec = {});
 
 struct BookcaseSpec {
   int shelf_count = 3;  ///< Boards inside, the lowest one just above the plinth.
@@ -45,7 +45,7 @@ struct BookcaseSpec {
 };
 /// Two side panels, a back panel, a top board, a kick plate under the lowest shelf, and
 /// shelf_count shelves with equal free spaces between them and under the top board.
-Mesh makeBookcase(const BookcaseSpec& spec = {});
+kb::Mesh makeBookcase(const BookcaseSpec& spec = {});
 /// Heights of the shelves' upper faces, bottom to top (not including the top board).
 std::vector<double> bookcaseShelfHeights(const BookcaseSpec& spec);
 /// Free height above each shelf, up to the underside of the next board.
@@ -61,7 +61,7 @@ struct ChairSpec {
 };
 /// Four legs, a seat whose upper face is at seat_height_m, and a backrest at the back (+Y)
 /// rising from the seat to back_height_m.
-Mesh makeChair(const ChairSpec& spec = {});
+kb::Mesh makeChair(const ChairSpec& spec = {});
 
 struct SofaSpec {
   double width_m = 2.0, depth_m = 0.9, height_m = 0.85;
@@ -71,13 +71,13 @@ struct SofaSpec {
   double cushion_gap_m = 0.01;
 };
 /// A base, cushion_count seat cushions with narrow gaps between them, a back and two arms.
-Mesh makeSofa(const SofaSpec& spec = {});
+kb::Mesh makeSofa(const SofaSpec& spec = {});
 /// Height of the cushions' upper faces.
 inline double sofaSeatHeight(const SofaSpec& spec) { return spec.base_height_m + spec.cushion_m; }
 
 /// Reverses the winding (and normals) of every triangle.
-void flipWinding(Mesh& mesh);
+void flipWinding(kb::Mesh& mesh);
 /// Appends a reversed copy of every triangle over the same vertices, as two-sided exports do.
-void doubleFaces(Mesh& mesh);
+void doubleFaces(kb::Mesh& mesh);
 
 }  // namespace kbuild::test

@@ -17,7 +17,7 @@
 #include <optional>
 #include <vector>
 
-#include "generate/raycast_embree.h"
+#include "kb/raycast.h"
 #include "kb/geometry.h"
 
 namespace generate {
@@ -32,7 +32,7 @@ class MeshCollider {
  public:
   /// Takes the placed meshes (the same instances the ray caster uses). Instances with no
   /// mesh or no triangles never collide.
-  explicit MeshCollider(const std::vector<RayInstance>& instances);
+  explicit MeshCollider(const std::vector<kb::RayInstance>& instances);
   MeshCollider(MeshCollider&&) noexcept;
   MeshCollider& operator=(MeshCollider&&) noexcept;
   ~MeshCollider();
@@ -82,7 +82,7 @@ class PosedMeshCollider {
   /// The shape of `instance` (mesh, scale, mesh_origin; its position and yaw are ignored): the
   /// index of an identical shape added before, or of a new one. An instance without a mesh or
   /// triangles gives a shape that never collides.
-  size_t addShape(const RayInstance& instance);
+  size_t addShape(const kb::RayInstance& instance);
   size_t shapeCount() const;
   /// Bounds of a shape in its own frame (empty for no triangles). [m]
   kb::Box3 shapeBounds(size_t shape) const;

@@ -8,14 +8,14 @@
 #include <vector>
 
 #include "generate/model_mesh.h"
-#include "generate/raycast_embree.h"
+#include "kb/raycast.h"
 #include "generate/scene.h"
 #include "kb/knowledge_base.h"
 
 namespace generate {
 
 struct SceneInstances {
-  std::vector<RayInstance> instances;
+  std::vector<kb::RayInstance> instances;
   /// Per instance: the index of its scene object, or -1 for floor and walls.
   std::vector<int> object_of_instance;
   /// Per instance: the wall (polygon edge) it is, or -1.
@@ -41,9 +41,9 @@ inline constexpr std::array<float, 3> kFloorColour{0.62f, 0.50f, 0.36f};
 inline constexpr std::array<float, 3> kWallColour{0.80f, 0.79f, 0.76f};
 
 /// The floor polygon triangulated at z = 0 (normal +Z), one material.
-ModelMesh floorMesh(const kb::Polygon2& polygon, std::array<float, 3> colour);
+kb::Mesh floorMesh(const kb::Polygon2& polygon, std::array<float, 3> colour);
 /// One wall: the quad over polygon edge `edge` from z = 0 to height_m, facing into the room.
-ModelMesh wallMesh(const kb::Polygon2& polygon, int edge, double height_m,
+kb::Mesh wallMesh(const kb::Polygon2& polygon, int edge, double height_m,
                    std::array<float, 3> colour);
 
 /// Places every object's mesh in its box: scale = size_m / mesh bounds (per axis), the mesh's

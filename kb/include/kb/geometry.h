@@ -14,6 +14,9 @@
 
 namespace kb {
 
+/// pi, the one definition of the project.
+inline constexpr double kPi = 3.14159265358979323846;
+
 struct Vec2 {
   double x = 0, y = 0;
 };

@@ -12,7 +12,7 @@
 
 #include "kb/result.h"
 #include "kbuild/catalog_entry.h"
-#include "kbuild/mesh.h"
+#include "kb/mesh.h"
 
 namespace kbuild {
 
@@ -31,6 +31,6 @@ std::optional<std::array<double, 9>> axisChange(const std::string& up_axis,
 /// faces keep their outward side.
 /// Errors (mesh unchanged): no triangles or vertices, a non-finite coordinate, unknown axes, a
 /// singular modelRotation, or zero extent along an axis that has to be scaled to a size.
-kb::Status canonicalise(Mesh& mesh, const CatalogEntry& entry);
+kb::Status canonicalise(kb::Mesh& mesh, const CatalogEntry& entry);
 
 }  // namespace kbuild

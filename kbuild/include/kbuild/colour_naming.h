@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "kb/result.h"
-#include "kbuild/mesh.h"
+#include "kb/mesh.h"
 
 namespace kbuild {
 
@@ -67,7 +67,7 @@ struct ColourNamingOptions {
 /// materials (opacity < options.min_opacity) are skipped unless they are all there is.
 /// Triangles without a triangle_material entry use material 0; triangles whose material index
 /// is out of range are skipped; a mesh without materials or without area gives no words.
-std::vector<std::string> nameColours(const Mesh& mesh, const ColourVocabulary& vocabulary,
+std::vector<std::string> nameColours(const kb::Mesh& mesh, const ColourVocabulary& vocabulary,
                                      const ColourNamingOptions& options = {});
 
 /// The colour words of mesh as someone walking around it sees them: orthographic views from
@@ -77,7 +77,7 @@ std::vector<std::string> nameColours(const Mesh& mesh, const ColourVocabulary& v
 /// counting equally. Hidden faces (the underside of a table top, inner walls) do not count,
 /// so an orange desk top over black legs is orange. Falls back to nameColours when no ray
 /// hits (or the mesh cannot be ray cast). Same options and result as nameColours.
-std::vector<std::string> nameVisibleColours(const Mesh& mesh, const ColourVocabulary& vocabulary,
+std::vector<std::string> nameVisibleColours(const kb::Mesh& mesh, const ColourVocabulary& vocabulary,
                                             const ColourNamingOptions& options = {});
 
 }  // namespace kbuild

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "kb/result.h"
-#include "kbuild/mesh.h"
+#include "kb/mesh.h"
 
 namespace kbuild {
 
@@ -59,6 +59,6 @@ std::vector<std::string> materialWords(const MaterialVocabulary& vocabulary,
 ///     of glass.
 /// Each word once; name and tag words first.
 std::vector<std::string> materialWords(const MaterialVocabulary& vocabulary, const std::string& name,
-                                       const std::vector<std::string>& tags, const Mesh& mesh, bool living);
+                                       const std::vector<std::string>& tags, const kb::Mesh& mesh, bool living);
 
 }  // namespace kbuild

@@ -20,7 +20,7 @@
 #include <optional>
 
 #include "kb/result.h"
-#include "kbuild/mesh.h"
+#include "kb/mesh.h"
 
 namespace kbuild {
 
@@ -52,7 +52,7 @@ struct MeshRepairCounts {
 /// and duplicate faces, orient consistently (see the file comment). Normals of a flipped face
 /// are negated where they disagree with its new winding; vertices no face uses are removed.
 /// Materials and their order are kept. A mesh with no triangles or no extent is left as it is.
-MeshRepairCounts repairMesh(Mesh& mesh);
+MeshRepairCounts repairMesh(kb::Mesh& mesh);
 
 /// A mesh with more triangles than this is heavy: collision tests (CGAL AABB trees and a
 /// point lattice over every triangle, generate/mesh_collision_cgal.cpp) get a decimated copy.
@@ -81,7 +81,7 @@ struct CollisionMeshOptions {
 /// most options.target_triangles triangles unless the deviation bound stops it earlier.
 /// nullopt when the mesh is not heavy, or when decimation removed nothing: the mesh is its
 /// own collision mesh. Errors: OpenMesh failed (its message; the full mesh has to serve).
-kb::Result<std::optional<Mesh>> collisionMesh(const Mesh& repaired,
+kb::Result<std::optional<kb::Mesh>> collisionMesh(const kb::Mesh& repaired,
                                               const CollisionMeshOptions& options = {});
 
 }  // namespace kbuild

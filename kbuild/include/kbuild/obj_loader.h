@@ -10,7 +10,7 @@
 
 #include "kb/result.h"
 #include "kbuild/file_source.h"
-#include "kbuild/mesh.h"
+#include "kb/mesh.h"
 
 namespace kbuild {
 
@@ -29,7 +29,7 @@ namespace kbuild {
 /// that does not exist, no triangles, a non-finite coordinate, all vertices at one point.
 /// Not errors (the mesh loads with default colours, a message goes to `warnings` when given):
 /// a missing MTL or texture, an undecodable texture, unknown material names.
-kb::Result<Mesh> loadObj(const FileSource& files, const std::string& obj_path,
+kb::Result<kb::Mesh> loadObj(const FileSource& files, const std::string& obj_path,
                          std::vector<std::string>* warnings = nullptr);
 
 }  // namespace kbuild

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "kbuild/catalog_entry.h"
-#include "kbuild/mesh.h"
+#include "kb/mesh.h"
 
 namespace kbuild {
 
@@ -24,7 +24,7 @@ struct ProceduralModel {
   /// Already canonical: metres, +Z up, front -Y, origin at the bottom centre of its bounding
   /// box. Flat shading: every face has its own vertices; normals per vertex, no UVs; one
   /// material index per triangle; every part is a closed surface.
-  Mesh mesh;
+  kb::Mesh mesh;
   /// A category of data/taxonomy.tsv (name, not synonym).
   std::string category;
 };

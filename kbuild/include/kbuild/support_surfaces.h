@@ -19,7 +19,7 @@
 
 #include "kb/model_record.h"
 #include "kb/result.h"
-#include "kbuild/mesh.h"
+#include "kb/mesh.h"
 
 namespace kbuild {
 
@@ -59,7 +59,7 @@ struct SurfaceOptions {
 /// own geometry (finite clearance). Triangle winding and normals are not used.
 /// An empty or flat-footprint mesh gives no surfaces.
 /// Errors: a mesh that cannot be ray-cast (index out of range, non-finite position).
-kb::Result<std::vector<kb::SupportSurface>> findSupportSurfaces(const Mesh& canonical_mesh,
+kb::Result<std::vector<kb::SupportSurface>> findSupportSurfaces(const kb::Mesh& canonical_mesh,
                                                                 const SurfaceOptions& options = {});
 
 }  // namespace kbuild

@@ -1,24 +1,30 @@
-// loadGltf over tinygltf (Debian's compiled library). Images are kept encoded: a custom image
-// callback stores the raw bytes instead of decoding them, and only used base-colour textures
-// are decoded, for their mean colour.
+// readGltf() and readModelGlb() over tinygltf (Debian's compiled library): the only file of the
+// project that includes tiny_gltf.h. Images are kept encoded: a custom image callback stores
+// the raw bytes instead of decoding them, and only used base-colour textures are decoded, for
+// their mean colour.
 //
 // Accessors are read through one small view type that checks bounds once and converts any
-// component type to float, so positions, normals and UVs share one code path.
-#include "kbuild/gltf_loader.h"
+// component type to float, so positions, normals and UVs share one code path. The scene graph
+// is flattened with each node's matrix into one Mesh in the file's frame; readModelGlb() then
+// turns it into the canonical frame with canonicalFromGltf() (gltf.h).
+#include "kb/gltf.h"
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <map>
+#include <optional>
 #include <tuple>
 #include <unordered_map>
 
-#include "kbuild/texture_colour.h"
+#include "kb/texture.h"
 
-namespace kbuild {
+namespace kb {
 
 namespace {
 
@@ -118,16 +124,16 @@ struct AccessorView {
   }
 };
 
-kb::Result<AccessorView> viewAccessor(const tinygltf::Model& model, int index, int components,
+Result<AccessorView> viewAccessor(const tinygltf::Model& model, int index, int components,
                                       bool integer_only) {
   const std::string name = "accessor " + std::to_string(index);
   if (index < 0 || index >= static_cast<int>(model.accessors.size())) {
-    return kb::fail(name + " does not exist");
+    return fail(name + " does not exist");
   }
   const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(index)];
-  if (accessor.sparse.isSparse) return kb::fail(name + " is sparse, which is not supported");
+  if (accessor.sparse.isSparse) return fail(name + " is sparse, which is not supported");
   if (tinygltf::GetNumComponentsInType(static_cast<uint32_t>(accessor.type)) != components) {
-    return kb::fail(name + " has the wrong element type");
+    return fail(name + " has the wrong element type");
   }
   const int size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(accessor.componentType));
   const bool integer = accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
@@ -135,19 +141,19 @@ kb::Result<AccessorView> viewAccessor(const tinygltf::Model& model, int index, i
                        accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
   if (size <= 0 || accessor.componentType == TINYGLTF_COMPONENT_TYPE_DOUBLE ||
       (integer_only && !integer)) {
-    return kb::fail(name + " has an unsupported component type");
+    return fail(name + " has an unsupported component type");
   }
   if (accessor.bufferView < 0 ||
       accessor.bufferView >= static_cast<int>(model.bufferViews.size())) {
-    return kb::fail(name + " has no buffer view");
+    return fail(name + " has no buffer view");
   }
   const tinygltf::BufferView& view = model.bufferViews[static_cast<size_t>(accessor.bufferView)];
   if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) {
-    return kb::fail(name + " refers to a missing buffer");
+    return fail(name + " refers to a missing buffer");
   }
   const std::vector<unsigned char>& buffer = model.buffers[static_cast<size_t>(view.buffer)].data;
   const int stride = accessor.ByteStride(view);
-  if (stride <= 0) return kb::fail(name + " has an invalid byte stride");
+  if (stride <= 0) return fail(name + " has an invalid byte stride");
   AccessorView out;
   out.stride = static_cast<size_t>(stride);
   out.count = accessor.count;
@@ -159,7 +165,7 @@ kb::Result<AccessorView> viewAccessor(const tinygltf::Model& model, int index, i
   if (out.count > 0) {
     const size_t end = start + (out.count - 1) * out.stride + element;
     if (end > view.byteOffset + view.byteLength || end > buffer.size()) {
-      return kb::fail(name + " reaches past the end of its buffer");
+      return fail(name + " reaches past the end of its buffer");
     }
   }
   out.data = buffer.data() + start;
@@ -177,35 +183,39 @@ std::array<double, 9> normalMatrix(const Matrix4& m, double* det) {
 
 class MeshBuilder {
  public:
-  MeshBuilder(const tinygltf::Model& model, std::vector<std::string>& messages)
-      : model_(model), messages_(messages) {}
+  /// compute_normals: primitives without usable normals get area-weighted ones; otherwise the
+  /// mesh ends up without normals when any primitive lacks them.
+  MeshBuilder(const tinygltf::Model& model, std::vector<std::string>& messages,
+              bool compute_normals)
+      : model_(model), messages_(messages), compute_normals_(compute_normals) {}
 
-  kb::Status addMesh(int mesh_index, const Matrix4& transform) {
+  Status addMesh(int mesh_index, const Matrix4& transform) {
     if (mesh_index < 0 || mesh_index >= static_cast<int>(model_.meshes.size())) {
-      return kb::fail("a node refers to mesh " + std::to_string(mesh_index) +
+      return fail("a node refers to mesh " + std::to_string(mesh_index) +
                       ", which does not exist");
     }
     const tinygltf::Mesh& gltf_mesh = model_.meshes[static_cast<size_t>(mesh_index)];
     shared_vertices_.clear();  // Sharing is only valid under one transform.
     for (const tinygltf::Primitive& primitive : gltf_mesh.primitives) {
-      kb::Status status = addPrimitive(primitive, transform, gltf_mesh.name);
+      Status status = addPrimitive(primitive, transform, gltf_mesh.name);
       if (!status) return status;
     }
-    return kb::ok();
+    return ok();
   }
 
   Mesh take() {
     if (!mesh_.uvs.empty()) mesh_.uvs.resize(2 * mesh_.vertexCount(), 0.0f);
+    if (!compute_normals_ && missing_normals_) mesh_.normals.clear();
     return std::move(mesh_);
   }
 
  private:
-  kb::Status addPrimitive(const tinygltf::Primitive& primitive, const Matrix4& m,
+  Status addPrimitive(const tinygltf::Primitive& primitive, const Matrix4& m,
                           const std::string& mesh_name) {
     if (primitive.mode != -1 && primitive.mode != TINYGLTF_MODE_TRIANGLES) {
       messages_.push_back("mesh '" + mesh_name + "': a primitive of mode " +
                           std::to_string(primitive.mode) + " (not triangles) is skipped");
-      return kb::ok();
+      return ok();
     }
     auto attribute = [&](const char* name) {
       const auto it = primitive.attributes.find(name);
@@ -216,22 +226,22 @@ class MeshBuilder {
     const int uv_accessor = attribute("TEXCOORD_0");
     if (position_accessor < 0) {
       messages_.push_back("mesh '" + mesh_name + "': a primitive without POSITION is skipped");
-      return kb::ok();
+      return ok();
     }
-    kb::Result<AccessorView> positions = viewAccessor(model_, position_accessor, 3, false);
+    Result<AccessorView> positions = viewAccessor(model_, position_accessor, 3, false);
     if (!positions) return positions.error();
     const size_t count = positions->count;
 
     // Indices, checked against this primitive's vertices.
     std::vector<uint32_t> indices;
     if (primitive.indices >= 0) {
-      kb::Result<AccessorView> view = viewAccessor(model_, primitive.indices, 1, true);
+      Result<AccessorView> view = viewAccessor(model_, primitive.indices, 1, true);
       if (!view) return view.error();
       indices.reserve(view->count);
       for (size_t i = 0; i < view->count; ++i) {
         const double index = view->component(i, 0);
         if (index >= static_cast<double>(count)) {
-          return kb::fail("mesh '" + mesh_name + "' has an index past its vertices");
+          return fail("mesh '" + mesh_name + "' has an index past its vertices");
         }
         indices.push_back(static_cast<uint32_t>(index));
       }
@@ -251,11 +261,12 @@ class MeshBuilder {
     if (shared != shared_vertices_.end()) {
       base = shared->second;
     } else {
-      if (base + count > std::numeric_limits<uint32_t>::max()) return kb::fail("too many vertices");
-      kb::Status status =
+      if (base + count > std::numeric_limits<uint32_t>::max()) return fail("too many vertices");
+      Status status =
           appendVertices(*positions, normal_accessor, uv_accessor, m, nm, det, indices, mesh_name);
       if (!status) return status;
-      if (normal_accessor >= 0 && mesh_.normals.size() == 3 * (base + count)) {
+      if ((normal_accessor >= 0 || !compute_normals_) &&
+          mesh_.normals.size() == 3 * (base + count)) {
         shared_vertices_.emplace(key, base);
       }
     }
@@ -269,10 +280,10 @@ class MeshBuilder {
     // Material.
     const uint32_t material = materialIndex(primitive.material);
     mesh_.triangle_material.insert(mesh_.triangle_material.end(), triangles, material);
-    return kb::ok();
+    return ok();
   }
 
-  kb::Status appendVertices(const AccessorView& positions, int normal_accessor, int uv_accessor,
+  Status appendVertices(const AccessorView& positions, int normal_accessor, int uv_accessor,
                             const Matrix4& m, const std::array<double, 9>& nm, double det,
                             const std::vector<uint32_t>& indices, const std::string& mesh_name) {
     const size_t base = mesh_.vertexCount();
@@ -287,7 +298,7 @@ class MeshBuilder {
         const double v = m[static_cast<size_t>(r)] * x + m[static_cast<size_t>(4 + r)] * y +
                          m[static_cast<size_t>(8 + r)] * z + m[static_cast<size_t>(12 + r)];
         if (!std::isfinite(v)) {
-          return kb::fail("mesh '" + mesh_name + "' has a non-finite coordinate");
+          return fail("mesh '" + mesh_name + "' has a non-finite coordinate");
         }
         mesh_.positions.push_back(static_cast<float>(v));
       }
@@ -297,7 +308,7 @@ class MeshBuilder {
     mesh_.normals.resize(3 * base);
     bool have_normals = false;
     if (normal_accessor >= 0) {
-      kb::Result<AccessorView> normals = viewAccessor(model_, normal_accessor, 3, false);
+      Result<AccessorView> normals = viewAccessor(model_, normal_accessor, 3, false);
       if (normals && normals->count == count) {
         have_normals = true;
         const double sign = det < 0 ? -1 : 1;
@@ -321,12 +332,15 @@ class MeshBuilder {
                             "': unusable NORMAL accessor; normals recomputed");
       }
     }
-    if (!have_normals) {
+    if (!have_normals && !compute_normals_) {
+      missing_normals_ = true;
+      mesh_.normals.resize(3 * (base + count), 0.0f);  // Cleared by take().
+    } else if (!have_normals) {
       mesh_.normals.resize(3 * (base + count), 0.0f);
       for (size_t t = 0; t + 2 < indices.size(); t += 3) {
         const size_t a = base + indices[t], b = base + indices[t + 1], c = base + indices[t + 2];
-        kb::Vec3 n =
-            kb::cross(mesh_.vertex(b) - mesh_.vertex(a), mesh_.vertex(c) - mesh_.vertex(a));
+        Vec3 n =
+            cross(mesh_.vertex(b) - mesh_.vertex(a), mesh_.vertex(c) - mesh_.vertex(a));
         if (det < 0) n = n * -1.0;  // The winding is flipped below.
         for (const size_t v : {a, b, c}) {
           float* out = &mesh_.normals[3 * v];
@@ -343,7 +357,7 @@ class MeshBuilder {
 
     // UVs.
     if (uv_accessor >= 0) {
-      kb::Result<AccessorView> uvs = viewAccessor(model_, uv_accessor, 2, false);
+      Result<AccessorView> uvs = viewAccessor(model_, uv_accessor, 2, false);
       if (uvs && uvs->count == count) {
         mesh_.uvs.resize(2 * base, 0.0f);
         for (size_t i = 0; i < count; ++i) {
@@ -354,7 +368,7 @@ class MeshBuilder {
         messages_.push_back("mesh '" + mesh_name + "': unusable TEXCOORD_0 accessor; ignored");
       }
     }
-    return kb::ok();
+    return ok();
   }
 
   uint32_t materialIndex(int gltf_index) {
@@ -405,23 +419,24 @@ class MeshBuilder {
 
   const tinygltf::Model& model_;
   std::vector<std::string>& messages_;
+  const bool compute_normals_;
+  bool missing_normals_ = false;
   Mesh mesh_;
   std::unordered_map<int, uint32_t> material_of_;
   std::map<std::tuple<int, int, int>, size_t> shared_vertices_;  ///< Accessors -> first vertex.
 };
 
-}  // namespace
-
-kb::Result<Mesh> loadGltf(const std::string& path, std::vector<std::string>* warnings) {
-  // Format by signature, not extension.
+/// Parses the file (GLB or glTF by its signature) into `model`; tinygltf's warnings go to
+/// `messages`. Errors name the file.
+Status parseFile(const std::string& path, tinygltf::Model& model,
+                 std::vector<std::string>& messages) {
   std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) return kb::fail("cannot open glTF file '" + path + "'");
+  if (file == nullptr) return fail("cannot open glTF file '" + path + "'");
   char magic[4] = {0, 0, 0, 0};
   const size_t got = std::fread(magic, 1, 4, file);
   std::fclose(file);
   const bool binary = got == 4 && std::memcmp(magic, "glTF", 4) == 0;
 
-  tinygltf::Model model;
   std::string err, warn;
   bool loaded = false;
   try {
@@ -434,50 +449,54 @@ kb::Result<Mesh> loadGltf(const std::string& path, std::vector<std::string>* war
   }
   while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
   if (!loaded)
-    return kb::fail("cannot load glTF file '" + path +
-                    "': " + (err.empty() ? "invalid file" : err));
-  std::vector<std::string> messages;
+    return fail("cannot load glTF file '" + path + "': " + (err.empty() ? "invalid file" : err));
   if (!warn.empty()) {
     while (!warn.empty() && warn.back() == '\n') warn.pop_back();
     messages.push_back("'" + path + "': " + warn);
   }
+  return ok();
+}
 
-  // Walk the scene graph from the chosen roots.
-  std::vector<int> roots;
+/// The nodes the walk starts from: the default scene's (or the first scene's), or without
+/// scenes every node that is nobody's child.
+std::vector<int> rootNodes(const tinygltf::Model& model) {
   if (!model.scenes.empty()) {
     const int scene =
         model.defaultScene >= 0 && model.defaultScene < static_cast<int>(model.scenes.size())
             ? model.defaultScene
             : 0;
-    roots = model.scenes[static_cast<size_t>(scene)].nodes;
-  } else {
-    std::vector<bool> is_child(model.nodes.size(), false);
-    for (const tinygltf::Node& node : model.nodes) {
-      for (const int child : node.children) {
-        if (child >= 0 && child < static_cast<int>(model.nodes.size()))
-          is_child[static_cast<size_t>(child)] = true;
-      }
-    }
-    for (size_t i = 0; i < model.nodes.size(); ++i) {
-      if (!is_child[i]) roots.push_back(static_cast<int>(i));
+    return model.scenes[static_cast<size_t>(scene)].nodes;
+  }
+  std::vector<bool> is_child(model.nodes.size(), false);
+  for (const tinygltf::Node& node : model.nodes) {
+    for (const int child : node.children) {
+      if (child >= 0 && child < static_cast<int>(model.nodes.size()))
+        is_child[static_cast<size_t>(child)] = true;
     }
   }
-  MeshBuilder builder(model, messages);
+  std::vector<int> roots;
+  for (size_t i = 0; i < model.nodes.size(); ++i) {
+    if (!is_child[i]) roots.push_back(static_cast<int>(i));
+  }
+  return roots;
+}
+
+/// Every mesh under the roots, with its node's world matrix, into the builder.
+Status walkNodes(const tinygltf::Model& model, MeshBuilder& builder) {
   std::vector<std::pair<int, Matrix4>> stack;
+  const std::vector<int> roots = rootNodes(model);
   for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.emplace_back(*it, identity());
   size_t visited = 0;
   while (!stack.empty()) {
     auto [index, parent] = stack.back();
     stack.pop_back();
     if (index < 0 || index >= static_cast<int>(model.nodes.size()) || ++visited > 1000000) {
-      return kb::fail("cannot load glTF file '" + path + "': invalid node hierarchy");
+      return fail("invalid node hierarchy");
     }
     const tinygltf::Node& node = model.nodes[static_cast<size_t>(index)];
     const Matrix4 world = multiply(parent, nodeMatrix(node));
     if (node.mesh >= 0) {
-      kb::Status status = builder.addMesh(node.mesh, world);
-      if (!status)
-        return kb::fail("cannot load glTF file '" + path + "': " + status.error().message);
+      if (Status status = builder.addMesh(node.mesh, world); !status) return status;
     }
     for (auto child = node.children.rbegin(); child != node.children.rend(); ++child) {
       stack.emplace_back(*child, world);
@@ -485,18 +504,28 @@ kb::Result<Mesh> loadGltf(const std::string& path, std::vector<std::string>* war
   }
   if (model.nodes.empty()) {
     for (size_t i = 0; i < model.meshes.size(); ++i) {
-      kb::Status status = builder.addMesh(static_cast<int>(i), identity());
-      if (!status)
-        return kb::fail("cannot load glTF file '" + path + "': " + status.error().message);
+      if (Status status = builder.addMesh(static_cast<int>(i), identity()); !status) return status;
     }
   }
+  return ok();
+}
 
+/// The whole file as one mesh in its own frame.
+Result<Mesh> readFlattened(const std::string& path, bool compute_normals,
+                           std::vector<std::string>* warnings) {
+  tinygltf::Model model;
+  std::vector<std::string> messages;
+  if (Status parsed = parseFile(path, model, messages); !parsed) return parsed.error();
+  MeshBuilder builder(model, messages, compute_normals);
+  if (Status walked = walkNodes(model, builder); !walked) {
+    return fail("cannot load glTF file '" + path + "': " + walked.error().message);
+  }
   Mesh mesh = builder.take();
   if (mesh.triangleCount() == 0)
-    return kb::fail("cannot load glTF file '" + path + "': it has no triangles");
-  const kb::Vec3 size = mesh.bounds().size();
+    return fail("cannot load glTF file '" + path + "': it has no triangles");
+  const Vec3 size = mesh.bounds().size();
   if (std::max({size.x, size.y, size.z}) <= 0) {
-    return kb::fail("cannot load glTF file '" + path + "': all its vertices are at one point");
+    return fail("cannot load glTF file '" + path + "': all its vertices are at one point");
   }
   if (warnings != nullptr) {
     warnings->insert(warnings->end(), messages.begin(), messages.end());
@@ -504,4 +533,28 @@ kb::Result<Mesh> loadGltf(const std::string& path, std::vector<std::string>* war
   return mesh;
 }
 
-}  // namespace kbuild
+/// Points and directions of `values` (3 floats each) from glTF's frame into ours.
+void toCanonical(std::vector<float>& values) {
+  for (size_t i = 0; i + 2 < values.size(); i += 3) {
+    const Vec3 p = canonicalFromGltf({values[i], values[i + 1], values[i + 2]});
+    values[i] = static_cast<float>(p.x);
+    values[i + 1] = static_cast<float>(p.y);
+    values[i + 2] = static_cast<float>(p.z);
+  }
+}
+
+}  // namespace
+
+Result<Mesh> readGltf(const std::string& path, std::vector<std::string>* warnings) {
+  return readFlattened(path, /*compute_normals=*/true, warnings);
+}
+
+Result<Mesh> readModelGlb(const std::string& path) {
+  Result<Mesh> mesh = readFlattened(path, /*compute_normals=*/false, nullptr);
+  if (!mesh) return mesh;
+  toCanonical(mesh->positions);
+  toCanonical(mesh->normals);
+  return mesh;
+}
+
+}  // namespace kb

@@ -1,6 +1,7 @@
-// meanTextureColour over stb_image (the Debian libstb library holds the implementation), and
-// the PNG/JPEG signature check the loaders use to label embedded textures.
-#include "kbuild/texture_colour.h"
+// The texture functions over stb_image (the Debian libstb library holds the implementation),
+// the only file that includes it, and the PNG/JPEG signature check the loaders use to label
+// embedded textures; decodeTextures() of mesh.h too.
+#include "kb/texture.h"
 
 #include <stb/stb_image.h>
 
@@ -8,7 +9,9 @@
 #include <climits>
 #include <cmath>
 
-namespace kbuild {
+#include "kb/mesh.h"
+
+namespace kb {
 
 namespace {
 constexpr int kMaxSamplesPerSide = 128;
@@ -53,7 +56,8 @@ std::optional<std::array<float, 3>> meanTextureColour(const std::vector<unsigned
   return mean;
 }
 
-std::optional<DecodedTexture> decodeTexture(const std::vector<unsigned char>& encoded) {
+std::optional<DecodedTexture> decodeTexture(const std::vector<unsigned char>& encoded,
+                                            int max_side) {
   if (encoded.empty() || encoded.size() > static_cast<size_t>(INT_MAX)) return std::nullopt;
   int width = 0, height = 0, channels = 0;
   unsigned char* pixels = stbi_load_from_memory(encoded.data(), static_cast<int>(encoded.size()),
@@ -64,7 +68,7 @@ std::optional<DecodedTexture> decodeTexture(const std::vector<unsigned char>& en
     return std::nullopt;
   }
   // Box-filter down to at most kMaxSide a side.
-  const int step = std::max(1, (std::max(width, height) + DecodedTexture::kMaxSide - 1) / DecodedTexture::kMaxSide);
+  const int step = std::max(1, (std::max(width, height) + max_side - 1) / max_side);
   DecodedTexture t;
   t.width = std::max(1, width / step);
   t.height = std::max(1, height / step);
@@ -96,6 +100,16 @@ std::array<float, 4> DecodedTexture::at(double u, double v) const {
   return {p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f, p[3] / 255.0f};
 }
 
+void decodeTextures(Mesh& mesh, int max_side) {
+  for (Material& m : mesh.materials) {
+    m.decoded.reset();
+    if (m.texture_bytes.empty()) continue;
+    if (std::optional<DecodedTexture> t = decodeTexture(m.texture_bytes, max_side)) {
+      m.decoded = std::make_shared<const DecodedTexture>(std::move(*t));
+    }
+  }
+}
+
 std::string textureMimeType(const std::vector<unsigned char>& encoded) {
   static constexpr unsigned char kPng[] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
   if (encoded.size() >= 8 && std::equal(kPng, kPng + 8, encoded.begin())) return "image/png";
@@ -105,4 +119,4 @@ std::string textureMimeType(const std::vector<unsigned char>& encoded) {
   return "";
 }
 
-}  // namespace kbuild
+}  // namespace kb
