@@ -11,10 +11,12 @@ add_executable(kb_tests
   kb/knowledge_base_test.cpp
   kb/model_search_test.cpp
   kb/taxonomy_test.cpp
+  kb/gltf_test.cpp
+  kb/raycast_test.cpp
   kb/kb_fixture.cpp
 )
 target_include_directories(kb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kb_tests PRIVATE kb GTest::gtest_main sceneseer_warnings)
+target_link_libraries(kb_tests PRIVATE kb GTest::gtest_main nlohmann_json::nlohmann_json sceneseer_warnings)
 target_compile_definitions(kb_tests PRIVATE SCENESEER_SCHEMA_DIR="${SCENESEER_SCHEMA_DIR}")
 gtest_discover_tests(kb_tests DISCOVERY_TIMEOUT 60)
 

@@ -195,10 +195,10 @@ kb::RayInstance instanceOf(const std::string& model, kb::Vec3 at, double yaw) {
   EXPECT_TRUE(mesh.ok());
   kb::RayInstance r;
   r.mesh = *mesh;
-  const kb::Vec3 e = r.mesh->bounds.size(), size = part(model).size;
+  const kb::Vec3 e = r.mesh->bounds().size(), size = part(model).size;
   r.scale = {size.x / e.x, size.y / e.y, size.z / e.z};
-  const kb::Vec3 c = r.mesh->bounds.centre();
-  r.mesh_origin = {c.x, c.y, r.mesh->bounds.min.z};
+  const kb::Vec3 c = r.mesh->bounds().centre();
+  r.mesh_origin = {c.x, c.y, r.mesh->bounds().min.z};
   r.position = at;
   r.yaw_rad = yaw;
   return r;

@@ -2,12 +2,10 @@
 #include "generate/model_fixture.h"
 
 #include <gtest/gtest.h>
-#include <tiny_gltf.h>
 
-#include <algorithm>
-#include <cstring>
 #include <filesystem>
 
+#include "kb/gltf.h"
 #include "kb/sqlite_db.h"
 
 namespace gentest {
@@ -18,66 +16,26 @@ void writeBoxGlb(const std::string& path, kb::Vec3 size, std::array<double, 3> c
 
 void writePartsGlb(const std::string& path, const std::vector<BoxPart>& parts,
                    std::array<double, 3> colour) {
-  // 8 corners a part in glTF coordinates (x, z, -y), 12 triangles.
-  std::vector<float> p;
-  std::vector<uint16_t> idx;
-  float lo[3] = {1e9f, 1e9f, 1e9f}, hi[3] = {-1e9f, -1e9f, -1e9f};
-  const uint16_t box[36] = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+  // 8 corners a part in the canonical frame, 12 triangles, no normals.
+  kb::Mesh mesh;
+  const uint32_t box[36] = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
                             2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
   for (const BoxPart& part : parts) {
-    const uint16_t base = static_cast<uint16_t>(p.size() / 3);
+    const uint32_t base = static_cast<uint32_t>(mesh.vertexCount());
     const double w = part.size.x / 2, d = part.size.y / 2, h = part.size.z;
     for (int i = 0; i < 8; ++i) {
-      const float x = static_cast<float>(part.bottom_centre.x + ((i & 1) ? w : -w));
-      const float y = static_cast<float>(part.bottom_centre.y + ((i & 2) ? d : -d));
-      const float z = static_cast<float>(part.bottom_centre.z + ((i & 4) ? h : 0));
-      const float g[3] = {x, z, -y};
-      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], g[k]), hi[k] = std::max(hi[k], g[k]);
-      p.insert(p.end(), {g[0], g[1], g[2]});
+      mesh.positions.push_back(static_cast<float>(part.bottom_centre.x + ((i & 1) ? w : -w)));
+      mesh.positions.push_back(static_cast<float>(part.bottom_centre.y + ((i & 2) ? d : -d)));
+      mesh.positions.push_back(static_cast<float>(part.bottom_centre.z + ((i & 4) ? h : 0)));
     }
-    for (uint16_t v : box) idx.push_back(static_cast<uint16_t>(base + v));
+    for (uint32_t v : box) mesh.indices.push_back(base + v);
   }
-  tinygltf::Model m;
-  tinygltf::Buffer buffer;
-  buffer.data.resize(p.size() * 4 + idx.size() * 2);
-  std::memcpy(buffer.data.data(), p.data(), p.size() * 4);
-  std::memcpy(buffer.data.data() + p.size() * 4, idx.data(), idx.size() * 2);
-  m.buffers.push_back(buffer);
-  tinygltf::BufferView vp, vi;
-  vp.buffer = 0, vp.byteOffset = 0, vp.byteLength = p.size() * 4,
-  vp.target = TINYGLTF_TARGET_ARRAY_BUFFER;
-  vi.buffer = 0, vi.byteOffset = p.size() * 4, vi.byteLength = idx.size() * 2,
-  vi.target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
-  m.bufferViews = {vp, vi};
-  tinygltf::Accessor ap, ai;
-  ap.bufferView = 0, ap.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT, ap.count = p.size() / 3,
-  ap.type = TINYGLTF_TYPE_VEC3;
-  ap.minValues = {lo[0], lo[1], lo[2]}, ap.maxValues = {hi[0], hi[1], hi[2]};
-  ai.bufferView = 1, ai.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-  ai.count = idx.size(), ai.type = TINYGLTF_TYPE_SCALAR;
-  m.accessors = {ap, ai};
-  tinygltf::Material material;
+  mesh.triangle_material.assign(mesh.triangleCount(), 0);
+  kb::Material& material = mesh.materials.emplace_back();
   material.name = "box";
-  material.pbrMetallicRoughness.baseColorFactor = {colour[0], colour[1], colour[2], 1.0};
-  m.materials.push_back(material);
-  tinygltf::Primitive primitive;
-  primitive.attributes["POSITION"] = 0;
-  primitive.indices = 1;
-  primitive.material = 0;
-  primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  tinygltf::Mesh mesh;
-  mesh.primitives.push_back(primitive);
-  m.meshes.push_back(mesh);
-  tinygltf::Node node;
-  node.mesh = 0;
-  m.nodes.push_back(node);
-  tinygltf::Scene scene;
-  scene.nodes = {0};
-  m.scenes.push_back(scene);
-  m.defaultScene = 0;
-  m.asset.version = "2.0";
-  tinygltf::TinyGLTF writer;
-  ASSERT_TRUE(writer.WriteGltfSceneToFile(&m, path, true, true, false, true)) << path;
+  for (size_t c = 0; c < 3; ++c) material.base_colour[c] = static_cast<float>(colour[c]);
+  const kb::Status written = kb::writeModelGlb(mesh, path);
+  ASSERT_TRUE(written.ok()) << written.error().message;
 }
 
 std::string writeModelKb(const std::string& dir) {

@@ -1,7 +1,8 @@
 // A small KB with real GLB meshes for generate's tests: coloured boxes standing in for a dining
 // table (with a support surface on top), a chair, a cup, a plate, a lamp and a painting, a
 // taxonomy with a synonym, and a size prior for chairs. Written through SQL (kb/kb_fixture.h)
-// and tinygltf, so the tests need neither kbuild nor the Debian catalogs.
+// and kb's model-store writer (kb/gltf.h), so the tests need neither kbuild nor the Debian
+// catalogs.
 #pragma once
 
 #include <array>

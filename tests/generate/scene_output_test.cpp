@@ -1,17 +1,19 @@
 // Scene JSON writing and reading, atomic writes and the whole-scene GLB.
 #include <gtest/gtest.h>
-#include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "generate/model_fixture.h"
 #include "generate/render_preview.h"
 #include "generate/scene_glb.h"
 #include "generate/scene_json.h"
+#include "kb/gltf.h"
 
 namespace generate {
 namespace {
@@ -250,44 +252,52 @@ int parentOf(const nlohmann::json& g, int child) {
   return -1;
 }
 
-TEST(SceneGlb, ReadsBackWithTinyGltfAndObjectsUnderTheirSupports) {
+TEST(SceneGlb, ReadsBackWholeAndObjectsUnderTheirSupports) {
   gentest::ModelKb fixture;
   ASSERT_TRUE(fixture.kb);
   const Scene s = diningScene();
   const std::string path = (fixture.dir.path() / "scene.glb").string();
   ASSERT_TRUE(writeSceneGlb(s, *fixture.kb, path).ok());
 
-  tinygltf::Model model;
-  tinygltf::TinyGLTF loader;
-  std::string err, warn;
-  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, path)) << err;
+  // kb's reader takes the whole file (every accessor and buffer view checked): all the meshes
+  // under their nodes, in glTF's frame, the room's height up +Y.
+  kb::Result<kb::Mesh> flattened = kb::readGltf(path);
+  ASSERT_TRUE(flattened.ok()) << flattened.error().message;
+  EXPECT_NEAR(flattened->bounds().max.y, s.room.height_m, 1e-6);
+  EXPECT_NEAR(flattened->bounds().min.y, 0, 1e-6);
+  std::ifstream in(path, std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const nlohmann::json model = glbJson(file);
+  const nlohmann::json& nodes = model["nodes"];
   // Per object a placing node and a mesh node; floor, 4 walls, ceiling and camera.
-  ASSERT_EQ(model.nodes.size(), 2 * s.objects.size() + 1 + 4 + 1 + 1);
-  auto named = [&](const std::string& name) -> const tinygltf::Node& {
-    for (const auto& n : model.nodes)
-      if (n.name == name) return n;
-    ADD_FAILURE() << "no node " << name;
-    return model.nodes[0];
+  ASSERT_EQ(nodes.size(), 2 * s.objects.size() + 1 + 4 + 1 + 1);
+  auto named = [&](const std::string& name) -> const nlohmann::json& {
+    const int index = nodeNamed(model, name);
+    if (index < 0) ADD_FAILURE() << "no node " << name;
+    return nodes[static_cast<size_t>(std::max(index, 0))];
+  };
+  auto child = [&](const nlohmann::json& node) -> const nlohmann::json& {
+    return nodes[node["children"][0].get<size_t>()];
   };
   // The two chairs share one mesh; +Y up: the chair at scene (2, 2.2, 0) is at glTF (2, 0, -2.2)
   // relative to the floor, which is at the origin.
-  const tinygltf::Node& chair1 = named("chair-1");
-  const tinygltf::Node& chair2 = named("chair-2");
-  EXPECT_EQ(model.nodes[static_cast<size_t>(chair1.children[0])].mesh,
-            model.nodes[static_cast<size_t>(chair2.children[0])].mesh);
-  ASSERT_EQ(chair2.translation.size(), 3u);
-  EXPECT_NEAR(chair2.translation[0], 2, 1e-9);
-  EXPECT_NEAR(chair2.translation[1], 0, 1e-9);
-  EXPECT_NEAR(chair2.translation[2], -2.2, 1e-9);
+  const nlohmann::json& chair1 = named("chair-1");
+  const nlohmann::json& chair2 = named("chair-2");
+  EXPECT_EQ(child(chair1)["mesh"], child(chair2)["mesh"]);
+  ASSERT_EQ(chair2["translation"].size(), 3u);
+  EXPECT_NEAR(chair2["translation"][0].get<double>(), 2, 1e-9);
+  EXPECT_NEAR(chair2["translation"][1].get<double>(), 0, 1e-9);
+  EXPECT_NEAR(chair2["translation"][2].get<double>(), -2.2, 1e-9);
   // The chair facing +Y (yaw pi) is turned half way about +Y.
-  EXPECT_NEAR(std::abs(chair1.rotation[1]), 1, 1e-9);
+  EXPECT_NEAR(std::abs(chair1["rotation"][1].get<double>()), 1, 1e-9);
   // Mesh positions have their bottom at y = 0 and the model's own height.
-  const tinygltf::Node& table_mesh = model.nodes[static_cast<size_t>(named("table-1").children[0])];
-  EXPECT_EQ(table_mesh.name, "table-1-mesh");
-  const tinygltf::Accessor& position = model.accessors[static_cast<size_t>(
-      model.meshes[static_cast<size_t>(table_mesh.mesh)].primitives[0].attributes.at("POSITION"))];
-  EXPECT_NEAR(position.minValues[1], 0, 1e-6);
-  EXPECT_NEAR(position.maxValues[1], 0.75, 1e-6);
+  const nlohmann::json& table_mesh = child(named("table-1"));
+  EXPECT_EQ(table_mesh["name"], "table-1-mesh");
+  const nlohmann::json& position = model["accessors"][model["meshes"][table_mesh["mesh"].get<size_t>()]
+                                                           ["primitives"][0]["attributes"]["POSITION"]
+                                                               .get<size_t>()];
+  EXPECT_NEAR(position["min"][1].get<double>(), 0, 1e-6);
+  EXPECT_NEAR(position["max"][1].get<double>(), 0.75, 1e-6);
 
   // The vase hangs under the table, at the table top in the table's frame.
   auto bytes = sceneGlbBytes(s, fixture.kb.get());
@@ -345,11 +355,16 @@ TEST(SceneGlb, WallsAreSingleSidedAndFaceIntoTheRoom) {
     };
     const auto& ia = g["accessors"][primitive["indices"].get<size_t>()];
     const auto& iv = g["bufferViews"][ia["bufferView"].get<size_t>()];
-    const auto* idx = reinterpret_cast<const uint32_t*>(chunk + iv["byteOffset"].get<size_t>());
+    // Indices are unsigned short (5123) for small meshes, else unsigned int.
+    const char* index_bytes = chunk + iv["byteOffset"].get<size_t>();
+    auto index = [&](size_t k) -> size_t {
+      if (ia["componentType"] == 5123) return reinterpret_cast<const uint16_t*>(index_bytes)[k];
+      return reinterpret_cast<const uint32_t*>(index_bytes)[k];
+    };
     const float* p = floats(primitive["attributes"]["POSITION"].get<size_t>());
-    const float* a = p + 3 * idx[0];
-    const float* b = p + 3 * idx[1];
-    const float* c = p + 3 * idx[2];
+    const float* a = p + 3 * index(0);
+    const float* b = p + 3 * index(1);
+    const float* c = p + 3 * index(2);
     const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
     const double to_centre[3] = {2 - a[0], 1.3 - a[1], -1.5 - a[2]};
