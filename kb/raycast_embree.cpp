@@ -416,12 +416,11 @@ Result<SceneRayCaster> SceneRayCaster::build(const std::vector<RayInstance>& ins
   return SceneRayCaster(std::move(impl));
 }
 
-std::optional<SceneRayHit> SceneRayCaster::firstHit(Vec3 origin, Vec3 dir,
-                                                    double max_distance_m) const {
-  const double length = kb::length(dir);
-  if (length <= 0) return std::nullopt;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+namespace {
+
+/// An Embree ray from `origin` along `dir` / `length` up to `tfar`, for the scene caster and the
+/// crossing counter (RayCaster's makeRay() normalises by a reciprocal, which its analyses keep).
+RTCRayHit rayAlong(Vec3 origin, Vec3 dir, double length, float tfar) {
   RTCRayHit rh{};
   rh.ray.org_x = static_cast<float>(origin.x);
   rh.ray.org_y = static_cast<float>(origin.y);
@@ -430,10 +429,22 @@ std::optional<SceneRayHit> SceneRayCaster::firstHit(Vec3 origin, Vec3 dir,
   rh.ray.dir_y = static_cast<float>(dir.y / length);
   rh.ray.dir_z = static_cast<float>(dir.z / length);
   rh.ray.tnear = 0;
-  rh.ray.tfar = static_cast<float>(max_distance_m);
+  rh.ray.tfar = tfar;
   rh.ray.mask = 0xFFFFFFFFu;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+}  // namespace
+
+std::optional<SceneRayHit> SceneRayCaster::firstHit(Vec3 origin, Vec3 dir,
+                                                    double max_distance_m) const {
+  const double length = kb::length(dir);
+  if (length <= 0) return std::nullopt;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh = rayAlong(origin, dir, length, static_cast<float>(max_distance_m));
   rtcIntersect1(impl_->scene, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   SceneRayHit hit = impl_->toHit(rh, 1.0);
@@ -517,18 +528,7 @@ int RayCrossingCounter::crossings(Vec3 origin, Vec3 dir) const {
   if (length <= 0) return 0;
   CountingContext c;
   rtcInitIntersectContext(&c.context);
-  RTCRayHit rh{};
-  rh.ray.org_x = static_cast<float>(origin.x);
-  rh.ray.org_y = static_cast<float>(origin.y);
-  rh.ray.org_z = static_cast<float>(origin.z);
-  rh.ray.dir_x = static_cast<float>(dir.x / length);
-  rh.ray.dir_y = static_cast<float>(dir.y / length);
-  rh.ray.dir_z = static_cast<float>(dir.z / length);
-  rh.ray.tnear = 0;
-  rh.ray.tfar = std::numeric_limits<float>::infinity();
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = rayAlong(origin, dir, length, std::numeric_limits<float>::infinity());
   rtcIntersect1(impl_->scene, &c.context, &rh);
   return c.count;
 }

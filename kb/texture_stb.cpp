@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <memory>
 
 #include "kb/mesh.h"
 
@@ -15,18 +16,23 @@ namespace kb {
 
 namespace {
 constexpr int kMaxSamplesPerSide = 128;
+
+/// Decodes `encoded` as 8-bit RGBA into `image` (freed by stb); false when stb_image cannot.
+bool decodeRgba(const std::vector<unsigned char>& encoded,
+                std::unique_ptr<unsigned char, void (*)(void*)>& image, int& width, int& height) {
+  if (encoded.empty() || encoded.size() > static_cast<size_t>(INT_MAX)) return false;
+  int channels = 0;
+  image.reset(stbi_load_from_memory(encoded.data(), static_cast<int>(encoded.size()), &width,
+                                    &height, &channels, 4));
+  return image != nullptr && width > 0 && height > 0;
+}
 }
 
 std::optional<std::array<float, 3>> meanTextureColour(const std::vector<unsigned char>& encoded) {
-  if (encoded.empty() || encoded.size() > static_cast<size_t>(INT_MAX)) return std::nullopt;
-  int width = 0, height = 0, channels = 0;
-  unsigned char* pixels = stbi_load_from_memory(encoded.data(), static_cast<int>(encoded.size()),
-                                                &width, &height, &channels, 4);
-  if (pixels == nullptr) return std::nullopt;
-  if (width <= 0 || height <= 0) {
-    stbi_image_free(pixels);
-    return std::nullopt;
-  }
+  std::unique_ptr<unsigned char, void (*)(void*)> image(nullptr, stbi_image_free);
+  int width = 0, height = 0;
+  if (!decodeRgba(encoded, image, width, height)) return std::nullopt;
+  const unsigned char* pixels = image.get();
 
   // Sample a grid; weight by alpha, falling back to plain weights if all is transparent.
   const int step_x = std::max(1, width / kMaxSamplesPerSide);
@@ -47,7 +53,6 @@ std::optional<std::array<float, 3>> meanTextureColour(const std::vector<unsigned
       ++plain_count;
     }
   }
-  stbi_image_free(pixels);
   std::array<float, 3> mean{};
   for (int c = 0; c < 3; ++c) {
     const double value = weight > 1e-6 ? sum[c] / weight : plain[c] / double(plain_count);
@@ -58,15 +63,10 @@ std::optional<std::array<float, 3>> meanTextureColour(const std::vector<unsigned
 
 std::optional<DecodedTexture> decodeTexture(const std::vector<unsigned char>& encoded,
                                             int max_side) {
-  if (encoded.empty() || encoded.size() > static_cast<size_t>(INT_MAX)) return std::nullopt;
-  int width = 0, height = 0, channels = 0;
-  unsigned char* pixels = stbi_load_from_memory(encoded.data(), static_cast<int>(encoded.size()),
-                                                &width, &height, &channels, 4);
-  if (pixels == nullptr) return std::nullopt;
-  if (width <= 0 || height <= 0) {
-    stbi_image_free(pixels);
-    return std::nullopt;
-  }
+  std::unique_ptr<unsigned char, void (*)(void*)> image(nullptr, stbi_image_free);
+  int width = 0, height = 0;
+  if (!decodeRgba(encoded, image, width, height)) return std::nullopt;
+  const unsigned char* pixels = image.get();
   // Box-filter down to at most kMaxSide a side.
   const int step = std::max(1, (std::max(width, height) + max_side - 1) / max_side);
   DecodedTexture t;
@@ -86,7 +86,6 @@ std::optional<DecodedTexture> decodeTexture(const std::vector<unsigned char>& en
       for (int c = 0; c < 4; ++c) t.rgba[(static_cast<size_t>(y) * t.width + x) * 4 + c] = static_cast<unsigned char>(sum[c] / std::max(1u, n));
     }
   }
-  stbi_image_free(pixels);
   return t;
 }
 
