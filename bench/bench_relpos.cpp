@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     // Queries: half near a sample (within two bandwidths), half anywhere around them.
     std::vector<std::array<double, 3>> qs;
     std::normal_distribution<double> near(0, 2 * a.bandwidth_m), turn(0, 2 * a.bandwidth_rad);
-    std::uniform_real_distribution<double> wide(-3, 3), any_turn(-M_PI, M_PI);
+    std::uniform_real_distribution<double> wide(-3, 3), any_turn(-kb::kPi, kb::kPi);
     std::uniform_int_distribution<size_t> pick(0, a.samples.size() - 1);
     for (int q = 0; q < queries; ++q) {
       if (q % 2 == 0) {

@@ -128,7 +128,7 @@ bool mayStandAt(const SceneGeometry& g, const std::vector<FloorRole>& roles, siz
     const double dx = b.x - a.x, dy = b.y - a.y, len = std::hypot(dx, dy);
     if (len < 1e-9) return true;
     const double cosine = (f.x * dx + f.y * dy) / len;
-    return cosine >= std::cos(45.0 * M_PI / 180) && kb::footprintGap(s.box, t.box) <= 0.6;
+    return cosine >= std::cos(45.0 * kb::kPi / 180) && kb::footprintGap(s.box, t.box) <= 0.6;
   }
   if (roles[seat] == FloorRole::Nightstand && roles[other] == FloorRole::Bed) {
     return kb::footprintGap(s.box, t.box) <= 0.5;

@@ -79,8 +79,8 @@ double footprintGap(const OrientedBox& a, const OrientedBox& b) {
 }
 
 double wrapAngle(double angle_rad) {
-  double a = std::remainder(angle_rad, 2 * M_PI);
-  return a <= -M_PI ? a + 2 * M_PI : a;
+  double a = std::remainder(angle_rad, 2 * kPi);
+  return a <= -kPi ? a + 2 * kPi : a;
 }
 
 }  // namespace kb

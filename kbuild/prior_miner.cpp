@@ -29,10 +29,10 @@ std::tuple<int, double, double> bandwidthOf(const std::vector<const RelPosSample
   for (const RelPosSample* s : samples) var += (s->x_m - mx) * (s->x_m - mx) + (s->y_m - my) * (s->y_m - my);
   double sigma = std::sqrt(var / (2 * n));
   double r = std::min(1.0, std::hypot(sin_sum, cos_sum) / n);
-  double circular_sd = r > 1e-9 ? std::sqrt(-2 * std::log(std::max(r, 1e-9))) : M_PI;
+  double circular_sd = r > 1e-9 ? std::sqrt(-2 * std::log(std::max(r, 1e-9))) : kb::kPi;
   const double n_total = static_cast<double>(total);
   double h_m = std::max(0.05, sigma * std::pow(n_total, -1.0 / 6.0));
-  double h_rad = std::max(0.1, std::min(M_PI, circular_sd * std::pow(n_total, -1.0 / 5.0)));
+  double h_rad = std::max(0.1, std::min(kb::kPi, circular_sd * std::pow(n_total, -1.0 / 5.0)));
   return {static_cast<int>(total), h_m, h_rad};
 }
 
@@ -49,7 +49,7 @@ double percentile(std::vector<double> v, double q) {
 
 std::tuple<int, double, double> relPosBandwidth(const std::vector<const RelPosSample*>& samples,
                                                 int64_t total) {
-  if (samples.empty()) return {static_cast<int>(total), 0.05, M_PI};
+  if (samples.empty()) return {static_cast<int>(total), 0.05, kb::kPi};
   return bandwidthOf(samples, total);
 }
 

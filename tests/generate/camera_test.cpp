@@ -104,7 +104,7 @@ TEST(LookAt, ChoosesAViewThatSeesTheSelectionAroundAnOccluder) {
   // No other of the ring scores higher.
   for (int k = 0; k < 12; ++k) {
     Camera other = c;
-    const double a = k * M_PI / 6, r = std::hypot(c.position.x - 2.5, c.position.y - 2);
+    const double a = k * kb::kPi / 6, r = std::hypot(c.position.x - 2.5, c.position.y - 2);
     other.position = {2.5 + r * std::cos(a), 2 + r * std::sin(a), c.position.z};
     EXPECT_LE(cameraScore(s, {"vase-1"}, other, *vis).total, score.total + 1e-9);
   }

@@ -143,7 +143,7 @@ bool holds(const Scene& s, const std::string& rel, const std::string& a, const s
 }
 
 double turnDeg(const SceneObject& now, const SceneObject& was) {
-  return std::remainder(now.yaw_rad - was.yaw_rad, 2 * M_PI) * 180 / M_PI;
+  return std::remainder(now.yaw_rad - was.yaw_rad, 2 * kb::kPi) * 180 / kb::kPi;
 }
 
 double shift(const SceneObject& now, const SceneObject& was) {

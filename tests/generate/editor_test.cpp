@@ -75,7 +75,7 @@ void expectUnmoved(const Scene& before, const Scene& after,
     EXPECT_NEAR(now->position_m.x, o.position_m.x, 1e-9) << o.id;
     EXPECT_NEAR(now->position_m.y, o.position_m.y, 1e-9) << o.id;
     EXPECT_NEAR(now->position_m.z, o.position_m.z, 1e-9) << o.id;
-    EXPECT_NEAR(std::remainder(now->yaw_rad - o.yaw_rad, 2 * M_PI), 0, 1e-9) << o.id;
+    EXPECT_NEAR(std::remainder(now->yaw_rad - o.yaw_rad, 2 * kb::kPi), 0, 1e-9) << o.id;
   }
 }
 

@@ -134,11 +134,11 @@ TEST(LeftRightRelation, FollowTheCameraRightAxis) {
 TEST(FrontBehindRelation, UseTheReferenceFrontWhenItHasOne) {
   // A desk at yaw 0 faces -Y: the chair at smaller y is in front of it.
   const SceneObject desk = object("desk", "desk", {2, 2, 0}, {1.2, 0.6, 0.75});
-  const SceneObject chair = object("chair", "chair", {2, 1.2, 0}, {0.5, 0.5, 0.9}, M_PI);
+  const SceneObject chair = object("chair", "chair", {2, 1.2, 0}, {0.5, 0.5, 0.9}, kb::kPi);
   EXPECT_TRUE(holds(room({desk, chair}), "in_front_of", "chair", "desk"));
   EXPECT_FALSE(holds(room({desk, chair}), "behind", "chair", "desk"));
   SceneObject turned = desk;
-  turned.yaw_rad = M_PI;  // now facing +Y
+  turned.yaw_rad = kb::kPi;  // now facing +Y
   EXPECT_TRUE(holds(room({turned, chair}), "behind", "chair", "desk"));
 }
 
@@ -152,7 +152,7 @@ TEST(FrontBehindRelation, FallBackToTheViewWithoutAFront) {
 
 TEST(FacingRelation, FrontPointsAtTheOtherCentre) {
   const SceneObject tv = object("tv", "tv", {2, 2.8, 0}, {1.0, 0.2, 0.6});
-  EXPECT_TRUE(holds(room({tv, object("sofa", "sofa", {2, 0.8, 0}, {2, 0.9, 0.8}, M_PI)}), "facing",
+  EXPECT_TRUE(holds(room({tv, object("sofa", "sofa", {2, 0.8, 0}, {2, 0.9, 0.8}, kb::kPi)}), "facing",
                     "sofa", "tv"));
   EXPECT_FALSE(holds(room({tv, object("sofa", "sofa", {2, 0.8, 0}, {2, 0.9, 0.8}, 0)}), "facing",
                      "sofa", "tv"));
@@ -160,9 +160,9 @@ TEST(FacingRelation, FrontPointsAtTheOtherCentre) {
 
 TEST(AroundRelation, TwoOppositeChairsSurroundTheTable) {
   const SceneObject north = object("chair-1", "chair", {2, 2.15, 0}, {0.45, 0.45, 0.9});
-  const SceneObject south = object("chair-2", "chair", {2, 0.85, 0}, {0.45, 0.45, 0.9}, M_PI);
+  const SceneObject south = object("chair-2", "chair", {2, 0.85, 0}, {0.45, 0.45, 0.9}, kb::kPi);
   const SceneObject south_east =
-      object("chair-3", "chair", {2.5, 0.85, 0}, {0.45, 0.45, 0.9}, M_PI);
+      object("chair-3", "chair", {2.5, 0.85, 0}, {0.45, 0.45, 0.9}, kb::kPi);
   EXPECT_TRUE(holds(room({kTable, north, south}), "around", "chair", "table"));
   EXPECT_FALSE(holds(room({kTable, south, south_east}), "around", "chair", "table"));
   EXPECT_FALSE(holds(room({kTable, north}), "around", "chair", "table"));
@@ -186,13 +186,13 @@ TEST(AgainstWall, ChairBackThreeCentimetresFromTheWall) {
   EXPECT_FALSE(holds(room({object("chair", "chair", {2, 2.5, 0}, {0.5, 0.5, 0.9})}), "against_wall",
                      "chair"));
   // Facing the wall: its front, not its back, is near it.
-  EXPECT_FALSE(holds(room({object("chair", "chair", {2, 2.72, 0}, {0.5, 0.5, 0.9}, M_PI)}),
+  EXPECT_FALSE(holds(room({object("chair", "chair", {2, 2.72, 0}, {0.5, 0.5, 0.9}, kb::kPi)}),
                      "against_wall", "chair"));
   // Turned 30 degrees: not parallel.
   EXPECT_FALSE(holds(room({object("chair", "chair", {2, 2.72, 0}, {0.5, 0.5, 0.9}, 0.52)}),
                      "against_wall", "chair"));
   // West wall x = 0 with yaw pi/2 (front +X).
-  EXPECT_TRUE(holds(room({object("sofa", "sofa", {0.46, 1.5, 0}, {2, 0.9, 0.8}, M_PI / 2)}),
+  EXPECT_TRUE(holds(room({object("sofa", "sofa", {0.46, 1.5, 0}, {2, 0.9, 0.8}, kb::kPi / 2)}),
                     "against_wall", "sofa"));
 }
 
@@ -312,7 +312,7 @@ Scene goldScene() {
   table.model_id = gentest::kTable;
   SceneObject c1 = object("chair-1", "chair", {2, 2.15, 0}, {0.5, 0.5, 0.9});
   c1.model_id = gentest::kChair;
-  SceneObject c2 = object("chair-2", "chair", {2, 0.85, 0}, {0.5, 0.5, 0.9}, M_PI);
+  SceneObject c2 = object("chair-2", "chair", {2, 0.85, 0}, {0.5, 0.5, 0.9}, kb::kPi);
   c2.model_id = gentest::kChair;
   SceneObject lamp =
       object("desk-lamp-1", "desk lamp", {1.7, 1.5, 0.75}, {0.2, 0.2, 0.4}, 0, "dining-table-1");
@@ -320,7 +320,7 @@ Scene goldScene() {
   lamp.support_surface = 0;
   SceneObject couch = object("sofa-1", "sofa", {2, 0.5, 0}, {1.6, 0.8, 0.8});
   couch.position_m = {0.42, 1.5, 0};
-  couch.yaw_rad = M_PI / 2;
+  couch.yaw_rad = kb::kPi / 2;
   return room({table, c1, c2, lamp, couch});
 }
 

@@ -61,7 +61,7 @@ struct Outcome {
   std::vector<std::string> added, messages;
 };
 
-double turnDeg(double a, double b) { return std::remainder(a - b, 2 * M_PI) * 180 / M_PI; }
+double turnDeg(double a, double b) { return std::remainder(a - b, 2 * kb::kPi) * 180 / kb::kPi; }
 
 double horizontal(const SceneObject& a, const SceneObject& b) {
   return std::hypot(a.position_m.x - b.position_m.x, a.position_m.y - b.position_m.y);

@@ -298,7 +298,7 @@ TEST(Plausibility, StandInsAreCounted) {
 TEST(Navigability, AWallOfFurnitureSplitsTheRoom) {
   // Four beds side by side across the 5 m room leave two separate floors.
   std::vector<SceneObject> beds;
-  for (int i = 0; i < 4; ++i) beds.push_back(placed("bed-" + std::to_string(i + 1), "t:bed", {0.6 + 1.3 * i, 2, 0}, M_PI / 2));
+  for (int i = 0; i < 4; ++i) beds.push_back(placed("bed-" + std::to_string(i + 1), "t:bed", {0.6 + 1.3 * i, 2, 0}, kb::kPi / 2));
   const Plausibility split = judge(room(beds));
   EXPECT_LT(split.navigability, 0.7);
   const Plausibility open = judge(room({placed("bed-1", "t:bed", {1.0, 2, 0})}));
@@ -307,8 +307,8 @@ TEST(Navigability, AWallOfFurnitureSplitsTheRoom) {
 
 TEST(Accessibility, ABedWithBothLongSidesBlockedIsUnreachable) {
   // Bed against the west wall, a row of tables along its free side.
-  Scene s = room({placed("bed-1", "t:bed", {0.8, 2, 0}), placed("table-1", "t:table", {2.0, 1.5, 0}, M_PI / 2),
-                  placed("table-2", "t:table", {2.0, 2.7, 0}, M_PI / 2)});
+  Scene s = room({placed("bed-1", "t:bed", {0.8, 2, 0}), placed("table-1", "t:table", {2.0, 1.5, 0}, kb::kPi / 2),
+                  placed("table-2", "t:table", {2.0, 2.7, 0}, kb::kPi / 2)});
   const Plausibility blocked = judge(s);
   EXPECT_EQ(blocked.accessibility.met, 0);
   EXPECT_TRUE(saysSomething(blocked, "cannot be reached"));

@@ -214,7 +214,7 @@ Scene diningScene() {
     chair.category = "chair";
     chair.model_id = gentest::kChair;
     chair.position_m = {2, i == 0 ? 0.8 : 2.2, 0};
-    chair.yaw_rad = i == 0 ? M_PI : 0;
+    chair.yaw_rad = i == 0 ? kb::kPi : 0;
     chair.size_m = {0.5, 0.5, 0.9};
     s.objects.push_back(chair);
   }
@@ -320,7 +320,7 @@ TEST(SceneGlb, ChildrenFollowATurnedParent) {
   gentest::ModelKb fixture;
   ASSERT_TRUE(fixture.kb);
   Scene s = diningScene();
-  s.objects[0].yaw_rad = M_PI / 2;  // the table turned a quarter
+  s.objects[0].yaw_rad = kb::kPi / 2;  // the table turned a quarter
   s.objects[3].position_m = {2.3, 1.5, 0.75};  // the vase 0.3 m along world +X
   auto bytes = sceneGlbBytes(s, fixture.kb.get());
   ASSERT_TRUE(bytes.ok());
@@ -474,7 +474,7 @@ TEST(SceneGlb, CarriesThePreviewCameraAndTheSceneDescription) {
   const nlohmann::json& node = g["nodes"][static_cast<size_t>(index)];
   EXPECT_EQ(parentOf(g, index), -1);
   ASSERT_EQ(g["cameras"][node["camera"].get<size_t>()]["type"], "perspective");
-  EXPECT_NEAR(g["cameras"][0]["perspective"]["yfov"].get<double>(), M_PI / 3, 1e-9);
+  EXPECT_NEAR(g["cameras"][0]["perspective"]["yfov"].get<double>(), kb::kPi / 3, 1e-9);
   EXPECT_NEAR(node["translation"][0].get<double>(), 0.5, 1e-9);
   EXPECT_NEAR(node["translation"][1].get<double>(), 1.6, 1e-9);
   EXPECT_NEAR(node["translation"][2].get<double>(), -0.5, 1e-9);

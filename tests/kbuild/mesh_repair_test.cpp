@@ -263,7 +263,7 @@ kb::Mesh sphere(double radius, int segments, int rings) {
   indexed.positions.insert(indexed.positions.end(), {0, 0, float(-radius)});
   for (int r = 1; r < rings; ++r) {
     for (int s = 0; s < segments; ++s) {
-      const double theta = M_PI * r / rings, phi = 2 * M_PI * s / segments;
+      const double theta = kb::kPi * r / rings, phi = 2 * kb::kPi * s / segments;
       indexed.positions.insert(
           indexed.positions.end(),
           {float(radius * std::sin(theta) * std::cos(phi)),

@@ -124,10 +124,10 @@ TEST_F(Priors, FiveObservationsAreEnoughNotToBackOff) {
 TEST_F(Priors, RelativePositionsAreInTheReferenceObjectsFrame) {
   CorpusScene s;
   s.scene_type = "dining room";
-  s.objects = {furniture("table", 2, 1, M_PI / 2)};
+  s.objects = {furniture("table", 2, 1, kb::kPi / 2)};
   for (int i = 0; i < 5; ++i) {
     CorpusObject cup = on("cup", 0, s, 0, 0.3);  // 0.3 m along world +Y
-    cup.yaw_rad = M_PI / 2 + 0.1;
+    cup.yaw_rad = kb::kPi / 2 + 0.1;
     s.objects.push_back(cup);
   }
   const kb::Priors& p = build({s});
