@@ -26,7 +26,7 @@
 namespace generate {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using kb::kPi;
 
 struct Part {
   const char* id;
@@ -192,15 +192,15 @@ const SceneObject* firstOf(const Scene& s, const std::string& category) {
   return nullptr;
 }
 
-RayInstance instanceOf(const std::string& model, kb::Vec3 at, double yaw) {
+kb::RayInstance instanceOf(const std::string& model, kb::Vec3 at, double yaw) {
   auto mesh = sharedModelMeshCache().get(layoutKb().kb(), model);
   EXPECT_TRUE(mesh.ok());
-  RayInstance r;
+  kb::RayInstance r;
   r.mesh = *mesh;
-  const kb::Vec3 e = r.mesh->bounds.size(), size = part(model).size;
+  const kb::Vec3 e = r.mesh->bounds().size(), size = part(model).size;
   r.scale = {size.x / e.x, size.y / e.y, size.z / e.z};
-  const kb::Vec3 c = r.mesh->bounds.centre();
-  r.mesh_origin = {c.x, c.y, r.mesh->bounds.min.z};
+  const kb::Vec3 c = r.mesh->bounds().centre();
+  r.mesh_origin = {c.x, c.y, r.mesh->bounds().min.z};
   r.position = at;
   r.yaw_rad = yaw;
   return r;

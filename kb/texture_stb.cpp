@@ -1,29 +1,38 @@
-// meanTextureColour over stb_image (the Debian libstb library holds the implementation), and
-// the PNG/JPEG signature check the loaders use to label embedded textures.
-#include "kbuild/texture_colour.h"
+// The texture functions over stb_image (the Debian libstb library holds the implementation),
+// the only file that includes it, and the PNG/JPEG signature check the loaders use to label
+// embedded textures; decodeTextures() of mesh.h too.
+#include "kb/texture.h"
 
 #include <stb/stb_image.h>
 
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <memory>
 
-namespace kbuild {
+#include "kb/mesh.h"
+
+namespace kb {
 
 namespace {
 constexpr int kMaxSamplesPerSide = 128;
+
+/// Decodes `encoded` as 8-bit RGBA into `image` (freed by stb); false when stb_image cannot.
+bool decodeRgba(const std::vector<unsigned char>& encoded,
+                std::unique_ptr<unsigned char, void (*)(void*)>& image, int& width, int& height) {
+  if (encoded.empty() || encoded.size() > static_cast<size_t>(INT_MAX)) return false;
+  int channels = 0;
+  image.reset(stbi_load_from_memory(encoded.data(), static_cast<int>(encoded.size()), &width,
+                                    &height, &channels, 4));
+  return image != nullptr && width > 0 && height > 0;
+}
 }
 
 std::optional<std::array<float, 3>> meanTextureColour(const std::vector<unsigned char>& encoded) {
-  if (encoded.empty() || encoded.size() > static_cast<size_t>(INT_MAX)) return std::nullopt;
-  int width = 0, height = 0, channels = 0;
-  unsigned char* pixels = stbi_load_from_memory(encoded.data(), static_cast<int>(encoded.size()),
-                                                &width, &height, &channels, 4);
-  if (pixels == nullptr) return std::nullopt;
-  if (width <= 0 || height <= 0) {
-    stbi_image_free(pixels);
-    return std::nullopt;
-  }
+  std::unique_ptr<unsigned char, void (*)(void*)> image(nullptr, stbi_image_free);
+  int width = 0, height = 0;
+  if (!decodeRgba(encoded, image, width, height)) return std::nullopt;
+  const unsigned char* pixels = image.get();
 
   // Sample a grid; weight by alpha, falling back to plain weights if all is transparent.
   const int step_x = std::max(1, width / kMaxSamplesPerSide);
@@ -44,7 +53,6 @@ std::optional<std::array<float, 3>> meanTextureColour(const std::vector<unsigned
       ++plain_count;
     }
   }
-  stbi_image_free(pixels);
   std::array<float, 3> mean{};
   for (int c = 0; c < 3; ++c) {
     const double value = weight > 1e-6 ? sum[c] / weight : plain[c] / double(plain_count);
@@ -53,18 +61,14 @@ std::optional<std::array<float, 3>> meanTextureColour(const std::vector<unsigned
   return mean;
 }
 
-std::optional<DecodedTexture> decodeTexture(const std::vector<unsigned char>& encoded) {
-  if (encoded.empty() || encoded.size() > static_cast<size_t>(INT_MAX)) return std::nullopt;
-  int width = 0, height = 0, channels = 0;
-  unsigned char* pixels = stbi_load_from_memory(encoded.data(), static_cast<int>(encoded.size()),
-                                                &width, &height, &channels, 4);
-  if (pixels == nullptr) return std::nullopt;
-  if (width <= 0 || height <= 0) {
-    stbi_image_free(pixels);
-    return std::nullopt;
-  }
+std::optional<DecodedTexture> decodeTexture(const std::vector<unsigned char>& encoded,
+                                            int max_side) {
+  std::unique_ptr<unsigned char, void (*)(void*)> image(nullptr, stbi_image_free);
+  int width = 0, height = 0;
+  if (!decodeRgba(encoded, image, width, height)) return std::nullopt;
+  const unsigned char* pixels = image.get();
   // Box-filter down to at most kMaxSide a side.
-  const int step = std::max(1, (std::max(width, height) + DecodedTexture::kMaxSide - 1) / DecodedTexture::kMaxSide);
+  const int step = std::max(1, (std::max(width, height) + max_side - 1) / max_side);
   DecodedTexture t;
   t.width = std::max(1, width / step);
   t.height = std::max(1, height / step);
@@ -82,7 +86,6 @@ std::optional<DecodedTexture> decodeTexture(const std::vector<unsigned char>& en
       for (int c = 0; c < 4; ++c) t.rgba[(static_cast<size_t>(y) * t.width + x) * 4 + c] = static_cast<unsigned char>(sum[c] / std::max(1u, n));
     }
   }
-  stbi_image_free(pixels);
   return t;
 }
 
@@ -96,6 +99,16 @@ std::array<float, 4> DecodedTexture::at(double u, double v) const {
   return {p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f, p[3] / 255.0f};
 }
 
+void decodeTextures(Mesh& mesh, int max_side) {
+  for (Material& m : mesh.materials) {
+    m.decoded.reset();
+    if (m.texture_bytes.empty()) continue;
+    if (std::optional<DecodedTexture> t = decodeTexture(m.texture_bytes, max_side)) {
+      m.decoded = std::make_shared<const DecodedTexture>(std::move(*t));
+    }
+  }
+}
+
 std::string textureMimeType(const std::vector<unsigned char>& encoded) {
   static constexpr unsigned char kPng[] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
   if (encoded.size() >= 8 && std::equal(kPng, kPng + 8, encoded.begin())) return "image/png";
@@ -105,4 +118,4 @@ std::string textureMimeType(const std::vector<unsigned char>& encoded) {
   return "";
 }
 
-}  // namespace kbuild
+}  // namespace kb
