@@ -7,6 +7,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
@@ -15,7 +16,8 @@ option(SCENESEER_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SCENESEER_BUILD_BENCH "Build the benchmarks" ON)
 option(SCENESEER_BUILD_FUZZER "Build the libFuzzer targets of the parser and the readers (clang only; scripts/fuzz.sh)" OFF)
 
-# Where the tools look for the KB when neither --kb nor SCENESEER_KB is given.
+# Where the tools of the build tree look for the KB when neither --kb nor SCENESEER_KB is
+# given, and for the curated data; installed tools use their prefix instead (kb/default_paths.h).
 set(SCENESEER_DEFAULT_KB "${CMAKE_BINARY_DIR}/kb/default.kb" CACHE FILEPATH "Default KB path")
 set(SCENESEER_DATA_DIR "${CMAKE_SOURCE_DIR}/data" CACHE PATH "Curated lexicon and taxonomy")
 set(SCENESEER_SCHEMA_DIR "${CMAKE_SOURCE_DIR}/schema" CACHE PATH "KB schema")
@@ -31,6 +33,9 @@ find_package(Threads REQUIRED)
 add_subdirectory(kb)
 add_subdirectory(kbuild)
 add_subdirectory(generate)
+
+# install() rules, the exported SceneSeer package and sceneseer-kb.pc (cmake/install.cmake).
+include(cmake/install.cmake)
 
 if(SCENESEER_BUILD_TESTS)
   enable_testing()

@@ -24,15 +24,23 @@ add_library(kb
 )
 add_library(sceneseer::kb ALIAS kb)
 target_include_directories(kb PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                               PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The build tree's paths, and the installed layout: share/sceneseer relative to bin/ (found at
+# run time from the program's own location) and, for programs of their own that link the
+# installed library, the configured prefix's share folder.
+file(RELATIVE_PATH SCENESEER_BIN_TO_SHARE "/p/${CMAKE_INSTALL_BINDIR}" "/p/${CMAKE_INSTALL_DATADIR}/sceneseer")
 target_compile_definitions(kb PRIVATE
   SCENESEER_DEFAULT_KB="${SCENESEER_DEFAULT_KB}"
   SCENESEER_DATA_DIR="${SCENESEER_DATA_DIR}"
+  SCENESEER_BIN_TO_SHARE="${SCENESEER_BIN_TO_SHARE}"
+  SCENESEER_INSTALL_SHARE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/sceneseer"
   SCENESEER_VERSION="${PROJECT_VERSION}")
 find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
 find_library(WORDNET_LIBRARY wordnet REQUIRED)
 target_include_directories(kb PRIVATE ${WORDNET_INCLUDE_DIR})
-target_link_libraries(kb PRIVATE ${WORDNET_LIBRARY} Threads::Threads SQLite::SQLite3 nlohmann_json::nlohmann_json sceneseer_warnings)
+target_link_libraries(kb PRIVATE ${WORDNET_LIBRARY} Threads::Threads SQLite::SQLite3 nlohmann_json::nlohmann_json
+                         $<BUILD_INTERFACE:sceneseer_warnings>)
 
 add_executable(kb_tool tool/kb_main.cpp)
 set_target_properties(kb_tool PROPERTIES OUTPUT_NAME kb RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

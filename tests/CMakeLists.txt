@@ -101,3 +101,11 @@ if(SCENESEER_STUDIO_PAGE_BUILT)
                    ${SCENESEER_DEFAULT_KB} ${SCENESEER_STUDIO_NODE_MODULES})
   set_tests_properties(SceneGlb.PassesTheKhronosValidator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# Install into a temporary prefix, run the installed tools, build a consumer project against
+# it (find_package(SceneSeer), SceneSeer::kb, and pkg-config's sceneseer-kb).
+add_test(NAME Install.ConsumerBuildsAgainstTheInstalledPrefix
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/install_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install-test ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_FLAGS}"
+                 "${CMAKE_EXE_LINKER_FLAGS}" ${PROJECT_VERSION} ${SCENESEER_DEFAULT_KB})
+set_tests_properties(Install.ConsumerBuildsAgainstTheInstalledPrefix PROPERTIES TIMEOUT 300)

@@ -187,6 +187,7 @@ int runGenerate(GenerateSettings settings) {
 int main(int argc, char** argv) {
   CLI::App app{"generate: 3D scenes from text"};
   app.require_subcommand(0, 1);
+  app.set_version_flag("--version", kb::versionText("generate"), "Print the version, the data folder and the default KB");
   app.footer("Default KB: " + kb::defaultKbPath() + " (override with --kb or $SCENESEER_KB)");
   GenerateSettings gen;
   app.add_option("text", gen.text, "A description, e.g. \"There is a dining table with a cake.\"");

@@ -52,8 +52,11 @@ int runServe(const ServeSettings& settings) {
   }
   StudioOptions options;
   const char* env_page = std::getenv("SCENESEER_STUDIO_PAGE");
+  // --page, else $SCENESEER_STUDIO_PAGE, else the installed prefix's or the build's page.
+  const std::string share = kb::installedShareDir();
   options.page_dir = !settings.page_dir.empty() ? settings.page_dir
                      : (env_page && *env_page) ? env_page
+                     : !share.empty()          ? share + "/studio"
                                                : SCENESEER_STUDIO_PAGE_DIR;
   options.requests_per_second = settings.rate;
   options.heavy_per_second = settings.heavy_rate;

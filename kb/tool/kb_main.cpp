@@ -187,6 +187,7 @@ json countJson(const kb::CountPrior& c) {
 int main(int argc, char** argv) {
   CLI::App app{"kb: queries a SceneSeer knowledge base (KB)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", kb::versionText("kb"), "Print the version, the data folder and the default KB");
   std::string kb_path = kb::defaultKbPath();
   bool as_json = false;
   app.add_option("--kb", kb_path, "KB file")->capture_default_str();

@@ -121,6 +121,7 @@ void printBuildSummary(const kbuild::CorpusBuildSummary& s, const std::string& k
 int main(int argc, char** argv) {
   CLI::App app{"kbuild: builds a SceneSeer knowledge base (KB) from model catalogs and scene corpora"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", kb::versionText("kbuild"), "Print the version, the data folder and the default KB");
   app.footer("Default KB: " + kb::defaultKbPath() + " (override with --kb or $SCENESEER_KB)");
 
   kbuild::ModelImportOptions options;

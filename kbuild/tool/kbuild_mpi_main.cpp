@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       "kbuild-mpi: mines scene corpora into a KB across MPI ranks (mpirun -np N kbuild-mpi build "
       "...)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", kb::versionText("kbuild-mpi"), "Print the version, the data folder and the default KB");
   kbuild::CorpusBuildOptions options;
   options.kb_path = kb::defaultKbPath();
   options.threads = 1;  // one rank per core is the MPI way
