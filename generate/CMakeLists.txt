@@ -12,7 +12,7 @@ find_package(embree 3 REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(TinyGLTF REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-# FLANN's single k-d tree is header-only; its headers need lz4's (serialisation), linked to be safe.
+# FLANN's single k-d tree is header-only; its index instantiates the lz4 serialisation code, so lz4 is linked.
 find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 set(GENERATE_SCENE_SOURCES
@@ -106,7 +106,7 @@ add_subdirectory(serve)
 add_executable(generate_tool tool/generate_main.cpp tool/edit_command.cpp tool/line_reader.cpp
   tool/judge_commands.cpp tool/serve_command.cpp)
 set_target_properties(generate_tool PROPERTIES OUTPUT_NAME generate RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-target_link_libraries(generate_tool PRIVATE generate generate_serve kb CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
+target_link_libraries(generate_tool PRIVATE generate generate_serve kb sceneseer_tool_cli CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 target_compile_definitions(generate_tool PRIVATE SCENESEER_STUDIO_PAGE_DIR="${SCENESEER_STUDIO_PAGE_DIR}")
 # Line editing and history for `generate edit`: libedit (BSD licence, Debian libedit-dev,
 # installed by scripts/setup.sh) through its readline-compatible interface.

@@ -42,6 +42,11 @@ target_include_directories(kb PRIVATE ${WORDNET_INCLUDE_DIR})
 target_link_libraries(kb PRIVATE ${WORDNET_LIBRARY} Threads::Threads SQLite::SQLite3 nlohmann_json::nlohmann_json
                          $<BUILD_INTERFACE:sceneseer_warnings>)
 
+# The tools' shared command-line helpers (tool/dash_arguments.h), for kb, kbuild and generate.
+add_library(sceneseer_tool_cli INTERFACE)
+target_include_directories(sceneseer_tool_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tool)
+target_link_libraries(sceneseer_tool_cli INTERFACE CLI11::CLI11)
+
 add_executable(kb_tool tool/kb_main.cpp)
 set_target_properties(kb_tool PROPERTIES OUTPUT_NAME kb RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-target_link_libraries(kb_tool PRIVATE kb CLI11::CLI11 nlohmann_json::nlohmann_json sceneseer_warnings)
+target_link_libraries(kb_tool PRIVATE kb sceneseer_tool_cli CLI11::CLI11 nlohmann_json::nlohmann_json sceneseer_warnings)

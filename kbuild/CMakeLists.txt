@@ -11,7 +11,6 @@ find_package(tinyobjloader REQUIRED)
 # libzip-dev's CMake config needs zipcmp/zipmerge/ziptool binaries (Debian bug); use pkg-config.
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(pugixml REQUIRED)
-find_package(TBB REQUIRED)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
@@ -86,12 +85,12 @@ target_compile_definitions(kbuild PRIVATE SCENESEER_VERSION="${PROJECT_VERSION}"
 target_link_libraries(kbuild
   PUBLIC kb
   PRIVATE CGAL::CGAL embree OpenMeshTools OpenMeshCore TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::LIBZIP
-          pugixml::pugixml ZLIB::ZLIB TBB::tbb PkgConfig::STB SQLite::SQLite3
+          pugixml::pugixml ZLIB::ZLIB PkgConfig::STB
           nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
-add_executable(kbuild_tool tool/kbuild_main.cpp)
+add_executable(kbuild_tool tool/kbuild_main.cpp tool/summary_json.cpp)
 set_target_properties(kbuild_tool PROPERTIES OUTPUT_NAME kbuild RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-target_link_libraries(kbuild_tool PRIVATE kbuild kb CLI11::CLI11 sceneseer_warnings)
+target_link_libraries(kbuild_tool PRIVATE kbuild kb sceneseer_tool_cli CLI11::CLI11 nlohmann_json::nlohmann_json sceneseer_warnings)
 
 # kbuild-mpi: the build divided across MPI ranks, when CMake finds MPI (scripts/setup.sh installs
 # Debian's libopenmpi-dev). mpi.h is included by kbuild/mpi/mpi_build.cpp only.
@@ -99,7 +98,7 @@ find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
   add_executable(kbuild_mpi tool/kbuild_mpi_main.cpp mpi/mpi_build.cpp)
   set_target_properties(kbuild_mpi PROPERTIES OUTPUT_NAME kbuild-mpi RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-  target_link_libraries(kbuild_mpi PRIVATE kbuild kb CLI11::CLI11 MPI::MPI_CXX sceneseer_warnings)
+  target_link_libraries(kbuild_mpi PRIVATE kbuild kb sceneseer_tool_cli CLI11::CLI11 MPI::MPI_CXX sceneseer_warnings)
 endif()
 
 # libFuzzer targets of the corpus and catalog readers (scripts/fuzz.sh; clang only).

@@ -463,10 +463,12 @@ kb::Result<MiningRun> mineCorpora(const CorpusBuildOptions& options, kb::Taxonom
   const unsigned threads =
       std::min<unsigned>(threadCount(options.threads), std::max<size_t>(1, jobs.size()));
   std::vector<PriorAccumulator> partial(threads, PriorAccumulator(mining));
-  std::atomic<size_t> next{0};
+  std::atomic<size_t> next{0}, finished{0};
   auto worker = [&](unsigned t) {
-    for (size_t j = next++; j < jobs.size(); j = next++)
+    for (size_t j = next++; j < jobs.size(); j = next++) {
       results[j] = mineFile(jobs[j], shared, partial[t]);
+      if (options.on_progress) options.on_progress(++finished, jobs.size());
+    }
   };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libcgal-dev libflann-dev liblz4-dev libopenmesh-dev libtinygltf-dev libembree-dev
   libsqlite3-dev nlohmann-json3-dev libcli11-dev libzip-dev libpugixml-dev libstb-dev
-  libtinyobjloader-dev libtbb-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libtinyobjloader-dev libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev libedit-dev
   wordnet-dev wordnet-base liblink-grammar-dev link-grammar-dictionaries-en
   zlib1g-dev

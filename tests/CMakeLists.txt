@@ -7,15 +7,19 @@ include(GoogleTest)
 
 set(SCENESEER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Shared corpora (optional)")
 
+# kb's own code: the KB reader, model search, the taxonomy and its file, WordNet.
 add_executable(kb_tests
   kb/knowledge_base_test.cpp
   kb/model_search_test.cpp
   kb/taxonomy_test.cpp
+  kb/taxonomy_file_test.cpp
+  kb/wordnet_test.cpp
   kb/kb_fixture.cpp
 )
 target_include_directories(kb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kb_tests PRIVATE kb GTest::gtest_main sceneseer_warnings)
-target_compile_definitions(kb_tests PRIVATE SCENESEER_SCHEMA_DIR="${SCENESEER_SCHEMA_DIR}")
+target_compile_definitions(kb_tests PRIVATE SCENESEER_SCHEMA_DIR="${SCENESEER_SCHEMA_DIR}"
+                                           SCENESEER_DATA_DIR="${SCENESEER_DATA_DIR}")
 gtest_discover_tests(kb_tests DISCOVERY_TIMEOUT 60)
 
 set(KBUILD_IO_TESTS
@@ -34,8 +38,6 @@ set(KBUILD_ANALYSIS_TESTS
   kbuild/colour_naming_test.cpp
 )
 set(KBUILD_LEXICON_TESTS
-  kbuild/wordnet_test.cpp
-  kbuild/taxonomy_file_test.cpp
   kbuild/category_mapper_test.cpp
   kbuild/category_shapes_test.cpp
   kbuild/material_words_test.cpp
@@ -53,6 +55,7 @@ set(KBUILD_CORE_TESTS
   kbuild/kb_writer_test.cpp
   kbuild/model_import_test.cpp
   kbuild/tools_test.cpp
+  kbuild/cli_test.cpp
   kbuild/priors_test.cpp
   kbuild/corpus_build_test.cpp
   kbuild/prior_accumulator_test.cpp

@@ -1,5 +1,5 @@
 // `generate edit SCENE.json`: a prompt on a terminal (line_reader.h), plain lines from a pipe,
-// or --script/--command; each applied command is journaled, then the scene files are
+// or --script/--command (`--script -`: the script on standard input); each applied command is journaled, then the scene files are
 // rewritten. Meta-commands: undo, redo, show, save AS, help, quit.
 // Every line is checked as UTF-8 before it is used: a bad byte is reported with its position
 // and the line is not applied.
@@ -157,7 +157,10 @@ int runEdit(EditSettings settings) {
 
   std::vector<std::string> lines = settings.commands;
   if (!settings.script_path.empty()) {
-    std::ifstream in(settings.script_path);
+    // --script - reads the commands from standard input.
+    std::ifstream file;
+    if (settings.script_path != "-") file.open(settings.script_path);
+    std::istream& in = settings.script_path == "-" ? std::cin : file;
     if (!in) {
       std::fprintf(stderr, "generate: %s: cannot read the script\n", settings.script_path.c_str());
       return 1;

@@ -1,6 +1,8 @@
 // generate: the thin tool over the generate library.
 //   generate "TEXT" -o DIR    the main job: a scene from a description (scene.json, scene.glb,
-//                             preview.png in DIR; --samples K writes K alternatives)
+//                             preview.png in DIR; --samples K writes K alternatives; TEXT '-'
+//                             reads standard input, -o - writes the scene JSON to stdout;
+//                             --json prints what was written and the objects as JSON)
 //   generate parse "TEXT"     the scene template or operations the text states
 //   generate eval CASES.jsonl... the metrics tables of ../shared/design/metrics.md
 //   generate check SCENE.json the plausibility figures of one scene, every offence in words
@@ -14,7 +16,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
+#include "dash_arguments.h"
 #include "edit_command.h"
 #include "judge_commands.h"
 #include "serve_command.h"
@@ -23,6 +27,7 @@
 #include "generate/lexicon.h"
 #include "generate/imperatives.h"
 #include "generate/parse_output.h"
+#include "generate/scene_json.h"
 #include "kb/taxonomy_file.h"
 #include "generate/text_parser.h"
 #include "kb/default_paths.h"
@@ -107,7 +112,43 @@ struct GenerateSettings {
   int samples = 1;
   bool no_preview = false;
   bool quiet = false;
+  bool json = false;  ///< Print {"scenes": [...]} (what was written, the objects) on stdout.
 };
+
+// One generated scene for --json: the sample, its seed, the objects and the files written.
+nlohmann::json sceneReport(const generate::Scene& scene, int sample, long long seed, const std::string& condition,
+                           const std::vector<std::string>& box_warnings, const std::vector<std::string>& written) {
+  nlohmann::json objects = nlohmann::json::array();
+  for (const auto& o : scene.objects) {
+    objects.push_back({{"id", o.id}, {"category", o.category}, {"model_id", o.model_id},
+                       {"support_parent", o.support_parent}});
+  }
+  std::vector<std::string> warnings = scene.warnings;
+  warnings.insert(warnings.end(), box_warnings.begin(), box_warnings.end());
+  return {{"sample", sample},     {"seed", seed},         {"condition", condition},
+          {"scene_type", scene.scene_type}, {"objects", objects}, {"warnings", warnings},
+          {"written", written}};
+}
+
+void printScene(const generate::Scene& scene, int sample, long long seed, const std::string& condition,
+                const std::vector<std::string>& box_warnings, const std::vector<std::string>& written) {
+  std::printf("scene %d: %zu objects, scene type %s (seed %lld, condition %s)\n", sample, scene.objects.size(),
+              scene.scene_type.c_str(), seed, condition.c_str());
+  for (const auto& o : scene.objects) {
+    std::printf("  %-18s %-40s on %s\n", o.id.c_str(), o.model_id.empty() ? "(stand-in box)" : o.model_id.c_str(),
+                o.support_parent.c_str());
+  }
+  for (const std::string& w : scene.warnings) std::printf("  warning: %s\n", w.c_str());
+  for (const std::string& w : box_warnings) std::printf("  warning: %s\n", w.c_str());
+  for (const std::string& path : written) std::printf("  wrote %s\n", path.c_str());
+}
+
+// A failure of `generate TEXT`: on stderr, and with --json also {"error": ...} on stdout.
+int fail(const GenerateSettings& settings, const std::string& message, int code) {
+  if (settings.json) std::cout << nlohmann::json{{"error", message}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  std::fprintf(stderr, "generate: %s\n", message.c_str());
+  return code;
+}
 
 // The KB the user chose (or the default), with a message saying how to build one.
 std::unique_ptr<kb::KnowledgeBase> openKb(std::string& kb_path) {
@@ -130,7 +171,20 @@ std::unique_ptr<generate::Lexicon> loadLexicon(const kb::KnowledgeBase& kb) {
   return std::move(lexicon).value();
 }
 
+// `-o -` writes the one scene's JSON to stdout (no GLB or preview), so it takes no --samples
+// or --json, which would share stdout.
+int checkStdoutUse(const GenerateSettings& settings) {
+  if (settings.out_dir != "-") return 0;
+  if (settings.samples > 1 || settings.json) {
+    std::fprintf(stderr, "generate: -o - writes one scene's JSON to standard output; it does not go with %s "
+                 "(give a folder instead)\n", settings.json ? "--json" : "--samples");
+    return 2;
+  }
+  return 0;
+}
+
 int runGenerate(GenerateSettings settings) {
+  if (int code = checkStdoutUse(settings)) return code;
   auto condition = generate::conditionFromName(settings.condition);
   if (!condition) {
     std::fprintf(stderr, "generate: unknown condition '%s' (basic, +sup, +sup+spat, +sup+prior, full, full+infer)\n",
@@ -143,19 +197,21 @@ int runGenerate(GenerateSettings settings) {
   if (!lexicon) return 1;
   generate::TextParser parser(*lexicon);
   auto parsed = parser.parse(settings.text);
-  if (!parsed) {
-    std::fprintf(stderr, "generate: %s\n", parsed.error().message.c_str());
-    return 3;
-  }
+  if (!parsed) return fail(settings, parsed.error().message, 3);
+  nlohmann::json reports = nlohmann::json::array();
   for (int k = 0; k < std::max(1, settings.samples); ++k) {
     generate::GenerateOptions options;
     options.condition = *condition;
     options.seed = settings.seed + k;
     options.kb_label = settings.kb_path;
     auto scene = generate::generateScene(*parsed, settings.text, *kb, options);
-    if (!scene) {
-      std::fprintf(stderr, "generate: %s\n", scene.error().message.c_str());
-      return 3;
+    if (!scene) return fail(settings, scene.error().message, 3);
+    if (settings.out_dir == "-") {
+      std::cout << generate::sceneToJson(*scene) << "\n";
+      if (!settings.quiet) {
+        for (const std::string& w : scene->warnings) std::fprintf(stderr, "generate: warning: %s\n", w.c_str());
+      }
+      continue;
     }
     generate::OutputOptions out;
     out.png = !settings.no_preview;
@@ -163,21 +219,32 @@ int runGenerate(GenerateSettings settings) {
     out.warnings = &box_warnings;
     if (settings.samples > 1) out.stem = "scene-" + std::to_string(k + 1);
     auto written = generate::writeSceneOutputs(*scene, *kb, settings.out_dir, out);
-    if (!written) {
-      std::fprintf(stderr, "generate: %s\n", written.error().message.c_str());
-      return 1;
-    }
-    if (!settings.quiet) {
-      std::printf("scene %d: %zu objects, scene type %s (seed %lld, condition %s)\n", k + 1, scene->objects.size(),
-                  scene->scene_type.c_str(), options.seed, settings.condition.c_str());
-      for (const auto& o : scene->objects) {
-        std::printf("  %-18s %-40s on %s\n", o.id.c_str(), o.model_id.empty() ? "(stand-in box)" : o.model_id.c_str(),
-                    o.support_parent.c_str());
-      }
-      for (const std::string& w : scene->warnings) std::printf("  warning: %s\n", w.c_str());
-      for (const std::string& w : box_warnings) std::printf("  warning: %s\n", w.c_str());
-      for (const std::string& path : *written) std::printf("  wrote %s\n", path.c_str());
-    }
+    if (!written) return fail(settings, written.error().message, 1);
+    if (settings.json)
+      reports.push_back(sceneReport(*scene, k + 1, options.seed, settings.condition, box_warnings, *written));
+    else if (!settings.quiet)
+      printScene(*scene, k + 1, options.seed, settings.condition, box_warnings, *written);
+  }
+  if (settings.json) {
+    std::cout << nlohmann::json{{"scenes", reports}}.dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+              << "\n";
+  }
+  return 0;
+}
+
+// A text argument of '-' is replaced by standard input (trailing newlines dropped), checked as
+// UTF-8. Returns 0, or the exit code after saying what is wrong.
+int readTextFromStdin(std::string& text) {
+  if (text != "-") return 0;
+  text = sceneseer_cli::readStandardInput();
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  if (kb::Status s = kb::checkUtf8(text, "the text on standard input"); !s) {
+    std::fprintf(stderr, "generate: %s\n", s.error().message.c_str());
+    return 2;
+  }
+  if (text.empty()) {
+    std::fprintf(stderr, "generate: the text on standard input is empty\n");
+    return 2;
   }
   return 0;
 }
@@ -190,14 +257,15 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", kb::versionText("generate"), "Print the version, the data folder and the default KB");
   app.footer("Default KB: " + kb::defaultKbPath() + " (override with --kb or $SCENESEER_KB)");
   GenerateSettings gen;
-  app.add_option("text", gen.text, "A description, e.g. \"There is a dining table with a cake.\"");
-  app.add_option("-o,--out", gen.out_dir, "Output folder")->capture_default_str();
+  app.add_option("text", gen.text, "A description, e.g. \"There is a dining table with a cake.\" ('-': read standard input)");
+  app.add_option("-o,--out", gen.out_dir, "Output folder ('-': the scene JSON on standard output, no GLB or preview)")->capture_default_str();
   app.add_option("--kb", gen.kb_path, "KB file");
   app.add_option("--seed", gen.seed, "Random seed")->capture_default_str();
   app.add_option("--condition", gen.condition, "basic, +sup, +sup+spat, +sup+prior, full, full+infer")->capture_default_str();
   app.add_option("--samples", gen.samples, "Write K alternative scenes (scene-1.json ...)")->capture_default_str();
   app.add_flag("--no-preview", gen.no_preview, "Do not render preview.png");
   app.add_flag("--quiet,-q", gen.quiet, "Print nothing on success");
+  app.add_flag("--json", gen.json, "Print what was written and the objects as JSON");
   EvalSettings eval;
   CLI::App* eval_command = app.add_subcommand("eval", "Run gold cases and print the metrics table");
   eval_command->add_option("cases", eval.cases, "Gold files in JSON Lines (../shared/eval/dev.jsonl ...)")->required();
@@ -218,7 +286,7 @@ int main(int argc, char** argv) {
   check_command->add_flag("--json", check.json, "Print JSON");
   ParseSettings parse;
   CLI::App* parse_command = app.add_subcommand("parse", "Parse a description or edit command and print what it states");
-  parse_command->add_option("text", parse.text, "The text (quote it)")->required();
+  parse_command->add_option("text", parse.text, "The text (quote it; '-': read standard input)")->required();
   parse_command->add_flag("--json", parse.json, "Print JSON (schema/template.schema.json)");
   parse_command->add_flag("--summary", parse.summary, "Print the one-line summary of the regression set");
   parse_command->add_option("--kb", parse.kb_path, "KB whose taxonomy names the categories (default: $SCENESEER_KB or the built KB)");
@@ -230,7 +298,7 @@ int main(int argc, char** argv) {
   CLI::App* edit_command = app.add_subcommand("edit", "Edit a scene with text commands (a prompt, or --script/--command)");
   edit_command->add_option("scene", edit.scene_path, "The scene JSON to edit")->required();
   edit_command->add_option("--kb", edit.kb_path, "KB file");
-  edit_command->add_option("--script", edit.script_path, "Apply the commands of this file, one a line");
+  edit_command->add_option("--script", edit.script_path, "Apply the commands of this file, one a line ('-': standard input)");
   edit_command->add_option("--command", edit.commands, "Apply this command (repeatable)");
   edit_command->add_flag("--json", edit.json, "Print one JSON object per step");
   edit_command->add_flag("--preview", edit.preview, "Rewrite the PNG preview after each command");
@@ -251,12 +319,17 @@ int main(int argc, char** argv) {
   serve_command->add_option("--rate", serve.rate, "Requests per second per client (0: no limit)")->capture_default_str();
   serve_command->add_option("--heavy-rate", serve.heavy_rate, "Generated samples and previews per second per client (0: no limit)")->capture_default_str();
   serve_command->add_flag("--quiet,-q", serve.quiet, "Print only the address line");
+  // '-' is standard input or output only for the text, -o and --script.
+  sceneseer_cli::refuseDash(app, {"text", "--out", "parse text", "edit --script"});
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  if (*parse_command) return runParse(parse);
+  if (*parse_command) {
+    if (int code = readTextFromStdin(parse.text); code != 0) return code;
+    return runParse(parse);
+  }
   if (*eval_command) return runEval(eval);
   if (*check_command) return runCheck(check);
   if (*edit_command) return runEdit(edit);
@@ -266,5 +339,6 @@ int main(int argc, char** argv) {
                  app.help().c_str());
     return 2;
   }
+  if (int code = readTextFromStdin(gen.text); code != 0) return code;
   return runGenerate(gen);
 }

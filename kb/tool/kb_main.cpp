@@ -9,6 +9,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "dash_arguments.h"
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
 #include "kb/priors.h"
@@ -225,6 +226,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "kb: %s\n", s.error().message.c_str());
     return 2;
   }
+  sceneseer_cli::refuseDash(app, {});  // the KB is a file; words are not read from stdin
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,11 +8,13 @@
 #include <cstdio>
 #include <iostream>
 
+#include "dash_arguments.h"
 #include "kb/default_paths.h"
 #include "kb/utf8.h"
 #include "kbuild/corpus_build.h"
 #include "kbuild/kb_dump.h"
 #include "kbuild/model_import.h"
+#include "summary_json.h"
 
 namespace {
 
@@ -144,6 +146,8 @@ int main(int argc, char** argv) {
                    "Write the KB even when an input failed or it would hold fewer models than before");
   models->add_flag("--quiet,-q", quiet, "No progress meter");
   models->add_flag("--verbose,-v", verbose, "List every category note");
+  bool json = false;
+  models->add_flag("--json", json, "Print the summary as JSON (counts, failed inputs, problems)");
 
   kbuild::CorpusBuildOptions build_options;
   build_options.kb_path = kb::defaultKbPath();
@@ -162,6 +166,9 @@ int main(int argc, char** argv) {
   build->add_flag("--allow-shrink", build_options.allow_shrink,
                   "Write the KB even when an input failed or fewer scenes were read than before");
   build->add_flag("--verbose,-v", build_verbose, "List every problem and unmapped label");
+  bool build_json = false, build_quiet = false;
+  build->add_flag("--json", build_json, "Print the summary as JSON (counts, failed inputs, problems)");
+  build->add_flag("--quiet,-q", build_quiet, "No progress meter (it is also off when stderr is not a terminal)");
   build->add_option("--threads", build_options.threads, "Mining threads (default: one per core)");
   build
       ->add_option(
@@ -194,6 +201,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "kbuild: %s\n", s.error().message.c_str());
     return 2;
   }
+  sceneseer_cli::refuseDash(app, {});  // kbuild reads and writes files only
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -241,12 +249,19 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (*build) {
+    kbuild::ProgressMeter meter("mining corpus files", build_quiet);
+    build_options.on_progress = meter.callback();
     auto built = kbuild::buildPriors(build_options);
+    meter.finish();
     if (!built) {
+      if (build_json) std::fputs(errorJson(built.error().message).c_str(), stdout);
       std::fprintf(stderr, "kbuild: %s\n", built.error().message.c_str());
       return 1;
     }
-    printBuildSummary(built.value(), build_options.kb_path, build_verbose);
+    if (build_json)
+      std::fputs(corpusBuildJson(built.value(), build_options.kb_path).c_str(), stdout);
+    else
+      printBuildSummary(built.value(), build_options.kb_path, build_verbose);
     int skipped = 0;
     for (const auto& issue : built->issues) skipped += issue.skipped ? 1 : 0;
     if (build_strict && skipped > 0) {
@@ -263,10 +278,14 @@ int main(int argc, char** argv) {
   auto summary = kbuild::importModels(options);
   meter.finish();
   if (!summary) {
+    if (json) std::fputs(errorJson(summary.error().message).c_str(), stdout);
     std::fprintf(stderr, "kbuild: %s\n", summary.error().message.c_str());
     return 1;
   }
-  printSummary(summary.value(), options.kb_path, verbose);
+  if (json)
+    std::fputs(modelImportJson(summary.value(), options.kb_path).c_str(), stdout);
+  else
+    printSummary(summary.value(), options.kb_path, verbose);
   if (strict && (summary->skipped > 0 || !summary->failed_inputs.empty())) {
     std::fprintf(stderr, "kbuild: --strict: %d models and %zu inputs were skipped\n", summary->skipped,
                  summary->failed_inputs.size());

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "dash_arguments.h"
 #include "kb/default_paths.h"
 #include "kbuild/mpi_build.h"
 
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
                    "Relative-position samples kept per key")
       ->capture_default_str();
   build->add_flag("--allow-shrink", options.allow_shrink, "Write the KB even when an input failed");
+  sceneseer_cli::refuseDash(app, {});
   int code = 0;
   try {
     app.parse(argc, argv);

@@ -35,6 +35,7 @@ add_executable(generate_tests
   english_test.cpp
   layout_test.cpp
   model_choice_test.cpp
+  generate_cli_test.cpp
   ../kb/kb_fixture.cpp
 )
 find_package(TinyGLTF REQUIRED)

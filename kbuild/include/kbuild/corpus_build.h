@@ -41,6 +41,9 @@ struct CorpusBuildOptions {
   MiningOptions mining;
   /// How many problems an error lists when nothing could be imported (the rest are counted).
   size_t problems_listed = 20;
+  /// Optional: called as corpus files are mined (files done, files of this shard), from
+  /// worker threads.
+  ProgressFn on_progress;
 };
 
 struct CorpusBuildSummary {

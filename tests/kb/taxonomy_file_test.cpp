@@ -6,7 +6,7 @@
 
 #include <set>
 
-namespace kbuild {
+namespace kb {
 namespace {
 
 const std::string kTaxonomyPath = std::string(SCENESEER_DATA_DIR) + "/taxonomy.tsv";
@@ -131,4 +131,4 @@ TEST(TaxonomyFile, RealTableKeepsExcludedGroupsApart) {
 }
 
 }  // namespace
-}  // namespace kbuild
+}  // namespace kb

@@ -9,7 +9,7 @@
 
 #include "kb/taxonomy_file.h"
 
-namespace kbuild {
+namespace kb {
 using kb::WordNet;
 using kb::WordNetSynset;
 namespace {
@@ -137,4 +137,4 @@ TEST(WordNet, ServesThreadsConcurrently) {
 }
 
 }  // namespace
-}  // namespace kbuild
+}  // namespace kb
