@@ -191,6 +191,8 @@ int main(int argc, char** argv) {
   merge->add_option("--kb", merge_options.kb_path, "KB file to update")->capture_default_str();
   merge->add_flag("--allow-shrink", merge_options.allow_shrink,
                   "Write the KB even when an input failed or fewer scenes were read than before");
+  bool merge_json = false;
+  merge->add_flag("--json", merge_json, "Print the summary as JSON (as kbuild build --json)");
 
   std::string dump_kb;
   CLI::App* dump =
@@ -222,10 +224,14 @@ int main(int argc, char** argv) {
   if (*merge) {
     auto merged = kbuild::mergePartials(partials, merge_options);
     if (!merged) {
+      if (merge_json) std::fputs(errorJson(merged.error().message).c_str(), stdout);
       std::fprintf(stderr, "kbuild: %s\n", merged.error().message.c_str());
       return 1;
     }
-    printBuildSummary(merged.value(), merge_options.kb_path, false);
+    if (merge_json)
+      std::fputs(corpusBuildJson(merged.value(), merge_options.kb_path).c_str(), stdout);
+    else
+      printBuildSummary(merged.value(), merge_options.kb_path, false);
     return 0;
   }
   if (*build && (!shard.empty() || !partial.empty())) {

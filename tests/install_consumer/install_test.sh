@@ -32,6 +32,11 @@ for tool in generate kbuild kb kbuild-mpi; do
 done
 echo "installed: $(head -n1 <<< "$("$prefix/bin/generate" --version)")"
 [ -f "$prefix/share/sceneseer/schema/kb.sql" ] || fail "schema not installed"
+[ -f "$prefix/share/sceneseer/data/taxonomy.tsv" ] || fail "data not installed"
+# The studio page, when the build made it (build/studio/ by default).
+if [ -f "$build/studio/index.html" ]; then
+  [ -f "$prefix/share/sceneseer/studio/index.html" ] || fail "the studio page was built but not installed"
+fi
 parsed=$("$prefix/bin/generate" parse "There is a couch." --json) || fail "installed generate parse failed"
 grep -q '"sofa"' <<< "$parsed" || fail "installed generate parse did not map couch to sofa: $parsed"
 

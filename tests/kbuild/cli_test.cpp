@@ -104,6 +104,23 @@ TEST_F(KbuildCli, BuildJsonOfAFailedBuildIsAnErrorNamingTheInput) {
   EXPECT_NE(j["error"].get<std::string>().find("/nonexistent/corpus"), std::string::npos) << r.output;
 }
 
+TEST_F(KbuildCli, MergeJsonGivesTheCountsOfEveryShard) {
+  const std::string kb = kbCopy("merge.kb");
+  std::string parts;
+  for (int k = 1; k <= 2; ++k) {
+    const std::string part = (dir_->path() / ("p" + std::to_string(k) + ".part")).string();
+    kbtest::ToolRun shard = run(bin("kbuild") + " build " + *corpus_ + " --kb " + kb + " --shard " +
+                                std::to_string(k) + "/2 --partial " + part);
+    ASSERT_EQ(shard.status, 0) << shard.output;
+    parts += " " + part;
+  }
+  kbtest::ToolRun r = stdoutOf(bin("kbuild") + " merge" + parts + " --kb " + kb + " --allow-shrink --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  json j = json::parse(r.output);
+  EXPECT_EQ(j["scenes"], 2) << r.output;
+  EXPECT_EQ(j["readers"][0]["files"], 3) << r.output;
+}
+
 TEST_F(KbuildCli, ModelsJsonGivesTheCountsAndTheSkippedModel) {
   const std::string catalog = (dir_->path() / "c.sh3f").string();
   std::string p = kbtest::propertiesEntry(1, "T#table", "Table", "Living room", "/t/model.obj", 100, 100, 75);
