@@ -63,6 +63,13 @@ std::string defaultKbPath() {
   return pathExists(shared) ? shared.string() : user.string();
 }
 
+std::string defaultKbHelp() {
+  return "Default KB: " + defaultKbPath() +
+         " (override with --kb or $SCENESEER_KB; an installed tool uses "
+         "$XDG_DATA_HOME/sceneseer/default.kb, else PREFIX/share/sceneseer/default.kb when only "
+         "that exists; docs/tools.md, Default paths)";
+}
+
 std::string dataDir() {
   if (std::string env = fromEnv("SCENESEER_DATA"); !env.empty()) return env;
   if (std::string share = installedShareDir(); !share.empty()) return share + "/data";

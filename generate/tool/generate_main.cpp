@@ -255,7 +255,7 @@ int main(int argc, char** argv) {
   CLI::App app{"generate: 3D scenes from text"};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", kb::versionText("generate"), "Print the version, the data folder and the default KB");
-  app.footer("Default KB: " + kb::defaultKbPath() + " (override with --kb or $SCENESEER_KB)");
+  app.footer(kb::defaultKbHelp());
   GenerateSettings gen;
   app.add_option("text", gen.text, "A description, e.g. \"There is a dining table with a cake.\" ('-': read standard input)");
   app.add_option("-o,--out", gen.out_dir, "Output folder ('-': the scene JSON on standard output, no GLB or preview)")->capture_default_str();

@@ -193,7 +193,7 @@ int main(int argc, char** argv) {
   bool as_json = false;
   app.add_option("--kb", kb_path, "KB file")->capture_default_str();
   app.add_flag("--json", as_json, "Print JSON for scripts");
-  app.footer("Default KB: " + kb::defaultKbPath() + " (override with --kb or $SCENESEER_KB)");
+  app.footer(kb::defaultKbHelp());
 
   std::string query, id;
   int limit = 10;

@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
   CLI::App app{"kbuild: builds a SceneSeer knowledge base (KB) from model catalogs and scene corpora"};
   app.require_subcommand(1);
   app.set_version_flag("--version", kb::versionText("kbuild"), "Print the version, the data folder and the default KB");
-  app.footer("Default KB: " + kb::defaultKbPath() + " (override with --kb or $SCENESEER_KB)");
+  app.footer(kb::defaultKbHelp());
 
   kbuild::ModelImportOptions options;
   options.kb_path = kb::defaultKbPath();

@@ -23,6 +23,9 @@ std::string installedShareDir();
 /// PREFIX/share/sceneseer/default.kb that exists, or the XDG path when neither does (where
 /// `kbuild models` then writes it).
 std::string defaultKbPath();
+/// The tools' --help footer: "Default KB: PATH", how to override it, and the rule an installed
+/// tool follows.
+std::string defaultKbHelp();
 /// $SCENESEER_DATA if set; else PREFIX/share/sceneseer/data for an installed tool; else the
 /// project's data/ folder when it exists; else the data folder of the configured install
 /// prefix (a program of its own that links the installed library).
