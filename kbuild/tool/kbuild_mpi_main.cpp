@@ -3,12 +3,20 @@
 // every rank exits 0 on success, 1 on a build error, 2 on bad flags.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <string>
 
 #include "dash_arguments.h"
 #include "kb/default_paths.h"
 #include "kbuild/mpi_build.h"
 
 int main(int argc, char** argv) {
+  // --version needs no MPI runtime (and works outside mpirun).
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--version") {
+      std::printf("%s\n", kb::versionText("kbuild-mpi").c_str());
+      return 0;
+    }
+  }
   auto place = kbuild::startMpi(&argc, &argv);
   if (!place) {
     std::fprintf(stderr, "kbuild-mpi: %s\n", place.error().message.c_str());
