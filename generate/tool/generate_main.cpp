@@ -145,30 +145,12 @@ void printScene(const generate::Scene& scene, int sample, long long seed, const 
 
 // A failure of `generate TEXT`: on stderr, and with --json also {"error": ...} on stdout.
 int fail(const GenerateSettings& settings, const std::string& message, int code) {
-  if (settings.json) std::cout << nlohmann::json{{"error", message}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  if (settings.json) {
+    std::cout << nlohmann::json{{"error", message}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
+              << "\n";
+  }
   std::fprintf(stderr, "generate: %s\n", message.c_str());
   return code;
-}
-
-// The KB the user chose (or the default), with a message saying how to build one.
-std::unique_ptr<kb::KnowledgeBase> openKb(std::string& kb_path) {
-  if (kb_path.empty()) kb_path = kb::defaultKbPath();
-  auto opened = kb::KnowledgeBase::open(kb_path);
-  if (!opened) {
-    std::fprintf(stderr, "generate: %s\n", opened.error().message.c_str());
-    return nullptr;
-  }
-  return std::move(opened).value();
-}
-
-// The standard lexicon over the KB's taxonomy, or null after saying why.
-std::unique_ptr<generate::Lexicon> loadLexicon(const kb::KnowledgeBase& kb) {
-  auto lexicon = generate::makeStandardLexicon(kb.taxonomy(), generate::defaultLexiconPaths());
-  if (!lexicon) {
-    std::fprintf(stderr, "generate: %s\n", lexicon.error().message.c_str());
-    return nullptr;
-  }
-  return std::move(lexicon).value();
 }
 
 // `-o -` writes the one scene's JSON to stdout (no GLB or preview), so it takes no --samples
@@ -191,11 +173,14 @@ int runGenerate(GenerateSettings settings) {
                  settings.condition.c_str());
     return 2;
   }
-  auto kb = openKb(settings.kb_path);
-  if (!kb) return 1;
-  auto lexicon = loadLexicon(*kb);
-  if (!lexicon) return 1;
-  generate::TextParser parser(*lexicon);
+  // The KB the user chose (or the default; the error says how to build one) and its lexicon.
+  if (settings.kb_path.empty()) settings.kb_path = kb::defaultKbPath();
+  auto opened = kb::KnowledgeBase::open(settings.kb_path);
+  if (!opened) return fail(settings, opened.error().message, 1);
+  std::unique_ptr<kb::KnowledgeBase> kb = std::move(opened).value();
+  auto lexicon = generate::makeStandardLexicon(kb->taxonomy(), generate::defaultLexiconPaths());
+  if (!lexicon) return fail(settings, lexicon.error().message, 1);
+  generate::TextParser parser(**lexicon);
   auto parsed = parser.parse(settings.text);
   if (!parsed) return fail(settings, parsed.error().message, 3);
   nlohmann::json reports = nlohmann::json::array();

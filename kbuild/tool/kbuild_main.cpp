@@ -245,6 +245,11 @@ int main(int argc, char** argv) {
           shard.c_str());
       return 2;
     }
+    if (build_json) {
+      std::fprintf(stderr, "kbuild: --json does not go with --shard (a shard writes a partial; "
+                           "`kbuild merge --json` prints the summary)\n");
+      return 2;
+    }
     build_options.shard_index = k;
     build_options.shard_count = n;
     if (kb::Status s = kbuild::buildPartial(build_options, partial); !s) {

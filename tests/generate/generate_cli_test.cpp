@@ -64,6 +64,17 @@ TEST(GenerateCli, JsonListsTheObjectsAndTheFilesWritten) {
   for (const std::string& path : written) EXPECT_TRUE(fs::exists(path)) << path;
 }
 
+TEST(GenerateCli, JsonOfAFailureIsAnErrorObject) {
+  kbtest::ToolRun no_kb = stdoutOf(generate() + " '" + kText + "' --json --kb /nonexistent/x.kb");
+  EXPECT_EQ(no_kb.status, 1) << no_kb.output;
+  EXPECT_NE(json::parse(no_kb.output)["error"].get<std::string>().find("/nonexistent/x.kb"), std::string::npos)
+      << no_kb.output;
+  kbtest::ToolRun nonsense = stdoutOf(generate() + " 'xyzzy plugh frobnicate' --json" + kbFlag());
+  EXPECT_EQ(nonsense.status, 3) << nonsense.output;
+  EXPECT_NE(json::parse(nonsense.output)["error"].get<std::string>().find("xyzzy"), std::string::npos)
+      << nonsense.output;
+}
+
 TEST(GenerateCli, DashReadsTheTextFromStandardInput) {
   const fs::path out = fixture().dir.path() / "stdin-out";
   kbtest::ToolRun r = kbtest::runTool("echo '" + kText + "' | " + generate() + " - -q --no-preview" + kbFlag() +

@@ -114,6 +114,10 @@ TEST_F(KbuildCli, MergeJsonGivesTheCountsOfEveryShard) {
     ASSERT_EQ(shard.status, 0) << shard.output;
     parts += " " + part;
   }
+  kbtest::ToolRun shard_json = run(bin("kbuild") + " build " + *corpus_ + " --kb " + kb +
+                                   " --shard 1/2 --partial x.part --json");
+  EXPECT_EQ(shard_json.status, 2) << shard_json.output;
+  EXPECT_NE(shard_json.output.find("--json does not go with --shard"), std::string::npos) << shard_json.output;
   kbtest::ToolRun r = stdoutOf(bin("kbuild") + " merge" + parts + " --kb " + kb + " --allow-shrink --json");
   ASSERT_EQ(r.status, 0) << r.output;
   json j = json::parse(r.output);
