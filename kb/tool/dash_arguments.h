@@ -6,7 +6,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 #include <iterator>
 #include <set>
@@ -19,11 +18,14 @@ namespace sceneseer_cli {
 /// here; give a file name"), except those named in `allowed`. A name is the option's first
 /// long name or the positional's name, prefixed by the subcommand's name and a space inside
 /// a subcommand: {"text", "--out", "parse text", "edit --script"}.
-inline void refuseDash(CLI::App& app, const std::set<std::string>& allowed, const std::string& prefix = "") {
+inline void refuseDash(CLI::App& app, const std::set<std::string>& allowed,
+                       const std::string& prefix = "") {
   const CLI::Validator no_dash(
       [](std::string& value) {
-        return value == "-" ? std::string("'-' (standard input or output) does not work here; give a file name")
-                            : std::string();
+        return value == "-"
+                   ? std::string(
+                         "'-' (standard input or output) does not work here; give a file name")
+                   : std::string();
       },
       "", "no '-'");
   for (CLI::Option* option : app.get_options()) {
@@ -31,7 +33,8 @@ inline void refuseDash(CLI::App& app, const std::set<std::string>& allowed, cons
     if (allowed.count(prefix + option->get_name())) continue;
     option->check(no_dash);
   }
-  for (CLI::App* sub : app.get_subcommands({})) refuseDash(*sub, allowed, prefix + sub->get_name() + " ");
+  for (CLI::App* sub : app.get_subcommands({}))
+    refuseDash(*sub, allowed, prefix + sub->get_name() + " ");
 }
 
 /// All of standard input (for an argument given as '-').

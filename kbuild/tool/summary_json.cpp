@@ -14,7 +14,10 @@ std::string dumped(const json& j) {
 json issuesJson(const kbuild::ImportIssues& issues) {
   json out = json::array();
   for (const kbuild::ImportIssue& i : issues) {
-    out.push_back({{"file", i.file}, {"entry", i.entry}, {"line", i.line}, {"message", i.message},
+    out.push_back({{"file", i.file},
+                   {"entry", i.entry},
+                   {"line", i.line},
+                   {"message", i.message},
                    {"skipped", i.skipped}});
   }
   return out;
@@ -22,12 +25,16 @@ json issuesJson(const kbuild::ImportIssues& issues) {
 
 json failedJson(const std::vector<kbuild::FailedInput>& failed) {
   json out = json::array();
-  for (const kbuild::FailedInput& f : failed) out.push_back({{"path", f.path}, {"reason", f.reason}});
+  for (const kbuild::FailedInput& f : failed)
+    out.push_back({{"path", f.path}, {"reason", f.reason}});
   return out;
 }
 
 json checkJson(const kbuild::ModelCheckCounts& c) {
-  return {{"ok", c.ok}, {"recategorised", c.recategorised}, {"kept_out", c.kept_out}, {"unchecked", c.unchecked}};
+  return {{"ok", c.ok},
+          {"recategorised", c.recategorised},
+          {"kept_out", c.kept_out},
+          {"unchecked", c.unchecked}};
 }
 
 json repairJson(const kbuild::MeshRepairTotals& t) {
@@ -49,8 +56,12 @@ json repairJson(const kbuild::MeshRepairTotals& t) {
 std::string modelImportJson(const kbuild::ModelImportSummary& s, const std::string& kb_path) {
   json inputs = json::array();
   for (const kbuild::InputSummary& in : s.inputs) {
-    inputs.push_back({{"path", in.path}, {"entries", in.entries}, {"imported", in.imported},
-                      {"reused", in.reused}, {"excluded", in.excluded}, {"skipped", in.skipped}});
+    inputs.push_back({{"path", in.path},
+                      {"entries", in.entries},
+                      {"imported", in.imported},
+                      {"reused", in.reused},
+                      {"excluded", in.excluded},
+                      {"skipped", in.skipped}});
   }
   return dumped({{"kb", kb_path},
                  {"imported", s.imported},
@@ -72,8 +83,12 @@ std::string modelImportJson(const kbuild::ModelImportSummary& s, const std::stri
 std::string corpusBuildJson(const kbuild::CorpusBuildSummary& s, const std::string& kb_path) {
   json readers = json::array();
   for (const kbuild::ReaderCounts& r : s.readers) {
-    readers.push_back({{"reader", r.reader}, {"files", r.files}, {"scenes", r.scenes}, {"objects", r.objects},
-                       {"support_relations", r.support_relations}, {"skipped", r.skipped}});
+    readers.push_back({{"reader", r.reader},
+                       {"files", r.files},
+                       {"scenes", r.scenes},
+                       {"objects", r.objects},
+                       {"support_relations", r.support_relations},
+                       {"skipped", r.skipped}});
   }
   json unmapped = json::object();
   for (const auto& [label, n] : s.unmapped_labels) unmapped[label] = n;
@@ -84,7 +99,8 @@ std::string corpusBuildJson(const kbuild::CorpusBuildSummary& s, const std::stri
                  {"relpos_samples", s.relpos_samples},
                  {"previous_scenes", s.previous_scenes},
                  {"ssg_metres_per_unit", s.ssg_metres_per_unit},
-                 {"seconds", {{"read", s.read_seconds}, {"mine", s.mine_seconds}, {"write", s.write_seconds}}},
+                 {"seconds",
+                  {{"read", s.read_seconds}, {"mine", s.mine_seconds}, {"write", s.write_seconds}}},
                  {"readers", readers},
                  {"failed_inputs", failedJson(s.failed_inputs)},
                  {"problems", issuesJson(s.issues)},

@@ -26,7 +26,9 @@ const gentest::ModelKb& fixture() {
 std::string generate() { return std::string(SCENESEER_BIN_DIR) + "/generate"; }
 std::string kbFlag() { return " --kb " + fixture().kb->path(); }
 // The command's stdout only (runTool adds stderr to the output).
-kbtest::ToolRun stdoutOf(const std::string& command) { return kbtest::runTool("(" + command + " 2>/dev/null)"); }
+kbtest::ToolRun stdoutOf(const std::string& command) {
+  return kbtest::runTool("(" + command + " 2>/dev/null)");
+}
 
 // The categories of a scene's objects, from --json's or the scene's "objects".
 std::vector<std::string> categories(const json& objects) {
@@ -34,18 +36,22 @@ std::vector<std::string> categories(const json& objects) {
   for (const json& o : objects) out.push_back(o["category"]);
   return out;
 }
-bool has(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+bool has(const std::vector<std::string>& v, const std::string& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
 
 TEST(GenerateCli, VersionNamesTheProjectVersionAndTheDataFolder) {
   kbtest::ToolRun r = kbtest::runTool(generate() + " --version");
   EXPECT_EQ(r.status, 0) << r.output;
-  EXPECT_EQ(r.output.rfind("generate (SceneSeer) " + kb::projectVersion() + "\n", 0), 0u) << r.output;
+  EXPECT_EQ(r.output.rfind("generate (SceneSeer) " + kb::projectVersion() + "\n", 0), 0u)
+      << r.output;
   EXPECT_NE(r.output.find("data: " + kb::dataDir() + "\n"), std::string::npos) << r.output;
 }
 
 TEST(GenerateCli, JsonListsTheObjectsAndTheFilesWritten) {
   const fs::path out = fixture().dir.path() / "json-out";
-  kbtest::ToolRun r = stdoutOf(generate() + " '" + kText + "' --json --no-preview" + kbFlag() + " -o " + out.string());
+  kbtest::ToolRun r = stdoutOf(generate() + " '" + kText + "' --json --no-preview" + kbFlag() +
+                               " -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   json j = json::parse(r.output);
   ASSERT_EQ(j["scenes"].size(), 1u) << r.output;
@@ -67,23 +73,26 @@ TEST(GenerateCli, JsonListsTheObjectsAndTheFilesWritten) {
 TEST(GenerateCli, JsonOfAFailureIsAnErrorObject) {
   kbtest::ToolRun no_kb = stdoutOf(generate() + " '" + kText + "' --json --kb /nonexistent/x.kb");
   EXPECT_EQ(no_kb.status, 1) << no_kb.output;
-  EXPECT_NE(json::parse(no_kb.output)["error"].get<std::string>().find("/nonexistent/x.kb"), std::string::npos)
+  EXPECT_NE(json::parse(no_kb.output)["error"].get<std::string>().find("/nonexistent/x.kb"),
+            std::string::npos)
       << no_kb.output;
   kbtest::ToolRun nonsense = stdoutOf(generate() + " 'xyzzy plugh frobnicate' --json" + kbFlag());
   EXPECT_EQ(nonsense.status, 3) << nonsense.output;
-  EXPECT_NE(json::parse(nonsense.output)["error"].get<std::string>().find("xyzzy"), std::string::npos)
+  EXPECT_NE(json::parse(nonsense.output)["error"].get<std::string>().find("xyzzy"),
+            std::string::npos)
       << nonsense.output;
 }
 
 TEST(GenerateCli, DashReadsTheTextFromStandardInput) {
   const fs::path out = fixture().dir.path() / "stdin-out";
-  kbtest::ToolRun r = kbtest::runTool("echo '" + kText + "' | " + generate() + " - -q --no-preview" + kbFlag() +
-                                      " -o " + out.string());
+  kbtest::ToolRun r = kbtest::runTool("echo '" + kText + "' | " + generate() +
+                                      " - -q --no-preview" + kbFlag() + " -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   auto scene = generate::readSceneFile((out / "scene.json").string());
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   EXPECT_EQ(scene->provenance.text, kText);
-  kbtest::ToolRun parsed = kbtest::runTool("echo 'a red chair' | " + generate() + " parse - --summary" + kbFlag());
+  kbtest::ToolRun parsed =
+      kbtest::runTool("echo 'a red chair' | " + generate() + " parse - --summary" + kbFlag());
   EXPECT_EQ(parsed.status, 0) << parsed.output;
   EXPECT_NE(parsed.output.find("chair"), std::string::npos) << parsed.output;
   kbtest::ToolRun empty = kbtest::runTool(generate() + " - " + kbFlag() + " < /dev/null");
@@ -94,7 +103,8 @@ TEST(GenerateCli, DashReadsTheTextFromStandardInput) {
 TEST(GenerateCli, DashOutWritesTheSceneJsonToStandardOutputAndNoFolder) {
   const fs::path cwd = fixture().dir.path() / "dash-cwd";
   fs::create_directories(cwd);
-  kbtest::ToolRun r = stdoutOf("cd " + cwd.string() + " && " + generate() + " '" + kText + "'" + kbFlag() + " -o -");
+  kbtest::ToolRun r = stdoutOf("cd " + cwd.string() + " && " + generate() + " '" + kText + "'" +
+                               kbFlag() + " -o -");
   ASSERT_EQ(r.status, 0) << r.output;
   auto scene = generate::sceneFromJson(r.output, "<stdout>");
   ASSERT_TRUE(scene.ok()) << scene.error().message << "\n" << r.output;
@@ -103,19 +113,24 @@ TEST(GenerateCli, DashOutWritesTheSceneJsonToStandardOutputAndNoFolder) {
   EXPECT_TRUE(has(cats, "cup")) << r.output;
   EXPECT_TRUE(fs::is_empty(cwd)) << "-o - made a file or folder";
   for (const char* flags : {" --samples 2", " --json"}) {
-    kbtest::ToolRun refused = kbtest::runTool(generate() + " '" + kText + "'" + kbFlag() + " -o -" + flags);
+    kbtest::ToolRun refused =
+        kbtest::runTool(generate() + " '" + kText + "'" + kbFlag() + " -o -" + flags);
     EXPECT_EQ(refused.status, 2) << flags << ": " << refused.output;
-    EXPECT_NE(refused.output.find("-o - writes one scene's JSON to standard output"), std::string::npos)
+    EXPECT_NE(refused.output.find("-o - writes one scene's JSON to standard output"),
+              std::string::npos)
         << refused.output;
   }
 }
 
 TEST(GenerateCli, ScriptDashReadsTheCommandsFromStandardInput) {
   const fs::path out = fixture().dir.path() / "script-out";
-  ASSERT_EQ(kbtest::runTool(generate() + " '" + kText + "' -q --no-preview" + kbFlag() + " -o " + out.string()).status, 0);
+  ASSERT_EQ(kbtest::runTool(generate() + " '" + kText + "' -q --no-preview" + kbFlag() + " -o " +
+                            out.string())
+                .status,
+            0);
   const std::string scene = (out / "scene.json").string();
-  kbtest::ToolRun r = stdoutOf("printf 'remove the cup\\n' | " + generate() + " edit " + scene + kbFlag() +
-                               " --script - --json");
+  kbtest::ToolRun r = stdoutOf("printf 'remove the cup\\n' | " + generate() + " edit " + scene +
+                               kbFlag() + " --script - --json");
   ASSERT_EQ(r.status, 0) << r.output;
   json step = json::parse(r.output.substr(0, r.output.find('\n')));
   EXPECT_FALSE(step["removed"].empty()) << r.output;
@@ -125,9 +140,9 @@ TEST(GenerateCli, ScriptDashReadsTheCommandsFromStandardInput) {
 }
 
 TEST(GenerateCli, DashIsRefusedWhereAFileIsMeant) {
-  for (const std::string& args : {std::string("'" + kText + "' --kb -"), std::string("check -"),
-                                  std::string("edit -"), std::string("eval -"),
-                                  std::string("serve --scenes -")}) {
+  for (const std::string& args :
+       {std::string("'" + kText + "' --kb -"), std::string("check -"), std::string("edit -"),
+        std::string("eval -"), std::string("serve --scenes -")}) {
     kbtest::ToolRun r = kbtest::runTool(generate() + " " + args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.output;
     EXPECT_NE(r.output.find("'-' (standard input or output) does not work here"), std::string::npos)

@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (kb::projectVersion() != argv[1]) {
-    std::fprintf(stderr, "consumer: library version %s, expected %s\n", kb::projectVersion().c_str(), argv[1]);
+    std::fprintf(stderr, "consumer: library version %s, expected %s\n",
+                 kb::projectVersion().c_str(), argv[1]);
     return 1;
   }
   auto taxonomy = kb::loadTaxonomyFile(std::string(CONSUMER_DATA_DIR) + "/taxonomy.tsv");
@@ -26,7 +27,8 @@ int main(int argc, char** argv) {
   }
   auto sofa = taxonomy->resolve("couch");
   if (!sofa || *sofa != "sofa") {
-    std::fprintf(stderr, "consumer: 'couch' resolved to '%s', not 'sofa'\n", sofa ? sofa->c_str() : "(nothing)");
+    std::fprintf(stderr, "consumer: 'couch' resolved to '%s', not 'sofa'\n",
+                 sofa ? sofa->c_str() : "(nothing)");
     return 1;
   }
   std::printf("taxonomy: %zu categories; couch is %s\n", taxonomy->size(), sofa->c_str());

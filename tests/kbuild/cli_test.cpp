@@ -25,7 +25,9 @@ using nlohmann::json;
 std::string bin(const std::string& tool) { return std::string(SCENESEER_BIN_DIR) + "/" + tool; }
 kbtest::ToolRun run(const std::string& command) { return kbtest::runTool(command); }
 // The command's stdout only (runTool adds stderr to the output).
-kbtest::ToolRun stdoutOf(const std::string& command) { return kbtest::runTool("(" + command + " 2>/dev/null)"); }
+kbtest::ToolRun stdoutOf(const std::string& command) {
+  return kbtest::runTool("(" + command + " 2>/dev/null)");
+}
 
 // A KB holding one lamp model and the project taxonomy, written by the library, and a corpus
 // folder of two scenes from data/scenes plus one file that is not JSON.
@@ -75,14 +77,17 @@ TEST_F(KbuildCli, EveryToolPrintsTheProjectVersion) {
   for (const char* tool : {"kbuild", "kb"}) {
     kbtest::ToolRun r = run(bin(tool) + " --version");
     EXPECT_EQ(r.status, 0) << r.output;
-    EXPECT_EQ(r.output.rfind(std::string(tool) + " (SceneSeer) " + kb::projectVersion() + "\n", 0), 0u) << r.output;
+    EXPECT_EQ(r.output.rfind(std::string(tool) + " (SceneSeer) " + kb::projectVersion() + "\n", 0),
+              0u)
+        << r.output;
     EXPECT_NE(r.output.find("default KB: "), std::string::npos) << r.output;
   }
 }
 
 TEST_F(KbuildCli, BuildJsonGivesTheCountsReadersAndProblems) {
   const std::string kb = kbCopy("build.kb");
-  kbtest::ToolRun r = stdoutOf(bin("kbuild") + " build " + *corpus_ + " --kb " + kb + " --allow-shrink --json");
+  kbtest::ToolRun r =
+      stdoutOf(bin("kbuild") + " build " + *corpus_ + " --kb " + kb + " --allow-shrink --json");
   ASSERT_EQ(r.status, 0) << r.output;
   json j = json::parse(r.output);
   EXPECT_EQ(j["kb"], kb);
@@ -92,7 +97,9 @@ TEST_F(KbuildCli, BuildJsonGivesTheCountsReadersAndProblems) {
   EXPECT_EQ(j["readers"][0]["reader"], "scene-json");
   EXPECT_EQ(j["readers"][0]["scenes"], 2);
   bool broken_named = false;
-  for (const json& p : j["problems"]) broken_named = broken_named || p["file"].get<std::string>().find("broken.json") != std::string::npos;
+  for (const json& p : j["problems"])
+    broken_named =
+        broken_named || p["file"].get<std::string>().find("broken.json") != std::string::npos;
   EXPECT_TRUE(broken_named) << j["problems"].dump();
 }
 
@@ -101,7 +108,8 @@ TEST_F(KbuildCli, BuildJsonOfAFailedBuildIsAnErrorNamingTheInput) {
   kbtest::ToolRun r = stdoutOf(bin("kbuild") + " build /nonexistent/corpus --kb " + kb + " --json");
   EXPECT_EQ(r.status, 1) << r.output;
   json j = json::parse(r.output);
-  EXPECT_NE(j["error"].get<std::string>().find("/nonexistent/corpus"), std::string::npos) << r.output;
+  EXPECT_NE(j["error"].get<std::string>().find("/nonexistent/corpus"), std::string::npos)
+      << r.output;
 }
 
 TEST_F(KbuildCli, MergeJsonGivesTheCountsOfEveryShard) {
@@ -117,8 +125,10 @@ TEST_F(KbuildCli, MergeJsonGivesTheCountsOfEveryShard) {
   kbtest::ToolRun shard_json = run(bin("kbuild") + " build " + *corpus_ + " --kb " + kb +
                                    " --shard 1/2 --partial x.part --json");
   EXPECT_EQ(shard_json.status, 2) << shard_json.output;
-  EXPECT_NE(shard_json.output.find("--json does not go with --shard"), std::string::npos) << shard_json.output;
-  kbtest::ToolRun r = stdoutOf(bin("kbuild") + " merge" + parts + " --kb " + kb + " --allow-shrink --json");
+  EXPECT_NE(shard_json.output.find("--json does not go with --shard"), std::string::npos)
+      << shard_json.output;
+  kbtest::ToolRun r =
+      stdoutOf(bin("kbuild") + " merge" + parts + " --kb " + kb + " --allow-shrink --json");
   ASSERT_EQ(r.status, 0) << r.output;
   json j = json::parse(r.output);
   EXPECT_EQ(j["scenes"], 2) << r.output;
@@ -127,13 +137,16 @@ TEST_F(KbuildCli, MergeJsonGivesTheCountsOfEveryShard) {
 
 TEST_F(KbuildCli, ModelsJsonGivesTheCountsAndTheSkippedModel) {
   const std::string catalog = (dir_->path() / "c.sh3f").string();
-  std::string p = kbtest::propertiesEntry(1, "T#table", "Table", "Living room", "/t/model.obj", 100, 100, 75);
-  p += kbtest::propertiesEntry(2, "T#gone", "Table", "Living room", "/gone/model.obj", 100, 100, 75);
+  std::string p =
+      kbtest::propertiesEntry(1, "T#table", "Table", "Living room", "/t/model.obj", 100, 100, 75);
+  p +=
+      kbtest::propertiesEntry(2, "T#gone", "Table", "Living room", "/gone/model.obj", 100, 100, 75);
   kbtest::writeZip(catalog, {{"PluginFurnitureCatalog.properties", p},
                              {"t/model.obj", kbtest::tableObj()},
                              {"t/model.mtl", "newmtl oak\nKd 0.5 0.3 0.1\n"}});
   const std::string kb = (dir_->path() / "models.kb").string();
-  kbtest::ToolRun r = stdoutOf(bin("kbuild") + " models " + catalog + " --kb " + kb + " --no-procedural --quiet --json");
+  kbtest::ToolRun r = stdoutOf(bin("kbuild") + " models " + catalog + " --kb " + kb +
+                               " --no-procedural --quiet --json");
   ASSERT_EQ(r.status, 0) << r.output;
   json j = json::parse(r.output);
   EXPECT_EQ(j["imported"], 1) << r.output;
@@ -142,15 +155,17 @@ TEST_F(KbuildCli, ModelsJsonGivesTheCountsAndTheSkippedModel) {
   EXPECT_EQ(j["inputs"][0]["entries"], 2);
   bool gone = false;
   for (const json& issue : j["problems"]) {
-    gone = gone || (issue["entry"].get<std::string>().rfind("T#gone", 0) == 0 && issue["skipped"] == true);
+    gone = gone ||
+           (issue["entry"].get<std::string>().rfind("T#gone", 0) == 0 && issue["skipped"] == true);
   }
   EXPECT_TRUE(gone) << j["problems"].dump();
 }
 
 TEST_F(KbuildCli, DashIsRefusedWhereAFileIsMeant) {
-  for (const std::string& args : {std::string("kbuild models -"), std::string("kbuild build --kb -"),
-                                  std::string("kbuild dump -"), std::string("kbuild merge - --kb x.kb"),
-                                  std::string("kb --kb - categories")}) {
+  for (const std::string& args :
+       {std::string("kbuild models -"), std::string("kbuild build --kb -"),
+        std::string("kbuild dump -"), std::string("kbuild merge - --kb x.kb"),
+        std::string("kb --kb - categories")}) {
     kbtest::ToolRun r = run(std::string(SCENESEER_BIN_DIR) + "/" + args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.output;
     EXPECT_NE(r.output.find("'-' (standard input or output) does not work here"), std::string::npos)
@@ -161,7 +176,8 @@ TEST_F(KbuildCli, DashIsRefusedWhereAFileIsMeant) {
 
 TEST_F(KbuildCli, BuildDrawsProgressOnATerminalOnly) {
   const std::string kb = kbCopy("progress.kb");
-  const std::string build = bin("kbuild") + " build " + *corpus_ + " --kb " + kb + " --allow-shrink";
+  const std::string build =
+      bin("kbuild") + " build " + *corpus_ + " --kb " + kb + " --allow-shrink";
   // script(1) gives the command a pseudo-terminal for stdout and stderr.
   kbtest::ToolRun tty = run("script -qec '" + build + "' /dev/null");
   ASSERT_EQ(tty.status, 0) << tty.output;
