@@ -1,6 +1,7 @@
 // `generate edit SCENE.json`: a prompt on a terminal (line_reader.h), plain lines from a pipe,
-// or --script/--command (`--script -`: the script on standard input); each applied command is journaled, then the scene files are
-// rewritten. Meta-commands: undo, redo, show, save AS, help, quit.
+// or --script/--command (`--script -`: the script on standard input); each applied command is
+// journaled, then the scene files are rewritten. Meta-commands: undo, redo, show, save AS, help,
+// quit.
 // Every line is checked as UTF-8 before it is used: a bad byte is reported with its position
 // and the line is not applied.
 #include "edit_command.h"
