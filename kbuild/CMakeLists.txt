@@ -10,7 +10,6 @@ find_package(tinyobjloader REQUIRED)
 # libzip-dev's CMake config needs zipcmp/zipmerge/ziptool binaries (Debian bug); use pkg-config.
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(pugixml REQUIRED)
-find_package(TBB REQUIRED)
 find_package(ZLIB REQUIRED)
 
 # Catalog and mesh input/output.
@@ -80,12 +79,12 @@ target_compile_definitions(kbuild PRIVATE SCENESEER_VERSION="${PROJECT_VERSION}"
 target_link_libraries(kbuild
   PUBLIC kb
   PRIVATE CGAL::CGAL OpenMeshTools OpenMeshCore tinyobjloader::tinyobjloader PkgConfig::LIBZIP
-          pugixml::pugixml ZLIB::ZLIB TBB::tbb SQLite::SQLite3
+          pugixml::pugixml ZLIB::ZLIB
           nlohmann_json::nlohmann_json Threads::Threads sceneseer_warnings)
 
-add_executable(kbuild_tool tool/kbuild_main.cpp)
+add_executable(kbuild_tool tool/kbuild_main.cpp tool/summary_json.cpp)
 set_target_properties(kbuild_tool PROPERTIES OUTPUT_NAME kbuild RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-target_link_libraries(kbuild_tool PRIVATE kbuild kb CLI11::CLI11 sceneseer_warnings)
+target_link_libraries(kbuild_tool PRIVATE kbuild kb sceneseer_tool_cli CLI11::CLI11 nlohmann_json::nlohmann_json sceneseer_warnings)
 
 # kbuild-mpi: the build divided across MPI ranks, when CMake finds MPI (scripts/setup.sh installs
 # Debian's libopenmpi-dev). mpi.h is included by kbuild/mpi/mpi_build.cpp only.
@@ -93,7 +92,7 @@ find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
   add_executable(kbuild_mpi tool/kbuild_mpi_main.cpp mpi/mpi_build.cpp)
   set_target_properties(kbuild_mpi PROPERTIES OUTPUT_NAME kbuild-mpi RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-  target_link_libraries(kbuild_mpi PRIVATE kbuild kb CLI11::CLI11 MPI::MPI_CXX sceneseer_warnings)
+  target_link_libraries(kbuild_mpi PRIVATE kbuild kb sceneseer_tool_cli CLI11::CLI11 MPI::MPI_CXX sceneseer_warnings)
 endif()
 
 # libFuzzer targets of the corpus and catalog readers (scripts/fuzz.sh; clang only).

@@ -7,6 +7,7 @@ include(GoogleTest)
 
 set(SCENESEER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Shared corpora (optional)")
 
+# kb's own code: the KB reader, model search, the taxonomy and its file, WordNet.
 add_executable(kb_tests
   kb/knowledge_base_test.cpp
   kb/model_search_test.cpp
@@ -15,11 +16,14 @@ add_executable(kb_tests
   kb/scene_json_test.cpp
   kb/gltf_test.cpp
   kb/raycast_test.cpp
+  kb/taxonomy_file_test.cpp
+  kb/wordnet_test.cpp
   kb/kb_fixture.cpp
 )
 target_include_directories(kb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kb_tests PRIVATE kb GTest::gtest_main nlohmann_json::nlohmann_json sceneseer_warnings)
-target_compile_definitions(kb_tests PRIVATE SCENESEER_SCHEMA_DIR="${SCENESEER_SCHEMA_DIR}")
+target_compile_definitions(kb_tests PRIVATE SCENESEER_SCHEMA_DIR="${SCENESEER_SCHEMA_DIR}"
+                                           SCENESEER_DATA_DIR="${SCENESEER_DATA_DIR}")
 gtest_discover_tests(kb_tests DISCOVERY_TIMEOUT 60)
 
 set(KBUILD_IO_TESTS
@@ -38,8 +42,6 @@ set(KBUILD_ANALYSIS_TESTS
   kbuild/colour_naming_test.cpp
 )
 set(KBUILD_LEXICON_TESTS
-  kbuild/wordnet_test.cpp
-  kbuild/taxonomy_file_test.cpp
   kbuild/category_mapper_test.cpp
   kbuild/category_shapes_test.cpp
   kbuild/material_words_test.cpp
@@ -57,6 +59,7 @@ set(KBUILD_CORE_TESTS
   kbuild/kb_writer_test.cpp
   kbuild/model_import_test.cpp
   kbuild/tools_test.cpp
+  kbuild/cli_test.cpp
   kbuild/priors_test.cpp
   kbuild/corpus_build_test.cpp
   kbuild/prior_accumulator_test.cpp
@@ -105,3 +108,11 @@ if(SCENESEER_STUDIO_PAGE_BUILT)
                    ${SCENESEER_DEFAULT_KB} ${SCENESEER_STUDIO_NODE_MODULES})
   set_tests_properties(SceneGlb.PassesTheKhronosValidator PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# Install into a temporary prefix, run the installed tools, build a consumer project against
+# it (find_package(SceneSeer), SceneSeer::kb, and pkg-config's sceneseer-kb).
+add_test(NAME Install.ConsumerBuildsAgainstTheInstalledPrefix
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/install_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install-test ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_FLAGS}"
+                 "${CMAKE_EXE_LINKER_FLAGS}" ${PROJECT_VERSION} ${SCENESEER_DEFAULT_KB})
+set_tests_properties(Install.ConsumerBuildsAgainstTheInstalledPrefix PROPERTIES TIMEOUT 300)

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "dash_arguments.h"
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
 #include "kb/priors.h"
@@ -187,11 +188,12 @@ json countJson(const kb::CountPrior& c) {
 int main(int argc, char** argv) {
   CLI::App app{"kb: queries a SceneSeer knowledge base (KB)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", kb::versionText("kb"), "Print the version, the data folder and the default KB");
   std::string kb_path = kb::defaultKbPath();
   bool as_json = false;
   app.add_option("--kb", kb_path, "KB file")->capture_default_str();
   app.add_flag("--json", as_json, "Print JSON for scripts");
-  app.footer("Default KB: " + kb::defaultKbPath() + " (override with --kb or $SCENESEER_KB)");
+  app.footer(kb::defaultKbHelp());
 
   std::string query, id;
   int limit = 10;
@@ -224,6 +226,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "kb: %s\n", s.error().message.c_str());
     return 2;
   }
+  sceneseer_cli::refuseDash(app, {});  // the KB is a file; words are not read from stdin
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

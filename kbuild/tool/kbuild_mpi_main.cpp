@@ -3,11 +3,20 @@
 // every rank exits 0 on success, 1 on a build error, 2 on bad flags.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <string>
 
+#include "dash_arguments.h"
 #include "kb/default_paths.h"
 #include "kbuild/mpi_build.h"
 
 int main(int argc, char** argv) {
+  // --version needs no MPI runtime (and works outside mpirun).
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--version") {
+      std::printf("%s\n", kb::versionText("kbuild-mpi").c_str());
+      return 0;
+    }
+  }
   auto place = kbuild::startMpi(&argc, &argv);
   if (!place) {
     std::fprintf(stderr, "kbuild-mpi: %s\n", place.error().message.c_str());
@@ -17,6 +26,7 @@ int main(int argc, char** argv) {
       "kbuild-mpi: mines scene corpora into a KB across MPI ranks (mpirun -np N kbuild-mpi build "
       "...)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", kb::versionText("kbuild-mpi"), "Print the version, the data folder and the default KB");
   kbuild::CorpusBuildOptions options;
   options.kb_path = kb::defaultKbPath();
   options.threads = 1;  // one rank per core is the MPI way
@@ -34,6 +44,7 @@ int main(int argc, char** argv) {
                    "Relative-position samples kept per key")
       ->capture_default_str();
   build->add_flag("--allow-shrink", options.allow_shrink, "Write the KB even when an input failed");
+  sceneseer_cli::refuseDash(app, {});
   int code = 0;
   try {
     app.parse(argc, argv);

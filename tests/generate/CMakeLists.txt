@@ -35,6 +35,7 @@ add_executable(generate_tests
   english_test.cpp
   layout_test.cpp
   model_choice_test.cpp
+  generate_cli_test.cpp
   ../kb/kb_fixture.cpp
 )
 target_include_directories(generate_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
