@@ -373,10 +373,28 @@ struct Shared {
   std::mutex labels_mutex;
   std::map<std::string, int64_t> unmapped;
   int replicate = 1;
+  // The one accumulator of the run: workers mine a few scenes into a small one of their own
+  // and add it here, so memory holds one set of reservoirs whatever the thread count.
+  PriorAccumulator& priors;
+  std::mutex priors_mutex;
+  kb::Status merged = kb::ok();
 };
 
+// Scenes a worker mines before adding them to the shared accumulator: few enough that its
+// own reservoirs stay small, enough that the lock is rarely taken.
+constexpr size_t kMergeEveryScenes = 64;
+
+void addToShared(PriorAccumulator& batch, Shared& shared) {
+  if (batch.scenes() == 0) return;
+  {
+    std::lock_guard<std::mutex> lock(shared.priors_mutex);
+    if (kb::Status s = shared.priors.merge(batch); !s && shared.merged) shared.merged = s;
+  }
+  batch = PriorAccumulator(batch.options());
+}
+
 // Reads, checks, completes and mines one file.
-FileResult mineFile(const FileJob& job, Shared& shared, PriorAccumulator& priors) {
+FileResult mineFile(const FileJob& job, Shared& shared, PriorAccumulator& batch) {
   FileResult out;
   std::vector<CorpusScene> read =
       readCorpusFile(job.in->read, job.file, job.in->scale, job.in->assets, out.issues);
@@ -399,10 +417,12 @@ FileResult mineFile(const FileJob& job, Shared& shared, PriorAccumulator& priors
   completeScenes(kept, shared.shapes);
   for (int r = 0; r < shared.replicate; ++r) {
     for (size_t s = 0; s < kept.size(); ++s) {
-      priors.addScene(kept[s], {static_cast<uint32_t>(r), job.ordinal, static_cast<uint32_t>(s)});
+      batch.addScene(kept[s], {static_cast<uint32_t>(r), job.ordinal, static_cast<uint32_t>(s)});
       out.objects += static_cast<int64_t>(kept[s].objects.size());
+      if (static_cast<size_t>(batch.scenes()) >= kMergeEveryScenes) addToShared(batch, shared);
     }
   }
+  addToShared(batch, shared);
   return out;
 }
 
@@ -457,27 +477,22 @@ kb::Result<MiningRun> mineCorpora(const CorpusBuildOptions& options, kb::Taxonom
     }
   }
 
-  // Workers take files in turn, each into its own accumulator.
-  Shared shared{taxonomy, shapes, label_mapper, {}, {}, std::max(1, options.replicate)};
+  // Workers take files in turn, adding what they mine to the run's accumulator.
+  Shared shared{taxonomy, shapes,      label_mapper, {}, {}, std::max(1, options.replicate),
+                run.priors, {},          kb::ok()};
   std::vector<FileResult> results(jobs.size());
   const unsigned threads =
       std::min<unsigned>(threadCount(options.threads), std::max<size_t>(1, jobs.size()));
-  std::vector<PriorAccumulator> partial(threads, PriorAccumulator(mining));
   std::atomic<size_t> next{0};
-  auto worker = [&](unsigned t) {
-    for (size_t j = next++; j < jobs.size(); j = next++)
-      results[j] = mineFile(jobs[j], shared, partial[t]);
+  auto worker = [&]() {
+    PriorAccumulator batch(mining);
+    for (size_t j = next++; j < jobs.size(); j = next++) results[j] = mineFile(jobs[j], shared, batch);
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-  worker(0);
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
   for (std::thread& t : pool) t.join();
-  for (unsigned t = 1; t < threads; ++t) {  // one at a time, freeing each
-    if (kb::Status s = partial[0].merge(partial[t]); !s) return s.error();
-    partial[t] = PriorAccumulator(mining);
-  }
-  run.priors = std::move(partial[0]);
-  partial.clear();
+  if (!shared.merged) return shared.merged.error();
 
   // Per-file results in file order.
   for (size_t j = 0; j < jobs.size(); ++j) {

@@ -73,51 +73,72 @@ kb::Status PriorAccumulator::merge(const PriorAccumulator& other) {
 
 namespace {
 
-void finishRelPos(const State& s, MinedPriors& p) {
-  struct Kept {
-    const RelPosRow* row;
-    const PriorAccumulator::Key3* key;
-  };
-  std::vector<Kept> all;
-  for (const auto& [key, r] : s.relpos) {
-    for (const RelPosRow& row : r.rows()) all.push_back({&row, &key});
-  }
-  std::sort(all.begin(), all.end(),
-            [](const Kept& a, const Kept& b) { return a.row->order < b.row->order; });
-  p.relpos.reserve(all.size());
-  for (size_t i = 0; i < s.strings.size(); ++i)
-    p.relpos_names.push_back(s.strings.name(static_cast<int>(i)));
-  for (const Kept& k : all) {
-    p.relpos.push_back({std::get<0>(*k.key), std::get<1>(*k.key), k.row->scene_type,
-                        std::get<2>(*k.key), k.row->x_m, k.row->y_m, k.row->z_m, k.row->theta_rad});
-  }
-  all.clear();
-  all.shrink_to_fit();
-  // Bandwidths per (obj, ref, relation) over all scene types, from the kept samples in
-  // corpus order, with the exact total.
-  std::map<PriorAccumulator::Key3, std::vector<const RelPosSample*>> grouped;
-  for (const RelPosSample& r : p.relpos) grouped[{r.obj, r.ref, r.relation}].push_back(&r);
-  for (const auto& [key, r] : s.relpos) {
-    std::tuple<std::string, std::string, std::string> names{s.strings.name(std::get<0>(key)),
-                                                            s.strings.name(std::get<1>(key)),
-                                                            s.strings.name(std::get<2>(key))};
-    p.bandwidths[names] = relPosBandwidth(grouped[key], r.total());
+// Puts v in the order of `perm` (v[i] becomes the old v[perm[i]]), in place.
+template <typename T>
+void permute(std::vector<T>& v, const std::vector<uint32_t>& perm) {
+  std::vector<bool> done(v.size(), false);
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (done[i]) continue;
+    T first = std::move(v[i]);
+    size_t j = i;
+    for (size_t k = perm[j]; k != i; j = k, k = perm[j]) {
+      v[j] = std::move(v[k]);
+      done[j] = true;
+    }
+    v[j] = std::move(first);
+    done[j] = true;
   }
 }
 
+// The kept samples in corpus order, and a bandwidth per (obj, ref, relation) over all scene
+// types from its samples in corpus order with the exact total. Each reservoir is freed once
+// copied, so the rows are held about once.
+void finishRelPos(State& s, MinedPriors& p) {
+  size_t rows = 0;
+  for (const auto& [key, r] : s.relpos) rows += r.rows().size();
+  p.relpos.reserve(rows);
+  std::vector<SampleOrder> orders;
+  orders.reserve(rows);
+  for (size_t i = 0; i < s.strings.size(); ++i)
+    p.relpos_names.push_back(s.strings.name(static_cast<int>(i)));
+  std::vector<const RelPosSample*> group;
+  for (auto it = s.relpos.begin(); it != s.relpos.end(); it = s.relpos.erase(it)) {
+    const auto& [obj, ref, relation] = it->first;
+    const size_t first = p.relpos.size();
+    for (const RelPosRow& row : it->second.sorted()) {
+      p.relpos.push_back(
+          {obj, ref, row.scene_type, relation, row.x_m, row.y_m, row.z_m, row.theta_rad});
+      orders.push_back(row.order);
+    }
+    group.clear();
+    for (size_t i = first; i < p.relpos.size(); ++i) group.push_back(&p.relpos[i]);
+    p.bandwidths[{s.strings.name(obj), s.strings.name(ref), s.strings.name(relation)}] =
+        relPosBandwidth(group, it->second.total());
+  }
+  std::vector<uint32_t> perm(orders.size());
+  for (size_t i = 0; i < perm.size(); ++i) perm[i] = static_cast<uint32_t>(i);
+  std::sort(perm.begin(), perm.end(), [&orders](uint32_t a, uint32_t b) { return orders[a] < orders[b]; });
+  orders.clear();
+  orders.shrink_to_fit();
+  permute(p.relpos, perm);
+}
+
 // Size rows: per category, or per subtree with a taxonomy; the kept extents in the order the
-// whole-corpus miner pooled them (by observed category name, then corpus order).
+// whole-corpus miner pooled them (by observed category name, then corpus order). One pooled
+// level at a time, so only one pooled reservoir is held beside the categories' own.
 void finishSizes(const State& s, const MiningOptions& options, MinedPriors& p) {
-  std::map<std::string, SampleReservoir<SizeRow>> pooled;
+  std::map<std::string, std::vector<int>> members;  // level -> observed categories under it
   for (const auto& [c, r] : s.sizes) {
     const std::string& category = s.strings.name(c);
     std::vector<std::string> lineage = options.taxonomy && options.taxonomy->contains(category)
                                            ? options.taxonomy->lineage(category)
                                            : std::vector<std::string>{category};
-    for (const std::string& level : lineage) pooled[level].merge(r, options.stats_cap);
+    for (const std::string& level : lineage) members[level].push_back(c);
   }
-  for (const auto& [level, r] : pooled) {
-    std::vector<SizeRow> rows = r.rows();
+  for (const auto& [level, categories] : members) {
+    SampleReservoir<SizeRow> pooled;
+    for (int c : categories) pooled.merge(s.sizes.at(c), options.stats_cap);
+    std::vector<SizeRow> rows = pooled.rows();
     std::sort(rows.begin(), rows.end(), [&s](const SizeRow& a, const SizeRow& b) {
       const std::string &na = s.strings.name(a.category), &nb = s.strings.name(b.category);
       return na != nb ? na < nb : a.order < b.order;
@@ -126,7 +147,7 @@ void finishSizes(const State& s, const MiningOptions& options, MinedPriors& p) {
     extents.reserve(rows.size());
     for (const SizeRow& row : rows) extents.push_back({row.x_m, row.y_m, row.z_m});
     SizeStats stats = sizeStats(extents);
-    stats.n = static_cast<int>(r.total());
+    stats.n = static_cast<int>(pooled.total());
     p.sizes[level] = stats;
   }
 }
@@ -140,8 +161,13 @@ std::vector<double> column(const SampleReservoir<ValueRow>& r, int k) {
 }  // namespace
 
 MinedPriors PriorAccumulator::finish() const {
+  PriorAccumulator copy(*this);
+  return copy.takeFinished();
+}
+
+MinedPriors PriorAccumulator::takeFinished() {
   MinedPriors p;
-  const State& s = s_;
+  State& s = s_;
   auto name = [&s](int id) { return s.strings.name(id); };
   for (const auto& [t, n] : s.scene_types) p.scene_types[name(t)] = static_cast<int>(n);
   for (const auto& [k, v] : s.occurrence) {
@@ -188,6 +214,7 @@ MinedPriors PriorAccumulator::finish() const {
     p.relation_gaps[name(relation)] = {static_cast<int>(r.total()), percentile(list, 0.1),
                                        percentile(list, 0.5), percentile(list, 0.9)};
   }
+  s_ = State();
   return p;
 }
 

@@ -70,6 +70,9 @@ class PriorAccumulator {
   kb::Status merge(const PriorAccumulator& other);
   /// The tables to write. With options.taxonomy, size rows cover each category's subtree.
   MinedPriors finish() const;
+  /// finish(), freeing the samples as they are copied out (the accumulator is left empty
+  /// but for its options): the tables of a large build are held about once.
+  MinedPriors takeFinished();
 
   /// The taxonomy finish() pools sizes over (null: per category); it must outlive the calls.
   void setTaxonomy(const kb::Taxonomy* taxonomy) { options_.taxonomy = taxonomy; }
