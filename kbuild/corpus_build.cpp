@@ -2,7 +2,6 @@
 // the accumulated state into tables and write them with the model library carried over.
 #include "kbuild/corpus_build.h"
 
-#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -29,14 +28,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// Gives the pages of freed reservoirs back to the system before the tables are written
-// (glibc keeps freed heap pages otherwise, and the peak would count them twice).
-void releaseFreedMemory() {
-#ifdef __GLIBC__
-  malloc_trim(0);
-#endif
-}
 
 // The rule that nothing is lost: a failed input, or fewer scenes than the priors being
 // replaced were mined from, stops the build unless allow_shrink.
@@ -107,12 +98,12 @@ kb::Result<CorpusBuildSummary> writeMinedRun(MiningRun run, const CorpusBuildOpt
   run.priors.setTaxonomy(&taxonomy);
   const MiningOptions mining = run.priors.options();
   summary.scenes = static_cast<int>(run.priors.scenes());
-  MinedPriors priors = run.priors.takeFinished();  // frees the reservoirs as it goes
-  releaseFreedMemory();
+  // The samples are streamed from the reservoirs into the KB, not copied.
+  MinedPriors priors = run.priors.finish(RelPosOutput::Streamed);
   summary.mine_seconds += secondsSince(finish_start);
   summary.objects = static_cast<int>(run.objects);
   summary.support_relations = priors.support_relations;
-  summary.relpos_samples = static_cast<int>(priors.relpos.size());
+  summary.relpos_samples = static_cast<int>(priors.relpos_count);
   for (auto& [name, rc] : run.counts) summary.readers.push_back(rc);
 
   // Phase: write, carrying the model library over.

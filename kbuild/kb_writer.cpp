@@ -265,14 +265,20 @@ kb::Status writePriors(kb::Database& db, const MinedPriors& p, const std::vector
   {
     auto st = prepare("INSERT INTO relpos_samples(obj, ref, scene_type, relation, x_m, y_m, z_m, theta_rad) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
     if (!st) return st.error();
-    for (const RelPosSample& r : p.relpos) {
+    auto insert = [&st, &p](const RelPosSample& r) {
       const std::vector<std::string>& name = p.relpos_names;
       st->bind(1, name[r.obj])
           .bind(2, name[r.ref])
           .bind(3, name[r.scene_type])
           .bind(4, name[r.relation]);
       st->bind(5, r.x_m).bind(6, r.y_m).bind(7, r.z_m).bind(8, r.theta_rad);
-      if (kb::Status s = st->run(); !s) return s;
+      return st->run();
+    };
+    if (p.relpos_stream) {
+      if (kb::Status s = p.relpos_stream(insert); !s) return s;
+    }
+    for (const RelPosSample& r : p.relpos) {
+      if (kb::Status s = insert(r); !s) return s;
     }
   }
   {

@@ -2,6 +2,8 @@
 // re-chosen) and turning one into the string-keyed tables the KB writer stores. Both are
 // exact: merge(a, b) then finish() gives what one pass over a's and b's scenes gives.
 #include <algorithm>
+#include <functional>
+#include <queue>
 
 #include "kbuild/prior_accumulator.h"
 
@@ -73,54 +75,39 @@ kb::Status PriorAccumulator::merge(const PriorAccumulator& other) {
 
 namespace {
 
-// Puts v in the order of `perm` (v[i] becomes the old v[perm[i]]), in place.
-template <typename T>
-void permute(std::vector<T>& v, const std::vector<uint32_t>& perm) {
-  std::vector<bool> done(v.size(), false);
-  for (size_t i = 0; i < v.size(); ++i) {
-    if (done[i]) continue;
-    T first = std::move(v[i]);
-    size_t j = i;
-    for (size_t k = perm[j]; k != i; j = k, k = perm[j]) {
-      v[j] = std::move(v[k]);
-      done[j] = true;
-    }
-    v[j] = std::move(first);
-    done[j] = true;
-  }
+RelPosSample sampleOf(const PriorAccumulator::Key3& key, const RelPosRow& row) {
+  return {std::get<0>(key), std::get<1>(key), row.scene_type, std::get<2>(key),
+          row.x_m,          row.y_m,          row.z_m,        row.theta_rad};
 }
 
-// The kept samples in corpus order, and a bandwidth per (obj, ref, relation) over all scene
-// types from its samples in corpus order with the exact total. Each reservoir is freed once
-// copied, so the rows are held about once.
-void finishRelPos(State& s, MinedPriors& p) {
-  size_t rows = 0;
-  for (const auto& [key, r] : s.relpos) rows += r.rows().size();
-  p.relpos.reserve(rows);
-  std::vector<SampleOrder> orders;
-  orders.reserve(rows);
+// Bandwidths per (obj, ref, relation) over all scene types, from the kept samples in corpus
+// order with the exact total; the samples themselves copied only when asked.
+void finishRelPos(PriorAccumulator& acc, RelPosOutput output, MinedPriors& p) {
+  const State& s = acc.state();
   for (size_t i = 0; i < s.strings.size(); ++i)
     p.relpos_names.push_back(s.strings.name(static_cast<int>(i)));
+  std::vector<RelPosSample> samples;
   std::vector<const RelPosSample*> group;
-  for (auto it = s.relpos.begin(); it != s.relpos.end(); it = s.relpos.erase(it)) {
-    const auto& [obj, ref, relation] = it->first;
-    const size_t first = p.relpos.size();
-    for (const RelPosRow& row : it->second.sorted()) {
-      p.relpos.push_back(
-          {obj, ref, row.scene_type, relation, row.x_m, row.y_m, row.z_m, row.theta_rad});
-      orders.push_back(row.order);
-    }
+  for (const auto& [key, r] : s.relpos) {
+    samples.clear();
     group.clear();
-    for (size_t i = first; i < p.relpos.size(); ++i) group.push_back(&p.relpos[i]);
-    p.bandwidths[{s.strings.name(obj), s.strings.name(ref), s.strings.name(relation)}] =
-        relPosBandwidth(group, it->second.total());
+    for (const RelPosRow& row : r.rows()) samples.push_back(sampleOf(key, row));  // sorted
+    for (const RelPosSample& sample : samples) group.push_back(&sample);
+    p.bandwidths[{s.strings.name(std::get<0>(key)), s.strings.name(std::get<1>(key)),
+                  s.strings.name(std::get<2>(key))}] = relPosBandwidth(group, r.total());
+    p.relpos_count += static_cast<int64_t>(samples.size());
   }
-  std::vector<uint32_t> perm(orders.size());
-  for (size_t i = 0; i < perm.size(); ++i) perm[i] = static_cast<uint32_t>(i);
-  std::sort(perm.begin(), perm.end(), [&orders](uint32_t a, uint32_t b) { return orders[a] < orders[b]; });
-  orders.clear();
-  orders.shrink_to_fit();
-  permute(p.relpos, perm);
+  if (output == RelPosOutput::Streamed) {
+    p.relpos_stream = [&acc](const std::function<kb::Status(const RelPosSample&)>& f) {
+      return acc.forEachRelPos(f);
+    };
+    return;
+  }
+  p.relpos.reserve(static_cast<size_t>(p.relpos_count));
+  (void)acc.forEachRelPos([&p](const RelPosSample& sample) {
+    p.relpos.push_back(sample);
+    return kb::ok();
+  });
 }
 
 // Size rows: per category, or per subtree with a taxonomy; the kept extents in the order the
@@ -160,14 +147,38 @@ std::vector<double> column(const SampleReservoir<ValueRow>& r, int k) {
 
 }  // namespace
 
-MinedPriors PriorAccumulator::finish() const {
-  PriorAccumulator copy(*this);
-  return copy.takeFinished();
+kb::Status PriorAccumulator::forEachRelPos(
+    const std::function<kb::Status(const RelPosSample&)>& f) const {
+  // A k-way merge of the reservoirs, each sorted by finish(): (next order, reservoir, row).
+  struct Next {
+    SampleOrder order;
+    size_t reservoir = 0, row = 0;
+    bool operator>(const Next& o) const { return o.order < order; }
+  };
+  std::vector<std::pair<const Key3*, const std::vector<RelPosRow>*>> reservoirs;
+  std::priority_queue<Next, std::vector<Next>, std::greater<Next>> heads;
+  for (const auto& [key, r] : s_.relpos) {
+    if (r.rows().empty()) continue;
+    heads.push({r.rows().front().order, reservoirs.size(), 0});
+    reservoirs.push_back({&key, &r.rows()});
+  }
+  while (!heads.empty()) {
+    Next next = heads.top();
+    heads.pop();
+    const auto& [key, rows] = reservoirs[next.reservoir];
+    if (kb::Status s = f(sampleOf(*key, (*rows)[next.row])); !s) return s;
+    if (++next.row < rows->size()) {
+      next.order = (*rows)[next.row].order;
+      heads.push(next);
+    }
+  }
+  return kb::ok();
 }
 
-MinedPriors PriorAccumulator::takeFinished() {
+MinedPriors PriorAccumulator::finish(RelPosOutput output) {
+  for (auto& [key, r] : s_.relpos) r.sortRows();
   MinedPriors p;
-  State& s = s_;
+  const State& s = s_;
   auto name = [&s](int id) { return s.strings.name(id); };
   for (const auto& [t, n] : s.scene_types) p.scene_types[name(t)] = static_cast<int>(n);
   for (const auto& [k, v] : s.occurrence) {
@@ -197,7 +208,7 @@ MinedPriors PriorAccumulator::takeFinished() {
   for (const auto& [k, n] : s.cooccurrence)
     p.cooccurrence[{name(k.first), name(k.second)}] = static_cast<int>(n);
   p.support_relations = static_cast<int>(s.support_relations);
-  finishRelPos(s, p);
+  finishRelPos(*this, output, p);
   finishSizes(s, options_, p);
   for (const auto& [t, r] : s.rooms) {
     RoomStats& room = p.rooms[name(t)];
@@ -214,7 +225,6 @@ MinedPriors PriorAccumulator::takeFinished() {
     p.relation_gaps[name(relation)] = {static_cast<int>(r.total()), percentile(list, 0.1),
                                        percentile(list, 0.5), percentile(list, 0.9)};
   }
-  s_ = State();
   return p;
 }
 

@@ -96,7 +96,7 @@ MinedPriors minePriors(const std::vector<CorpusScene>& scenes, const MiningOptio
   for (size_t i = 0; i < scenes.size(); ++i) {
     accumulator.addScene(scenes[i], {0, 0, static_cast<uint32_t>(i)});
   }
-  return accumulator.takeFinished();
+  return accumulator.finish();
 }
 
 }  // namespace kbuild

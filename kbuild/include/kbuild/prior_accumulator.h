@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <tuple>
@@ -58,6 +59,9 @@ struct SceneOrdinal {
   uint32_t replica = 0, file = 0, scene = 0;
 };
 
+/// Whether finish() copies the relative-position samples or leaves them to be streamed.
+enum class RelPosOutput { Copied, Streamed };
+
 class PriorAccumulator {
  public:
   /// Reservoir caps and seed are fixed for the accumulator's life; accumulators merge only
@@ -69,7 +73,13 @@ class PriorAccumulator {
   /// Adds everything `other` holds. Errors: different caps, seed or sibling gap.
   kb::Status merge(const PriorAccumulator& other);
   /// The tables to write. With options.taxonomy, size rows cover each category's subtree.
-  MinedPriors finish() const;
+  /// Sorts the kept samples in corpus order in place (what is kept does not change). With
+  /// RelPosOutput::Streamed the samples are not copied into MinedPriors::relpos but streamed
+  /// from this accumulator by MinedPriors::relpos_stream, valid while it lives unchanged.
+  MinedPriors finish(RelPosOutput output = RelPosOutput::Copied);
+  /// Calls f on every kept relative-position sample in corpus order (after finish()), until
+  /// f fails.
+  kb::Status forEachRelPos(const std::function<kb::Status(const RelPosSample&)>& f) const;
   /// finish(), freeing the samples as they are copied out (the accumulator is left empty
   /// but for its options): the tables of a large build are held about once.
   MinedPriors takeFinished();

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <tuple>
@@ -57,6 +58,10 @@ struct MinedPriors {
   std::map<std::tuple<std::string, std::string, int>, int> child_counts;
   std::vector<RelPosSample> relpos;
   std::vector<std::string> relpos_names;  ///< the names RelPosSample's indices refer to
+  /// When set, the samples are not in `relpos`: it calls its argument on each in corpus order
+  /// (a large build streams them from its reservoirs rather than hold them twice).
+  std::function<kb::Status(const std::function<kb::Status(const RelPosSample&)>&)> relpos_stream;
+  int64_t relpos_count = 0;  ///< samples kept, in `relpos` or streamed
   /// (obj, ref, relation) -> (n, bandwidth_m, bandwidth_rad)
   std::map<std::tuple<std::string, std::string, std::string>, std::tuple<int, double, double>> bandwidths;
   std::map<std::string, SizeStats> sizes;  ///< from corpus objects

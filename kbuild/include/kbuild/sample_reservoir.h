@@ -72,6 +72,11 @@ class SampleReservoir {
     return out;
   }
   const std::vector<Row>& rows() const { return rows_; }
+  /// Puts the kept rows in corpus order (rows() then lists them so); later offers still work.
+  void sortRows() {
+    std::sort(rows_.begin(), rows_.end(), [](const Row& a, const Row& b) { return a.order < b.order; });
+    heap_ = false;
+  }
 
  private:
   static bool before(const Row& a, const Row& b) {
