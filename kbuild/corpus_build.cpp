@@ -14,6 +14,7 @@
 
 #include "kb/default_paths.h"
 #include "kb/knowledge_base.h"
+#include "kb/sqlite_db.h"
 #include "kbuild/corpus_mining.h"
 #include "kbuild/kb_lock.h"
 #include "kbuild/kb_writer.h"
@@ -69,16 +70,16 @@ kb::Result<kb::Taxonomy> openTarget(const CorpusBuildOptions& options,
 
 }  // namespace
 
+std::vector<std::string> inputsOf(const CorpusBuildOptions& options) {
+  if (!options.inputs.empty()) return options.inputs;
+  return {(fs::path(options.data_dir.empty() ? kb::dataDir() : options.data_dir) / "scenes")
+              .string()};
+}
+
 kb::Result<CorpusBuildSummary> writeMinedRun(MiningRun run, const CorpusBuildOptions& options,
                                              const kb::Taxonomy& base_taxonomy,
                                              CorpusBuildSummary summary) {
-  failEmptyInputs(
-      run, options.inputs.empty()
-               ? std::vector<std::string>{(fs::path(options.data_dir.empty() ? kb::dataDir()
-                                                                             : options.data_dir) /
-                                           "scenes")
-                                              .string()}
-               : options.inputs);
+  failEmptyInputs(run, inputsOf(options));
   summary.issues = run.issues;
   summary.failed_inputs = run.failed_inputs;
   for (const auto& [label, n] : run.unmapped_labels)
@@ -126,6 +127,11 @@ kb::Result<CorpusBuildSummary> writeMinedRun(MiningRun run, const CorpusBuildOpt
                    {"corpus_relpos_cap", std::to_string(mining.relpos_cap)},
                    {"corpus_stats_cap", std::to_string(mining.stats_cap)},
                    {"corpus_sample_seed", std::to_string(mining.seed)}};
+  // The merge state, so that `--add` can extend these priors exactly.
+  const PartialHeader state{1, 1, inputsOf(options), std::max(1, options.replicate), mining};
+  contents.corpus_state = [&state, &run](const std::function<kb::Status(const std::string&)>& line) {
+    return encodePartialLines(state, run, line);
+  };
   if (kb::Status s = writeKb(options.kb_path, contents); !s) return s.error();
   summary.write_seconds = secondsSince(write_start);
   return summary;
@@ -199,6 +205,7 @@ kb::Result<CorpusBuildSummary> mergeDecodedPartials(std::vector<PartialRun> part
   }
   options.inputs = first.inputs;
   options.mining = first.mining;
+  options.replicate = first.replicate;
   if (options.kb_path.empty()) return kb::fail("no KB path given (--kb)");
   auto lock = KbLock::acquire(options.kb_path);
   if (!lock) return lock.error();
@@ -228,6 +235,84 @@ kb::Result<CorpusBuildSummary> mergePartials(const std::vector<std::string>& par
     parts.push_back(std::move(part).value());
   }
   return mergeDecodedPartials(std::move(parts), options);
+}
+
+}  // namespace kbuild
+
+namespace kbuild {
+
+namespace {
+
+// The merge state the KB keeps (the corpus_state table), decoded.
+kb::Result<PartialRun> readMergeState(const std::string& kb_path) {
+  auto db = kb::Database::open(kb_path, kb::Database::Mode::ReadOnly);
+  if (!db) return db.error();
+  auto st = (*db)->prepare("SELECT text FROM corpus_state ORDER BY line");
+  if (!st) return st.error();
+  kb::Status failed = kb::ok();
+  bool any = false;
+  auto next = [&](std::string& line) {
+    auto row = st->step();
+    if (!row) failed = kb::Status(row.error());
+    if (!row || !row.value()) return false;
+    line = st->text(0);
+    any = true;
+    return true;
+  };
+  auto state = decodePartialLines(next, kb_path + " (its merge state, table corpus_state)");
+  if (!failed) return failed.error();
+  if (!any) {
+    return kb::fail(kb_path +
+                    ": holds no merge state to add to (its priors were built before KBs kept "
+                    "it, or it has none); build it again with `kbuild build` over all its "
+                    "corpora, then --add works");
+  }
+  return state;
+}
+
+}  // namespace
+
+kb::Result<CorpusBuildSummary> addCorpora(const std::vector<std::string>& corpora,
+                                          const CorpusBuildOptions& options) {
+  if (corpora.empty()) return kb::fail("no corpus to add (--add CORPUS)");
+  if (options.kb_path.empty()) return kb::fail("no KB path given (--kb)");
+  auto lock = KbLock::acquire(options.kb_path);
+  if (!lock) return lock.error();
+  CorpusBuildSummary summary;
+  auto taxonomy = openTarget(options, summary);
+  if (!taxonomy) return taxonomy.error();
+  auto state = readMergeState(options.kb_path);
+  if (!state) return state.error();
+  PartialRun& earlier = state.value();
+  for (const std::string& corpus : corpora) {
+    for (const std::string& input : earlier.header.inputs) {
+      if (fs::path(corpus).lexically_normal() == fs::path(input).lexically_normal())
+        return kb::fail(corpus + ": already one of the corpora of " + options.kb_path +
+                        " (--add takes new corpora only)");
+    }
+  }
+  // Mine the new corpora as a full build would, after the earlier inputs' files.
+  CorpusBuildOptions added = options;
+  added.inputs = corpora;
+  added.replicate = earlier.header.replicate;
+  added.mining = earlier.header.mining;
+  added.shard_index = added.shard_count = 1;
+  added.first_file_ordinal = 0;
+  for (uint32_t ordinal : earlier.run.file_ordinals)
+    added.first_file_ordinal = std::max(added.first_file_ordinal, ordinal + 1);
+  const auto read_start = Clock::now();
+  auto run = mineCorpora(added, taxonomy.value());
+  if (!run) return run.error();
+  summary.read_seconds = secondsSince(read_start);
+  // Both runs over the whole input list: the earlier inputs, then the new ones.
+  const size_t before = earlier.run.input_scenes.size();
+  earlier.run.input_scenes.resize(before + corpora.size(), -1);
+  run->input_scenes.insert(run->input_scenes.begin(), before, -1);
+  if (kb::Status s = mergeRuns(earlier.run, run.value()); !s) return s.error();
+  CorpusBuildOptions whole = added;
+  whole.inputs = earlier.header.inputs;
+  whole.inputs.insert(whole.inputs.end(), corpora.begin(), corpora.end());
+  return writeMinedRun(std::move(earlier.run), whole, taxonomy.value(), std::move(summary));
 }
 
 }  // namespace kbuild

@@ -465,7 +465,7 @@ kb::Result<MiningRun> mineCorpora(const CorpusBuildOptions& options, kb::Taxonom
 
   // The files of this shard, numbered over the whole build.
   std::vector<FileJob> jobs;
-  uint32_t ordinal = 0;
+  uint32_t ordinal = options.first_file_ordinal;
   for (size_t i = 0; i < inputs.size(); ++i) {
     if (!opened[i]) continue;
     for (const fs::path& file : opened[i]->read.files) {

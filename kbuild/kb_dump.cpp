@@ -30,7 +30,7 @@ kb::Result<std::string> canonicalDump(const std::string& kb_path) {
   {
     auto st = (*db)->prepare(
         "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%' "
-        "AND name NOT LIKE 'model_search%' ORDER BY name");
+        "AND name NOT LIKE 'model_search%' AND name != 'corpus_state' ORDER BY name");
     if (!st) return st.error();
     for (auto row = st->step();; row = st->step()) {
       if (!row) return row.error();

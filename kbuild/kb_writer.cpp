@@ -368,6 +368,14 @@ kb::Status carryTables(kb::Database& db, const std::string& from, bool models) {
       has_rooms = row.value();
     }
     if (has_rooms) sql += "INSERT INTO room_stats SELECT * FROM old.room_stats;";
+    // So did the merge state.
+    {
+      auto st = db.prepare("SELECT 1 FROM old.sqlite_master WHERE type = 'table' AND name = 'corpus_state'");
+      if (!st) return st.error();
+      auto row = st->step();
+      if (!row) return row.error();
+      if (row.value()) sql += "INSERT INTO corpus_state SELECT * FROM old.corpus_state;";
+    }
   }
   return db.exec(sql);
 }
@@ -390,6 +398,16 @@ kb::Status writeAll(const std::string& path, const KbContents& contents) {
     if (kb::Status s = writePriors(d, *contents.priors, contents.corpus_inputs); !s) return s;
   } else if (!contents.carry_models && !contents.carry_from.empty()) {
     if (kb::Status s = carryTables(d, contents.carry_from, /*models=*/false); !s) return s;
+  }
+  if (contents.corpus_state) {
+    auto st = d.prepare("INSERT INTO corpus_state(text) VALUES (?)");
+    if (!st) return st.error();
+    if (kb::Status s = contents.corpus_state([&st](const std::string& line) {
+          st->bind(1, line);
+          return st->run();
+        });
+        !s)
+      return s;
   }
   auto checked = applyModelChecks(d, *contents.taxonomy);
   if (!checked) return checked.error();

@@ -4,6 +4,7 @@
 #include "kbuild/partial_file.h"
 
 #include <nlohmann/json.hpp>
+#include <functional>
 #include <sstream>
 
 namespace kbuild {
@@ -14,6 +15,18 @@ using nlohmann::json;
 constexpr const char* kFormat = "sceneseer-kbuild-partial";
 constexpr int kVersion = 1;
 
+// Writes each line as it is made, so a large state is never held as text all at once.
+struct Emitter {
+  const std::function<kb::Status(const std::string&)>& sink;
+  size_t lines = 0;
+  kb::Status status = kb::ok();
+  void operator()(const json& line) {
+    if (!status) return;
+    status = sink(line.dump(-1, ' ', false, json::error_handler_t::replace));
+    ++lines;
+  }
+};
+
 json orderJson(const SampleOrder& o) { return json::array({o.replica, o.file, o.scene, o.item}); }
 
 SampleOrder orderOf(const json& row) {
@@ -21,42 +34,42 @@ SampleOrder orderOf(const json& row) {
           row.at(3).get<uint32_t>()};
 }
 
-void encodeTables(const PriorAccumulator::State& s, std::vector<json>& lines) {
+void encodeTables(const PriorAccumulator::State& s, Emitter& emit) {
   json strings = json::array();
   for (size_t i = 0; i < s.strings.size(); ++i)
     strings.push_back(s.strings.name(static_cast<int>(i)));
-  lines.push_back({{"t", "strings"}, {"v", strings}});
-  lines.push_back(
+  emit({{"t", "strings"}, {"v", strings}});
+  emit(
       {{"t", "totals"}, {"scenes", s.scenes}, {"support_relations", s.support_relations}});
   json rows = json::array();
   for (const auto& [k, n] : s.scene_types) rows.push_back({k, n});
-  lines.push_back({{"t", "scene_types"}, {"v", rows}});
+  emit({{"t", "scene_types"}, {"v", rows}});
   rows = json::array();
   for (const auto& [k, v] : s.occurrence) rows.push_back({k.first, k.second, v.first, v.second});
-  lines.push_back({{"t", "occurrence"}, {"v", rows}});
+  emit({{"t", "occurrence"}, {"v", rows}});
   rows = json::array();
   for (const auto& [k, n] : s.object_counts)
     rows.push_back({std::get<0>(k), std::get<1>(k), std::get<2>(k), n});
-  lines.push_back({{"t", "object_counts"}, {"v", rows}});
+  emit({{"t", "object_counts"}, {"v", rows}});
   rows = json::array();
   for (const auto& [k, n] : s.support) {
     rows.push_back(
         {std::get<0>(k), std::get<1>(k), std::get<2>(k), std::get<3>(k), std::get<4>(k), n});
   }
-  lines.push_back({{"t", "support"}, {"v", rows}});
+  emit({{"t", "support"}, {"v", rows}});
   rows = json::array();
   for (const auto& [k, n] : s.child_counts)
     rows.push_back({std::get<0>(k), std::get<1>(k), std::get<2>(k), n});
-  lines.push_back({{"t", "child_counts"}, {"v", rows}});
+  emit({{"t", "child_counts"}, {"v", rows}});
   rows = json::array();
   for (const auto& [k, n] : s.instances) rows.push_back({k, n});
-  lines.push_back({{"t", "instances"}, {"v", rows}});
+  emit({{"t", "instances"}, {"v", rows}});
   rows = json::array();
   for (const auto& [k, n] : s.cooccurrence) rows.push_back({k.first, k.second, n});
-  lines.push_back({{"t", "cooccurrence"}, {"v", rows}});
+  emit({{"t", "cooccurrence"}, {"v", rows}});
 }
 
-void encodeReservoirs(const PriorAccumulator::State& s, std::vector<json>& lines) {
+void encodeReservoirs(const PriorAccumulator::State& s, Emitter& emit) {
   for (const auto& [k, r] : s.relpos) {
     json rows = json::array();
     for (const RelPosRow& row : r.sorted()) {
@@ -66,7 +79,7 @@ void encodeReservoirs(const PriorAccumulator::State& s, std::vector<json>& lines
         o.push_back(v);
       rows.push_back(o);
     }
-    lines.push_back({{"t", "relpos"},
+    emit({{"t", "relpos"},
                      {"key", {std::get<0>(k), std::get<1>(k), std::get<2>(k)}},
                      {"total", r.total()},
                      {"v", rows}});
@@ -79,7 +92,7 @@ void encodeReservoirs(const PriorAccumulator::State& s, std::vector<json>& lines
         o.push_back(v);
       rows.push_back(o);
     }
-    lines.push_back({{"t", "sizes"}, {"key", k}, {"total", r.total()}, {"v", rows}});
+    emit({{"t", "sizes"}, {"key", k}, {"total", r.total()}, {"v", rows}});
   }
   for (const char* kind : {"gaps", "rooms"}) {
     const auto& map = std::string(kind) == "gaps" ? s.gaps : s.rooms;
@@ -90,12 +103,12 @@ void encodeReservoirs(const PriorAccumulator::State& s, std::vector<json>& lines
         for (double v : row.v) o.push_back(v);
         rows.push_back(o);
       }
-      lines.push_back({{"t", kind}, {"key", k}, {"total", r.total()}, {"v", rows}});
+      emit({{"t", kind}, {"key", k}, {"total", r.total()}, {"v", rows}});
     }
   }
 }
 
-void encodeRun(const MiningRun& run, std::vector<json>& lines) {
+void encodeRun(const MiningRun& run, Emitter& emit) {
   json files = json::array();
   for (size_t i = 0; i < run.provenance.size(); ++i) {
     const CorpusInputRecord& r = run.provenance[i];
@@ -113,7 +126,7 @@ void encodeRun(const MiningRun& run, std::vector<json>& lines) {
   json categories = json::array();
   for (const kb::CategoryInfo& c : run.added_categories)
     categories.push_back({c.name, c.parent, c.synonyms, c.wordnet, c.origin});
-  lines.push_back({{"t", "run"},
+  emit({{"t", "run"},
                    {"files", files},
                    {"readers", readers},
                    {"issues", issues},
@@ -128,24 +141,31 @@ void encodeRun(const MiningRun& run, std::vector<json>& lines) {
 
 }  // namespace
 
+kb::Status encodePartialLines(const PartialHeader& h, const MiningRun& run,
+                              const std::function<kb::Status(const std::string&)>& line) {
+  Emitter emit{line};
+  emit({{"format", kFormat},
+        {"version", kVersion},
+        {"shard", {h.shard_index, h.shard_count}},
+        {"inputs", h.inputs},
+        {"replicate", h.replicate},
+        {"relpos_cap", h.mining.relpos_cap},
+        {"stats_cap", h.mining.stats_cap},
+        {"seed", h.mining.seed},
+        {"max_sibling_gap_m", h.mining.max_sibling_gap_m}});
+  encodeTables(run.priors.state(), emit);
+  encodeReservoirs(run.priors.state(), emit);
+  encodeRun(run, emit);
+  if (!emit.status) return emit.status;
+  return line(json{{"t", "end"}, {"lines", emit.lines}}.dump());
+}
+
 std::string encodePartial(const PartialHeader& h, const MiningRun& run) {
-  std::vector<json> lines;
-  lines.push_back({{"format", kFormat},
-                   {"version", kVersion},
-                   {"shard", {h.shard_index, h.shard_count}},
-                   {"inputs", h.inputs},
-                   {"replicate", h.replicate},
-                   {"relpos_cap", h.mining.relpos_cap},
-                   {"stats_cap", h.mining.stats_cap},
-                   {"seed", h.mining.seed},
-                   {"max_sibling_gap_m", h.mining.max_sibling_gap_m}});
-  encodeTables(run.priors.state(), lines);
-  encodeReservoirs(run.priors.state(), lines);
-  encodeRun(run, lines);
   std::string out;
-  for (const json& line : lines)
-    out += line.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
-  out += json{{"t", "end"}, {"lines", lines.size()}}.dump() + "\n";
+  (void)encodePartialLines(h, run, [&out](const std::string& line) {
+    out += line + "\n";
+    return kb::ok();
+  });
   return out;
 }
 
@@ -274,10 +294,16 @@ void decodeLine(const json& j, PartialRun& out, bool& ended, size_t line_count) 
 }  // namespace
 
 kb::Result<PartialRun> decodePartial(const std::string& text, const std::string& name) {
-  const std::string redo = "; rebuild it with `kbuild build --shard K/N --partial FILE`";
   std::istringstream in(text);
+  return decodePartialLines([&in](std::string& line) { return bool(std::getline(in, line)); },
+                            name);
+}
+
+kb::Result<PartialRun> decodePartialLines(const std::function<bool(std::string&)>& next,
+                                          const std::string& name) {
+  const std::string redo = "; rebuild it with `kbuild build --shard K/N --partial FILE`";
   std::string line;
-  if (!std::getline(in, line))
+  if (!next(line))
     return kb::fail(name + ":1: empty file, not a kbuild partial" + redo);
   json header = json::parse(line, nullptr, false);
   if (header.is_discarded() || !header.is_object() || header.value("format", "") != kFormat) {
@@ -307,7 +333,7 @@ kb::Result<PartialRun> decodePartial(const std::string& text, const std::string&
   out.run.priors = PriorAccumulator(out.header.mining);
   bool ended = false;
   size_t count = 1;
-  for (int number = 2; std::getline(in, line); ++number) {
+  for (int number = 2; next(line); ++number) {
     if (ended)
       return kb::fail(name + ":" + std::to_string(number) + ": text after the end line" + redo);
     json j = json::parse(line, nullptr, false);

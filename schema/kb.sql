@@ -133,6 +133,14 @@ CREATE TABLE corpus_inputs (
   skipped           INTEGER NOT NULL
 );
 
+-- The merge state of the priors (`kbuild build --add`): the lines of the build's partial
+-- (docs/tools.md), in order. Not priors: the runtime never reads it and `kbuild dump` leaves
+-- it out.
+CREATE TABLE corpus_state (
+  line INTEGER PRIMARY KEY,
+  text TEXT NOT NULL
+);
+
 -- Scene types and how many scenes of each the corpora hold ('unknown' included).
 CREATE TABLE scene_types (
   name   TEXT PRIMARY KEY,

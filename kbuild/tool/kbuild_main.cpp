@@ -168,6 +168,10 @@ int main(int argc, char** argv) {
           "Relative-position samples kept per (object, reference, relation); totals stay exact")
       ->capture_default_str();
 
+  std::vector<std::string> add;
+  build->add_option("--add", add,
+                    "Add these corpora to the KB's priors (as a full build over all its corpora "
+                    "would give), without mining its earlier ones again");
   std::string shard, partial;
   build->add_option("--shard", shard,
                     "Mine only shard K of N of the input files (K/N, 1-based); needs --partial");
@@ -239,8 +243,13 @@ int main(int argc, char** argv) {
     std::printf("kbuild build: shard %d/%d -> %s\n", k, n, partial.c_str());
     return 0;
   }
+  if (*build && !add.empty() && !build_options.inputs.empty()) {
+    std::fprintf(stderr, "kbuild: with --add, name the corpora to add after --add only\n");
+    return 2;
+  }
   if (*build) {
-    auto built = kbuild::buildPriors(build_options);
+    auto built = add.empty() ? kbuild::buildPriors(build_options)
+                             : kbuild::addCorpora(add, build_options);
     if (!built) {
       std::fprintf(stderr, "kbuild: %s\n", built.error().message.c_str());
       return 1;

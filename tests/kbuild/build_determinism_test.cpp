@@ -1,7 +1,9 @@
 // `kbuild build` gives the same KB (as a canonical dump) whatever the thread count, records
-// its sample cap, and a cap below a key's samples bounds the rows while the totals stay exact.
+// its sample cap, and a cap below a key's samples bounds the rows while the totals stay exact;
+// shards merged, and a corpus added to a KB (--add), give the KB of the single full build.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -126,6 +128,51 @@ TEST_F(BuildDeterminism, AMissingShardIsNamed) {
   ASSERT_FALSE(merged.ok());
   EXPECT_NE(merged.error().message.find("shard 2 of 3 is missing"), std::string::npos)
       << merged.error().message;
+}
+
+// The embedded corpus's scene files split in two folders: the first `n` files, and the rest.
+std::pair<std::string, std::string> splitCorpus(const fs::path& dir, size_t n) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(fs::path(SCENESEER_DATA_DIR) / "scenes"))
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  const fs::path a = dir / "corpus-a", b = dir / "corpus-b";
+  fs::create_directories(a);
+  fs::create_directories(b);
+  for (size_t i = 0; i < files.size(); ++i)
+    fs::copy_file(files[i], (i < n ? a : b) / files[i].filename());
+  return {a.string(), b.string()};
+}
+
+TEST_F(BuildDeterminism, AddingACorpusGivesTheKbOfAFullBuild) {
+  const auto [a, b] = splitCorpus(dir_.path(), 20);
+  auto full = options(freshKb("full.kb"));
+  full.inputs = {a, b};
+  full.mining.relpos_cap = 50;  // below some keys' counts: the added samples must be re-chosen
+  ASSERT_TRUE(kbuild::buildPriors(full).ok());
+  auto first = options(freshKb("added.kb"));
+  first.inputs = {a};
+  first.mining.relpos_cap = 50;
+  ASSERT_TRUE(kbuild::buildPriors(first).ok());
+  const std::string before = dump(first.kb_path);
+  auto added = kbuild::addCorpora({b}, options(first.kb_path));
+  ASSERT_TRUE(added.ok()) << added.error().message;
+  const std::string after = dump(first.kb_path);
+  EXPECT_NE(before, after);
+  EXPECT_EQ(dump(full.kb_path), after);
+  // The same corpus twice is refused, naming it.
+  auto again = kbuild::addCorpora({b}, options(first.kb_path));
+  ASSERT_FALSE(again.ok());
+  EXPECT_NE(again.error().message.find("already one of the corpora"), std::string::npos)
+      << again.error().message;
+}
+
+TEST_F(BuildDeterminism, AddingToAKbWithoutMergeStateSaysToRebuildIt) {
+  auto o = options(freshKb("no-state.kb"));  // models only: no priors, no merge state
+  auto added = kbuild::addCorpora({(fs::path(SCENESEER_DATA_DIR) / "scenes").string()}, o);
+  ASSERT_FALSE(added.ok());
+  EXPECT_NE(added.error().message.find("holds no merge state"), std::string::npos)
+      << added.error().message;
 }
 
 TEST(PartialFile, ADamagedOrTruncatedPartialIsRejectedNamingTheLine) {

@@ -37,6 +37,9 @@ struct CorpusBuildOptions {
   /// Mine only the files whose ordinal in the input list is shard_index-1 modulo shard_count
   /// (1-based K of N); see buildPartial().
   int shard_index = 1, shard_count = 1;
+  /// The first file's ordinal in the build: `--add` continues the numbering of the build it
+  /// extends, so that samples are drawn as a full rebuild draws them.
+  uint32_t first_file_ordinal = 0;
   /// Reservoir caps and seed (relpos_cap is --relpos-cap); the taxonomy field is ignored.
   MiningOptions mining;
   /// How many problems an error lists when nothing could be imported (the rest are counted).
@@ -65,6 +68,19 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options);
 
 struct MiningRun;
 struct PartialRun;
+
+/// `kbuild build --add CORPUS... --kb KB`: mines `corpora` and adds them to the priors of the
+/// KB, whose merge state (the corpus_state table) holds the earlier build exactly: the KB is
+/// the one a full build over the earlier inputs followed by `corpora` writes. The caps, seed
+/// and replication are the earlier build's; threads, data_dir, ssg_metres_per_unit,
+/// allow_shrink and problems_listed come from `options` (its inputs are ignored). Errors: a KB
+/// with no merge state (built before it was kept; rebuild it), a corpus already in the KB's
+/// inputs, no corpus given, and the errors of buildPriors().
+kb::Result<CorpusBuildSummary> addCorpora(const std::vector<std::string>& corpora,
+                                          const CorpusBuildOptions& options);
+
+/// The inputs a build reads: options.inputs, or the embedded corpus when none are given.
+std::vector<std::string> inputsOf(const CorpusBuildOptions& options);
 
 /// `kbuild build --shard K/N --partial FILE`: mines this shard's files (options.shard_index
 /// of shard_count) and writes the run to `partial_path` (partial_file.h), atomically. The KB

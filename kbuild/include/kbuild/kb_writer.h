@@ -4,6 +4,7 @@
 // temporary is removed on failure and stale ones from killed runs are removed next time.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,6 +44,9 @@ struct KbContents {
   /// The priors to write, or null to carry them over from `carry_from` (or to write none).
   const MinedPriors* priors = nullptr;
   std::vector<CorpusInputRecord> corpus_inputs;
+  /// When set, called once with a writer of lines: the priors' merge state, stored in
+  /// corpus_state in the order written (`kbuild build --add` reads it back).
+  std::function<kb::Status(const std::function<kb::Status(const std::string&)>&)> corpus_state;
   /// When set, the model tables (models, surfaces, search, inputs, import issues, model
   /// sizes) are copied from this KB instead of being written from `models`.
   bool carry_models = false;

@@ -10,6 +10,7 @@
 // {"t":"end","lines":L} with L the number of lines before it, so a truncated file is caught.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,9 +34,17 @@ struct PartialRun {
 /// The partial's text.
 std::string encodePartial(const PartialHeader& header, const MiningRun& run);
 
+/// The partial's lines (without their newlines), one at a time, to `line`; stops at the
+/// first line `line` fails on, and returns its error. The KB's merge state is stored so.
+kb::Status encodePartialLines(const PartialHeader& header, const MiningRun& run,
+                              const std::function<kb::Status(const std::string&)>& line);
+
 /// Reads a partial back. `name` is used in messages. Errors name `name:line` and what is
 /// wrong: not a partial, another format version, a line that is not JSON or lacks a field, an
 /// index out of range, a missing end line (a truncated file).
 kb::Result<PartialRun> decodePartial(const std::string& text, const std::string& name);
+/// decodePartial() on lines from `next` (false at the end); `name` is used in messages.
+kb::Result<PartialRun> decodePartialLines(const std::function<bool(std::string&)>& next,
+                                          const std::string& name);
 
 }  // namespace kbuild
