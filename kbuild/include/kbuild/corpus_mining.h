@@ -1,9 +1,9 @@
 // The reading and mining half of `kbuild build`: corpus inputs become a list of files, each
 // file is read, checked, given categories, completed (support, scene type) and mined scene by
 // scene into a PriorAccumulator, then dropped; so memory holds one file's scenes per worker
-// thread plus the accumulators, never the corpus. Worker threads take files in turn and each
-// fills its own accumulator; the accumulators merge exactly, so the result does not depend
-// on the thread count. With a shard (K of N), only the files whose ordinal is K-1 modulo N
+// thread plus the run's accumulator, never the corpus. Worker threads take files in turn,
+// mine 64 scenes at a time into a small accumulator and add it to the run's one; accumulators
+// merge exactly, so the result does not depend on the thread count. With a shard (K of N), only the files whose ordinal is K-1 modulo N
 // are mined, and the run is what `kbuild merge` adds up (partial_file.h).
 #pragma once
 
