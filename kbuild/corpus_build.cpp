@@ -247,6 +247,16 @@ namespace {
 kb::Result<PartialRun> readMergeState(const std::string& kb_path) {
   auto db = kb::Database::open(kb_path, kb::Database::Mode::ReadOnly);
   if (!db) return db.error();
+  const std::string none =
+      kb_path +
+      ": holds no merge state to add to (its priors were built before KBs kept it, or it has "
+      "none); build it again with `kbuild build` over all its corpora, then --add works";
+  auto has_table = (*db)->prepare(
+      "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'corpus_state'");
+  if (!has_table) return has_table.error();
+  auto found = has_table->step();
+  if (!found) return found.error();
+  if (!found.value()) return kb::fail(none);  // a KB written before the table existed
   auto st = (*db)->prepare("SELECT text FROM corpus_state ORDER BY line");
   if (!st) return st.error();
   kb::Status failed = kb::ok();
@@ -261,12 +271,7 @@ kb::Result<PartialRun> readMergeState(const std::string& kb_path) {
   };
   auto state = decodePartialLines(next, kb_path + " (its merge state, table corpus_state)");
   if (!failed) return failed.error();
-  if (!any) {
-    return kb::fail(kb_path +
-                    ": holds no merge state to add to (its priors were built before KBs kept "
-                    "it, or it has none); build it again with `kbuild build` over all its "
-                    "corpora, then --add works");
-  }
+  if (!any) return kb::fail(none);
   return state;
 }
 

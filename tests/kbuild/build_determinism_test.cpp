@@ -173,6 +173,15 @@ TEST_F(BuildDeterminism, AddingToAKbWithoutMergeStateSaysToRebuildIt) {
   ASSERT_FALSE(added.ok());
   EXPECT_NE(added.error().message.find("holds no merge state"), std::string::npos)
       << added.error().message;
+  {  // a KB written before the table existed
+    auto db = kb::Database::open(o.kb_path, kb::Database::Mode::Create);
+    ASSERT_TRUE(db.ok());
+    ASSERT_TRUE((*db)->exec("DROP TABLE corpus_state").ok());
+  }
+  auto old = kbuild::addCorpora({(fs::path(SCENESEER_DATA_DIR) / "scenes").string()}, o);
+  ASSERT_FALSE(old.ok());
+  EXPECT_NE(old.error().message.find("holds no merge state"), std::string::npos)
+      << old.error().message;
 }
 
 TEST(PartialFile, ADamagedOrTruncatedPartialIsRejectedNamingTheLine) {

@@ -79,10 +79,10 @@ struct MiningOptions {
   /// the whole kind; without it, only objects labelled exactly that category.
   const kb::Taxonomy* taxonomy = nullptr;
   /// Relative-position samples kept per (obj, ref, relation) by a seeded reservoir; counts and
-  /// bandwidth totals stay exact above it. The default bounds a 1000x corpus's build under
-  /// 600 MB; it samples 7 of the ~7,000 keys of the three real corpora (the largest has 2,488
-  /// samples) and 1 of the embedded corpus (2,988 book-book siblings), with the same figures
-  /// of `generate eval` on the dev set as keeping them all (docs/tools.md).
+  /// bandwidth totals stay exact above it. The default keeps every sample of today's corpora
+  /// (the largest key, book-book siblings of the embedded corpus, has 2,988 samples; of
+  /// the three real corpora, 2,488). Corpora of 100x theirs and more want a smaller cap
+  /// (512 keeps a 1000x build under 450 MB; docs/tools.md has the figures and its cost).
   size_t relpos_cap = kDefaultRelPosCap;
   /// Observations kept per key for the statistics that need values (sizes per category, room
   /// areas per scene type, gaps per relation word); totals stay exact. The default is above
@@ -90,7 +90,7 @@ struct MiningOptions {
   size_t stats_cap = kDefaultStatsCap;
   /// Seed of the reservoirs' priorities.
   uint64_t seed = 1;
-  static constexpr size_t kDefaultRelPosCap = 512;
+  static constexpr size_t kDefaultRelPosCap = 4096;
   static constexpr size_t kDefaultStatsCap = 20000;
 };
 
