@@ -2,6 +2,8 @@
 // re-chosen) and turning one into the string-keyed tables the KB writer stores. Both are
 // exact: merge(a, b) then finish() gives what one pass over a's and b's scenes gives.
 #include <algorithm>
+#include <functional>
+#include <queue>
 
 #include "kbuild/prior_accumulator.h"
 
@@ -73,51 +75,57 @@ kb::Status PriorAccumulator::merge(const PriorAccumulator& other) {
 
 namespace {
 
-void finishRelPos(const State& s, MinedPriors& p) {
-  struct Kept {
-    const RelPosRow* row;
-    const PriorAccumulator::Key3* key;
-  };
-  std::vector<Kept> all;
-  for (const auto& [key, r] : s.relpos) {
-    for (const RelPosRow& row : r.rows()) all.push_back({&row, &key});
-  }
-  std::sort(all.begin(), all.end(),
-            [](const Kept& a, const Kept& b) { return a.row->order < b.row->order; });
-  p.relpos.reserve(all.size());
+RelPosSample sampleOf(const PriorAccumulator::Key3& key, const RelPosRow& row) {
+  return {std::get<0>(key), std::get<1>(key), row.scene_type, std::get<2>(key),
+          row.x_m,          row.y_m,          row.z_m,        row.theta_rad};
+}
+
+// Bandwidths per (obj, ref, relation) over all scene types, from the kept samples in corpus
+// order with the exact total; the samples themselves copied only when asked.
+void finishRelPos(PriorAccumulator& acc, RelPosOutput output, MinedPriors& p) {
+  const State& s = acc.state();
   for (size_t i = 0; i < s.strings.size(); ++i)
     p.relpos_names.push_back(s.strings.name(static_cast<int>(i)));
-  for (const Kept& k : all) {
-    p.relpos.push_back({std::get<0>(*k.key), std::get<1>(*k.key), k.row->scene_type,
-                        std::get<2>(*k.key), k.row->x_m, k.row->y_m, k.row->z_m, k.row->theta_rad});
-  }
-  all.clear();
-  all.shrink_to_fit();
-  // Bandwidths per (obj, ref, relation) over all scene types, from the kept samples in
-  // corpus order, with the exact total.
-  std::map<PriorAccumulator::Key3, std::vector<const RelPosSample*>> grouped;
-  for (const RelPosSample& r : p.relpos) grouped[{r.obj, r.ref, r.relation}].push_back(&r);
+  std::vector<RelPosSample> samples;
+  std::vector<const RelPosSample*> group;
   for (const auto& [key, r] : s.relpos) {
-    std::tuple<std::string, std::string, std::string> names{s.strings.name(std::get<0>(key)),
-                                                            s.strings.name(std::get<1>(key)),
-                                                            s.strings.name(std::get<2>(key))};
-    p.bandwidths[names] = relPosBandwidth(grouped[key], r.total());
+    samples.clear();
+    group.clear();
+    for (const RelPosRow& row : r.rows()) samples.push_back(sampleOf(key, row));  // sorted
+    for (const RelPosSample& sample : samples) group.push_back(&sample);
+    p.bandwidths[{s.strings.name(std::get<0>(key)), s.strings.name(std::get<1>(key)),
+                  s.strings.name(std::get<2>(key))}] = relPosBandwidth(group, r.total());
+    p.relpos_count += static_cast<int64_t>(samples.size());
   }
+  if (output == RelPosOutput::Streamed) {
+    p.relpos_stream = [&acc](const std::function<kb::Status(const RelPosSample&)>& f) {
+      return acc.forEachRelPos(f);
+    };
+    return;
+  }
+  p.relpos.reserve(static_cast<size_t>(p.relpos_count));
+  (void)acc.forEachRelPos([&p](const RelPosSample& sample) {
+    p.relpos.push_back(sample);
+    return kb::ok();
+  });
 }
 
 // Size rows: per category, or per subtree with a taxonomy; the kept extents in the order the
-// whole-corpus miner pooled them (by observed category name, then corpus order).
+// whole-corpus miner pooled them (by observed category name, then corpus order). One pooled
+// level at a time, so only one pooled reservoir is held beside the categories' own.
 void finishSizes(const State& s, const MiningOptions& options, MinedPriors& p) {
-  std::map<std::string, SampleReservoir<SizeRow>> pooled;
+  std::map<std::string, std::vector<int>> members;  // level -> observed categories under it
   for (const auto& [c, r] : s.sizes) {
     const std::string& category = s.strings.name(c);
     std::vector<std::string> lineage = options.taxonomy && options.taxonomy->contains(category)
                                            ? options.taxonomy->lineage(category)
                                            : std::vector<std::string>{category};
-    for (const std::string& level : lineage) pooled[level].merge(r, options.stats_cap);
+    for (const std::string& level : lineage) members[level].push_back(c);
   }
-  for (const auto& [level, r] : pooled) {
-    std::vector<SizeRow> rows = r.rows();
+  for (const auto& [level, categories] : members) {
+    SampleReservoir<SizeRow> pooled;
+    for (int c : categories) pooled.merge(s.sizes.at(c), options.stats_cap);
+    std::vector<SizeRow> rows = pooled.rows();
     std::sort(rows.begin(), rows.end(), [&s](const SizeRow& a, const SizeRow& b) {
       const std::string &na = s.strings.name(a.category), &nb = s.strings.name(b.category);
       return na != nb ? na < nb : a.order < b.order;
@@ -126,7 +134,7 @@ void finishSizes(const State& s, const MiningOptions& options, MinedPriors& p) {
     extents.reserve(rows.size());
     for (const SizeRow& row : rows) extents.push_back({row.x_m, row.y_m, row.z_m});
     SizeStats stats = sizeStats(extents);
-    stats.n = static_cast<int>(r.total());
+    stats.n = static_cast<int>(pooled.total());
     p.sizes[level] = stats;
   }
 }
@@ -139,7 +147,36 @@ std::vector<double> column(const SampleReservoir<ValueRow>& r, int k) {
 
 }  // namespace
 
-MinedPriors PriorAccumulator::finish() const {
+kb::Status PriorAccumulator::forEachRelPos(
+    const std::function<kb::Status(const RelPosSample&)>& f) const {
+  // A k-way merge of the reservoirs, each sorted by finish(): (next order, reservoir, row).
+  struct Next {
+    SampleOrder order;
+    size_t reservoir = 0, row = 0;
+    bool operator>(const Next& o) const { return o.order < order; }
+  };
+  std::vector<std::pair<const Key3*, const std::vector<RelPosRow>*>> reservoirs;
+  std::priority_queue<Next, std::vector<Next>, std::greater<Next>> heads;
+  for (const auto& [key, r] : s_.relpos) {
+    if (r.rows().empty()) continue;
+    heads.push({r.rows().front().order, reservoirs.size(), 0});
+    reservoirs.push_back({&key, &r.rows()});
+  }
+  while (!heads.empty()) {
+    Next next = heads.top();
+    heads.pop();
+    const auto& [key, rows] = reservoirs[next.reservoir];
+    if (kb::Status s = f(sampleOf(*key, (*rows)[next.row])); !s) return s;
+    if (++next.row < rows->size()) {
+      next.order = (*rows)[next.row].order;
+      heads.push(next);
+    }
+  }
+  return kb::ok();
+}
+
+MinedPriors PriorAccumulator::finish(RelPosOutput output) {
+  for (auto& [key, r] : s_.relpos) r.sortRows();
   MinedPriors p;
   const State& s = s_;
   auto name = [&s](int id) { return s.strings.name(id); };
@@ -171,7 +208,7 @@ MinedPriors PriorAccumulator::finish() const {
   for (const auto& [k, n] : s.cooccurrence)
     p.cooccurrence[{name(k.first), name(k.second)}] = static_cast<int>(n);
   p.support_relations = static_cast<int>(s.support_relations);
-  finishRelPos(s, p);
+  finishRelPos(*this, output, p);
   finishSizes(s, options_, p);
   for (const auto& [t, r] : s.rooms) {
     RoomStats& room = p.rooms[name(t)];

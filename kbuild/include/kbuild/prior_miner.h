@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <tuple>
@@ -57,6 +58,10 @@ struct MinedPriors {
   std::map<std::tuple<std::string, std::string, int>, int> child_counts;
   std::vector<RelPosSample> relpos;
   std::vector<std::string> relpos_names;  ///< the names RelPosSample's indices refer to
+  /// When set, the samples are not in `relpos`: it calls its argument on each in corpus order
+  /// (a large build streams them from its reservoirs rather than hold them twice).
+  std::function<kb::Status(const std::function<kb::Status(const RelPosSample&)>&)> relpos_stream;
+  int64_t relpos_count = 0;  ///< samples kept, in `relpos` or streamed
   /// (obj, ref, relation) -> (n, bandwidth_m, bandwidth_rad)
   std::map<std::tuple<std::string, std::string, std::string>, std::tuple<int, double, double>> bandwidths;
   std::map<std::string, SizeStats> sizes;  ///< from corpus objects
@@ -76,7 +81,8 @@ struct MiningOptions {
   /// Relative-position samples kept per (obj, ref, relation) by a seeded reservoir; counts and
   /// bandwidth totals stay exact above it. The default keeps every sample of today's corpora
   /// (the largest key, book-book siblings of the embedded corpus, has 2,988 samples; of
-  /// the three real corpora, 2,488).
+  /// the three real corpora, 2,488). Corpora of 100x theirs and more want a smaller cap
+  /// (512 keeps a 1000x build under 450 MB; docs/tools.md has the figures and its cost).
   size_t relpos_cap = kDefaultRelPosCap;
   /// Observations kept per key for the statistics that need values (sizes per category, room
   /// areas per scene type, gaps per relation word); totals stay exact. The default is above
