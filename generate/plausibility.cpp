@@ -311,7 +311,7 @@ FloorRole roleOf(const BoxObject& a, const kb::Taxonomy* t) {
   if (is("bed")) return FloorRole::Bed;
   if (is("nightstand")) return FloorRole::Nightstand;
   if (is("chair") || is("stool") || is("bench")) return FloorRole::Seat;
-  if (is("desk")) return FloorRole::UsedFromFront;
+  if (is("desk")) return FloorRole::Desk;
   if (is("table") || is("counter")) return FloorRole::Table;
   for (const char* name : {"sofa", "dresser", "wardrobe", "cabinet", "bookcase", "refrigerator", "oven",
                            "dishwasher", "washing machine", "tv stand", "toilet", "sink", "bathtub"}) {

@@ -121,7 +121,7 @@ bool mayStandAt(const SceneGeometry& g, const std::vector<FloorRole>& roles, siz
                 size_t other) {
   const BoxObject& s = g.objects[seat];
   const BoxObject& t = g.objects[other];
-  if (roles[seat] == FloorRole::Seat && roles[other] == FloorRole::Table) {
+  if (roles[seat] == FloorRole::Seat && (roles[other] == FloorRole::Table || roles[other] == FloorRole::Desk)) {
     if (kb::footprintGap(s.box, t.box) <= 0) return true;
     const kb::Vec2 f = frontDirection(s.box);
     const kb::Vec3 a = boxCentre(s.box), b = boxCentre(t.box);
@@ -177,6 +177,27 @@ double stripShare(const Grid& grid, const SceneGeometry& g, const std::vector<Fl
   return total > 0 ? static_cast<double>(usable) / total : 0;
 }
 
+/// stripShare on the floor as it is with the obstacles that `self` is exempt from taken away
+/// (metrics.md: a seat and the table it serves do not block each other, so a pocket of floor
+/// that only the desk cuts off is floor for the desk's chair); -1 when there are none.
+double shareWithoutPartners(const Grid& grid, const SceneGeometry& g, const std::vector<FloorRole>& roles,
+                            const std::vector<char>& obstacle, size_t self, int side,
+                            const WalkableOptions& opt) {
+  Grid alone = grid;
+  bool any = false;
+  for (size_t p = 0; p < g.objects.size(); ++p) {
+    if (p == self || !obstacle[p] || !exempt(g, roles, self, p)) continue;
+    any = true;
+    forFootprintCells(alone, g.objects[p].box, opt.walker_radius_m, [&](size_t k) {
+      if (alone.covered[k] > 0 && alone.covered[k] < 0xffff) --alone.covered[k];
+    });
+  }
+  if (!any) return -1;
+  size_t free_cells = 0;
+  const int largest = labelComponents(alone, free_cells).first;
+  return stripShare(alone, g, roles, obstacle, largest, self, side, opt);
+}
+
 void findDoorReach(const Grid& grid, const SceneGeometry& g, const std::vector<FloorRole>& roles,
                    int largest, WalkableFloor& out) {
   for (size_t o = 0; o < g.objects.size(); ++o) {
@@ -199,8 +220,8 @@ WalkableFloor walkableFloor(const SceneGeometry& g, const std::vector<FloorRole>
   const size_t n = g.objects.size();
   if (g.room.size() < 3 || roles.size() != n) {
     for (size_t i = 0; i < n && i < roles.size(); ++i)
-      if (roles[i] == FloorRole::UsedFromFront || roles[i] == FloorRole::Bed ||
-          roles[i] == FloorRole::Seat)
+      if (roles[i] == FloorRole::UsedFromFront || roles[i] == FloorRole::Desk ||
+          roles[i] == FloorRole::Bed || roles[i] == FloorRole::Seat)
         out.access.push_back({static_cast<int>(i), 1, true});
     return out;
   }
@@ -224,15 +245,15 @@ WalkableFloor walkableFloor(const SceneGeometry& g, const std::vector<FloorRole>
 
   for (size_t o = 0; o < n; ++o) {
     const FloorRole r = roles[o];
-    if (r != FloorRole::UsedFromFront && r != FloorRole::Bed && r != FloorRole::Seat) continue;
+    if (r != FloorRole::UsedFromFront && r != FloorRole::Desk && r != FloorRole::Bed &&
+        r != FloorRole::Seat)
+      continue;
     if (g.objects[o].box.bottom() > 0.1) continue;  // not used from the floor
     double share = 0;
-    if (r == FloorRole::Bed) {
-      share = std::max(stripShare(grid, g, roles, obstacle, largest, o, 1, opt),
-                       stripShare(grid, g, roles, obstacle, largest, o, 2, opt));
-    } else {
-      share = stripShare(grid, g, roles, obstacle, largest, o, 0, opt);
-    }
+    const std::vector<int> sides = r == FloorRole::Bed ? std::vector<int>{1, 2} : std::vector<int>{0};
+    for (int side : sides) share = std::max(share, stripShare(grid, g, roles, obstacle, largest, o, side, opt));
+    for (size_t k = 0; k < sides.size() && share < 0.5; ++k)
+      share = std::max(share, shareWithoutPartners(grid, g, roles, obstacle, o, sides[k], opt));
     out.access.push_back({static_cast<int>(o), share, share >= 0.5});
   }
   return out;

@@ -323,6 +323,17 @@ TEST(Accessibility, ANightstandBesideTheBedDoesNotBlockIt) {
   EXPECT_EQ(p.accessibility.met, p.accessibility.total);
 }
 
+// metrics.md: a seat and the table, desk or counter it serves do not block each other. A solid
+// desk against the north wall with its chair pulled up to it: the chair's strip lies under the
+// desk and the desk's strip under the chair, and both are reachable.
+TEST(Accessibility, AChairAtItsDeskAndTheDeskDoNotBlockEachOther) {
+  const Plausibility p = judge(room({placed("desk-1", "t:heavydesk", {2.5, 3.7, 0}),
+                                     placed("chair-1", "t:chair", {2.5, 3.15, 0}, kb::kPi)}));
+  EXPECT_EQ(p.collision.met, 0);
+  EXPECT_EQ(p.accessibility.total, 2);
+  EXPECT_EQ(p.accessibility.met, 2) << ::testing::PrintToString(p.findings);
+}
+
 // --- Gold-case figures against the same KB -------------------------------------------------
 
 kb::Result<CaseFigures> figures(const std::string& gold, const Scene& s, const CaseInputs& inputs = {}) {

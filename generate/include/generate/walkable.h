@@ -22,10 +22,11 @@ namespace generate {
 /// How an instance takes part in the walkable test, decided by its category.
 enum class FloorRole {
   Obstacle,       ///< Blocks the floor only.
-  UsedFromFront,  ///< Sofas, chairs, desks, storage, appliances, bathroom fixtures...
+  UsedFromFront,  ///< Sofas, storage, appliances, bathroom fixtures...
   Bed,            ///< Used from either long side.
   Seat,           ///< Chair, stool, bench: used from the front, may stand at a table.
-  Table,          ///< Table, desk, counter: a seat may stand at it.
+  Table,          ///< Table, counter: a seat may stand at it.
+  Desk,           ///< Used from the front, and a seat may stand at it.
   Nightstand,     ///< May stand beside a bed.
   Door,           ///< The floor inside it must reach the walkable region.
 };
