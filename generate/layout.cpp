@@ -33,6 +33,7 @@ constexpr double kSpreadRetry_m = 0.15;  ///< How far those are from every faile
 constexpr int kValidationCost = 4;  ///< A mesh and floor test counts as this many proposals.
 constexpr double kGridCell = 0.04;
 constexpr double kWalkerRadius = 0.1;
+constexpr double kHeadRoom_m = 2.0;  // metrics.md: what has its middle below this blocks the floor
 
 /// This thread's CPU time: the budget is not eaten by other processes on a busy machine. [ms]
 double cpuMs() {
@@ -60,12 +61,27 @@ bool Layout::overBudget() const {
   return cpuMs() - start_ms_ > options_.time_budget_ms || proposals_used_ >= options_.max_proposals;
 }
 
+// A lamp hung from the ceiling is made smaller, keeping its proportions, until its middle is at
+// head height or above (metrics.md's walkable floor counts anything whose middle is lower as
+// an obstacle): the one chandelier model is 1.74 m tall and hung to 0.86 m above the floor,
+// over the table and the chairs around it.
+void Layout::keepHeadRoomUnderCeilingObjects() {
+  const double highest = 2 * (room_.height_m - kHeadRoom_m);
+  for (size_t i = 0; i < plan_.objects.size(); ++i) {
+    kb::Vec3& size = items_[i].size;
+    if (plan_.objects[i].support != PlannedSupport::Ceiling || size.z <= highest || highest <= 0) continue;
+    const double f = highest / size.z;
+    size = {size.x * f, size.y * f, size.z * f};
+  }
+}
+
 Scene Layout::run() {
   start_ms_ = cpuMs();
   // Phase: roles, zones and the room.
   classify();
   if (functional_) planZones();
   room_ = plan_.room ? *plan_.room : fitRoom();
+  keepHeadRoomUnderCeilingObjects();
   buildWalls();
   camera_ = plan_.camera ? *plan_.camera : generationCamera(room_);
   view_ = viewAxes(camera_);

@@ -183,6 +183,7 @@ class Layout {
 
   // --- layout_zones.cpp -----------------------------------------------------------------------
   void classify();
+  void keepHeadRoomUnderCeilingObjects();
   void planZones();
   std::vector<int> rootOrder() const;
   bool hasFront(const PlannedObject& o) const;

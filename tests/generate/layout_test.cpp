@@ -65,6 +65,7 @@ const std::vector<Part>& parts() {
       {"t:tv", "television", {{{0, 0, 0}, {1.1, 0.1, 0.65}}}, {1.1, 0.1, 0.65}, 0},
       {"t:fireplace", "fireplace", {{{0, 0, 0}, {1.2, 0.4, 1.0}}}, {1.2, 0.4, 1.0}, 0},
       {"t:door", "door", {{{0, 0, 0}, {0.9, 0.08, 2.05}}}, {0.9, 0.08, 2.05}, 0},
+      {"t:chandelier", "chandelier", {{{0, 0, 0}, {1.3, 1.3, 1.74}}}, {1.3, 1.3, 1.74}, 0},
   };
   return p;
 }
@@ -375,6 +376,25 @@ TEST(Layout, ANightstandOnEachSideStandsOneLeftAndOneRightOfTheBed) {
     EXPECT_TRUE(relationHolds(g, "left_of", ns, {b}).value_or(false)) << seed;
     EXPECT_TRUE(relationHolds(g, "right_of", ns, {b}).value_or(false)) << seed;
   }
+}
+
+// The one chandelier model of the catalogs is 1.74 m tall: hung from a 2.6 m ceiling it came
+// down to 0.86 m, over the table and into the floor the chairs are reached from. It is made
+// smaller, keeping its proportions, until its middle is at head height (2 m).
+TEST(Layout, ALampHungFromTheCeilingLeavesHeadRoom) {
+  ScenePlan plan;
+  plan.scene_type = "dining room";
+  plan.objects = {planned("t:table"), planned("t:chandelier")};
+  plan.objects[1].support = PlannedSupport::Ceiling;
+  plan.constraints.push_back({Relation::Above, 1, 0, true, {}});
+  const Scene s = laidOut(plan);
+  const SceneObject* lamp = firstOf(s, "chandelier");
+  ASSERT_NE(lamp, nullptr);
+  EXPECT_NEAR(lamp->position_m.z + lamp->size_m.z, s.room.height_m, 0.01);
+  EXPECT_GE(lamp->position_m.z + lamp->size_m.z / 2, 2.0 - 1e-6);
+  EXPECT_NEAR(lamp->size_m.x / lamp->size_m.z, 1.3 / 1.74, 1e-6);
+  const Plausibility p = judged(s);
+  EXPECT_EQ(p.accessibility.met, p.accessibility.total) << findings(p);
 }
 
 TEST(Layout, AFireplaceStandsOnTheFloorWithItsBackToAWall) {
