@@ -34,6 +34,7 @@ add_executable(generate_tests
   generation_test.cpp
   english_test.cpp
   layout_test.cpp
+  stages_test.cpp
   model_choice_test.cpp
   generate_cli_test.cpp
   ../kb/kb_fixture.cpp
