@@ -145,6 +145,7 @@ void Layout::reportUnreached(std::vector<std::string>& warnings) const {
 void Layout::placeTree(int i, std::vector<std::string>& warnings) {
   reached_.insert(i);
   if (!placed_[static_cast<size_t>(i)] && !place(i)) {
+    if (rehomeChildren(i, warnings) || placeWithoutInferredParent(i, warnings)) return;
     const PlannedObject& o = plan_.objects[static_cast<size_t>(i)];
     int lost = 0;
     std::vector<int> stack = children_[static_cast<size_t>(i)];
@@ -164,6 +165,51 @@ void Layout::placeTree(int i, std::vector<std::string>& warnings) {
     return;
   }
   for (int c : children_[static_cast<size_t>(i)]) placeTree(c, warnings);
+}
+
+// An inferred support that found no room (a mouse pad on a crowded desk) is left out, and what
+// it was to carry goes straight onto that support's own support (the mouse onto the desk).
+bool Layout::rehomeChildren(int i, std::vector<std::string>& warnings) {
+  const PlannedObject& o = plan_.objects[static_cast<size_t>(i)];
+  if (!o.inferred || o.support != PlannedSupport::Object || o.parent < 0 ||
+      !placed_[static_cast<size_t>(o.parent)] || children_[static_cast<size_t>(i)].empty())
+    return false;
+  const int up = o.parent;
+  std::vector<int> moved;
+  moved.swap(children_[static_cast<size_t>(i)]);
+  for (int c : moved) plan_.objects[static_cast<size_t>(c)].parent = up;
+  warnings.push_back("no room for " + named(o) + " on " + named(plan_.objects[static_cast<size_t>(up)]) +
+                     "; left it out and put what it was to carry there directly");
+  for (int c : moved) placeTree(c, warnings);
+  return true;
+}
+
+// A stated object that found no room on the support inference put under it (the mouse on its
+// mouse pad, the pad squeezed in beside two monitors and a keyboard): the inferred support is
+// taken away again and the object tried on the support below it, as the text said.
+bool Layout::placeWithoutInferredParent(int i, std::vector<std::string>& warnings) {
+  PlannedObject& o = plan_.objects[static_cast<size_t>(i)];
+  const int p = o.parent;
+  if (o.support != PlannedSupport::Object || p < 0) return false;
+  const PlannedObject& pad = plan_.objects[static_cast<size_t>(p)];
+  const int up = pad.parent;
+  if (!pad.inferred || pad.support != PlannedSupport::Object || up < 0 ||
+      !placed_[static_cast<size_t>(up)] || children_[static_cast<size_t>(p)].size() != 1)
+    return false;
+  const std::optional<Placement> was = placed_[static_cast<size_t>(p)];
+  placed_[static_cast<size_t>(p)].reset();
+  o.parent = up;
+  ++objects_left_;  // place() counts it again
+  if (!place(i)) {
+    o.parent = p;
+    placed_[static_cast<size_t>(p)] = was;
+    return false;
+  }
+  children_[static_cast<size_t>(p)].clear();
+  warnings.push_back("no room for " + named(o) + " on " + named(pad) + "; left " + named(pad) + " out and put " +
+                     named(o) + " on " + named(plan_.objects[static_cast<size_t>(up)]) + " directly");
+  for (int c : children_[static_cast<size_t>(i)]) placeTree(c, warnings);
+  return true;
 }
 
 void Layout::commit(int i, const Placement& p) {

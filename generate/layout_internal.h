@@ -162,6 +162,8 @@ class Layout {
 
   // --- layout.cpp: search and output ----------------------------------------------------------
   void placeTree(int i, std::vector<std::string>& warnings);
+  bool rehomeChildren(int i, std::vector<std::string>& warnings);
+  bool placeWithoutInferredParent(int i, std::vector<std::string>& warnings);
   void reportUnreached(std::vector<std::string>& warnings) const;
   bool place(int i);
   bool overBudget() const;
@@ -244,7 +246,7 @@ class Layout {
   bool mayStandAt(int a, const kb::OrientedBox& a_box, int b, const kb::OrientedBox& b_box) const;
 
   // --- state ------------------------------------------------------------------------------------
-  const ScenePlan& plan_;
+  ScenePlan plan_;  ///< A copy: a child of an inferred support that found no room is re-parented.
   const kb::KnowledgeBase& kb_;
   const LayoutOptions& options_;
   std::mt19937_64& rng_;

@@ -397,6 +397,35 @@ TEST(Layout, ALampHungFromTheCeilingLeavesHeadRoom) {
   EXPECT_EQ(p.accessibility.met, p.accessibility.total) << findings(p);
 }
 
+// A stated object that finds no room on the support inference put under it goes on the support
+// below, as the text said, and the inferred one is left out ("a desk with ... a mouse": the
+// mouse pad squeezed in, the mouse did not fit on it, and the mouse was dropped).
+TEST(Layout, AnObjectWithNoRoomOnItsInferredSupportGoesOnTheSupportBelow) {
+  ScenePlan plan;
+  plan.scene_type = "office";
+  plan.objects = {planned("t:desk"), planned("t:bin", 0), planned("t:nightstand", 1)};
+  plan.objects[1].inferred = true;
+  const Scene s = laidOut(plan);
+  const SceneObject* child = firstOf(s, "nightstand");
+  ASSERT_NE(child, nullptr) << ::testing::PrintToString(s.warnings);
+  EXPECT_EQ(child->support_parent, firstOf(s, "desk")->id);
+  EXPECT_EQ(firstOf(s, "trash can"), nullptr);
+}
+
+// An inferred support with no room itself is left out, and what it was to carry goes on the
+// support below.
+TEST(Layout, WhatAnInferredSupportWithNoRoomCarriesGoesOnTheSupportBelow) {
+  ScenePlan plan;
+  plan.scene_type = "office";
+  plan.objects = {planned("t:desk"), planned("t:table", 0), planned("t:bin", 1)};
+  plan.objects[1].inferred = true;
+  const Scene s = laidOut(plan);
+  const SceneObject* bin = firstOf(s, "trash can");
+  ASSERT_NE(bin, nullptr) << ::testing::PrintToString(s.warnings);
+  EXPECT_EQ(bin->support_parent, firstOf(s, "desk")->id);
+  EXPECT_EQ(firstOf(s, "dining table"), nullptr);
+}
+
 TEST(Layout, AFireplaceStandsOnTheFloorWithItsBackToAWall) {
   ScenePlan plan;
   plan.scene_type = "living room";
