@@ -279,6 +279,9 @@ class Inferrer {
         // Only categories the KB sees hanging there often enough are hung.
         if (w < kMinHangingShare) continue;
         if (item.name == "wall" && backShare(o.category) < kMinHangingShare) continue;
+        // "speakers next to the tv", "a plant beside the tv": what stands beside it on the floor
+        // keeps it within reach, not hung above them.
+        if (item.name == "wall" && besideFloorThings(i)) continue;
       }
       if (item.name == "floor" || item.name == "wall" || item.name == "ceiling") {
         names.push_back(item.name);
@@ -354,6 +357,18 @@ class Inferrer {
       if (related) sum += item.probability;
     }
     return sum;
+  }
+
+  // Whether the text puts something that is not hung beside object i (next to, left or right of it).
+  bool besideFloorThings(int i) const {
+    for (const PlannedConstraint& c : plan_.constraints) {
+      if (c.b != i || c.a < 0 || !c.stated) continue;
+      if (c.relation != Relation::NextTo && c.relation != Relation::LeftOf && c.relation != Relation::RightOf)
+        continue;
+      const PlannedSupport s = plan_.objects[static_cast<size_t>(c.a)].support;
+      if (s != PlannedSupport::Wall && s != PlannedSupport::Ceiling) return true;
+    }
+    return false;
   }
 
   // Whether this category is seen on the wall (or ceiling) in at least a fifth of its observations.

@@ -27,6 +27,7 @@ add_executable(generate_tests
   edit_phrasing_test.cpp
   edit_session_test.cpp
   generation_faults_test.cpp
+  stated_placement_test.cpp
   support_inference_test.cpp
   surface_fit_test.cpp
   real_kb.cpp
