@@ -17,6 +17,7 @@
 #include "generate/text_parser.h"
 #include "kb/default_paths.h"
 #include "kb/kb_fixture.h"
+#include "generate/real_kb.h"
 #include "kb/knowledge_base.h"
 #include "kb/priors.h"
 
@@ -26,13 +27,6 @@ namespace fs = std::filesystem;
 using generate::Scene;
 using generate::SceneObject;
 
-struct RealCorporaKb {
-  std::unique_ptr<kb::KnowledgeBase> kb;
-  std::unique_ptr<generate::Lexicon> lexicon;
-  std::unique_ptr<generate::TextParser> parser;
-  std::string why_not;
-};
-
 // build/kb/real.kb, which scripts/test.sh builds from the default KB and the three corpora
 // (or $SCENESEER_REAL_KB).
 std::string realKbPath() {
@@ -41,30 +35,16 @@ std::string realKbPath() {
   return (fs::path(kb::defaultKbPath()).parent_path() / "real.kb").string();
 }
 
-RealCorporaKb& real() {
-  static RealCorporaKb* shared = [] {
-    auto* r = new RealCorporaKb;
+kbtest::RealKb& real() {
+  static kbtest::RealKb* shared = [] {
     const std::string path = realKbPath();
     if (!fs::exists("/usr/share/sweethome3d/furniture") || !fs::exists(path)) {
+      auto* r = new kbtest::RealKb;
       r->why_not = "needs the Debian catalogs and " + path +
                    " (scripts/test.sh builds it from ../shared/corpora)";
       return r;
     }
-    auto opened = kb::KnowledgeBase::open(path);
-    if (!opened) {
-      r->why_not = opened.error().message;
-      return r;
-    }
-    r->kb = std::move(opened).value();
-    auto lexicon = generate::makeStandardLexicon(r->kb->taxonomy(), generate::defaultLexiconPaths());
-    if (!lexicon) {
-      r->why_not = lexicon.error().message;
-      r->kb.reset();
-      return r;
-    }
-    r->lexicon = std::move(lexicon).value();
-    r->parser = std::make_unique<generate::TextParser>(*r->lexicon);
-    return r;
+    return kbtest::openRealKb(path);
   }();
   return *shared;
 }
