@@ -100,11 +100,15 @@ std::string Extractor::command(int p, int e) {
         }
         continue;
       }
-      // "add a lamp and a vase to the table": the last target's goal is every target's.
+      // "add a lamp and a vase to the table": the last target's goal is every target's that
+      // has none of its own ("put a plant on the cabinet and a clock on the wall": not the plant).
       if (goals && k + 1 == targets.size() && targets.size() > 1) {
-        for (const auto& id : target_ids) {
+        for (size_t j = 0; j < targets.size(); ++j) {
+          if (targets[j].id.empty() || (j != k && !targets[j].attaches.empty())) continue;
+          // "put a printer on it and a plant next to it": the plant's "it" is the cabinet the
+          // command is about, not the printer added with it.
           Attach copy = attach;
-          applyGoal(op, id, copy, context);
+          applyGoal(op, targets[j].id, copy, j == 0 ? context : Context{"", "", targets[j].id, {}});
           attach.objects = copy.objects;
         }
         continue;

@@ -92,3 +92,16 @@ TEST(Imperatives, MovingTheLampOntoEachNightstandMakesNoSecondLamp) {
     }
   }
 }
+
+// "the last target's goal is every target's" only for targets with no place of their own.
+TEST(Imperatives, EachTargetWithItsOwnPlaceKeepsIt) {
+  const std::string s = describedSummary("Put a lamp on the desk and a painting on the wall.");
+  EXPECT_NE(s.find("on(lamp, desk)"), std::string::npos) << s;
+  EXPECT_NE(s.find("on_wall(painting)"), std::string::npos) << s;
+  EXPECT_EQ(s.find("on_wall(lamp)"), std::string::npos) << s;
+  const std::string it = describedSummary("There is a desk. Put a lamp on it and a chair next to it.");
+  EXPECT_NE(it.find("next_to(chair, desk)"), std::string::npos) << it;
+  const std::string both = describedSummary("Put a lamp and a vase on the desk.");
+  EXPECT_NE(both.find("on(lamp, desk)"), std::string::npos) << both;
+  EXPECT_NE(both.find("on(vase, desk)"), std::string::npos) << both;
+}
