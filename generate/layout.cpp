@@ -192,10 +192,31 @@ bool Layout::placeWithoutInferredParent(int i, std::vector<std::string>& warning
   const int p = o.parent;
   if (o.support != PlannedSupport::Object || p < 0) return false;
   const PlannedObject& pad = plan_.objects[static_cast<size_t>(p)];
-  const int up = pad.parent;
-  if (!pad.inferred || pad.support != PlannedSupport::Object || up < 0 ||
-      !placed_[static_cast<size_t>(up)] || children_[static_cast<size_t>(p)].size() != 1)
+  if (!pad.inferred || children_[static_cast<size_t>(p)].size() != 1) return false;
+  // A television too wide for the stand inference gave it ("a big TV") hangs on a wall instead.
+  if (pad.support == PlannedSupport::Floor && items_[static_cast<size_t>(i)].role == FurnitureRole::Television &&
+      placed_[static_cast<size_t>(p)]) {
+    const std::optional<Placement> was = placed_[static_cast<size_t>(p)];
+    placed_[static_cast<size_t>(p)].reset();
+    if (floorObstacle(p, was->box)) floor_.cover(was->box, -1);
+    o.support = PlannedSupport::Wall;
+    o.parent = -1;
+    ++objects_left_;
+    if (place(i)) {
+      children_[static_cast<size_t>(p)].clear();
+      warnings.push_back("no room for " + named(o) + " on " + named(pad) + "; left " + named(pad) +
+                         " out and hung " + named(o) + " on a wall");
+      for (int c : children_[static_cast<size_t>(i)]) placeTree(c, warnings);
+      return true;
+    }
+    o.support = PlannedSupport::Object;
+    o.parent = p;
+    placed_[static_cast<size_t>(p)] = was;
+    if (floorObstacle(p, was->box)) floor_.cover(was->box, +1);
     return false;
+  }
+  const int up = pad.parent;
+  if (pad.support != PlannedSupport::Object || up < 0 || !placed_[static_cast<size_t>(up)]) return false;
   const std::optional<Placement> was = placed_[static_cast<size_t>(p)];
   placed_[static_cast<size_t>(p)].reset();
   o.parent = up;

@@ -65,6 +65,7 @@ const std::vector<Part>& parts() {
       {"t:tv", "television", {{{0, 0, 0}, {1.1, 0.1, 0.65}}}, {1.1, 0.1, 0.65}, 0},
       {"t:fireplace", "fireplace", {{{0, 0, 0}, {1.2, 0.4, 1.0}}}, {1.2, 0.4, 1.0}, 0},
       {"t:door", "door", {{{0, 0, 0}, {0.9, 0.08, 2.05}}}, {0.9, 0.08, 2.05}, 0},
+      {"t:bigtv", "television", {{{0, 0, 0}, {2.0, 0.1, 1.15}}}, {2.0, 0.1, 1.15}, 0},
       {"t:chandelier", "chandelier", {{{0, 0, 0}, {1.3, 1.3, 1.74}}}, {1.3, 1.3, 1.74}, 0},
   };
   return p;
@@ -424,6 +425,20 @@ TEST(Layout, WhatAnInferredSupportWithNoRoomCarriesGoesOnTheSupportBelow) {
   ASSERT_NE(bin, nullptr) << ::testing::PrintToString(s.warnings);
   EXPECT_EQ(bin->support_parent, firstOf(s, "desk")->id);
   EXPECT_EQ(firstOf(s, "dining table"), nullptr);
+}
+
+// "a big TV": a television wider than the stand inference gave it hangs on a wall instead, and
+// the stand is left out (the TV was left out).
+TEST(Layout, ATelevisionTooWideForItsInferredStandHangsOnAWall) {
+  ScenePlan plan;
+  plan.scene_type = "living room";
+  plan.objects = {planned("t:sofa"), planned("t:tvstand"), planned("t:bigtv", 1)};
+  plan.objects[1].inferred = true;
+  const Scene s = laidOut(plan);
+  const SceneObject* tv = firstOf(s, "television");
+  ASSERT_NE(tv, nullptr) << ::testing::PrintToString(s.warnings);
+  EXPECT_EQ(tv->support_parent, "wall");
+  EXPECT_EQ(firstOf(s, "tv stand"), nullptr);
 }
 
 TEST(Layout, AFireplaceStandsOnTheFloorWithItsBackToAWall) {
