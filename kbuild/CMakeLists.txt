@@ -64,6 +64,7 @@ set(KBUILD_CORE_SOURCES
   corpus_build.cpp
   corpus_mining.cpp
   partial_file.cpp
+  partial_binary.cpp
   prior_miner.cpp
   prior_accumulator.cpp
   prior_accumulator_merge.cpp

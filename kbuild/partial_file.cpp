@@ -142,7 +142,8 @@ void encodeRun(const MiningRun& run, Emitter& emit) {
 }  // namespace
 
 kb::Status encodePartialLines(const PartialHeader& h, const MiningRun& run,
-                              const std::function<kb::Status(const std::string&)>& line) {
+                              const std::function<kb::Status(const std::string&)>& line,
+                              bool with_reservoirs) {
   Emitter emit{line};
   emit({{"format", kFormat},
         {"version", kVersion},
@@ -154,7 +155,7 @@ kb::Status encodePartialLines(const PartialHeader& h, const MiningRun& run,
         {"seed", h.mining.seed},
         {"max_sibling_gap_m", h.mining.max_sibling_gap_m}});
   encodeTables(run.priors.state(), emit);
-  encodeReservoirs(run.priors.state(), emit);
+  if (with_reservoirs) encodeReservoirs(run.priors.state(), emit);
   encodeRun(run, emit);
   if (!emit.status) return emit.status;
   return line(json{{"t", "end"}, {"lines", emit.lines}}.dump());

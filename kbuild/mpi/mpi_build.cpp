@@ -1,6 +1,7 @@
 // The MPI wrapper of the sharded build (mpi_build.h): the only file that includes mpi.h.
-// Each rank mines its shard; ranks 1..N-1 send rank 0 a length then the partial's bytes (or
-// an error text), in chunks below INT_MAX; rank 0 decodes them in rank order and merges.
+// Each rank mines its shard; ranks 1..N-1 send rank 0 a length then the partial's bytes in
+// the compact form (partial_file.h) or an error text, in chunks below INT_MAX; rank 0 decodes
+// them in rank order and merges.
 #include "kbuild/mpi_build.h"
 
 #include <mpi.h>
@@ -72,7 +73,7 @@ kb::Result<std::optional<CorpusBuildSummary>> mpiBuildPriors(const MpiPlace& pla
   options.shard_count = place.ranks;
   auto mined = mineShard(options);
   if (place.rank != 0) {
-    sendText(mined ? "P" + encodePartial(mined->header, mined->run) : "E" + mined.error().message);
+    sendText(mined ? "P" + encodePartialCompact(mined->header, mined->run) : "E" + mined.error().message);
     if (!mined) return mined.error();
     return std::optional<CorpusBuildSummary>{};
   }
@@ -88,7 +89,7 @@ kb::Result<std::optional<CorpusBuildSummary>> mpiBuildPriors(const MpiPlace& pla
         first_error = name + ": " + (text.empty() ? "sent nothing" : text.substr(1));
       continue;
     }
-    auto part = decodePartial(text.substr(1), name);
+    auto part = decodePartialCompact(text.substr(1), name);
     if (!part) {
       if (first_error.empty()) first_error = part.error().message;
       continue;

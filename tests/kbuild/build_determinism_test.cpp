@@ -1,6 +1,7 @@
 // `kbuild build` gives the same KB (as a canonical dump) whatever the thread count, records
 // its sample cap, and a cap below a key's samples bounds the rows while the totals stay exact;
-// shards merged, and a corpus added to a KB (--add), give the KB of the single full build.
+// shards merged (their partials carried as text or in the compact form), and a corpus added
+// to a KB (--add), give the KB of the single full build.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -118,6 +119,36 @@ TEST_F(BuildDeterminism, MergedShardsGiveTheSingleProcessKb) {
   auto merged = kbuild::mergePartials(parts, sharded);
   ASSERT_TRUE(merged.ok()) << merged.error().message;
   EXPECT_EQ(dump(single.kb_path), dump(sharded.kb_path));
+}
+
+// The compact form MPI ranks exchange carries a partial exactly: read back, it writes the
+// same text partial as the one it was made from (samples, totals and all).
+TEST_F(BuildDeterminism, TheCompactFormCarriesAPartialExactly) {
+  auto o = options(freshKb("compact.kb"));
+  o.mining.relpos_cap = 50;
+  const std::string path = (dir_.path() / "one.part").string();
+  ASSERT_TRUE(kbuild::buildPartial(o, path).ok());
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  auto part = kbuild::decodePartial(text.str(), path);
+  ASSERT_TRUE(part.ok()) << part.error().message;
+  ASSERT_GT(part->run.priors.state().relpos.size(), 0u);
+  const std::string compact = kbuild::encodePartialCompact(part->header, part->run);
+  EXPECT_LT(compact.size(), text.str().size());
+  auto back = kbuild::decodePartialCompact(compact, "rank 1");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(kbuild::encodePartial(back->header, back->run), text.str());
+
+  auto cut = kbuild::decodePartialCompact(compact.substr(0, compact.size() - 5), "rank 1");
+  ASSERT_FALSE(cut.ok());
+  EXPECT_NE(cut.error().message.find("rank 1: in the compact partial's samples: the partial is "
+                                     "truncated"),
+            std::string::npos)
+      << cut.error().message;
+  auto text_form = kbuild::decodePartialCompact(text.str(), "rank 1");
+  ASSERT_FALSE(text_form.ok());
+  EXPECT_NE(text_form.error().message.find("not a compact kbuild partial"), std::string::npos);
 }
 
 TEST_F(BuildDeterminism, AMissingShardIsNamed) {

@@ -36,8 +36,10 @@ std::string encodePartial(const PartialHeader& header, const MiningRun& run);
 
 /// The partial's lines (without their newlines), one at a time, to `line`; stops at the
 /// first line `line` fails on, and returns its error. The KB's merge state is stored so.
+/// Without reservoirs, the lines leave the samples out (the compact form carries them).
 kb::Status encodePartialLines(const PartialHeader& header, const MiningRun& run,
-                              const std::function<kb::Status(const std::string&)>& line);
+                              const std::function<kb::Status(const std::string&)>& line,
+                              bool with_reservoirs = true);
 
 /// Reads a partial back. `name` is used in messages. Errors name `name:line` and what is
 /// wrong: not a partial, another format version, a line that is not JSON or lacks a field, an
@@ -46,5 +48,12 @@ kb::Result<PartialRun> decodePartial(const std::string& text, const std::string&
 /// decodePartial() on lines from `next` (false at the end); `name` is used in messages.
 kb::Result<PartialRun> decodePartialLines(const std::function<bool(std::string&)>& next,
                                           const std::string& name);
+
+/// The compact form (partial_binary.cpp), for partials passed in memory between MPI ranks:
+/// "SSKBPB1\0", the text length (8 bytes), the partial's lines without the samples, then
+/// every reservoir (key, total, rows) as raw little-endian numbers. Decoding it gives the
+/// run decodePartial() gives for the text form; errors name `name` and what is wrong.
+std::string encodePartialCompact(const PartialHeader& header, const MiningRun& run);
+kb::Result<PartialRun> decodePartialCompact(const std::string& bytes, const std::string& name);
 
 }  // namespace kbuild
