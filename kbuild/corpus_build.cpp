@@ -68,6 +68,17 @@ kb::Result<kb::Taxonomy> openTarget(const CorpusBuildOptions& options,
   return taxonomy;
 }
 
+// The KB's taxonomy with the categories mining added.
+kb::Result<kb::Taxonomy> runTaxonomy(const MiningRun& run, const kb::Taxonomy& base) {
+  kb::Taxonomy taxonomy = base;
+  for (const kb::CategoryInfo& c : run.added_categories) {
+    if (taxonomy.contains(c.name)) continue;
+    if (kb::Status s = taxonomy.add(c); !s)
+      return kb::fail("category '" + c.name + "' from mining: " + s.error().message);
+  }
+  return taxonomy;
+}
+
 }  // namespace
 
 std::vector<std::string> inputsOf(const CorpusBuildOptions& options) {
@@ -90,12 +101,9 @@ kb::Result<CorpusBuildSummary> writeMinedRun(MiningRun run, const CorpusBuildOpt
 
   // Phase: the tables.
   const auto finish_start = Clock::now();
-  kb::Taxonomy taxonomy = base_taxonomy;
-  for (const kb::CategoryInfo& c : run.added_categories) {
-    if (taxonomy.contains(c.name)) continue;
-    if (kb::Status s = taxonomy.add(c); !s)
-      return kb::fail("category '" + c.name + "' from mining: " + s.error().message);
-  }
+  auto grown = runTaxonomy(run, base_taxonomy);
+  if (!grown) return grown.error();
+  kb::Taxonomy taxonomy = std::move(grown).value();
   run.priors.setTaxonomy(&taxonomy);
   const MiningOptions mining = run.priors.options();
   summary.scenes = static_cast<int>(run.priors.scenes());
@@ -132,6 +140,7 @@ kb::Result<CorpusBuildSummary> writeMinedRun(MiningRun run, const CorpusBuildOpt
   contents.corpus_state = [&state, &run](const std::function<kb::Status(const std::string&)>& line) {
     return encodePartialLines(state, run, line);
   };
+  contents.relpos_file = options.relpos_file;
   if (kb::Status s = writeKb(options.kb_path, contents); !s) return s.error();
   summary.write_seconds = secondsSince(write_start);
   return summary;
@@ -151,6 +160,15 @@ kb::Result<CorpusBuildSummary> buildPriors(const CorpusBuildOptions& options) {
   if (!run) return run.error();
   summary.read_seconds = secondsSince(read_start);
   return writeMinedRun(std::move(run).value(), options, taxonomy.value(), std::move(summary));
+}
+
+kb::Status writeRunRelPos(MiningRun run, const kb::Taxonomy& base_taxonomy,
+                          const std::string& path) {
+  auto taxonomy = runTaxonomy(run, base_taxonomy);
+  if (!taxonomy) return taxonomy.error();
+  run.priors.setTaxonomy(&taxonomy.value());
+  MinedPriors priors = run.priors.finish(RelPosOutput::Streamed);
+  return writeRelPosFile(path, priors);
 }
 
 kb::Status buildPartial(const CorpusBuildOptions& options, const std::string& partial_path) {

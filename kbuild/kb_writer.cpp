@@ -210,7 +210,51 @@ kb::Status writeModelSizes(kb::Database& db, const KbContents& c) {
   return writeSizes(db, "models", subtreeSizes(extents, *c.taxonomy));
 }
 
-kb::Status writePriors(kb::Database& db, const MinedPriors& p, const std::vector<CorpusInputRecord>& inputs) {
+// The relative-position rows, streamed from the priors' reservoirs.
+kb::Status insertRelPos(kb::Database& db, const MinedPriors& p) {
+  auto st = db.prepare("INSERT INTO relpos_samples(obj, ref, scene_type, relation, x_m, y_m, z_m, theta_rad) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  if (!st) return st.error();
+  auto insert = [&st, &p](const RelPosSample& r) {
+    const std::vector<std::string>& name = p.relpos_names;
+    st->bind(1, name[r.obj])
+        .bind(2, name[r.ref])
+        .bind(3, name[r.scene_type])
+        .bind(4, name[r.relation]);
+    st->bind(5, r.x_m).bind(6, r.y_m).bind(7, r.z_m).bind(8, r.theta_rad);
+    return st->run();
+  };
+  if (p.relpos_stream) {
+    if (kb::Status s = p.relpos_stream(insert); !s) return s;
+  }
+  for (const RelPosSample& r : p.relpos) {
+    if (kb::Status s = insert(r); !s) return s;
+  }
+  return kb::ok();
+}
+
+// The relative-position rows another process wrote (writeRelPosFile()), copied as stored
+// (SQLite copies rows between tables of one definition without decoding them); the count
+// must be the priors'.
+kb::Status copyRelPos(kb::Database& db, const std::string& path, int64_t expected) {
+  auto attach = db.prepare("ATTACH DATABASE ? AS part");
+  if (!attach) return attach.error();
+  attach->bind(1, path);
+  if (kb::Status s = attach->run(); !s) return s;
+  if (kb::Status s = db.exec("INSERT INTO relpos_samples SELECT * FROM part.relpos_samples"); !s)
+    return s;
+  auto count = db.prepare("SELECT count(*) FROM relpos_samples");
+  if (!count) return count.error();
+  auto row = count->step();
+  if (!row) return row.error();
+  if (count->integer(0) != expected) {
+    return kb::fail(path + ": holds " + std::to_string(count->integer(0)) +
+                    " relative-position rows, the priors " + std::to_string(expected));
+  }
+  return kb::ok();
+}
+
+kb::Status writePriors(kb::Database& db, const MinedPriors& p, const std::vector<CorpusInputRecord>& inputs,
+                       bool relpos_elsewhere) {
   auto prepare = [&db](const char* sql) { return db.prepare(sql); };
   {
     auto st = prepare("INSERT INTO corpus_inputs(path, reader, content_hash, scenes, objects, support_relations, skipped) VALUES (?, ?, ?, ?, ?, ?, ?)");
@@ -262,24 +306,8 @@ kb::Status writePriors(kb::Database& db, const MinedPriors& p, const std::vector
       if (kb::Status s = st->run(); !s) return s;
     }
   }
-  {
-    auto st = prepare("INSERT INTO relpos_samples(obj, ref, scene_type, relation, x_m, y_m, z_m, theta_rad) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
-    if (!st) return st.error();
-    auto insert = [&st, &p](const RelPosSample& r) {
-      const std::vector<std::string>& name = p.relpos_names;
-      st->bind(1, name[r.obj])
-          .bind(2, name[r.ref])
-          .bind(3, name[r.scene_type])
-          .bind(4, name[r.relation]);
-      st->bind(5, r.x_m).bind(6, r.y_m).bind(7, r.z_m).bind(8, r.theta_rad);
-      return st->run();
-    };
-    if (p.relpos_stream) {
-      if (kb::Status s = p.relpos_stream(insert); !s) return s;
-    }
-    for (const RelPosSample& r : p.relpos) {
-      if (kb::Status s = insert(r); !s) return s;
-    }
+  if (!relpos_elsewhere) {
+    if (kb::Status s = insertRelPos(db, p); !s) return s;
   }
   {
     auto st = prepare("INSERT INTO relpos_bandwidth(obj, ref, relation, n, bandwidth_m, bandwidth_rad) VALUES (?, ?, ?, ?, ?, ?)");
@@ -395,7 +423,8 @@ kb::Status writeAll(const std::string& path, const KbContents& contents) {
     if (kb::Status s = writeModelSizes(d, contents); !s) return s;
   }
   if (contents.priors) {
-    if (kb::Status s = writePriors(d, *contents.priors, contents.corpus_inputs); !s) return s;
+    if (kb::Status s = writePriors(d, *contents.priors, contents.corpus_inputs,
+                                       bool(contents.relpos_file)); !s) return s;
   } else if (!contents.carry_models && !contents.carry_from.empty()) {
     if (kb::Status s = carryTables(d, contents.carry_from, /*models=*/false); !s) return s;
   }
@@ -409,11 +438,19 @@ kb::Status writeAll(const std::string& path, const KbContents& contents) {
         !s)
       return s;
   }
+  if (contents.priors && contents.relpos_file) {
+    auto path = contents.relpos_file();
+    if (!path) return path.error();
+    if (kb::Status s = copyRelPos(d, path.value(), contents.priors->relpos_count); !s) return s;
+  }
   auto checked = applyModelChecks(d, *contents.taxonomy);
   if (!checked) return checked.error();
   if (contents.check_counts != nullptr) *contents.check_counts = *checked;
   if (kb::Status s = writeProvenance(d, contents); !s) return s;
   if (kb::Status s = d.exec("COMMIT"); !s) return s;
+  if (contents.priors && contents.relpos_file) {
+    if (kb::Status s = d.exec("DETACH DATABASE part"); !s) return s;
+  }
   if (!contents.carry_from.empty()) return d.exec("DETACH DATABASE old");
   return kb::ok();
 }
@@ -427,6 +464,19 @@ void keepPermissions(const fs::path& target, const fs::path& temporary) {
 }
 
 }  // namespace
+
+kb::Status writeRelPosFile(const std::string& path, const MinedPriors& priors) {
+  std::error_code ec;
+  fs::remove(path, ec);
+  auto db = kb::Database::open(path, kb::Database::Mode::Create);
+  if (!db) return db.error();
+  kb::Database& d = **db;
+  if (kb::Status s = d.exec("PRAGMA journal_mode = OFF; PRAGMA synchronous = OFF;"); !s) return s;
+  if (kb::Status s = d.exec(kb::schemaSql()); !s) return s;  // the KB's definition: rows copy as stored
+  if (kb::Status s = d.exec("BEGIN"); !s) return s;
+  if (kb::Status s = insertRelPos(d, priors); !s) return s;
+  return d.exec("COMMIT");
+}
 
 kb::Status writeKb(const std::string& kb_path, const KbContents& contents) {
   if (kb::Status s = validate(contents); !s) return kb::fail(kb_path + ": not written: " + s.error().message);

@@ -5,6 +5,7 @@
 // re-mining never redoes mesh analysis).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -47,6 +48,9 @@ struct CorpusBuildOptions {
   /// Optional: called as corpus files are mined (files done, files of this shard), from
   /// worker threads.
   ProgressFn on_progress;
+  /// Optional (MPI): the relative-position rows come from this file, written by
+  /// writeRunRelPos() from the same run in another process (KbContents::relpos_file).
+  std::function<kb::Result<std::string>()> relpos_file;
 };
 
 struct CorpusBuildSummary {
@@ -109,5 +113,10 @@ kb::Result<CorpusBuildSummary> mergeDecodedPartials(std::vector<PartialRun> part
 kb::Result<CorpusBuildSummary> writeMinedRun(MiningRun run, const CorpusBuildOptions& options,
                                              const kb::Taxonomy& base_taxonomy,
                                              CorpusBuildSummary summary);
+/// Writes the relative-position rows of a finished run, as writeMinedRun() would, into a file
+/// of their own at `path` (see CorpusBuildOptions::relpos_file): an MPI rank writes them while
+/// rank 0 writes the other tables.
+kb::Status writeRunRelPos(MiningRun run, const kb::Taxonomy& base_taxonomy,
+                          const std::string& path);
 
 }  // namespace kbuild

@@ -47,6 +47,10 @@ struct KbContents {
   /// When set, called once with a writer of lines: the priors' merge state, stored in
   /// corpus_state in the order written (`kbuild build --add` reads it back).
   std::function<kb::Status(const std::function<kb::Status(const std::string&)>&)> corpus_state;
+  /// When set (with `priors`), the relative-position rows are not written from the priors but
+  /// copied from the file whose path this returns (made by writeRelPosFile() from the same
+  /// priors, in another process); it is called once the other prior tables are written.
+  std::function<kb::Result<std::string>()> relpos_file;
   /// When set, the model tables (models, surfaces, search, inputs, import issues, model
   /// sizes) are copied from this KB instead of being written from `models`.
   bool carry_models = false;
@@ -63,5 +67,9 @@ struct KbContents {
 /// whose id repeats, an unwritable folder, any SQLite failure. On error the file at kb_path
 /// is exactly as it was before the call.
 kb::Status writeKb(const std::string& kb_path, const KbContents& contents);
+
+/// Writes a file of the KB schema holding only the priors' relative-position rows (replacing
+/// any file at `path`), for a KB written elsewhere with KbContents::relpos_file.
+kb::Status writeRelPosFile(const std::string& path, const MinedPriors& priors);
 
 }  // namespace kbuild
