@@ -357,9 +357,14 @@ struct FileJob {
   const OpenedInput* in = nullptr;
   fs::path file;
   uint32_t ordinal = 0;  // in the whole build's file list, whatever the shard
+  // This shard reports the file (its record, issues and unmapped labels); with scenes split,
+  // every shard mines its share of every file, and only the file's own shard reports it.
+  bool owner = true;
+  int split = 1, share = 0;  // mine the scenes u (replica-major) with u % split == share
 };
 
 struct FileResult {
+  bool owner = true;
   ImportIssues issues;
   CorpusInputRecord record;
   int64_t objects = 0;
@@ -396,11 +401,13 @@ void addToShared(PriorAccumulator& batch, Shared& shared) {
 // Reads, checks, completes and mines one file.
 FileResult mineFile(const FileJob& job, Shared& shared, PriorAccumulator& batch) {
   FileResult out;
+  out.owner = job.owner;
   std::vector<CorpusScene> read =
       readCorpusFile(job.in->read, job.file, job.in->scale, job.in->assets, out.issues);
   int skipped = 0;
   for (const ImportIssue& issue : out.issues) skipped += issue.skipped ? 1 : 0;
-  out.record = {job.file.string(), job.in->read.reader, fileHash(job.file), 0, 0, 0, skipped};
+  out.record = {job.file.string(), job.in->read.reader, job.owner ? fileHash(job.file) : "",
+                0, 0, 0, skipped};
   std::vector<CorpusScene> kept;
   for (CorpusScene& scene : read) {
     if (!keepValidUtf8(scene, out.issues)) continue;
@@ -412,11 +419,15 @@ FileResult mineFile(const FileJob& job, Shared& shared, PriorAccumulator& batch)
   }
   {
     std::lock_guard<std::mutex> lock(shared.labels_mutex);
-    assignCategories(kept, shared.taxonomy, shared.labels, shared.unmapped);
+    std::map<std::string, int64_t> not_reported;
+    assignCategories(kept, shared.taxonomy, shared.labels,
+                     job.owner ? shared.unmapped : not_reported);
   }
   completeScenes(kept, shared.shapes);
   for (int r = 0; r < shared.replicate; ++r) {
     for (size_t s = 0; s < kept.size(); ++s) {
+      const size_t unit = static_cast<size_t>(r) * kept.size() + s;
+      if (static_cast<int>(unit % static_cast<size_t>(job.split)) != job.share) continue;
       batch.addScene(kept[s], {static_cast<uint32_t>(r), job.ordinal, static_cast<uint32_t>(s)});
       out.objects += static_cast<int64_t>(kept[s].objects.size());
       if (static_cast<size_t>(batch.scenes()) >= kMergeEveryScenes) addToShared(batch, shared);
@@ -469,8 +480,12 @@ kb::Result<MiningRun> mineCorpora(const CorpusBuildOptions& options, kb::Taxonom
   for (size_t i = 0; i < inputs.size(); ++i) {
     if (!opened[i]) continue;
     for (const fs::path& file : opened[i]->read.files) {
-      if (static_cast<int>(ordinal % static_cast<uint32_t>(options.shard_count)) ==
-          options.shard_index - 1) {
+      const bool owner = static_cast<int>(ordinal % static_cast<uint32_t>(
+                             options.shard_count)) == options.shard_index - 1;
+      if (options.split_scenes) {
+        jobs.push_back(
+            {i, &*opened[i], file, ordinal, owner, options.shard_count, options.shard_index - 1});
+      } else if (owner) {
         jobs.push_back({i, &*opened[i], file, ordinal});
       }
       ++ordinal;
@@ -500,6 +515,8 @@ kb::Result<MiningRun> mineCorpora(const CorpusBuildOptions& options, kb::Taxonom
   // Per-file results in file order.
   for (size_t j = 0; j < jobs.size(); ++j) {
     FileResult& r = results[j];
+    run.objects += r.objects;
+    if (!r.owner) continue;
     ReaderCounts& rc = run.counts[r.record.reader];
     ++rc.files;
     rc.skipped += r.record.skipped;
@@ -508,7 +525,6 @@ kb::Result<MiningRun> mineCorpora(const CorpusBuildOptions& options, kb::Taxonom
     rc.support_relations += r.record.support_relations;
     run.input_scenes[jobs[j].input] += r.record.scenes;
     run.scenes_read += r.record.scenes;
-    run.objects += r.objects;
     run.issues.insert(run.issues.end(), r.issues.begin(), r.issues.end());
     run.provenance.push_back(std::move(r.record));
     run.file_ordinals.push_back(jobs[j].ordinal);

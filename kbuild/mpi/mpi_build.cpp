@@ -195,6 +195,7 @@ kb::Result<std::optional<CorpusBuildSummary>> mpiBuildPriors(const MpiPlace& pla
                                                              CorpusBuildOptions options) {
   options.shard_index = place.rank + 1;
   options.shard_count = place.ranks;
+  options.split_scenes = true;  // balanced whatever the files' sizes
   auto mined = mineShard(options);
   if (place.ranks == 1) {  // nothing to pass on
     if (!mined) return mined.error();

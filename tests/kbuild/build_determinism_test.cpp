@@ -95,12 +95,14 @@ TEST_F(BuildDeterminism, TheCapBoundsSampleRowsKeepsTotalsAndIsRecorded) {
 }
 
 // Three shards of the embedded corpus, their partials' paths.
-std::vector<std::string> writeShards(const kbuild::CorpusBuildOptions& base, const fs::path& dir) {
+std::vector<std::string> writeShards(const kbuild::CorpusBuildOptions& base, const fs::path& dir,
+                                     bool split_scenes = false) {
   std::vector<std::string> paths;
   for (int k = 1; k <= 3; ++k) {
     kbuild::CorpusBuildOptions o = base;
     o.shard_index = k;
     o.shard_count = 3;
+    o.split_scenes = split_scenes;
     paths.push_back((dir / ("shard" + std::to_string(k) + ".part")).string());
     kb::Status s = kbuild::buildPartial(o, paths.back());
     EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
@@ -116,6 +118,22 @@ TEST_F(BuildDeterminism, MergedShardsGiveTheSingleProcessKb) {
   sharded.mining.relpos_cap = 50;
   std::vector<std::string> parts = writeShards(sharded, dir_.path());
   std::swap(parts[0], parts[2]);  // any order
+  auto merged = kbuild::mergePartials(parts, sharded);
+  ASSERT_TRUE(merged.ok()) << merged.error().message;
+  EXPECT_EQ(dump(single.kb_path), dump(sharded.kb_path));
+}
+
+// Shards that split every file's scenes (as MPI ranks do) merge to the single-process KB too:
+// samples, counts, and each file reported once.
+TEST_F(BuildDeterminism, ShardsSplittingScenesGiveTheSingleProcessKb) {
+  auto single = options(freshKb("single.kb"));
+  single.mining.relpos_cap = 50;
+  single.replicate = 2;  // scenes split across replicas too
+  ASSERT_TRUE(kbuild::buildPriors(single).ok());
+  auto sharded = options(freshKb("split.kb"));
+  sharded.mining.relpos_cap = 50;
+  sharded.replicate = 2;
+  std::vector<std::string> parts = writeShards(sharded, dir_.path(), /*split_scenes=*/true);
   auto merged = kbuild::mergePartials(parts, sharded);
   ASSERT_TRUE(merged.ok()) << merged.error().message;
   EXPECT_EQ(dump(single.kb_path), dump(sharded.kb_path));

@@ -38,6 +38,11 @@ struct CorpusBuildOptions {
   /// Mine only the files whose ordinal in the input list is shard_index-1 modulo shard_count
   /// (1-based K of N); see buildPartial().
   int shard_index = 1, shard_count = 1;
+  /// Shards split every file's scenes instead (scene u of a file, counting replica by
+  /// replica, goes to shard u mod N + 1), so that one large file does not fall to one shard;
+  /// every shard reads every file, and the file's own shard (as above) reports it. MPI ranks
+  /// split so; the partials merge to the same KB either way.
+  bool split_scenes = false;
   /// The first file's ordinal in the build: `--add` continues the numbering of the build it
   /// extends, so that samples are drawn as a full rebuild draws them.
   uint32_t first_file_ordinal = 0;
