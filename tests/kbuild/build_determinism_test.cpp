@@ -1,6 +1,7 @@
 // `kbuild build` gives the same KB (as a canonical dump) whatever the thread count, records
 // its sample cap, and a cap below a key's samples bounds the rows while the totals stay exact;
-// shards merged, and a corpus added to a KB (--add), give the KB of the single full build.
+// shards merged (their partials carried as text or in the compact form), and a corpus added
+// to a KB (--add), give the KB of the single full build.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -94,12 +95,14 @@ TEST_F(BuildDeterminism, TheCapBoundsSampleRowsKeepsTotalsAndIsRecorded) {
 }
 
 // Three shards of the embedded corpus, their partials' paths.
-std::vector<std::string> writeShards(const kbuild::CorpusBuildOptions& base, const fs::path& dir) {
+std::vector<std::string> writeShards(const kbuild::CorpusBuildOptions& base, const fs::path& dir,
+                                     bool split_scenes = false) {
   std::vector<std::string> paths;
   for (int k = 1; k <= 3; ++k) {
     kbuild::CorpusBuildOptions o = base;
     o.shard_index = k;
     o.shard_count = 3;
+    o.split_scenes = split_scenes;
     paths.push_back((dir / ("shard" + std::to_string(k) + ".part")).string());
     kb::Status s = kbuild::buildPartial(o, paths.back());
     EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
@@ -118,6 +121,52 @@ TEST_F(BuildDeterminism, MergedShardsGiveTheSingleProcessKb) {
   auto merged = kbuild::mergePartials(parts, sharded);
   ASSERT_TRUE(merged.ok()) << merged.error().message;
   EXPECT_EQ(dump(single.kb_path), dump(sharded.kb_path));
+}
+
+// Shards that split every file's scenes (as MPI ranks do) merge to the single-process KB too:
+// samples, counts, and each file reported once.
+TEST_F(BuildDeterminism, ShardsSplittingScenesGiveTheSingleProcessKb) {
+  auto single = options(freshKb("single.kb"));
+  single.mining.relpos_cap = 50;
+  single.replicate = 2;  // scenes split across replicas too
+  ASSERT_TRUE(kbuild::buildPriors(single).ok());
+  auto sharded = options(freshKb("split.kb"));
+  sharded.mining.relpos_cap = 50;
+  sharded.replicate = 2;
+  std::vector<std::string> parts = writeShards(sharded, dir_.path(), /*split_scenes=*/true);
+  auto merged = kbuild::mergePartials(parts, sharded);
+  ASSERT_TRUE(merged.ok()) << merged.error().message;
+  EXPECT_EQ(dump(single.kb_path), dump(sharded.kb_path));
+}
+
+// The compact form MPI ranks exchange carries a partial exactly: read back, it writes the
+// same text partial as the one it was made from (samples, totals and all).
+TEST_F(BuildDeterminism, TheCompactFormCarriesAPartialExactly) {
+  auto o = options(freshKb("compact.kb"));
+  o.mining.relpos_cap = 50;
+  const std::string path = (dir_.path() / "one.part").string();
+  ASSERT_TRUE(kbuild::buildPartial(o, path).ok());
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  auto part = kbuild::decodePartial(text.str(), path);
+  ASSERT_TRUE(part.ok()) << part.error().message;
+  ASSERT_GT(part->run.priors.state().relpos.size(), 0u);
+  const std::string compact = kbuild::encodePartialCompact(part->header, part->run);
+  EXPECT_LT(compact.size(), text.str().size());
+  auto back = kbuild::decodePartialCompact(compact, "rank 1");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(kbuild::encodePartial(back->header, back->run), text.str());
+
+  auto cut = kbuild::decodePartialCompact(compact.substr(0, compact.size() - 5), "rank 1");
+  ASSERT_FALSE(cut.ok());
+  EXPECT_NE(cut.error().message.find("rank 1: in the compact partial's samples: the partial is "
+                                     "truncated"),
+            std::string::npos)
+      << cut.error().message;
+  auto text_form = kbuild::decodePartialCompact(text.str(), "rank 1");
+  ASSERT_FALSE(text_form.ok());
+  EXPECT_NE(text_form.error().message.find("not a compact kbuild partial"), std::string::npos);
 }
 
 TEST_F(BuildDeterminism, AMissingShardIsNamed) {

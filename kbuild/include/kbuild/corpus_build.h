@@ -5,6 +5,7 @@
 // re-mining never redoes mesh analysis).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -37,6 +38,11 @@ struct CorpusBuildOptions {
   /// Mine only the files whose ordinal in the input list is shard_index-1 modulo shard_count
   /// (1-based K of N); see buildPartial().
   int shard_index = 1, shard_count = 1;
+  /// Shards split every file's scenes instead (scene u of a file, counting replica by
+  /// replica, goes to shard u mod N + 1), so that one large file does not fall to one shard;
+  /// every shard reads every file, and the file's own shard (as above) reports it. MPI ranks
+  /// split so; the partials merge to the same KB either way.
+  bool split_scenes = false;
   /// The first file's ordinal in the build: `--add` continues the numbering of the build it
   /// extends, so that samples are drawn as a full rebuild draws them.
   uint32_t first_file_ordinal = 0;
@@ -47,6 +53,9 @@ struct CorpusBuildOptions {
   /// Optional: called as corpus files are mined (files done, files of this shard), from
   /// worker threads.
   ProgressFn on_progress;
+  /// Optional (MPI): the relative-position rows come from this file, written by
+  /// writeRunRelPos() from the same run in another process (KbContents::relpos_file).
+  std::function<kb::Result<std::string>()> relpos_file;
 };
 
 struct CorpusBuildSummary {
@@ -109,5 +118,10 @@ kb::Result<CorpusBuildSummary> mergeDecodedPartials(std::vector<PartialRun> part
 kb::Result<CorpusBuildSummary> writeMinedRun(MiningRun run, const CorpusBuildOptions& options,
                                              const kb::Taxonomy& base_taxonomy,
                                              CorpusBuildSummary summary);
+/// Writes the relative-position rows of a finished run, as writeMinedRun() would, into a file
+/// of their own at `path` (see CorpusBuildOptions::relpos_file): an MPI rank writes them while
+/// rank 0 writes the other tables.
+kb::Status writeRunRelPos(MiningRun run, const kb::Taxonomy& base_taxonomy,
+                          const std::string& path);
 
 }  // namespace kbuild
