@@ -435,14 +435,17 @@ void legs(SolidBuilder& b, double w, double d, double top_z, double leg, double 
   }
 }
 
+// A w x d top, h high, on four 4 cm legs, with a 2 cm shelf between the legs at shelf_z.
+void tableWithShelf(SolidBuilder& b, double w, double d, double h, double shelf_z, uint32_t mat) {
+  legs(b, w, d, h - 0.03, 0.04, 0.02, mat);
+  b.box({-w / 2, -d / 2, h - 0.03}, {w / 2, d / 2, h}, mat);
+  b.box({-w / 2 + 0.06, -d / 2 + 0.06, shelf_z}, {w / 2 - 0.06, d / 2 - 0.06, shelf_z + 0.02}, mat);
+}
+
 // A small square side table: a top on four legs and a shelf between them.
 ProceduralModel sideTable() {
   SolidBuilder b;
-  uint32_t wood = b.material("wood_side_table", kWood);
-  const double w = 0.5, d = 0.5, h = 0.55;
-  legs(b, w, d, h - 0.03, 0.04, 0.02, wood);
-  b.box({-w / 2, -d / 2, h - 0.03}, {w / 2, d / 2, h}, wood);
-  b.box({-w / 2 + 0.06, -d / 2 + 0.06, 0.15}, {w / 2 - 0.06, d / 2 - 0.06, 0.17}, wood);
+  tableWithShelf(b, 0.5, 0.5, 0.55, 0.15, b.material("wood_side_table", kWood));
   return finishModel("side-table", "Side table", "Living room", {"Table", "Side", "End table"},
                      "side table", b);
 }
@@ -470,11 +473,7 @@ ProceduralModel sideboard() {
 // A slim hall table: a narrow top on four tall legs with a low shelf.
 ProceduralModel consoleTable() {
   SolidBuilder b;
-  uint32_t wood = b.material("wood_console", kWood);
-  const double w = 1.2, d = 0.35, h = 0.78;
-  legs(b, w, d, h - 0.03, 0.04, 0.02, wood);
-  b.box({-w / 2, -d / 2, h - 0.03}, {w / 2, d / 2, h}, wood);
-  b.box({-w / 2 + 0.06, -d / 2 + 0.06, 0.18}, {w / 2 - 0.06, d / 2 - 0.06, 0.2}, wood);
+  tableWithShelf(b, 1.2, 0.35, 0.78, 0.18, b.material("wood_console", kWood));
   return finishModel("console-table", "Console table", "Living room", {"Table", "Hall", "Console"},
                      "console table", b);
 }
