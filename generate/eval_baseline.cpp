@@ -72,6 +72,8 @@ kb::Result<std::vector<Regression>> regressionsAgainst(const EvalReport& report,
     base = Json::parse(baseline_json);
   } catch (const Json::parse_error& e) {
     return kb::fail("baseline: malformed JSON at byte " + std::to_string(e.byte));
+  } catch (const Json::out_of_range&) {
+    return kb::fail("baseline: malformed JSON: a number is too large");
   }
   if (!base.is_object() || !base.contains("files") || !base["files"].is_object())
     return kb::fail("baseline: expected {\"files\": {...}}");

@@ -18,6 +18,8 @@ kb::Result<GoldCase> parseGoldCase(std::string_view line, const std::string& whe
     j = Json::parse(line.begin(), line.end());
   } catch (const Json::parse_error& e) {
     return kb::fail(where + ": malformed JSON at byte " + std::to_string(e.byte));
+  } catch (const Json::out_of_range&) {
+    return kb::fail(where + ": malformed JSON: a number is too large");
   }
   if (!j.is_object()) return kb::fail(where + ": a case must be a JSON object");
   auto str = [&](const Json& o, const char* key) -> std::string {

@@ -142,6 +142,9 @@ kb::Result<std::vector<CatalogEntry>> readFolderManifest(const std::string& dir,
     if (colon != std::string::npos) what = what.substr(colon + 2);
     return kb::fail(manifest_path + ":" + std::to_string(line) + ":" +
                     std::to_string(offset - line_start + 1) + ": malformed JSON: " + what);
+  } catch (const json::out_of_range&) {
+    // nlohmann reports a number too large for a double (1e400) as out of range, not a parse error.
+    return kb::fail(manifest_path + ": malformed JSON: a number is too large; give sizes in metres");
   }
   if (!root.is_object() || !root.contains("models") || !root["models"].is_array()) {
     return kb::fail(manifest_path + ": the top level must be an object with a \"models\" array");

@@ -31,6 +31,8 @@ std::optional<HttpResponse> parseObjectBody(const HttpRequest& request, Json& ou
     // "[json.exception.parse_error.101] parse error at line 1, column 2: ..." without the tag.
     if (const size_t at = what.find("] "); at != std::string::npos) what = what.substr(at + 2);
     return errorResponse(400, "the body is not JSON: " + what);
+  } catch (const Json::out_of_range&) {
+    return errorResponse(400, "the body is not JSON: a number is too large");
   }
   if (!out.is_object()) return errorResponse(400, "the body must be a JSON object");
   return std::nullopt;

@@ -74,6 +74,19 @@ TEST(FolderManifest, ReportsMalformedJsonWithLineAndColumn) {
   EXPECT_NE(message.find("malformed JSON"), std::string::npos);
 }
 
+// Found by the manifest fuzzer: a number too large for a double is nlohmann's out_of_range, not a
+// parse_error, and escaped the reader.
+TEST(FolderManifest, ReportsANumberTooLargeAsMalformedNamingTheFile) {
+  TempDir dir;
+  dir.write("models.json", "{\"models\": [{\"id\": \"a\", \"width_m\": 1e400}]}\n");
+  ImportIssues issues;
+  auto entries = readFolderManifest(dir.path(), issues);
+  ASSERT_FALSE(entries.ok());
+  const std::string& message = entries.error().message;
+  EXPECT_NE(message.find(dir.file("models.json")), std::string::npos) << message;
+  EXPECT_NE(message.find("malformed JSON"), std::string::npos) << message;
+}
+
 TEST(FolderManifest, FailsWithoutManifestOrModelsArray) {
   TempDir dir;
   ImportIssues issues;

@@ -231,6 +231,9 @@ TEST_F(ServeApi, BadJsonUnknownIdsAndOversizeTextGet4xxWithAMessage) {
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 400);
   EXPECT_NE(Json::parse(r->body)["error"].get<std::string>().find("not JSON"), std::string::npos) << r->body;
+  auto huge = client().Post("/api/scenes", "{\"text\": \"a sofa\", \"seed\": 1e400}", "application/json");
+  ASSERT_TRUE(huge);
+  EXPECT_EQ(huge->status, 400) << huge->body;
   int status = 0;
   Json e = post("/api/scenes", {{"text", std::string(5000, 'a')}}, &status);
   EXPECT_EQ(status, 413);
